@@ -1,0 +1,85 @@
+"""Argument checks shared by all layers.
+
+Each check raises :class:`exurotor.errors.InputError` with a message that names the argument,
+the value and the allowed range, before any work starts. Use them at the top of every public
+function and constructor.
+"""
+
+import math
+
+from .errors import InputError
+
+__all__ = ["CheckFinite", "CheckPositive", "CheckNonNegative", "CheckRange", "CheckInteger",
+           "CheckChoice", "CheckIncreasing"]
+
+
+def _Where(where):
+    return f"{where}: " if where else ""
+
+
+def CheckFinite(name, value, where=""):
+    """Return float(value); raise if it is not a finite real number."""
+    try:
+        v = float(value)
+    except (TypeError, ValueError):
+        raise InputError(f"{_Where(where)}{name} = {value!r}: must be a real number") from None
+    if not math.isfinite(v):
+        raise InputError(f"{_Where(where)}{name} = {value!r}: must be finite")
+    return v
+
+
+def CheckPositive(name, value, where=""):
+    """Return float(value); raise unless 0 < value < inf."""
+    v = CheckFinite(name, value, where)
+    if v <= 0.0:
+        raise InputError(f"{_Where(where)}{name} = {value!r}: must be > 0 (allowed range (0, inf))")
+    return v
+
+
+def CheckNonNegative(name, value, where=""):
+    """Return float(value); raise unless 0 <= value < inf."""
+    v = CheckFinite(name, value, where)
+    if v < 0.0:
+        raise InputError(f"{_Where(where)}{name} = {value!r}: must be >= 0 (allowed range [0, inf))")
+    return v
+
+
+def CheckRange(name, value, low=-math.inf, high=math.inf, lowOpen=False, highOpen=False, where=""):
+    """Return float(value); raise unless it lies in the interval [low, high] (or open ends)."""
+    v = CheckFinite(name, value, where)
+    bad = (v < low or v > high or (lowOpen and v == low) or (highOpen and v == high))
+    if bad:
+        lb = "(" if lowOpen else "["
+        hb = ")" if highOpen else "]"
+        raise InputError(f"{_Where(where)}{name} = {value!r}: allowed range {lb}{low:g}, {high:g}{hb}")
+    return v
+
+
+def CheckInteger(name, value, low=None, high=None, where=""):
+    """Return int(value); raise unless value is an integer in [low, high]."""
+    if isinstance(value, bool) or not isinstance(value, (int,)) and not (
+            hasattr(value, "__index__")):
+        raise InputError(f"{_Where(where)}{name} = {value!r}: must be an integer")
+    v = int(value)
+    if (low is not None and v < low) or (high is not None and v > high):
+        lo = "-inf" if low is None else str(low)
+        hi = "inf" if high is None else str(high)
+        raise InputError(f"{_Where(where)}{name} = {value!r}: allowed range [{lo}, {hi}]")
+    return v
+
+
+def CheckChoice(name, value, choices, where=""):
+    """Return value; raise unless it is one of ``choices``."""
+    if value not in choices:
+        raise InputError(f"{_Where(where)}{name} = {value!r}: must be one of {sorted(map(str, choices))}")
+    return value
+
+
+def CheckIncreasing(name, values, where=""):
+    """Return the values as a list of floats; raise unless finite and strictly increasing."""
+    out = [CheckFinite(f"{name}[{i}]", v, where) for i, v in enumerate(values)]
+    for i in range(1, len(out)):
+        if out[i] <= out[i - 1]:
+            raise InputError(f"{_Where(where)}{name}: must be strictly increasing "
+                             f"({name}[{i-1}] = {out[i-1]!r}, {name}[{i}] = {out[i]!r})")
+    return out

@@ -1,0 +1,1 @@
+"""exurotor.reynolds"""
