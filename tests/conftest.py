@@ -1,0 +1,14 @@
+"""Test set-up: headless, no user settings, no solution files in the working directory."""
+
+import os
+import tempfile
+
+os.environ.setdefault("EXUDYN_SUPPRESS_UI_WINDOW_OPEN", "1")
+os.environ.setdefault("EXUDYN_NO_USER_SETTINGS", "1")
+os.environ.setdefault("MPLBACKEND", "Agg")
+os.environ.setdefault("EXUROTOR_NO_PROGRESS", "1")
+os.environ.setdefault("EXUDYN_OUTPUTDIRECTORY", tempfile.mkdtemp(prefix="exurotor-test-out-"))
+
+import matplotlib  # noqa: E402
+
+matplotlib.use("Agg")
