@@ -1,0 +1,135 @@
+"""The results report: ``report.md`` (links to the study folders) and ``report.html``
+(self-contained: figures embedded as base64 PNG), built from the studies' outcomes."""
+
+import base64
+import datetime
+import html
+import re
+from pathlib import Path
+
+from .io import WriteTextAtomic
+
+__all__ = ["WriteReport"]
+
+
+def _Fmt(v):
+    return f"{v:.6g}" if isinstance(v, float) else str(v)
+
+
+def _MdStudy(name, res, err):
+    out = []
+    if res is None:
+        out.append(f"## {name}: FAILED\n\nThe study raised an error; see `{name}/error.txt`.\n\n```\n"
+                   f"{err.strip().splitlines()[-1] if err else ''}\n```\n")
+        return "\n".join(out)
+    nPass = sum(c.passed for c in res.validation)
+    out.append(f"## {res.title}\n\nStudy `{name}` — folder [`{name}/`]({name}/), "
+               f"validation {nPass}/{len(res.validation)} pass, key numbers in "
+               f"[`{name}/summary.json`]({name}/summary.json).\n")
+    if res.notes:
+        out.append(res.notes.strip() + "\n")
+    for fname, caption in res.figures:
+        out.append(f"![{caption}]({name}/{fname})\n\n*{caption}*\n")
+    out.append("### Validation\n")
+    out.append(_ValidationMd(res.validation))
+    out.append("### Provenance of the parameters\n")
+    out.append(_ProvenanceMd(res.provenance))
+    return "\n".join(out)
+
+
+def _ValidationMd(cases):
+    from .studies.runner import ValidationTableMarkdown
+    return ValidationTableMarkdown(cases) if cases else "(no validation cases)\n"
+
+
+def _ProvenanceMd(rows):
+    from .studies.runner import ProvenanceTableMarkdown
+    return ProvenanceTableMarkdown(rows)
+
+
+def _HtmlTable(header, rows):
+    h = "".join(f"<th>{html.escape(str(c))}</th>" for c in header)
+    body = "".join("<tr>" + "".join(f"<td>{c}</td>" for c in r) + "</tr>" for r in rows)
+    return f"<table><thead><tr>{h}</tr></thead><tbody>{body}</tbody></table>"
+
+
+def _InlineMd(text):
+    """Very small Markdown subset for study notes: paragraphs, `code`, **bold**, lists."""
+    esc = html.escape(text.strip())
+    esc = re.sub(r"`([^`]+)`", r"<code>\1</code>", esc)
+    esc = re.sub(r"\*\*([^*]+)\*\*", r"<b>\1</b>", esc)
+    blocks = []
+    for para in re.split(r"\n\s*\n", esc):
+        lines = para.splitlines()
+        if lines and all(l.lstrip().startswith(("- ", "* ")) for l in lines):
+            blocks.append("<ul>" + "".join(f"<li>{l.lstrip()[2:]}</li>" for l in lines) + "</ul>")
+        else:
+            blocks.append(f"<p>{' '.join(lines)}</p>")
+    return "\n".join(blocks)
+
+
+def _HtmlStudy(outDir, name, res, err):
+    if res is None:
+        last = err.strip().splitlines()[-1] if err else ""
+        return (f"<h2>{html.escape(name)}: FAILED</h2><p>The study raised an error "
+                f"(see <code>{name}/error.txt</code>):</p><pre>{html.escape(last)}</pre>")
+    parts = [f"<h2 id='{name}'>{html.escape(res.title)}</h2>"]
+    nPass = sum(c.passed for c in res.validation)
+    parts.append(f"<p>Study <code>{name}</code>: validation {nPass}/{len(res.validation)} pass.</p>")
+    if res.notes:
+        parts.append(_InlineMd(res.notes))
+    for fname, caption in res.figures:
+        p = Path(outDir) / name / fname
+        if p.exists():
+            b64 = base64.b64encode(p.read_bytes()).decode("ascii")
+            parts.append(f"<figure><img src='data:image/png;base64,{b64}' alt='{html.escape(caption)}'>"
+                         f"<figcaption>{html.escape(caption)}</figcaption></figure>")
+    rows = [[html.escape(c.name), f"{_Fmt(float(c.computed))} {html.escape(c.unit)}",
+             f"{_Fmt(float(c.reference))} {html.escape(c.unit)}", f"{c.relError:.2e}", f"{c.tolerance:.1e}",
+             html.escape(c.referenceKind), "yes" if c.passed else "<b class='fail'>NO</b>"]
+            for c in res.validation]
+    parts.append("<h3>Validation</h3>" + _HtmlTable(
+        ["case", "computed", "reference", "rel. error", "tolerance", "reference kind", "pass"], rows))
+    prow = [[html.escape(str(r.get("quantity", ""))), html.escape(_Fmt(r.get("value", ""))),
+             html.escape(str(r.get("source", ""))), html.escape(str(r.get("note", "")))]
+            for r in res.provenance]
+    parts.append("<h3>Provenance of the parameters</h3>" +
+                 (_HtmlTable(["quantity", "value", "source", "note"], prow) if prow else "<p>(none)</p>"))
+    return "\n".join(parts)
+
+
+_CSS = """body{font-family:sans-serif;max-width:1100px;margin:2em auto;padding:0 1em;color:#222}
+table{border-collapse:collapse;margin:0.5em 0 1.5em;font-size:0.9em}td,th{border:1px solid #ccc;
+padding:3px 6px;text-align:left}th{background:#f0f0f0}img{max-width:100%}figure{margin:1em 0}
+figcaption{font-style:italic;font-size:0.9em}.fail{color:#b00}code{background:#f4f4f4;padding:0 2px}"""
+
+
+def WriteReport(outDir, outcomes, quick=False):
+    """Write report.md and report.html into ``outDir`` from ``[(name, StudyResult|None, err)]``."""
+    outDir = Path(outDir)
+    stamp = datetime.datetime.now(datetime.timezone.utc).strftime("%Y-%m-%d %H:%M UTC")
+    from . import __version__
+    mode = " (quick mode: coarse grids)" if quick else ""
+    head = [f"# exurotor results{mode}\n", f"exurotor {__version__}, {stamp}.\n", "| study | status | validation |",
+            "|---|---|---|"]
+    for name, res, err in outcomes:
+        if res is None:
+            head.append(f"| {name} | FAILED | — |")
+        else:
+            n = sum(c.passed for c in res.validation)
+            head.append(f"| [{name}](#{name}) | ok | {n}/{len(res.validation)} pass |")
+    md = "\n".join(head) + "\n\n" + "\n\n".join(_MdStudy(n, r, e) for n, r, e in outcomes)
+    WriteTextAtomic(outDir / "report.md", md)
+    rows = []
+    for name, res, err in outcomes:
+        if res is None:
+            rows.append([html.escape(name), "<b class='fail'>FAILED</b>", "—"])
+        else:
+            n = sum(c.passed for c in res.validation)
+            rows.append([f"<a href='#{name}'>{html.escape(name)}</a>", "ok", f"{n}/{len(res.validation)} pass"])
+    body = "\n".join(_HtmlStudy(outDir, n, r, e) for n, r, e in outcomes)
+    page = (f"<!DOCTYPE html><html><head><meta charset='utf-8'><title>exurotor results</title>"
+            f"<style>{_CSS}</style></head><body><h1>exurotor results{html.escape(mode)}</h1>"
+            f"<p>exurotor {__version__}, {stamp}.</p>{_HtmlTable(['study', 'status', 'validation'], rows)}"
+            f"{body}</body></html>\n")
+    WriteTextAtomic(outDir / "report.html", page)

@@ -1,0 +1,101 @@
+"""Run studies into a results folder: per study a folder with figures, summary.json,
+validation.json/.md and provenance.md; then the report. A failing study is recorded and the
+others still run."""
+
+import importlib
+import time
+import traceback
+from pathlib import Path
+
+from ..io import WriteJsonAtomic, WriteTextAtomic
+from ..errors import InputError
+from . import STUDIES, AvailableStudies
+from .base import StudyResult
+
+__all__ = ["RunStudies", "ValidationTableMarkdown", "ProvenanceTableMarkdown"]
+
+
+def _Fmt(v):
+    if isinstance(v, float):
+        return f"{v:.6g}"
+    return str(v)
+
+
+def ValidationTableMarkdown(cases):
+    """Markdown table of ValidationCase rows."""
+    lines = ["| case | computed | reference | rel. error | tolerance | reference kind | pass |",
+             "|---|---|---|---|---|---|---|"]
+    for c in cases:
+        lines.append(f"| {c.name} | {_Fmt(float(c.computed))} {c.unit} | {_Fmt(float(c.reference))} {c.unit} | "
+                     f"{c.relError:.2e} | {c.tolerance:.1e} | {c.referenceKind} | "
+                     f"{'yes' if c.passed else '**NO**'} |")
+    return "\n".join(lines) + "\n"
+
+
+def ProvenanceTableMarkdown(rows):
+    """Markdown table of provenance rows (dicts with quantity, value, source, note)."""
+    if not rows:
+        return "(no parameters)\n"
+    lines = ["| quantity | value | source | note |", "|---|---|---|---|"]
+    for r in rows:
+        lines.append(f"| {r.get('quantity', '')} | {_Fmt(r.get('value', ''))} | {r.get('source', '')} | "
+                     f"{r.get('note', '')} |")
+    return "\n".join(lines) + "\n"
+
+
+def _WriteStudyFiles(res: StudyResult, folder: Path, seconds: float):
+    summary = dict(res.summary)
+    summary.setdefault("study", res.name)
+    summary["wallTime_s"] = round(seconds, 3)
+    WriteJsonAtomic(folder / "summary.json", summary)
+    WriteJsonAtomic(folder / "validation.json", {"cases": [c.AsDict() for c in res.validation]})
+    WriteTextAtomic(folder / "validation.md", ValidationTableMarkdown(res.validation))
+    WriteTextAtomic(folder / "provenance.md", ProvenanceTableMarkdown(res.provenance))
+
+
+def RunStudies(names=None, outDir="results", quick=False, log=print):
+    """Run the named studies (default: all available) and write results and the report.
+
+    Args:
+        names: list of study names (see exurotor.studies.STUDIES) or None for all available.
+        outDir: results folder (created).
+        quick: coarser grids for a fast look.
+        log: function taking one line of text (progress messages).
+
+    Returns:
+        list of (name, StudyResult or None, error text or '') in run order.
+    """
+    available = AvailableStudies()
+    if names is None:
+        names = available
+    for n in names:
+        if n not in STUDIES:
+            raise InputError(f"study = {n!r}: must be one of {list(STUDIES)}")
+        if n not in available:
+            raise InputError(f"study = {n!r}: not available in this installation (available: {available})")
+    out = Path(outDir)
+    out.mkdir(parents=True, exist_ok=True)
+    outcomes = []
+    for i, n in enumerate(names, 1):
+        log(f"[{i}/{len(names)}] study {n} ...")
+        folder = out / n
+        folder.mkdir(parents=True, exist_ok=True)
+        t0 = time.perf_counter()
+        try:
+            mod = importlib.import_module(STUDIES[n])
+            res = mod.Run(folder, quick=quick)
+            dt = time.perf_counter() - t0
+            _WriteStudyFiles(res, folder, dt)
+            nFail = sum(not c.passed for c in res.validation)
+            log(f"[{i}/{len(names)}] study {n}: done in {dt:.1f} s, "
+                f"{len(res.validation) - nFail}/{len(res.validation)} validation cases pass")
+            outcomes.append((n, res, ""))
+        except Exception:  # a failed study is reported; the others still run
+            err = traceback.format_exc()
+            WriteTextAtomic(folder / "error.txt", err)
+            log(f"[{i}/{len(names)}] study {n}: FAILED ({err.strip().splitlines()[-1]})")
+            outcomes.append((n, None, err))
+    from ..report import WriteReport
+    WriteReport(out, outcomes, quick=quick)
+    log(f"report: {out / 'report.md'} and {out / 'report.html'}")
+    return outcomes
