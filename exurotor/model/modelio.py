@@ -1,0 +1,419 @@
+"""Rotor model files (TOML, SI units): load, validate, save. The schema is in docs/models.md.
+
+Every problem with a file (missing, TOML syntax, missing/unknown key, wrong type, out-of-range
+value, unknown material, node out of range) raises :class:`exurotor.errors.ModelFileError` naming
+the file, the dotted key (``shaft[2].outerDiameter``; indices count the tables of that kind in the
+file from 0) and the allowed range. Saving writes the shortest equivalent file (repeated elements
+as ``count``, discs as mass and inertias); load -> save -> load gives identical matrices.
+"""
+
+import math
+import tomllib
+from pathlib import Path
+
+import numpy as np
+
+from ..errors import InputError, ModelFileError
+from ..io import WriteTextAtomic
+from .components import BEARING_COEFFICIENTS, Disc, LinearBearing, PointMass, Unbalance
+from .material import Material
+from .rotor import RotorModel
+from .shaft import ShaftElement
+
+__all__ = ["LoadRotorModel", "RotorModelFromDict", "SaveRotorModel", "RotorModelToDict"]
+
+_TOP_KEYS = ("name", "axialOffset", "provenance", "shearDeformation", "rotaryInertia", "gyroscopic",
+             "materials", "shaft", "disc", "pointMass", "bearing", "unbalance")
+_MATERIAL_KEYS = ("density", "youngsModulus", "shearModulus", "poissonRatio")
+_SHAFT_KEYS = ("length", "outerDiameter", "innerDiameter", "material", "count", "shearDeformation",
+               "rotaryInertia", "gyroscopic", "shearCoefficient")
+_DISC_MASS_KEYS = ("mass", "polarInertia", "diametralInertia")
+_DISC_GEOMETRY_KEYS = ("outerDiameter", "innerDiameter", "width", "material")
+_DISC_KEYS = ("node",) + _DISC_MASS_KEYS + _DISC_GEOMETRY_KEYS
+_BEARING_KEYS = ("node", "speeds", "axialPosition") + BEARING_COEFFICIENTS
+_UNBALANCE_KEYS = ("node", "magnitude", "phase")
+_POINTMASS_KEYS = ("node", "mass")
+_FLAGS = ("shearDeformation", "rotaryInertia", "gyroscopic")
+_INF = math.inf
+
+
+def _Range(low, high, lowOpen, highOpen, unit):
+    lb = "(" if lowOpen or low == -_INF else "["
+    hb = ")" if highOpen or high == _INF else "]"
+    return f"allowed range {lb}{low:g}, {high:g}{hb}" + (f" {unit}" if unit else "")
+
+
+class _Reader:
+    """Typed access to one TOML table, raising ModelFileError with the dotted key."""
+
+    def __init__(self, path, table, prefix, allowed):
+        self.path = path
+        self.table = table
+        self.prefix = prefix
+        if not isinstance(table, dict):
+            raise ModelFileError(path, prefix, f"must be a table, got {type(table).__name__} {table!r}")
+        unknown = [k for k in table if k not in allowed]
+        if unknown:
+            raise ModelFileError(path, self.Key(unknown[0]),
+                                 f"unknown key; allowed keys here: {', '.join(allowed)}")
+
+    def Key(self, k):
+        return f"{self.prefix}.{k}" if self.prefix else k
+
+    def Error(self, k, message):
+        return ModelFileError(self.path, self.Key(k), message)
+
+    def Has(self, k):
+        return k in self.table
+
+    def Float(self, k, default=None, low=-_INF, high=_INF, lowOpen=False, highOpen=False, unit="",
+              required=True):
+        rng = _Range(low, high, lowOpen, highOpen, unit)
+        if k not in self.table:
+            if default is None and required:
+                raise self.Error(k, f"missing (required; {rng})")
+            return default
+        return self.Number(k, self.table[k], low, high, lowOpen, highOpen, unit)
+
+    def Number(self, k, v, low=-_INF, high=_INF, lowOpen=False, highOpen=False, unit=""):
+        rng = _Range(low, high, lowOpen, highOpen, unit)
+        if isinstance(v, bool) or not isinstance(v, (int, float)):
+            raise self.Error(k, f"= {v!r}: must be a number, got {type(v).__name__} ({rng})")
+        v = float(v)
+        if not math.isfinite(v) or v < low or v > high or (lowOpen and v == low) or (highOpen and v == high):
+            raise self.Error(k, f"= {v!r}: {rng}")
+        return v
+
+    def Int(self, k, default=None, low=None, high=None):
+        rng = f"allowed range [{'-inf' if low is None else low}, {'inf' if high is None else high}]"
+        if k not in self.table:
+            if default is None:
+                raise self.Error(k, f"missing (required integer; {rng})")
+            return default
+        v = self.table[k]
+        if isinstance(v, bool) or not isinstance(v, int):
+            raise self.Error(k, f"= {v!r}: must be an integer, got {type(v).__name__} ({rng})")
+        if (low is not None and v < low) or (high is not None and v > high):
+            raise self.Error(k, f"= {v!r}: {rng}")
+        return v
+
+    def Str(self, k, default=None):
+        if k not in self.table:
+            if default is None:
+                raise self.Error(k, "missing (required string)")
+            return default
+        v = self.table[k]
+        if not isinstance(v, str) or not v:
+            raise self.Error(k, f"= {v!r}: must be a non-empty string, got {type(v).__name__}")
+        return v
+
+    def Bool(self, k, default):
+        if k not in self.table:
+            return default
+        v = self.table[k]
+        if not isinstance(v, bool):
+            raise self.Error(k, f"= {v!r}: must be true or false, got {type(v).__name__}")
+        return v
+
+
+def _Tables(path, data, key):
+    """The array of tables ``data[key]`` (possibly empty) as a list."""
+    v = data.get(key, [])
+    if not isinstance(v, list):
+        raise ModelFileError(path, key, f"must be an array of tables ([[{key}]]), got {type(v).__name__}")
+    return v
+
+
+def _Build(path, key, factory):
+    """Call factory(); turn an InputError from a constructor into a ModelFileError at ``key``."""
+    try:
+        return factory()
+    except ModelFileError:
+        raise
+    except InputError as e:
+        raise ModelFileError(path, key, str(e)) from None
+
+
+def _ReadMaterials(path, data):
+    mats = data.get("materials", {})
+    if not isinstance(mats, dict):
+        raise ModelFileError(path, "materials", f"must be a table of tables ([materials.<name>]), "
+                                                f"got {type(mats).__name__}")
+    out = {}
+    for name, tab in mats.items():
+        r = _Reader(path, tab, f"materials.{name}", _MATERIAL_KEYS)
+        rho = r.Float("density", low=0.0, lowOpen=True, unit="kg/m^3")
+        E = r.Float("youngsModulus", low=0.0, lowOpen=True, unit="Pa")
+        G = r.Float("shearModulus", low=0.0, lowOpen=True, unit="Pa", required=False)
+        nu = r.Float("poissonRatio", low=-1.0, high=0.5, lowOpen=True, highOpen=True, required=False)
+        if G is None and nu is None:
+            raise r.Error("shearModulus", "missing: give shearModulus (allowed range (0, inf) Pa) "
+                                          "or poissonRatio (allowed range (-1, 0.5))")
+        out[name] = _Build(path, f"materials.{name}",
+                           lambda: Material(name, rho, E, shearModulus=G, poissonRatio=nu))
+    return out
+
+
+def _MaterialRef(path, r, materials):
+    name = r.Str("material")
+    if name not in materials:
+        known = ", ".join(sorted(materials)) or "none defined"
+        raise r.Error("material", f"= {name!r}: unknown material; defined in [materials]: {known}")
+    return materials[name]
+
+
+def _ReadShaft(path, data, materials, flags):
+    tables = _Tables(path, data, "shaft")
+    if not tables:
+        raise ModelFileError(path, "shaft", "missing: give at least one [[shaft]] element")
+    elements = []
+    for i, tab in enumerate(tables):
+        r = _Reader(path, tab, f"shaft[{i}]", _SHAFT_KEYS)
+        L = r.Float("length", low=0.0, lowOpen=True, unit="m")
+        Do = r.Float("outerDiameter", low=0.0, lowOpen=True, unit="m")
+        Di = r.Float("innerDiameter", 0.0, low=0.0, high=Do, highOpen=True, unit="m")
+        mat = _MaterialRef(path, r, materials)
+        count = r.Int("count", 1, low=1)
+        f = {k: r.Bool(k, flags[k]) for k in _FLAGS}
+        kappa = r.Float("shearCoefficient", low=0.0, high=1.0, lowOpen=True, required=False)
+        e = _Build(path, f"shaft[{i}]", lambda: ShaftElement(L, Do, mat, innerDiameter=Di,
+                                                              shearCoefficient=kappa, **f))
+        elements += [e] * count
+    return elements
+
+
+def _Node(r, nNodes):
+    return r.Int("node", low=0, high=nNodes - 1)
+
+
+def _ReadDiscs(path, data, materials, nNodes):
+    discs = []
+    for i, tab in enumerate(_Tables(path, data, "disc")):
+        key = f"disc[{i}]"
+        r = _Reader(path, tab, key, _DISC_KEYS)
+        node = _Node(r, nNodes)
+        byMass = [k for k in _DISC_MASS_KEYS if r.Has(k)]
+        byGeometry = [k for k in _DISC_GEOMETRY_KEYS if r.Has(k)]
+        if byMass and byGeometry:
+            raise r.Error(byGeometry[0], f"cannot be combined with {byMass[0]}: give either "
+                                         f"{', '.join(_DISC_MASS_KEYS)} or {', '.join(_DISC_GEOMETRY_KEYS)}")
+        if byGeometry:
+            Do = r.Float("outerDiameter", low=0.0, lowOpen=True, unit="m")
+            Di = r.Float("innerDiameter", 0.0, low=0.0, high=Do, highOpen=True, unit="m")
+            width = r.Float("width", low=0.0, lowOpen=True, unit="m")
+            mat = _MaterialRef(path, r, materials)
+            discs.append(_Build(path, key, lambda: Disc.FromGeometry(node, Do, width, mat.density, Di)))
+        else:
+            m = r.Float("mass", low=0.0, lowOpen=True, unit="kg")
+            Jp = r.Float("polarInertia", low=0.0, unit="kg m^2")
+            Jd = r.Float("diametralInertia", low=0.0, unit="kg m^2")
+            discs.append(_Build(path, key, lambda: Disc(node, m, Jp, Jd)))
+    return discs
+
+
+def _ReadPointMasses(path, data, nNodes):
+    out = []
+    for i, tab in enumerate(_Tables(path, data, "pointMass")):
+        r = _Reader(path, tab, f"pointMass[{i}]", _POINTMASS_KEYS)
+        node = _Node(r, nNodes)
+        m = r.Float("mass", low=0.0, lowOpen=True, unit="kg")
+        out.append(_Build(path, f"pointMass[{i}]", lambda: PointMass(node, m)))
+    return out
+
+
+def _ReadBearings(path, data, nNodes):
+    out = []
+    for i, tab in enumerate(_Tables(path, data, "bearing")):
+        key = f"bearing[{i}]"
+        r = _Reader(path, tab, key, _BEARING_KEYS)
+        node = _Node(r, nNodes)
+        kw = {}
+        speeds = None
+        if r.Has("speeds"):
+            s = tab["speeds"]
+            if not isinstance(s, list) or len(s) < 2:
+                raise r.Error("speeds", f"= {s!r}: must be a list of at least 2 speeds (rad/s), "
+                                        f"strictly increasing")
+            speeds = [r.Number(f"speeds[{j}]", v, unit="rad/s") for j, v in enumerate(s)]
+            for j in range(1, len(speeds)):
+                if speeds[j] <= speeds[j - 1]:
+                    raise r.Error(f"speeds[{j}]", f"= {speeds[j]!r}: speeds must be strictly increasing "
+                                                  f"(allowed range ({speeds[j - 1]:g}, inf) rad/s)")
+        if r.Has("axialPosition"):
+            kw["axialPosition"] = r.Float("axialPosition", unit="m")
+        for c in BEARING_COEFFICIENTS:
+            if not r.Has(c):
+                continue
+            low = 0.0 if c in ("cxx", "cyy") else -_INF
+            unit = "N/m" if c[0] == "k" else "N s/m"
+            v = tab[c]
+            if isinstance(v, list):
+                if speeds is None:
+                    raise r.Error(c, "is a list but no speeds are given: a tabulated coefficient needs "
+                                     "speeds = [...] (rad/s) in the same [[bearing]]")
+                if len(v) != len(speeds):
+                    raise r.Error(c, f"has {len(v)} values: must have one per speed ({len(speeds)})")
+                kw[c] = [r.Number(f"{c}[{j}]", x, low=low, unit=unit) for j, x in enumerate(v)]
+            else:
+                kw[c] = r.Float(c, low=low, unit=unit)
+        out.append(_Build(path, key, lambda: LinearBearing(node=node, speeds=speeds, **kw)))
+    return out
+
+
+def _ReadUnbalances(path, data, nNodes):
+    out = []
+    for i, tab in enumerate(_Tables(path, data, "unbalance")):
+        r = _Reader(path, tab, f"unbalance[{i}]", _UNBALANCE_KEYS)
+        node = _Node(r, nNodes)
+        U = r.Float("magnitude", low=0.0, unit="kg m")
+        phase = r.Float("phase", 0.0, unit="rad")
+        out.append(_Build(path, f"unbalance[{i}]", lambda: Unbalance(node, U, phase)))
+    return out
+
+
+def RotorModelFromDict(data, source="<dict>"):
+    """Build a :class:`~exurotor.model.rotor.RotorModel` from the parsed TOML data (a dict).
+
+    Args:
+        data: dict in the schema of docs/models.md.
+        source: name used in error messages (normally the file path).
+
+    Raises:
+        ModelFileError: naming ``source``, the dotted key and the allowed range.
+
+    Example:
+        >>> data = {"materials": {"steel": {"density": 7810.0, "youngsModulus": 211e9, "shearModulus": 81.2e9}},
+        ...         "shaft": [{"length": 0.25, "outerDiameter": 0.05, "material": "steel", "count": 4}],
+        ...         "bearing": [{"node": 0, "kxx": 1e6, "kyy": 1e6}, {"node": 4, "kxx": 1e6, "kyy": 1e6}]}
+        >>> RotorModelFromDict(data).ndof
+        20
+    """
+    path = source
+    top = _Reader(path, data, "", _TOP_KEYS)
+    name = top.Str("name", "rotor")
+    offset = top.Float("axialOffset", 0.0, unit="m")
+    provenance = data.get("provenance", {})
+    if not isinstance(provenance, dict):
+        raise ModelFileError(path, "provenance", f"must be a table, got {type(provenance).__name__}")
+    flags = {k: top.Bool(k, True) for k in _FLAGS}
+    materials = _ReadMaterials(path, data)
+    shaft = _ReadShaft(path, data, materials, flags)
+    nNodes = len(shaft) + 1
+    discs = _ReadDiscs(path, data, materials, nNodes)
+    pointMasses = _ReadPointMasses(path, data, nNodes)
+    bearings = _ReadBearings(path, data, nNodes)
+    unbalances = _ReadUnbalances(path, data, nNodes)
+    return _Build(path, "", lambda: RotorModel(shaft, discs=discs, bearings=bearings,
+                                               unbalances=unbalances, pointMasses=pointMasses,
+                                               name=name, materials=materials, axialOffset=offset,
+                                               provenance=provenance))
+
+
+def LoadRotorModel(path):
+    """Read a rotor model file (TOML, schema in docs/models.md).
+
+    Args:
+        path: file path (str or Path).
+
+    Raises:
+        ModelFileError: file missing or unreadable, TOML syntax error, or any schema violation.
+
+    Example:
+        >>> m = LoadRotorModel("models/example_rotor.toml")  # doctest: +SKIP
+        >>> m.nNodes  # doctest: +SKIP
+        7
+    """
+    p = Path(path)
+    try:
+        raw = p.read_bytes()
+    except FileNotFoundError:
+        raise ModelFileError(p, "", "file not found") from None
+    except OSError as e:
+        raise ModelFileError(p, "", f"cannot be read: {e.strerror or e}") from None
+    try:
+        data = tomllib.loads(raw.decode("utf-8"))
+    except UnicodeDecodeError as e:
+        raise ModelFileError(p, "", f"not UTF-8 text: {e}") from None
+    except tomllib.TOMLDecodeError as e:
+        raise ModelFileError(p, "", f"TOML syntax error: {e}") from None
+    return RotorModelFromDict(data, source=str(p))
+
+
+def RotorModelToDict(model):
+    """Plain-data form (dict) of a RotorModel in the file schema; inverse of :func:`RotorModelFromDict`.
+
+    Consecutive identical shaft elements are merged with ``count``; discs are written with mass and
+    inertias. Hook components (not Disc, PointMass, LinearBearing) cannot be written.
+
+    Example:
+        >>> from exurotor.model.material import STEEL
+        >>> d = RotorModelToDict(RotorModel([ShaftElement(0.25, 0.05, STEEL)] * 3))
+        >>> d["shaft"][0]["count"], sorted(d["materials"])
+        (3, ['steel'])
+    """
+    if not isinstance(model, RotorModel):
+        raise InputError(f"RotorModelToDict: model = {model!r}: must be a RotorModel")
+    d = {"name": model.name}
+    if model.axialOffset != 0.0:
+        d["axialOffset"] = model.axialOffset
+    if model.provenance:
+        d["provenance"] = dict(model.provenance)
+    d["materials"] = {k: m.AsDict() for k, m in model.materials.items()}
+    shaft = []
+    for e in model.shaft:
+        ed = e.AsDict()
+        if shaft and all(shaft[-1].get(k) == v for k, v in ed.items()) and \
+                set(shaft[-1]) - {"count"} == set(ed):
+            shaft[-1]["count"] = shaft[-1].get("count", 1) + 1
+        else:
+            shaft.append(dict(ed))
+    d["shaft"] = shaft
+    for key, items, cls in (("disc", model.discs, Disc), ("pointMass", model.pointMasses, PointMass),
+                            ("bearing", model.bearings, LinearBearing)):
+        for i, c in enumerate(items):
+            if not isinstance(c, cls):
+                raise InputError(f"RotorModelToDict: {key}[{i}] = {c!r} is not a {cls.__name__} and "
+                                 f"cannot be written to a model file")
+    if model.discs:
+        d["disc"] = [{"node": c.node, "mass": c.mass, "polarInertia": c.polarInertia,
+                      "diametralInertia": c.diametralInertia} for c in model.discs]
+    if model.pointMasses:
+        d["pointMass"] = [{"node": c.node, "mass": c.mass} for c in model.pointMasses]
+    if model.bearings:
+        d["bearing"] = [_Plain(b.AsDict()) for b in model.bearings]
+    if model.unbalances:
+        d["unbalance"] = [{"node": u.node, "magnitude": u.magnitude, "phase": u.phase}
+                          for u in model.unbalances]
+    return d
+
+
+def _Plain(d):
+    """numpy scalars/arrays -> Python floats/lists (tomli-w writes only plain types)."""
+    out = {}
+    for k, v in d.items():
+        if isinstance(v, np.ndarray):
+            v = v.tolist()
+        elif isinstance(v, np.generic):
+            v = v.item()
+        out[k] = v
+    return out
+
+
+def SaveRotorModel(model, path):
+    """Write a RotorModel as a TOML model file (atomically: readers see the old or the new file).
+
+    Args:
+        model: the RotorModel.
+        path: file path; parent folders are created.
+
+    Returns:
+        The path written (Path).
+
+    Example:
+        >>> SaveRotorModel(LoadRotorModel("models/example_rotor.toml"), "/tmp/copy.toml")  # doctest: +SKIP
+    """
+    import tomli_w
+
+    text = ("# exurotor rotor model (SI units: m, kg, s, N, rad; speeds in rad/s); "
+            "schema: docs/models.md\n" + tomli_w.dumps(RotorModelToDict(model)))
+    return WriteTextAtomic(path, text)
