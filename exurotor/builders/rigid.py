@@ -1,0 +1,410 @@
+"""Build a rigid rotor as an Exudyn rigid body spinning about its body z axis.
+
+* Body: ``mbs.CreateRigidBody`` on a ``NodeRigidBodyRxyz`` (the third Tait-Bryan angle is the
+  spin; the only parametrisation whose linearisation has the right gyroscopic terms, so that
+  ``ComputeODE2Eigenvalues`` gives the Campbell diagram). The node sits on the rotor axis at the
+  axial position of the centre of mass; the unbalance is the centre-of-mass offset
+  ``com = [e cos(phase), e sin(phase), 0]`` with e = U/m (exact unbalance and Sommerfeld coupling).
+* Bearings: one ``CartesianSpringDamper`` (ground -> axis point) per ``(axialPosition, law)``, the
+  law wired in as ``springForceUserFunction`` (Python, or recorded symbolically). The first bearing
+  also carries a linear axial spring (the axial mode is dropped from eigen-analyses).
+* Spin: prescribed (ideal source) by a stiff PD drive on the spin angle, T = kp (phi - Omega t) +
+  dp (omega - Omega) with kp = J wc^2, dp = 2 J wc (critically damped, bandwidth wc): no algebraic
+  equation, so explicit solvers work, and the tracking error is T_reaction/kp (about 1e-8 rad for
+  wc = 1e4 rad/s); or a velocity-level coordinate constraint (exact, implicit solvers only); or
+  free under a TorqueLaw (``TorsionalSpringDamper`` with a torque user function).
+* Optional spherical joint at one axial position (hinged vertical rotor; ideal joint or a stiff
+  penalty spring for explicit solvers) and gravity (``LoadMassProportional``).
+"""
+
+import math
+from dataclasses import dataclass, field
+from typing import Any
+
+import numpy as np
+
+import exudyn as exu
+from exudyn.itemInterface import ObjectGround, SensorBody, SensorNode
+from exudyn.rigidBodyUtilities import RigidBodyInertia
+
+from ..checks import CheckChoice, CheckFinite, CheckNonNegative, CheckPositive
+from ..errors import InputError
+from ..laws.base import LateralLaw, TorqueLaw
+from ..laws.linear import LinearBearingLaw
+from .flexible import ControlSymbol, _EnsurePreStep, _Register
+
+__all__ = ["RigidRotorItems", "CreateRigidRotor"]
+
+
+def _IsIdealSource(obj):
+    return all(hasattr(obj, a) for a in ("Speed", "Angle", "Acceleration"))
+
+
+class _TableBearingLaw(LateralLaw):
+    """A speed-tabulated LinearBearing as a law of the current spin speed (Python form only)."""
+    symbolic = False
+    usesControl = False
+    isSpeedDependent = True
+
+    def __init__(self, bearing):
+        from scipy.interpolate import PchipInterpolator
+        from ..model.components import BEARING_COEFFICIENTS
+        table = np.array([[bearing.Value(nm, s) for nm in BEARING_COEFFICIENTS] for s in bearing.speeds])
+        self._pp = PchipInterpolator(bearing.speeds, table)  # same interpolant as LinearBearing
+        self._lo, self._hi = float(bearing.speeds[0]), float(bearing.speeds[-1])
+        self.bearing = bearing
+
+    def Force(self, x, y, vx, vy, speed=0.0, u=0.0, ops=None):
+        v = self._pp(min(max(float(speed), self._lo), self._hi))
+        return (-(v[0] * x + v[1] * y + v[4] * vx + v[5] * vy),
+                -(v[2] * x + v[3] * y + v[6] * vx + v[7] * vy))
+
+    def Linearization(self, speed=0.0, u=0.0, x0=0.0, y0=0.0):
+        return self.bearing.Coefficients(min(max(float(speed), self._lo), self._hi))
+
+
+@dataclass
+class RigidRotorItems:
+    """Item indices created by :func:`CreateRigidRotor`.
+
+    Attributes:
+        node: the NodeRigidBodyRxyz.
+        body: the ObjectRigidBody.
+        ground: the ground object used by the connectors.
+        bearings: CartesianSpringDamper per bearing (same order as the ``bearings`` argument).
+        drive: TorsionalSpringDamper (PD drive or torque law) or CoordinateConstraint, or None.
+        joint: spherical joint / penalty spring, or None.
+        sensors: dict axial position z (m) -> SensorBody (displacement of that axis point).
+        spinSensors: (node coordinates sensor, angular velocity sensor).
+        centerOfMass: z of the node (m).
+        speed: prescribed (or initial) spin speed (rad/s).
+        prescribedSpin: True for an ideal source.
+        symbolicFunctions: recorded symbolic user functions (kept alive here and in mbs.variables).
+    """
+    mbs: Any = field(repr=False)
+    node: Any
+    body: Any
+    ground: Any
+    bearings: list
+    drive: Any
+    joint: Any
+    sensors: dict
+    spinSensors: tuple
+    centerOfMass: float
+    speed: float
+    prescribedSpin: bool
+    symbolicFunctions: list = field(default_factory=list, repr=False)
+    state: dict = field(default_factory=dict, repr=False)
+
+    def Displacement(self, z):
+        """Stored (t, x, y) arrays (s, m, m) of the axis point at axial position ``z`` after a run."""
+        key = min(self.sensors, key=lambda k: abs(k - z)) if self.sensors else None
+        if key is None or abs(key - z) > 1e-12 * max(1.0, abs(z)):
+            raise InputError(f"RigidRotorItems.Displacement: z = {z!r}: no sensor; sensor positions "
+                             f"are {sorted(self.sensors)}")
+        d = self.mbs.GetSensorStoredData(self.sensors[key])
+        return d[:, 0], d[:, 1], d[:, 2]
+
+    def Spin(self):
+        """Stored (t, angle, speed) arrays (s, rad, rad/s): third Rxyz angle and global omega_z."""
+        a = self.mbs.GetSensorStoredData(self.spinSensors[0])
+        w = self.mbs.GetSensorStoredData(self.spinSensors[1])
+        return a[:, 0], a[:, 6], w[:, 3]
+
+    def SetSpeed(self, speed):
+        """Set the prescribed/initial speed (rad/s); call ``mbs.Assemble()`` afterwards
+        (:func:`exurotor.builders.eigen.SetRotorSpeed` does both)."""
+        speed = CheckFinite("speed", speed, where="RigidRotorItems.SetSpeed")
+        if self.state.get("source") is not None:
+            raise InputError("RigidRotorItems.SetSpeed: the spin follows an IdealSource schedule; "
+                             "build a new model for another schedule")
+        self.speed = speed
+        self.state["speed"] = speed
+        sym = self.state.get("speedSymbol")
+        if sym is not None:
+            sym.SetValue(speed)
+        v = list(self.mbs.GetNodeParameter(self.node, "initialVelocities"))
+        v[5] = speed
+        self.mbs.SetNodeParameter(self.node, "initialVelocities", v)
+        if self.state.get("constraint"):
+            self.mbs.SetObjectParameter(self.drive, "offset", speed)
+        for update in self.state.get("speedUpdates", []):
+            update(speed)
+
+
+def CreateRigidRotor(mbs, rotorModel=None, mass=None, polarInertia=None, diametralInertia=None,
+                     centerOfMass=None, bearings=None, speed=0.0, driveTorque=None,
+                     unbalanceMagnitude=None, unbalancePhase=None, axialStiffness=None,
+                     axialDamping=None, sphericalJoint=None, sphericalJointStiffness=None,
+                     gravity=None, sensorPositions=(), initialDisplacement=None,
+                     initialVelocity=None, prescribedSpin="pd", driveBandwidth=1e4,
+                     symbolic=False, name="rotor"):
+    """Create a rigid rotor (see module docstring) and return its item indices.
+
+    Args:
+        mbs: the MainSystem.
+        rotorModel: a :class:`~exurotor.model.rigidrotor.RigidRotorModel` giving mass, inertias,
+            centre of mass, unbalance and bearings (explicit arguments override it).
+        mass: m (kg). polarInertia: Jp (kg m^2). diametralInertia: Jd about the centre of mass (kg m^2).
+        centerOfMass: axial position of the centre of mass z_c (m); default 0.
+        bearings: list of ``(axialPosition, law)`` or ``(axialPosition, law, controlName)`` with a
+            LateralLaw (e.g. :class:`~exurotor.laws.linear.LinearBearingLaw`); default the model's
+            LinearBearings (coefficients at ``speed``).
+        speed: prescribed speed (rad/s; a float or an IdealSource) or, with ``driveTorque``, the
+            initial speed.
+        driveTorque: None (prescribed spin) or a TorqueLaw (free spin).
+        unbalanceMagnitude: U = m e (kg m). unbalancePhase: phase (rad) at t = 0.
+        axialStiffness, axialDamping: axial spring of the first bearing (N/m, N s/m); default the
+            largest lateral stiffness of that bearing and 5 % damping.
+        sphericalJoint: axial position (m) of a spherical joint to ground, or None.
+        sphericalJointStiffness: None for an ideal joint (implicit solvers only) or a penalty
+            stiffness (N/m, with 1 % damping) that explicit solvers can integrate.
+        gravity: gravity vector (m/s^2), e.g. [0, 0, -9.81] for a vertical rotor; None: none.
+        sensorPositions: axial positions (m) of stored displacement sensors.
+        initialDisplacement, initialVelocity: [x, y, thetaX, thetaY] of the node (m, rad) and rates.
+        prescribedSpin: 'pd' (stiff PD drive, any solver) or 'constraint' (velocity constraint,
+            implicit solvers, constant speed only).
+        driveBandwidth: wc (rad/s) of the PD drive.
+        symbolic: record the bearing and drive laws as exudyn.symbolic user functions.
+        name: item name prefix.
+
+    Returns:
+        RigidRotorItems.
+
+    Example:
+        >>> import exudyn as exu
+        >>> from exurotor.laws.linear import LinearBearingLaw
+        >>> mbs = exu.SystemContainer().AddSystem()
+        >>> law = LinearBearingLaw(kxx=1e6, kyy=1.5e6, cxx=200.0, cyy=200.0)
+        >>> items = CreateRigidRotor(mbs, mass=10.0, polarInertia=0.05, diametralInertia=0.025,
+        ...                          bearings=[(-0.2, law), (0.2, law)], speed=300.0,
+        ...                          unbalanceMagnitude=1e-4, sensorPositions=[0.0])
+        >>> mbs.Assemble()
+        >>> from exurotor.builders.simulate import SimulateTime
+        >>> r = SimulateTime(mbs, 0.02, stepSize=1e-4, progress=False)
+        >>> t, x, y = items.Displacement(0.0)
+        >>> bool(abs(x).max() > 0)
+        True
+    """
+    w = "CreateRigidRotor"
+    if rotorModel is not None:
+        mass = rotorModel.mass if mass is None else mass
+        polarInertia = rotorModel.polarInertia if polarInertia is None else polarInertia
+        diametralInertia = rotorModel.diametralInertia if diametralInertia is None else diametralInertia
+        centerOfMass = rotorModel.centerOfMass if centerOfMass is None else centerOfMass
+        if unbalanceMagnitude is None:
+            unbalanceMagnitude = rotorModel.unbalanceMagnitude
+            if unbalanceMagnitude > 0.0 and abs(rotorModel.unbalancePosition - rotorModel.centerOfMass) > 0.0:
+                raise InputError(f"{w}: rotorModel.unbalancePosition = {rotorModel.unbalancePosition!r} "
+                                 f"differs from centerOfMass = {rotorModel.centerOfMass!r}: only a static "
+                                 "unbalance at the centre of mass is modelled as a COM offset")
+        unbalancePhase = rotorModel.unbalancePhase if unbalancePhase is None else unbalancePhase
+    if mass is None or polarInertia is None or diametralInertia is None:
+        raise InputError(f"{w}: give rotorModel or all of mass, polarInertia, diametralInertia")
+    m = CheckPositive("mass", mass, where=w)
+    Jp = CheckPositive("polarInertia", polarInertia, where=w)
+    Jd = CheckPositive("diametralInertia", diametralInertia, where=w)
+    zc = CheckFinite("centerOfMass", 0.0 if centerOfMass is None else centerOfMass, where=w)
+    U = CheckNonNegative("unbalanceMagnitude", 0.0 if unbalanceMagnitude is None else unbalanceMagnitude, where=w)
+    phase = CheckFinite("unbalancePhase", 0.0 if unbalancePhase is None else unbalancePhase, where=w)
+    prescribedSpin = CheckChoice("prescribedSpin", prescribedSpin, ("pd", "constraint"), where=w)
+    wc = CheckPositive("driveBandwidth", driveBandwidth, where=w)
+    if driveTorque is not None and not isinstance(driveTorque, TorqueLaw):
+        raise InputError(f"{w}: driveTorque = {driveTorque!r}: must be None or a TorqueLaw")
+    prescribed = driveTorque is None
+    source = speed if _IsIdealSource(speed) else None
+    omega0 = float(source.Speed(0.0)) if source is not None else CheckFinite("speed", speed, where=w)
+    if source is not None and prescribedSpin == "constraint":
+        raise InputError(f"{w}: prescribedSpin = 'constraint' needs a constant speed; use 'pd' for an IdealSource")
+
+    if bearings is None:
+        if rotorModel is None:
+            raise InputError(f"{w}: bearings is None and no rotorModel: give bearings=[(z, law), ...]")
+        varSpeed = (not prescribed) or source is not None
+        bearings = []
+        for b in rotorModel.bearings:
+            if b.isSpeedDependent and varSpeed:
+                if symbolic:
+                    raise InputError(f"{w}: bearing at z = {b.axialPosition!r} has speed tables and the "
+                                     "spin speed varies: only the Python form follows it; use symbolic=False")
+                bearings.append((b.axialPosition, _TableBearingLaw(b)))
+            else:
+                bearings.append((b.axialPosition, LinearBearingLaw.FromBearing(b, omega0), None, b))
+    entries = []
+    for i, entry in enumerate(bearings):
+        if not isinstance(entry, (tuple, list)) or len(entry) not in (2, 3, 4):
+            raise InputError(f"{w}: bearings[{i}] = {entry!r}: must be (axialPosition, law[, controlName])")
+        z = CheckFinite(f"bearings[{i}] axialPosition", entry[0], where=w)
+        law = entry[1]
+        if not isinstance(law, LateralLaw):
+            raise InputError(f"{w}: bearings[{i}] law = {law!r}: must be a LateralLaw")
+        control = entry[2] if len(entry) > 2 and entry[2] is not None else "u"
+        table = entry[3] if len(entry) > 3 else None
+        if symbolic and not getattr(law, "symbolic", False):
+            raise InputError(f"{w}: bearings[{i}] law {type(law).__name__} has symbolic = False; "
+                             "use symbolic=False")
+        entries.append((z, law, str(control), table))
+    if not entries and sphericalJoint is None:
+        raise InputError(f"{w}: bearings is empty and no sphericalJoint: the rotor would be free")
+
+    e = U / m
+    x0 = [0.0] * 4 if initialDisplacement is None else [CheckFinite("initialDisplacement", v, where=w)
+                                                        for v in initialDisplacement]
+    v0 = [0.0] * 4 if initialVelocity is None else [CheckFinite("initialVelocity", v, where=w)
+                                                    for v in initialVelocity]
+    if len(x0) != 4 or len(v0) != 4:
+        raise InputError(f"{w}: initialDisplacement/initialVelocity must have 4 values [x, y, thetaX, thetaY]")
+
+    ground = mbs.AddObject(ObjectGround(referencePosition=[0.0, 0.0, 0.0]))
+    inertia = RigidBodyInertia(mass=m, inertiaTensor=np.diag([Jd, Jd, Jp]),
+                               com=[e * math.cos(phase), e * math.sin(phase), 0.0], inertiaTensorAtCOM=True)
+    d = mbs.CreateRigidBody(name=name, referencePosition=[0.0, 0.0, zc], inertia=inertia,
+                            nodeType=exu.NodeType.RotationRxyz,
+                            gravity=[0.0, 0.0, 0.0] if gravity is None else [float(g) for g in gravity],
+                            initialAngularVelocity=[0.0, 0.0, omega0], returnDict=True, show=False)
+    body, node = d["bodyNumber"], d["nodeNumber"]
+    mbs.SetNodeParameter(node, "initialCoordinates", [x0[0], x0[1], 0.0, x0[2], x0[3], 0.0])
+    mbs.SetNodeParameter(node, "initialVelocities", [v0[0], v0[1], 0.0, v0[2], v0[3], omega0])
+
+    items = RigidRotorItems(mbs=mbs, node=node, body=body, ground=ground, bearings=[], drive=None,
+                            joint=None, sensors={}, spinSensors=(), centerOfMass=zc, speed=omega0,
+                            prescribedSpin=prescribed)
+    st = items.state
+    st.update(speed=omega0, source=source, speedUpdates=[])
+    variables = mbs.variables
+    nodeOut = exu.OutputVariableType.AngularVelocity
+
+    def SpinSpeed():
+        return mbs.GetNodeOutput(node, nodeOut)[2]
+
+    speedSymbol = None
+    if symbolic:
+        from .symbolic import SymbolicLateralForceUF, SymbolicTorqueUF, SymbolicVariable
+        speedSymbol = SymbolicVariable(mbs, f"{name}.speed", omega0)
+        st["speedSymbol"] = speedSymbol
+        if not prescribed or source is not None:
+            def UpdateSpeed(mbs, t):
+                speedSymbol.SetValue(SpinSpeed() if source is None else source.Speed(t))
+            _EnsurePreStep(mbs).append(UpdateSpeed)
+
+    # bearings
+    for k, (z, law, control, table) in enumerate(entries):
+        if k == 0 and sphericalJoint is None:
+            try:
+                Kl = law.Linearization(speed=omega0)[0]
+            except Exception:  # a law without a usable linearisation: fall back to 1e6 N/m
+                Kl = np.zeros((2, 2))
+            kz = (float(np.max(np.abs(Kl))) or 1e6) if axialStiffness is None else CheckNonNegative(
+                "axialStiffness", axialStiffness, where=w)
+            dz = (2 * 0.05 * math.sqrt(kz * m)) if axialDamping is None else CheckNonNegative(
+                "axialDamping", axialDamping, where=w)
+        else:
+            kz = dz = 0.0
+        usesSpeed = bool(getattr(law, "isSpeedDependent", False))
+
+        def MakeUF(law=law, control=control, usesSpeed=usesSpeed):
+            def UFbearing(mbs, t, itemNumber, displacement, velocity, stiffness, damping, offset):
+                if usesSpeed:
+                    s = SpinSpeed() if not prescribed else (st["speed"] if source is None else source.Speed(t))
+                else:
+                    s = st["speed"]
+                u = variables.get(control, 0.0) if law.usesControl else 0.0
+                fx, fy = law.Force(displacement[0], displacement[1], velocity[0], velocity[1], speed=s, u=u)
+                return [-fx, -fy, stiffness[2] * displacement[2] + damping[2] * velocity[2]]
+            return UFbearing
+
+        con = mbs.CreateCartesianSpringDamper(
+            name=f"{name}:bearing{k}", itemNumbers=[ground, body], localPosition0=[0.0, 0.0, z],
+            localPosition1=[0.0, 0.0, z - zc], stiffness=[0.0, 0.0, kz], damping=[0.0, 0.0, dz],
+            springForceUserFunction=0 if symbolic else MakeUF(), show=False)
+        if symbolic:
+            uCtl = ControlSymbol(mbs, control) if law.usesControl else 0.0
+            sf = SymbolicLateralForceUF(mbs, law, con, speed=speedSymbol, control=uCtl)
+            items.symbolicFunctions.append(sf)
+            mbs.SetObjectParameter(con, "springForceUserFunction", sf)
+        items.bearings.append(con)
+        if table is not None and getattr(table, "isSpeedDependent", False):
+            def Update(s, law=law, table=table, con=con):
+                new = LinearBearingLaw.FromBearing(table, s)
+                law.__dict__.update(new.__dict__)
+                if symbolic:
+                    sf2 = SymbolicLateralForceUF(mbs, law, con, speed=speedSymbol)
+                    items.symbolicFunctions.append(sf2)
+                    mbs.SetObjectParameter(con, "springForceUserFunction", sf2)
+            st["speedUpdates"].append(Update)
+
+    # spherical joint at one end
+    if sphericalJoint is not None:
+        zj = CheckFinite("sphericalJoint", sphericalJoint, where=w)
+        if sphericalJointStiffness is None:
+            items.joint = mbs.CreateSphericalJoint(name=f"{name}:joint", itemNumbers=[ground, body],
+                                                   position=[0.0, 0.0, zj], show=False)
+        else:
+            kj = CheckPositive("sphericalJointStiffness", sphericalJointStiffness, where=w)
+            dj = 2 * 0.01 * math.sqrt(kj * m)
+            items.joint = mbs.CreateCartesianSpringDamper(
+                name=f"{name}:joint", itemNumbers=[ground, body], localPosition0=[0.0, 0.0, zj],
+                localPosition1=[0.0, 0.0, zj - zc], stiffness=[kj] * 3, damping=[dj] * 3, show=False)
+
+    # spin
+    nonLateral = [(node, 2), (node, 5)]
+    if prescribed and prescribedSpin == "constraint":
+        items.drive = mbs.CreateCoordinateConstraint(name=f"{name}:drive", itemNumbers=[None, node],
+                                                     coordinates=[None, 5], offset=omega0,
+                                                     velocityLevel=True, show=False)
+        st["constraint"] = True
+    else:
+        Jspin = Jp + m * e * e
+        if prescribed:
+            kp, dp = Jspin * wc * wc, 2.0 * Jspin * wc
+            if source is None:
+                def UFdrive(mbs, t, itemNumber, rotation, angularVelocity, stiffness, damping, offset):
+                    s = st["speed"]
+                    return kp * (rotation - s * t) + dp * (angularVelocity - s)
+            else:
+                a0 = float(source.Angle(0.0))
+
+                def UFdrive(mbs, t, itemNumber, rotation, angularVelocity, stiffness, damping, offset):
+                    return (kp * (rotation - (source.Angle(t) - a0))
+                            + dp * (angularVelocity - source.Speed(t)))
+        else:
+            law = driveTorque
+
+            def UFdrive(mbs, t, itemNumber, rotation, angularVelocity, stiffness, damping, offset):
+                return -law.Torque(t, rotation, angularVelocity)
+        items.drive = mbs.CreateTorsionalSpringDamper(
+            name=f"{name}:drive", itemNumbers=[ground, body], position=[0.0, 0.0, zc], axis=[0.0, 0.0, 1.0],
+            springTorqueUserFunction=0 if symbolic else UFdrive, show=False)
+        if symbolic:
+            if prescribed:
+                from .symbolic import RecordUserFunction
+                esym = exu.symbolic
+                a0 = float(source.Angle(0.0)) if source is not None else 0.0
+
+                def UFdriveSym(mbs, t, itemNumber, rotation, angularVelocity, stiffness, damping, offset):
+                    if source is None:
+                        ang, spd = speedSymbol * t, speedSymbol
+                    else:
+                        from .symbolic import SYMBOLIC_OPS
+                        ang = source.Angle(t, SYMBOLIC_OPS) - a0
+                        spd = source.Speed(t, SYMBOLIC_OPS)
+                    return kp * (rotation - ang) + dp * (angularVelocity - spd)
+                tf = RecordUserFunction(mbs, UFdriveSym, "springTorqueUserFunction", items.drive)
+            else:
+                tf = SymbolicTorqueUF(mbs, driveTorque, items.drive)
+            items.symbolicFunctions.append(tf)
+            mbs.SetObjectParameter(items.drive, "springTorqueUserFunction", tf)
+
+    # sensors
+    for z in sensorPositions:
+        z = CheckFinite("sensorPositions[]", z, where=w)
+        items.sensors[z] = mbs.AddSensor(SensorBody(
+            name=f"{name}:sensor{z:g}", bodyNumber=body, localPosition=[0.0, 0.0, z - zc],
+            storeInternal=True, writeToFile=False, outputVariableType=exu.OutputVariableType.Displacement))
+    items.spinSensors = (
+        mbs.AddSensor(SensorNode(name=f"{name}:spinAngle", nodeNumber=node, storeInternal=True,
+                                 writeToFile=False, outputVariableType=exu.OutputVariableType.Coordinates)),
+        mbs.AddSensor(SensorNode(name=f"{name}:spinSpeed", nodeNumber=node, storeInternal=True,
+                                 writeToFile=False, outputVariableType=exu.OutputVariableType.AngularVelocity)))
+    _Register(mbs, items, [n for n, _ in nonLateral], [c for _, c in nonLateral])
+    return items

@@ -1,0 +1,206 @@
+"""Exudyn builders on rigid rotors: Jeffcott/Laval unbalance response and rigid-rotor eigenvalues."""
+
+import math
+
+import numpy as np
+import pytest
+import scipy.linalg as sl
+
+import exudyn as exu
+
+from exurotor.builders.eigen import ExudynEigenvalues, SetRotorSpeed
+from exurotor.builders.flexible import CreateFlexibleRotor
+from exurotor.builders.rigid import CreateRigidRotor
+from exurotor.builders.simulate import HarmonicComponent, SimulateTime
+from exurotor.model.components import LinearBearing
+from exurotor.model.rigidrotor import RigidRotorModel
+
+MASS = 10.0
+SPEED = 2 * math.pi * 100.0
+
+
+def _Laval():
+    """Symmetric bearings about the centre of mass: lateral and tilt motion decouple (Jeffcott)."""
+    kx = MASS * (2 * math.pi * 60.0) ** 2 / 2
+    ky = MASS * (2 * math.pi * 75.0) ** 2 / 2
+    c = 0.05 * math.sqrt(2 * kx * MASS)  # 5 % of critical in x, per bearing half
+    b = [LinearBearing(axialPosition=z, kxx=kx, kyy=ky, cxx=c, cyy=c) for z in (-0.2, 0.2)]
+    model = RigidRotorModel(MASS, 0.05, 0.025, b, unbalanceMagnitude=MASS * 1e-4, unbalancePhase=0.3)
+    return model, 2 * kx, 2 * ky, 2 * c
+
+
+def _ClosedForm(k, c, U, phase, W):
+    """Jeffcott amplitude X with x = Re(X e^{i W t}): X = U W^2 e^{i phase} / (k - m W^2 + i c W)."""
+    return U * W ** 2 * complex(math.cos(phase), math.sin(phase)) / complex(k - MASS * W ** 2, c * W)
+
+
+def _MatrixPath(model, W):
+    S = model.Matrices(W)
+    return np.linalg.solve(S.K - W ** 2 * S.M + 1j * W * (S.C + W * S.G), model.UnbalanceForce(W))
+
+
+def _Check(t, x, y, Xc, Yc):
+    """Largest deviation of the time history from the closed form, relative to |X|."""
+    ex = np.max(np.abs(x - (Xc * np.exp(1j * SPEED * t)).real))
+    ey = np.max(np.abs(y - (Yc * np.exp(1j * SPEED * t)).real))
+    return max(ex, ey) / abs(Xc)
+
+
+def test_jeffcott_matrix_path_equals_closed_form():
+    model, kx, ky, c = _Laval()
+    X = _MatrixPath(model, SPEED)
+    Xc = _ClosedForm(kx, c, model.unbalanceMagnitude, 0.3, SPEED)
+    Yc = -1j * _ClosedForm(ky, c, model.unbalanceMagnitude, 0.3, SPEED)
+    # same linear equations, solved two ways: round-off only
+    assert abs(X[0] - Xc) / abs(Xc) < 1e-12
+    assert abs(X[1] - Yc) / abs(Yc) < 1e-12
+
+
+@pytest.mark.parametrize("builder", ["rigidBody", "genericODE2"])
+def test_jeffcott_unbalance_response_vs_closed_form(builder):
+    model, kx, ky, c = _Laval()
+    Xc = _ClosedForm(kx, c, model.unbalanceMagnitude, 0.3, SPEED)
+    Yc = -1j * _ClosedForm(ky, c, model.unbalanceMagnitude, 0.3, SPEED)
+    q0 = _MatrixPath(model, SPEED)
+    mbs = exu.SystemContainer().AddSystem()
+    kw = dict(initialDisplacement=q0.real, initialVelocity=(1j * SPEED * q0).real)
+    if builder == "rigidBody":
+        items = CreateRigidRotor(mbs, model, speed=SPEED, sensorPositions=[0.0], **kw)
+    else:
+        items = CreateFlexibleRotor(mbs, model, speed=SPEED, sensorNodes=[0], **kw)
+    mbs.Assemble()
+    SimulateTime(mbs, 0.2, stepSize=1e-4, solver="DOPRI5", tolerance=1e-10)
+    t, x, y = items.Displacement(0.0 if builder == "rigidBody" else 0)
+    # started on the harmonic solution, so the whole history is steady state; DOPRI5 at tol 1e-10
+    # reaches ~5e-9 (rigid body: the stiff PD spin drive adds ~1e-8 rad of tracking error)
+    assert _Check(t, x, y, Xc, Yc) < 1e-6
+    X = HarmonicComponent(t, x, SPEED, window=(0.1, 0.2))
+    assert abs(abs(X) / abs(Xc) - 1) < 1e-6
+    assert abs(np.angle(X) - np.angle(Xc)) < 1e-6
+
+
+def test_jeffcott_rk44_and_symbolic():
+    """Fixed-step RK44 (h = T/100) and the symbolic bearing/drive form give the same response."""
+    model, kx, ky, c = _Laval()
+    Xc = _ClosedForm(kx, c, model.unbalanceMagnitude, 0.3, SPEED)
+    Yc = -1j * _ClosedForm(ky, c, model.unbalanceMagnitude, 0.3, SPEED)
+    q0 = _MatrixPath(model, SPEED)
+    out = []
+    for symbolic in (False, True):
+        mbs = exu.SystemContainer().AddSystem()
+        items = CreateRigidRotor(mbs, model, speed=SPEED, sensorPositions=[0.0], symbolic=symbolic,
+                                 initialDisplacement=q0.real, initialVelocity=(1j * SPEED * q0).real)
+        mbs.Assemble()
+        SimulateTime(mbs, 0.1, stepSize=1e-4, solver="RK44")
+        out.append(items.Displacement(0.0))
+    # RK44 at W h = 0.063: global error ~ (W h)^4 / 30 ~ 6e-7
+    assert _Check(*out[0], Xc, Yc) < 2e-6
+    # same equations, recorded in C++ instead of Python: equal to round-off
+    assert np.max(np.abs(out[0][1] - out[1][1])) < 1e-12 * abs(Xc)
+
+
+def _AnisotropicModel(unbalance=0.0):
+    b = [LinearBearing(axialPosition=-0.2, kxx=7e5, kyy=1.1e6, kxy=1e5, kyx=-2e5, cxx=200.0,
+                       cyy=300.0, cxy=20.0),
+         LinearBearing(axialPosition=0.3, kxx=8e5, kyy=1.2e6, cxx=250.0, cyy=350.0)]
+    return RigidRotorModel(MASS, 0.05, 0.025, b, centerOfMass=0.05, unbalanceMagnitude=unbalance)
+
+
+def _StateSpaceEigenvalues(model, W):
+    S = model.Matrices(W)
+    n = model.ndof
+    A = np.block([[np.zeros((n, n)), np.eye(n)],
+                  [-np.linalg.solve(S.M, S.K), -np.linalg.solve(S.M, S.C + W * S.G)]])
+    lam = sl.eigvals(A)
+    lam = lam[lam.imag > 0]
+    return lam[np.argsort(lam.imag)]
+
+
+@pytest.mark.parametrize("builder", ["rigidBody", "rigidBodyConstraint", "genericODE2"])
+def test_rigid_eigenvalues_vs_matrix_path(builder):
+    model = _AnisotropicModel(unbalance=1e-3 if builder == "genericODE2" else 0.0)
+    mbs = exu.SystemContainer().AddSystem()
+    if builder == "genericODE2":
+        items = CreateFlexibleRotor(mbs, model, speed=0.0)
+    else:
+        items = CreateRigidRotor(mbs, model, speed=0.0,
+                                 prescribedSpin="constraint" if builder.endswith("Constraint") else "pd")
+    mbs.Assemble()
+    for W in (0.0, 300.0, 600.0, 1200.0):
+        SetRotorSpeed(mbs, items, W)
+        lam = ExudynEigenvalues(mbs)
+        ref = _StateSpaceEigenvalues(model, W)
+        assert lam.shape == ref.shape
+        # the Rxyz body and the GenericODE2 are linearised exactly (analytic Jacobians): round-off
+        assert np.max(np.abs(lam - ref) / np.abs(ref)) < 1e-8
+
+
+def test_rigid_eigenvalues_vs_closed_form_isotropic():
+    """Undamped isotropic rigid rotor: omega_t = sqrt(k/m); tilt roots of Jd w^2 -+ Jp W w - kt = 0."""
+    k = 1e6
+    b = [LinearBearing(axialPosition=z, kxx=k, kyy=k) for z in (-0.2, 0.2)]
+    model = RigidRotorModel(MASS, 0.05, 0.025, b)
+    mbs = exu.SystemContainer().AddSystem()
+    items = CreateRigidRotor(mbs, model, speed=0.0)
+    mbs.Assemble()
+    kt = 2 * k * 0.2 ** 2
+    for W in (0.0, 500.0, 2000.0):
+        SetRotorSpeed(mbs, items, W)
+        lam = ExudynEigenvalues(mbs)
+        wt = math.sqrt(2 * k / MASS)
+        disc = math.sqrt((0.05 * W) ** 2 + 4 * 0.025 * kt)
+        bw, fw = (disc - 0.05 * W) / (2 * 0.025), (disc + 0.05 * W) / (2 * 0.025)
+        ref = np.sort([wt, wt, bw, fw])
+        assert np.max(np.abs(np.sort(lam.imag) - ref) / ref) < 1e-8
+        assert np.max(np.abs(lam.real)) < 1e-6 * wt  # undamped
+
+
+@pytest.mark.parametrize("joint", ["ideal", "penalty"])
+def test_hinged_vertical_rotor_with_gravity(joint):
+    """Upright rotor on a spherical joint at z = 0, lateral spring k at z = L, gravity -z, not
+    spinning: (Jd + m a^2) theta'' = -(k L^2 - m g a) theta (gravity softens by 0.8 %)."""
+    from exurotor.laws.linear import LinearBearingLaw
+    m, a, L, Jd, k, g = 10.0, 0.3, 0.6, 0.1, 1e4, 9.81
+    omega = math.sqrt((k * L ** 2 - m * g * a) / (Jd + m * a ** 2))
+    theta = 1e-4
+    mbs = exu.SystemContainer().AddSystem()
+    items = CreateRigidRotor(mbs, mass=m, polarInertia=0.02, diametralInertia=Jd, centerOfMass=a,
+                             bearings=[(L, LinearBearingLaw(kxx=k, kyy=k))], speed=0.0,
+                             sphericalJoint=0.0, gravity=[0.0, 0.0, -g],
+                             sphericalJointStiffness=None if joint == "ideal" else 1e9,
+                             initialDisplacement=[a * theta, 0.0, 0.0, theta], sensorPositions=[L])
+    mbs.Assemble()
+    if joint == "ideal":  # a constraint: implicit solver
+        SimulateTime(mbs, 0.5, stepSize=1e-4, solver="GeneralizedAlpha", spectralRadius=1.0)
+    else:  # penalty joint (omega ~ 1.5e4 rad/s): explicit with a small step
+        SimulateTime(mbs, 0.5, stepSize=2e-5, solver="RK44")
+    t, x, y = items.Displacement(L)
+    # period from the upward zero crossings (linear interpolation, ~6000 samples per period)
+    s = np.flatnonzero((x[:-1] < 0) & (x[1:] >= 0))
+    tc = t[s] - x[s] * (t[s + 1] - t[s]) / (x[s + 1] - x[s])
+    measured = 2 * math.pi * (len(tc) - 1) / (tc[-1] - tc[0])
+    # measured 3e-6 (both joints): solver period errors (omega h)^2/12 < 3e-6, zero-crossing
+    # interpolation; the gravity term is 4e-3 of omega, so 2e-5 discriminates
+    assert abs(measured / omega - 1) < 2e-5
+    assert abs(np.max(x) / (L * theta) - 1) < 1e-3  # amplitude L*theta (sqrt(1-1e-8) nonlinearity)
+
+
+@pytest.mark.parametrize("builder", ["rigidBody", "rigidBodySymbolic", "genericODE2"])
+def test_eigenvalues_with_speed_tables_follow_set_rotor_speed(builder):
+    """Bearing coefficients tabulated against speed: SetRotorSpeed re-evaluates them."""
+    b = [LinearBearing(axialPosition=z, speeds=[0.0, 600.0, 1500.0], kxx=[7e5, 1.2e6, 2e6],
+                       kyy=[1.1e6, 1.6e6, 2.5e6], kxy=[0.0, 1e5, 3e5], kyx=[0.0, -1e5, -3e5],
+                       cxx=[200.0, 250.0, 300.0], cyy=[300.0, 300.0, 350.0]) for z in (-0.2, 0.3)]
+    model = RigidRotorModel(MASS, 0.05, 0.025, b, centerOfMass=0.05)
+    mbs = exu.SystemContainer().AddSystem()
+    if builder == "genericODE2":
+        items = CreateFlexibleRotor(mbs, model, speed=0.0)
+    else:
+        items = CreateRigidRotor(mbs, model, speed=0.0, symbolic=builder.endswith("Symbolic"))
+    mbs.Assemble()
+    for W in (0.0, 400.0, 1000.0):
+        SetRotorSpeed(mbs, items, W)
+        lam = ExudynEigenvalues(mbs)
+        ref = _StateSpaceEigenvalues(model, W)
+        # exact linearisation at the new speed's coefficients: round-off only
+        assert np.max(np.abs(lam - ref) / np.abs(ref)) < 1e-8
