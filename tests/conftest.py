@@ -3,6 +3,10 @@
 import os
 import tempfile
 
+# one BLAS thread: the small dense problems here run 5-20x slower with threads on a busy 2-core machine
+os.environ.setdefault("OMP_NUM_THREADS", "1")
+os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
+
 os.environ.setdefault("EXUDYN_SUPPRESS_UI_WINDOW_OPEN", "1")
 os.environ.setdefault("EXUDYN_NO_USER_SETTINGS", "1")
 os.environ.setdefault("MPLBACKEND", "Agg")

@@ -1,0 +1,422 @@
+"""Complex modes of a linear rotor and their reduction to real single-DOF oscillators.
+
+The rotor ``M q'' + (C + speed*G) q' + K q = f(t)`` is written in first-order form
+``s' = S s + b(t)`` with ``s = [q; q']``, ``S = [[0, I], [-M^-1 K, -M^-1 (C + speed G)]]`` and
+``b = [0; M^-1 f]``. For a gyroscopic or non-proportionally damped rotor the right eigenvectors
+(``S v = lambda v``) and the left ones (``w^T S = lambda w^T``) differ; both are returned,
+biorthonormalised so that ``w_j^T v_k = delta_jk``. The modal coordinates ``eta_j = w_j^T s`` then
+obey the exact, uncoupled equations ``eta_j' = lambda_j eta_j + w_j^T b``.
+
+Real SDOF of one mode pair (``lambda = -delta + i*omega``, ``omega > 0``). With the right vector
+scaled so that its *reference* displacement ``c^T v_q`` is 1 (e.g. the x displacement at bearing 1),
+``x = 2 Re(eta)`` is exactly that mode's contribution to the reference displacement and satisfies
+
+    x'' + 2 delta x' + (delta^2 + omega^2) x = 2 Re[(d/dt - conj(lambda)) g(t)],   g = w^T b.
+
+The modal mass is ``m = |1 / (2 i omega g_unit)|`` where ``g_unit`` is the modal input of a unit force
+acting at the reference point in the reference direction (generalised force ``c``); for a plain
+SDOF oscillator this returns its own mass. Then ``c_modal = 2 delta m`` and
+``k_modal = (delta^2 + omega^2) m`` (the normalisation of the seed-000 study, §2). The modal mass
+is a convention only: the energy scales with m and the control enters as u/m, so optimal controls
+and relative reductions do not depend on it.
+"""
+
+import numpy as np
+import scipy.linalg
+
+from ..checks import CheckFinite, CheckInteger, CheckNonNegative
+from ..errors import InputError, NumericalError
+from ..model.base import SystemMatrices
+
+__all__ = ["StateMatrix", "ComplexModes", "ModalSdof", "ModalSdofResult", "ModalResponseSum",
+           "HarmonicResponse"]
+
+
+def _Dense(A):
+    return np.asarray(A.toarray() if hasattr(A, "toarray") else A, dtype=float)
+
+
+def _SystemMatrices(system, speed):
+    """SystemMatrices (dense) of a LinearRotorSystem, a SystemMatrices or a tuple (M, C, K, G)."""
+    if isinstance(system, SystemMatrices):
+        return system.Dense()
+    if isinstance(system, (tuple, list)):
+        if len(system) != 4:
+            raise InputError(f"system: a tuple must be (M, C, K, G), got {len(system)} entries")
+        M, C, K, G = (_Dense(a) for a in system)
+        return SystemMatrices(M, K, C, G)
+    if hasattr(system, "Matrices"):
+        return system.Matrices(speed).Dense()
+    raise InputError(f"system = {system!r}: must be a LinearRotorSystem, a SystemMatrices or (M, C, K, G)")
+
+
+def StateMatrix(M, K, C, G=None, speed=0.0):
+    """First-order state matrix S = [[0, I], [-M^-1 K, -M^-1 (C + speed G)]] (2n x 2n).
+
+    Example:
+        >>> S = StateMatrix(np.eye(1), 4.0 * np.eye(1), np.zeros((1, 1)))
+        >>> sorted(np.linalg.eigvals(S).imag.round(6).tolist())
+        [-2.0, 2.0]
+    """
+    M, K, C = _Dense(M), _Dense(K), _Dense(C)
+    n = M.shape[0]
+    D = C + (0.0 if G is None else speed * _Dense(G))
+    Minv = np.linalg.inv(M)
+    S = np.zeros((2 * n, 2 * n))
+    S[:n, n:] = np.eye(n)
+    S[n:, :n] = -Minv @ K
+    S[n:, n:] = -Minv @ D
+    return S
+
+
+def _WhirlStations(system, n):
+    """List of (2, n) matrices picking the (x, y) displacement of the stations used for whirl labels."""
+    if hasattr(system, "bearings") and hasattr(system, "Arm") and n == 4:
+        from ..model.rigidrotor import StationMatrix
+        return [StationMatrix(system.Arm(b.axialPosition)) for b in system.bearings]
+    lat = getattr(system, "lateralDofs", None)
+    if lat is None:
+        return []
+    out = []
+    for ix, iy in np.asarray(lat, dtype=int).reshape(-1, 2):
+        T = np.zeros((2, n))
+        T[0, ix] = 1.0
+        T[1, iy] = 1.0
+        out.append(T)
+    return out
+
+
+class ComplexModes:
+    """Right and left eigenvectors of the first-order state matrix, biorthonormalised.
+
+    Args:
+        system: a LinearRotorSystem (e.g. RigidRotorModel), a SystemMatrices, or a tuple (M, C, K, G).
+        speed: spin speed (rad/s).
+        extraDamping: optional (n x n) damping matrix added to C (e.g. a passive damper).
+        whirlStations: optional list of (2 x n) matrices giving the (x, y) displacement of stations
+            used for forward/backward labels; default: the bearing stations of a rigid rotor, else
+            ``system.lateralDofs``.
+
+    Attributes:
+        eigenvalues: (2n,) complex; the modes with Im > 0 come first, sorted by |Im|, then their
+            conjugates in the same order, then real eigenvalues.
+        right: (2n, 2n) complex, column j = v_j (S v_j = lambda_j v_j).
+        left: (2n, 2n) complex, column j = w_j (w_j^T S = lambda_j w_j^T), with left.T @ right = I.
+        nPairs: number of oscillatory pairs (Im lambda > 0 modes, indices 0 .. nPairs-1).
+        conjugateIndex: (nPairs,) index of the conjugate of pair j.
+        forwardRatio: (2n,) sum of |X + iY|^2 / sum(|X + iY|^2 + |X - iY|^2) over the stations, for
+            the motion Re(v e^{lambda t}) (1 = pure forward, 0 = pure backward).
+        whirl: (2n,) 'forward', 'backward', 'mixed' (or 'real' for real eigenvalues).
+        frequencyHz: (2n,) |Im lambda| / 2 pi; dampingExponent: (2n,) delta = -Re lambda (1/s).
+        S, matrices, speed: the state matrix, the dense SystemMatrices and the speed used.
+
+    Example:
+        >>> from exurotor.model.components import LinearBearing
+        >>> from exurotor.model.rigidrotor import RigidRotorModel
+        >>> b = [LinearBearing(axialPosition=z, kxx=1e6, kyy=1e6, cxx=50.0, cyy=50.0) for z in (-0.2, 0.2)]
+        >>> r = RigidRotorModel(mass=10.0, polarInertia=0.05, diametralInertia=0.025, bearings=b)
+        >>> cm = ComplexModes(r, speed=300.0)
+        >>> bool(np.allclose(cm.left.T @ cm.right, np.eye(8)))
+        True
+    """
+
+    def __init__(self, system, speed=0.0, extraDamping=None, whirlStations=None):
+        self.speed = CheckFinite("speed", speed, where="ComplexModes")
+        mats = _SystemMatrices(system, self.speed)
+        n = mats.M.shape[0]
+        C = mats.C if extraDamping is None else mats.C + _Dense(extraDamping)
+        self.matrices = SystemMatrices(mats.M, mats.K, C, mats.G)
+        self.ndof = n
+        self.S = StateMatrix(mats.M, mats.K, C, mats.G, self.speed)
+        if not np.all(np.isfinite(self.S)):
+            raise NumericalError("ComplexModes: the state matrix contains NaN/inf (check M, K, C, G)")
+        lam, vl, vr = scipy.linalg.eig(self.S, left=True, right=True)
+        # scipy returns vl with vl^H S = lam vl^H, so w = conj(vl) satisfies w^T S = lam w^T
+        wl = np.conj(vl)
+        scale = np.einsum("ij,ij->j", wl, vr)
+        if np.any(np.abs(scale) < 1e-13 * np.linalg.norm(wl, axis=0) * np.linalg.norm(vr, axis=0)):
+            raise NumericalError("ComplexModes: w^T v ~ 0 for some mode (defective eigenvalue, e.g. "
+                                 "critical damping); the modal decomposition does not exist there")
+        wl = wl / scale
+        order = self._Order(lam)
+        self.eigenvalues = lam[order]
+        self.right = vr[:, order]
+        self.left = wl[:, order]
+        imag = self.eigenvalues.imag
+        tol = 1e-9 * max(1.0, np.max(np.abs(self.eigenvalues)))
+        self.nPairs = int(np.sum(imag > tol))
+        self.conjugateIndex = np.arange(self.nPairs) + self.nPairs
+        self.frequencyHz = np.abs(imag) / (2.0 * np.pi)
+        self.dampingExponent = -self.eigenvalues.real
+        self._Classify(_WhirlStations(system, n) if whirlStations is None else list(whirlStations), tol)
+
+    @staticmethod
+    def _Order(lam):
+        tol = 1e-9 * max(1.0, np.max(np.abs(lam)))
+        pos = [i for i in range(len(lam)) if lam[i].imag > tol]
+        pos.sort(key=lambda i: (lam[i].imag, -lam[i].real))
+        neg = []
+        used = set()
+        negAll = [i for i in range(len(lam)) if lam[i].imag < -tol]
+        for i in pos:  # match each conjugate
+            j = min((k for k in negAll if k not in used), key=lambda k: abs(lam[k] - np.conj(lam[i])))
+            used.add(j)
+            neg.append(j)
+        real = sorted((i for i in range(len(lam)) if abs(lam[i].imag) <= tol), key=lambda i: -lam[i].real)
+        return np.array(pos + neg + real, dtype=int)
+
+    def _Classify(self, stations, tol):
+        n = self.ndof
+        N = 2 * n
+        self.forwardRatio = np.full(N, np.nan)
+        self.whirl = np.array(["real"] * N, dtype=object)
+        if not stations:
+            for j in range(N):
+                if abs(self.eigenvalues[j].imag) > tol:
+                    self.whirl[j] = "mixed"
+            return
+        for j in range(N):
+            if abs(self.eigenvalues[j].imag) <= tol:
+                continue
+            # the motion of mode j and its conjugate is Re(v e^{i omega t}) with omega > 0
+            v = self.right[:n, j] if self.eigenvalues[j].imag > 0 else np.conj(self.right[:n, j])
+            fw, bw = [], []
+            for T in stations:
+                X, Y = T @ v
+                fw.append(abs(X + 1j * Y) ** 2)
+                bw.append(abs(X - 1j * Y) ** 2)
+            fw, bw = np.array(fw), np.array(bw)
+            tot = fw + bw
+            self.forwardRatio[j] = fw.sum() / tot.sum()
+            big = tot > 1e-6 * tot.max()
+            if np.all(fw[big] > bw[big]):
+                self.whirl[j] = "forward"
+            elif np.all(bw[big] > fw[big]):
+                self.whirl[j] = "backward"
+            else:
+                self.whirl[j] = "mixed"
+
+    def ModeNames(self):
+        """Names '1B', '1F', '2B', ... of the oscillatory pairs (list of length nPairs).
+
+        Forward and backward pairs are numbered separately by frequency. At speed 0 (where the
+        pairs of an isotropic rotor are degenerate and the whirl label is arbitrary), or when some
+        labels are 'mixed' or the forward and backward counts differ, the pairs are taken two by two
+        in frequency order and named nB, nF.
+        """
+        names = [None] * self.nPairs
+        labels = self.whirl[:self.nPairs]
+        nf, nb = int(np.sum(labels == "forward")), int(np.sum(labels == "backward"))
+        if self.speed != 0.0 and nf + nb == self.nPairs and nf == nb:
+            for lab, ch in (("forward", "F"), ("backward", "B")):
+                idx = [j for j in range(self.nPairs) if labels[j] == lab]
+                for k, j in enumerate(idx):
+                    names[j] = f"{k + 1}{ch}"
+        else:
+            for j in range(self.nPairs):
+                names[j] = f"{j // 2 + 1}{'B' if j % 2 == 0 else 'F'}"
+        return names
+
+    def Index(self, name):
+        """Pair index of a mode named '1B', '1F', ... (see :meth:`ModeNames`)."""
+        names = self.ModeNames()
+        if name not in names:
+            raise InputError(f"mode = {name!r}: must be one of {names}")
+        return names.index(name)
+
+
+def HarmonicResponse(system, speed, force, frequency, extraDamping=None):
+    """Full complex response Q of ``(K - nu^2 M + i nu (C + speed G)) Q = F``.
+
+    Args:
+        system: as for :class:`ComplexModes`.
+        speed: spin speed (rad/s).
+        force: complex generalised force amplitude F (n,), f(t) = Re(F e^{i nu t}).
+        frequency: excitation frequency nu (rad/s).
+        extraDamping: optional (n x n) added damping.
+
+    Example:
+        >>> float(abs(HarmonicResponse((np.eye(1), np.zeros((1, 1)), np.eye(1), np.zeros((1, 1))),
+        ...                          0.0, np.array([1.0]), 0.5)[0]))
+        1.3333333333333333
+    """
+    mats = _SystemMatrices(system, speed)
+    C = mats.C if extraDamping is None else mats.C + _Dense(extraDamping)
+    nu = CheckFinite("frequency", frequency, where="HarmonicResponse")
+    Z = mats.K - nu * nu * mats.M + 1j * nu * (C + speed * mats.G)
+    return np.linalg.solve(Z, np.asarray(force, dtype=complex))
+
+
+class ModalSdofResult:
+    """Real SDOF oscillator of one mode pair (see :func:`ModalSdof`). All fields SI.
+
+    Attributes:
+        index, name: pair index in the ComplexModes and its name ('1B', ...).
+        eigenvalue: lambda = -delta + i omega; delta (1/s), omega (rad/s), frequencyHz, zeta.
+        right, left: v and w of the pair, scaled so that c^T v_q = 1 (w^T v = 1 kept).
+        massComplex: 1 / (2 i omega g_unit); mass = |massComplex| (kg), massPhase = arg (rad).
+        damping: 2 delta m (N s/m); stiffness: (delta^2 + omega^2) m (N/m).
+        forceAmplitude, forcePhase: modal force m * 2|A| cos(nu t - phi) (N, rad), if a force was given;
+            forceCoefficient: the complex A (1/s^2 ... per unit modal mass).
+        frequency: nu (rad/s) of that force.
+        dLambdaDc: d lambda / d c_damper (first order, w^T D v), per N s/m.
+        controlFactor: u / c_damper = 2 m (-Re dLambdaDc) (dimensionless); controlCoefficient =
+            controlFactor * damperCoefficient (N s/m) if given.
+        deltaFirstOrder, deltaExact: delta with the damper at damperCoefficient, to first order and
+            from the exact eigenvalue of the damped system (1/s).
+    """
+
+    def __init__(self, **kw):
+        self.__dict__.update(kw)
+
+    def AsDict(self):
+        out = {}
+        for k, v in self.__dict__.items():
+            if isinstance(v, np.ndarray) or isinstance(v, complex):
+                continue
+            out[k] = v
+        return out
+
+
+def _ReferenceVector(reference, n):
+    c = np.asarray(reference, dtype=float).reshape(-1)
+    if c.shape != (n,):
+        raise InputError(f"reference: has shape {c.shape}: must be a length-{n} vector "
+                         "(e.g. StationMatrix(a)[0] for the x displacement at arm a)")
+    if not np.any(c):
+        raise InputError("reference: is all zeros: must select a displacement")
+    return c
+
+
+def ModalSdof(modes, mode, reference, force=None, frequency=None, damper=None, damperCoefficient=None):
+    """One mode pair as a real SDOF oscillator m x'' + c x' + k x = F cos(nu t - phi) - u x'.
+
+    Args:
+        modes: a :class:`ComplexModes`.
+        mode: pair index (0 .. nPairs-1) or name ('1B', '1F', ...).
+        reference: (n,) vector c: the reference displacement is c^T q (e.g. ``StationMatrix(a1)[0]``,
+            the x displacement at bearing 1). The mode is scaled so that its reference displacement
+            is 1, and the unit force of the modal-mass definition acts on c (generalised force c).
+        force: optional complex generalised force amplitude F (n,), f(t) = Re(F e^{i nu t}).
+        frequency: nu (rad/s) of that force (required with ``force``).
+        damper: optional (k x n) matrix B of a damper that adds c_d B^T B to C (e.g. ``StationMatrix(a1)``,
+            an isotropic damper at bearing 1).
+        damperCoefficient: c_d (N s/m) at which controlCoefficient and deltaFirstOrder/deltaExact are
+            evaluated.
+
+    Returns:
+        ModalSdofResult.
+
+    Example:
+        >>> M, K, C, G = np.eye(1) * 2.0, np.eye(1) * 8.0, np.eye(1) * 0.4, np.zeros((1, 1))
+        >>> s = ModalSdof(ComplexModes((M, C, K, G)), 0, reference=[1.0])
+        >>> round(float(s.mass), 12), round(float(s.stiffness), 12), round(float(s.damping), 12)
+        (2.0, 8.0, 0.4)
+    """
+    n = modes.ndof
+    j = modes.Index(mode) if isinstance(mode, str) else CheckInteger("mode", mode, low=0, high=modes.nPairs - 1)
+    c = _ReferenceVector(reference, n)
+    M = modes.matrices.M
+    Minv = np.linalg.inv(M)
+    lam = modes.eigenvalues[j]
+    v = modes.right[:, j].copy()
+    w = modes.left[:, j].copy()
+    ref = c @ v[:n]
+    if abs(ref) < 1e-12 * np.linalg.norm(v[:n]):
+        raise InputError(f"reference: mode {j} has (almost) no reference displacement (|c^T v| = {abs(ref):.3e})"
+                         "; choose another reference")
+    v = v / ref
+    w = w * ref
+    delta, omega = -lam.real, lam.imag
+    bUnit = np.concatenate([np.zeros(n), Minv @ c])
+    gUnit = w @ bUnit
+    mC = 1.0 / (2j * omega * gUnit)
+    m = abs(mC)
+    out = dict(index=j, name=modes.ModeNames()[j], eigenvalue=lam, delta=delta, omega=omega,
+               frequencyHz=omega / (2 * np.pi), zeta=delta / abs(lam), right=v, left=w,
+               massComplex=mC, mass=m, massPhase=float(np.angle(mC)), damping=2.0 * delta * m,
+               stiffness=(delta ** 2 + omega ** 2) * m, forceAmplitude=None, forcePhase=None,
+               forceCoefficient=None, frequency=None, dLambdaDc=None, controlFactor=None,
+               controlCoefficient=None, deltaFirstOrder=None, deltaExact=None)
+    if force is not None:
+        if frequency is None:
+            raise InputError("frequency: is None: give the excitation frequency nu (rad/s) with force")
+        nu = CheckFinite("frequency", frequency, where="ModalSdof")
+        F = np.asarray(force, dtype=complex).reshape(-1)
+        if F.shape != (n,):
+            raise InputError(f"force: has shape {F.shape}: must be length {n}")
+        bHat = np.concatenate([np.zeros(n), Minv @ F])
+        p = w @ bHat / 2.0
+        q = w @ np.conj(bHat) / 2.0
+        lb = np.conj(lam)
+        A = (1j * nu - lb) * p + np.conj((-1j * nu - lb) * q)
+        out.update(forceCoefficient=A, forceAmplitude=m * 2.0 * abs(A), forcePhase=float(-np.angle(A)),
+                   frequency=nu)
+    if damper is not None:
+        B = np.atleast_2d(np.asarray(damper, dtype=float))
+        if B.shape[1] != n:
+            raise InputError(f"damper: has shape {B.shape}: must have {n} columns")
+        D = np.zeros((2 * n, 2 * n))
+        D[n:, n:] = -Minv @ (B.T @ B)
+        dl = w @ D @ v
+        out.update(dLambdaDc=dl, controlFactor=2.0 * m * (-dl.real))
+        if damperCoefficient is not None:
+            cd = CheckNonNegative("damperCoefficient", damperCoefficient, where="ModalSdof")
+            out["controlCoefficient"] = out["controlFactor"] * cd
+            out["deltaFirstOrder"] = delta - dl.real * cd
+            # exact: eigenvalue of the damped system nearest to the first-order prediction
+            Sd = modes.S + cd * D
+            ev = np.linalg.eigvals(Sd)
+            guess = lam + dl * cd
+            out["deltaExact"] = float(-ev[np.argmin(np.abs(ev - guess))].real)
+    return ModalSdofResult(**out)
+
+
+def ModalResponseSum(modes, force, frequency, reference):
+    """Sum of the real-SDOF harmonic responses of all modes at the reference displacement.
+
+    Each pair contributes ``X_j = 2 A_j / (delta_j^2 + omega_j^2 - nu^2 + 2 i delta_j nu)`` (the
+    steady state of its real SDOF equation, reference-normalised); a real eigenvalue contributes its
+    first-order response. The sum equals the full response c^T Q exactly (up to round-off).
+
+    Args:
+        modes: a :class:`ComplexModes`.
+        force: complex generalised force amplitude F (n,).
+        frequency: nu (rad/s).
+        reference: (n,) vector c of the reference displacement.
+
+    Returns:
+        dict with 'modal' ((nPairs,) complex amplitudes X_j), 'realModes' (complex, sum of the real
+        eigenvalue contributions), 'sum' (complex), 'full' (complex c^T Q from the direct solve),
+        'relativeError' (float), 'shares' ((nPairs,) |X_j| / sum |X_j|), 'names'.
+
+    Example:
+        >>> M, K, C, G = np.diag([1.0, 2.0]), np.array([[3.0, -1.0], [-1.0, 2.0]]), 0.1 * np.eye(2), np.zeros((2, 2))
+        >>> r = ModalResponseSum(ComplexModes((M, C, K, G)), np.array([1.0, 0.0]), 0.7, [1.0, 0.0])
+        >>> r['relativeError'] < 1e-12
+        True
+    """
+    n = modes.ndof
+    c = _ReferenceVector(reference, n)
+    nu = CheckFinite("frequency", frequency, where="ModalResponseSum")
+    F = np.asarray(force, dtype=complex).reshape(-1)
+    Minv = np.linalg.inv(modes.matrices.M)
+    bHat = np.concatenate([np.zeros(n), Minv @ F])
+    X = np.zeros(modes.nPairs, dtype=complex)
+    for j in range(modes.nPairs):
+        s = ModalSdof(modes, j, c, force=F, frequency=nu)
+        d, om = s.delta, s.omega
+        X[j] = 2.0 * s.forceCoefficient / (d * d + om * om - nu * nu + 2j * d * nu)
+    realPart = 0.0 + 0.0j
+    for j in range(2 * modes.nPairs, 2 * n):
+        lam = modes.eigenvalues[j]
+        v, w = modes.right[:, j], modes.left[:, j]
+        # eta' = lam eta + w^T b(t), b = (bHat e^{i nu t} + conj(bHat) e^{-i nu t}) / 2, real mode
+        etaP = (w @ bHat / 2.0) / (1j * nu - lam)
+        etaM = (w @ np.conj(bHat) / 2.0) / (-1j * nu - lam)
+        realPart += (c @ v[:n]) * (etaP + np.conj(etaM))
+    total = X.sum() + realPart
+    full = c @ HarmonicResponse(modes.matrices, modes.speed, F, nu)
+    err = abs(total - full) / max(abs(full), 1e-300)
+    return {"modal": X, "realModes": realPart, "sum": total, "full": full, "relativeError": float(err),
+            "shares": np.abs(X) / max(np.abs(X).sum(), 1e-300), "names": modes.ModeNames()}

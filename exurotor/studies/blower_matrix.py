@@ -1,0 +1,297 @@
+"""Matrix-path parts of the blower MRF study (seed 000): Campbell diagram, modal SDOF cases, OCT.
+
+Pure numpy/scipy functions returning plain dicts and arrays; the Exudyn time simulations are added
+elsewhere. The two cases of the paper:
+
+* case A: the 1B (backward) mode near resonance at 3080 rpm, excited by a harmonic x-force at
+  bearing 1 at the damped 1B frequency (the paper's "periodic frictional loads"; amplitude
+  reconstructed, 10 N; the control problem is homogeneous in the force, so ratios do not depend on it);
+* case B: the 1F (forward) mode under the unbalance at 6600 rpm (forcing at the spin frequency).
+
+Each case is reduced to the real SDOF oscillator of that mode (complex modal reduction, reference =
+x displacement at bearing 1, damper = isotropic MRF at bearing 1), then compared: no extra damping,
+best passive constant damping (c_MR,max, since the passive energy decreases with the damping), the
+periodic OCT, and a numerical optimisation of a piecewise-constant schedule without PMP.
+"""
+
+import math
+
+import numpy as np
+
+from ..analysis.complexmodes import ComplexModes, ModalResponseSum, ModalSdof, StateMatrix
+from ..checks import CheckNonNegative, CheckPositive
+from ..control.optimal import (NumericalOptimisationBaseline, PassiveEnergy, PeriodicOCT, ReplayControl)
+from ..errors import InputError
+from ..model.blower import RPM, LoadBlowerModel
+
+__all__ = ["BlowerCampbell", "CampbellWithAndWithoutMrf", "SynchronousCrossings", "ModalCase", "CompareControls", "ReductionMap",
+           "ReductionVsAuthority", "PaperClaims", "MODE_NAMES"]
+
+MODE_NAMES = ("1B", "1F", "2B", "2F")
+
+
+def _Model(model):
+    return LoadBlowerModel(model) if isinstance(model, str) else model
+
+
+def BlowerCampbell(model="R2", speedsRpm=None, mrfCoefficient=0.0):
+    """Campbell diagram of the blower: frequencies and modal damping of 1B, 1F, 2B, 2F.
+
+    One batched dense eigen-decomposition of the 8 x 8 state matrices over all speeds; modes are
+    labelled forward/backward from their circular components at the two bearings and numbered by
+    frequency within each class (at speed 0 the degenerate pairs are taken in frequency order).
+
+    Args:
+        model: a BlowerModel or a model name ('R2', 'R1').
+        speedsRpm: speeds (rpm), default 145 speeds 0 .. 7200 rpm.
+        mrfCoefficient: passive MRF damping c_MR (N s/m) at the damper bearing.
+
+    Returns:
+        dict: speedsRpm (nS,), names, frequencyHz (4, nS), delta (4, nS) = -Re lambda (1/s),
+        zeta (4, nS), forwardRatio (4, nS), mrfCoefficient.
+
+    Example:
+        >>> c = BlowerCampbell("R2", speedsRpm=[3080.0])
+        >>> round(float(c["frequencyHz"][0, 0]), 3)
+        6.098
+    """
+    b = _Model(model)
+    c = CheckNonNegative("mrfCoefficient", mrfCoefficient, where="BlowerCampbell")
+    rpm = np.linspace(0.0, 7200.0, 145) if speedsRpm is None else np.asarray(speedsRpm, dtype=float).reshape(-1)
+    if rpm.size == 0 or not np.all(np.isfinite(rpm)):
+        raise InputError("BlowerCampbell: speedsRpm must be a non-empty array of finite speeds (rpm)")
+    mats = b.rotor.Matrices(0.0).Dense()
+    C = mats.C + b.MrfDampingMatrix(c)
+    S0 = StateMatrix(mats.M, mats.K, C)
+    SG = StateMatrix(mats.M, np.zeros((4, 4)), mats.G) - StateMatrix(mats.M, np.zeros((4, 4)), np.zeros((4, 4)))
+    om = rpm * RPM
+    S = S0[None] + om[:, None, None] * SG[None]
+    lam, V = np.linalg.eig(S)                                   # (nS, 8), (nS, 8, 8)
+    from ..model.rigidrotor import StationMatrix
+    Ts = np.array([StationMatrix(b.rotor.Arm(be.axialPosition)) for be in b.rotor.bearings])   # (nb, 2, 4)
+    XY = np.einsum("bij,sjm->sbim", Ts, V[:, :4, :])            # (nS, nb, 2, 8)
+    fw = np.sum(np.abs(XY[:, :, 0] + 1j * XY[:, :, 1]) ** 2, axis=1)
+    bw = np.sum(np.abs(XY[:, :, 0] - 1j * XY[:, :, 1]) ** 2, axis=1)
+    ratio = fw / (fw + bw)
+    nS = rpm.size
+    f = np.full((4, nS), np.nan)
+    d = np.full((4, nS), np.nan)
+    zt = np.full((4, nS), np.nan)
+    fr = np.full((4, nS), np.nan)
+    for s in range(nS):
+        pos = np.where(lam[s].imag > 1e-9 * np.abs(lam[s]).max())[0]
+        pos = pos[np.argsort(lam[s, pos].imag)]
+        if pos.size != 4:
+            continue                                          # overdamped pair: leave NaN
+        isF = ratio[s, pos] > 0.5
+        if om[s] == 0.0 or isF.sum() != 2:
+            order = pos                                       # 1B, 1F, 2B, 2F by frequency
+        else:
+            fwd, bwd = pos[isF], pos[~isF]
+            order = np.array([bwd[0], fwd[0], bwd[1], fwd[1]])
+        L = lam[s, order]
+        f[:, s] = L.imag / (2 * math.pi)
+        d[:, s] = -L.real
+        zt[:, s] = -L.real / np.abs(L)
+        fr[:, s] = ratio[s, order]
+    return {"speedsRpm": rpm, "names": list(MODE_NAMES), "frequencyHz": f, "delta": d, "zeta": zt,
+            "forwardRatio": fr, "mrfCoefficient": c}
+
+
+def CampbellWithAndWithoutMrf(model="R2", speedsRpm=None, mrfCoefficient=None):
+    """Campbell diagrams with the MRF damper off and acting passively at c_MR (default its maximum).
+
+    Returns:
+        dict: 'off' and 'on' (each as :func:`BlowerCampbell`), 'mrfCoefficient' (N s/m),
+        'deltaGain' (4, nS) = delta_on - delta_off (1/s), 'crossings' (of the undamped-MRF diagram).
+
+    Example:
+        >>> c = CampbellWithAndWithoutMrf("R2", speedsRpm=[0.0, 7200.0])
+        >>> bool((c["deltaGain"] > 0).all())
+        True
+    """
+    b = _Model(model)
+    c = b.mrf.maxCoefficient if mrfCoefficient is None else CheckNonNegative(
+        "mrfCoefficient", mrfCoefficient, where="CampbellWithAndWithoutMrf")
+    off = BlowerCampbell(b, speedsRpm, 0.0)
+    on = BlowerCampbell(b, speedsRpm, c)
+    return {"off": off, "on": on, "mrfCoefficient": c, "deltaGain": on["delta"] - off["delta"],
+            "crossings": SynchronousCrossings(off)}
+
+
+def SynchronousCrossings(campbell):
+    """Speeds (rpm) where each mode's frequency equals the spin frequency (linear interpolation).
+
+    Returns:
+        dict name -> list of crossing speeds in rpm (forward modes give the critical speeds).
+
+    Example:
+        >>> cr = SynchronousCrossings(BlowerCampbell("R2"))
+        >>> 540 < cr["1F"][0] < 580
+        True
+    """
+    rpm = campbell["speedsRpm"]
+    out = {}
+    for i, name in enumerate(campbell["names"]):
+        g = campbell["frequencyHz"][i] - rpm / 60.0
+        xs = []
+        for k in range(rpm.size - 1):
+            if np.isfinite(g[k]) and np.isfinite(g[k + 1]) and g[k] * g[k + 1] < 0.0:
+                xs.append(float(rpm[k] - g[k] * (rpm[k + 1] - rpm[k]) / (g[k + 1] - g[k])))
+        out[name] = xs
+    return out
+
+
+def ModalCase(model="R2", case="A", forceAmplitude=10.0, mrfMax=None):
+    """SDOF reduction of case A (1B at 3080 rpm, x-force at bearing 1) or B (1F at 6600 rpm, unbalance).
+
+    Args:
+        model: BlowerModel or name.
+        case: 'A' or 'B'.
+        forceAmplitude: case A force amplitude (N) (reconstructed; ratios do not depend on it).
+        mrfMax: maximum MRF coefficient (N s/m); default the damper's maxCoefficient.
+
+    Returns:
+        dict: case, mode, speedRpm, frequency nu (rad/s), the ModalSdof numbers (mass, damping,
+        stiffness, delta, omega, frequencyHz, zeta, forceAmplitude, forcePhase, controlFactor, uMax,
+        deltaFirstOrder, deltaExact), the dimensionless zeta, rho, wMax, and the modal shares of the
+        bearing-1 response (shares, names) with the modal-sum error.
+
+    Example:
+        >>> mc = ModalCase("R2", "B")
+        >>> round(mc["mass"], 2), round(mc["rho"], 3)
+        (156.31, 8.045)
+    """
+    b = _Model(model)
+    if case not in ("A", "B"):
+        raise InputError(f"ModalCase: case = {case!r}: must be one of ['A', 'B']")
+    cmax = b.mrf.maxCoefficient if mrfMax is None else CheckNonNegative("mrfMax", mrfMax, where="ModalCase")
+    T1 = b.mrfStation
+    ref = T1[0]
+    if case == "A":
+        rpm, mode = 3080.0, "1B"
+        cm = ComplexModes(b.rotor, rpm * RPM)
+        nu = float(cm.eigenvalues[cm.Index(mode)].imag)
+        F = CheckPositive("forceAmplitude", forceAmplitude, where="ModalCase") * ref.astype(complex)
+    else:
+        rpm, mode = 6600.0, "1F"
+        cm = ComplexModes(b.rotor, rpm * RPM)
+        nu = rpm * RPM
+        F = b.rotor.UnbalanceForce(nu)
+    s = ModalSdof(cm, mode, ref, force=F, frequency=nu, damper=T1, damperCoefficient=cmax)
+    ms = ModalResponseSum(cm, F, nu, ref)
+    omegaN = math.sqrt(s.stiffness / s.mass)
+    out = {k: (float(v) if isinstance(v, (float, np.floating)) else v) for k, v in s.AsDict().items()
+           if not isinstance(v, (np.ndarray, complex))}
+    out.update(case=case, mode=mode, speedRpm=rpm, frequency=nu, uMax=s.controlCoefficient, mrfMax=cmax,
+               omegaN=omegaN, zeta=s.damping / (2 * math.sqrt(s.stiffness * s.mass)), rho=nu / omegaN,
+               wMax=s.controlCoefficient / (2 * s.mass * omegaN), shares=ms["shares"].tolist(),
+               names=ms["names"], modalSumError=ms["relativeError"],
+               bearing1Amplitude=float(abs(ms["full"])))
+    return out
+
+
+def CompareControls(model="R2", case="A", nPieces=256, nPeriodsHistory=40, baselinePieces=32, mrfMax=None):
+    """Case A or B: none / best passive / OCT / numerical optimisation (steady-state energies).
+
+    Returns:
+        dict: the ModalCase numbers under 'modal'; energies (dimensionless, mean over one period)
+        'energyNone', 'energyPassive', 'energyOCT', 'energyNumOpt'; their dimensional values in J
+        ('energyScale' = F_modal^2 / k_modal); ratios 'octVsPassive', 'octVsNone', 'passiveVsNone',
+        'numOptVsPassive'; 'reductionVsPassivePercent', 'reductionVsNonePercent'; OCT duty and switches
+        per period; 'history' (per-period mean energies from rest, like the paper's Fig. 5/6, with
+        'timeS' the period end times) for none, passive and OCT (open-loop replay of the periodic law).
+    """
+    mc = ModalCase(model, case, mrfMax=mrfMax)
+    z, r, wm = mc["zeta"], mc["rho"], mc["wMax"]
+    oct_ = PeriodicOCT(z, r, wm, nPieces=nPieces)
+    num = NumericalOptimisationBaseline(z, r, wm, nPieces=baselinePieces)
+    En, Ep, Eo = PassiveEnergy(z, r, 0.0), PassiveEnergy(z, r, wm), oct_.bestEnergy
+    scale = mc["forceAmplitude"] ** 2 / mc["stiffness"]
+    P = int(nPeriodsHistory)
+    hist = {"none": ReplayControl(z, r, np.zeros(16), P).tolist(),
+            "passive": ReplayControl(z, r, np.full(16, wm), P).tolist(),
+            "oct": ReplayControl(z, r, oct_.w, P).tolist()}
+    Tper = 2 * math.pi / mc["frequency"]
+    return {"modal": mc, "zeta": z, "rho": r, "wMax": wm, "energyNone": En, "energyPassive": Ep,
+            "energyOCT": Eo, "energyOCTDirect": oct_.energy, "energyNumOpt": num["energy"],
+            "energyScale": scale, "energyNoneJ": En * scale, "energyPassiveJ": Ep * scale,
+            "energyOCTJ": Eo * scale, "energyNumOptJ": num["energy"] * scale,
+            "octVsPassive": Eo / Ep, "octVsNone": Eo / En, "passiveVsNone": Ep / En,
+            "numOptVsPassive": num["energy"] / Ep, "reductionVsPassivePercent": 100 * (1 - Eo / Ep),
+            "reductionVsNonePercent": 100 * (1 - Eo / En), "octDuty": oct_.duty, "octSwitches": oct_.switches,
+            "shootingConverged": bool(oct_.shooting and oct_.shooting.get("converged")),
+            "history": {"timeS": (Tper * np.arange(1, P + 1)).tolist(),
+                        "energyJ": {k: (np.array(v) * scale).tolist() for k, v in hist.items()}}}
+
+
+def ReductionMap(zeta=0.02, rhos=(0.25, 0.5, 0.8, 1.0, 1.25, 2.0, 4.0, 8.0), wMaxs=(0.05, 0.15, 0.5, 2.0),
+                 nPieces=128):
+    """E_OCT / E_passive(wMax) over frequency ratio rho and authority wMax (periodic direct method).
+
+    Returns:
+        dict: zeta, rhos, wMaxs, ratio (len(wMaxs), len(rhos)), duty (same shape).
+
+    Example:
+        >>> m = ReductionMap(0.02, rhos=(1.0,), wMaxs=(0.15,), nPieces=32)
+        >>> abs(m["ratio"][0][0] - 1.0) < 1e-9
+        True
+    """
+    R = np.zeros((len(wMaxs), len(rhos)))
+    D = np.zeros_like(R)
+    for i, wm in enumerate(wMaxs):
+        for j, rho in enumerate(rhos):
+            res = PeriodicOCT(zeta, rho, wm, nPieces=nPieces, polish=False)
+            R[i, j] = res.ratio
+            D[i, j] = res.duty
+    return {"zeta": zeta, "rhos": list(rhos), "wMaxs": list(wMaxs), "ratio": R.tolist(), "duty": D.tolist()}
+
+
+def ReductionVsAuthority(model="R2", case="B", factors=(0.25, 0.5, 1.0, 2.0, 4.0, 8.0), nPieces=128):
+    """OCT reduction as the damper authority grows: c_MR,max scaled by each factor.
+
+    Returns:
+        dict: factors, mrfMax (N s/m), wMax, octVsPassive, octVsNone, passiveVsNone, reductionVsPassivePercent.
+    """
+    b = _Model(model)
+    base = b.mrf.maxCoefficient
+    out = {"factors": list(factors), "mrfMax": [], "wMax": [], "octVsPassive": [], "octVsNone": [],
+           "passiveVsNone": [], "reductionVsPassivePercent": []}
+    for fct in factors:
+        mc = ModalCase(b, case, mrfMax=base * fct)
+        z, r, wm = mc["zeta"], mc["rho"], mc["wMax"]
+        res = PeriodicOCT(z, r, wm, nPieces=nPieces, polish=False)
+        En, Ep = PassiveEnergy(z, r, 0.0), PassiveEnergy(z, r, wm)
+        out["mrfMax"].append(float(base * fct))
+        out["wMax"].append(float(wm))
+        out["octVsPassive"].append(float(res.energy / Ep))
+        out["octVsNone"].append(float(res.energy / En))
+        out["passiveVsNone"].append(float(Ep / En))
+        out["reductionVsPassivePercent"].append(float(100 * (1 - res.energy / Ep)))
+    return out
+
+
+def PaperClaims(model="R2", nPieces=256):
+    """What this model gives for the paper's two reduction claims, and why.
+
+    Returns:
+        dict per case with the paper's claim text, the OCT reduction against the best passive damping
+        and against no extra damping (percent), and an explanation.
+    """
+    b = _Model(model)
+    A = CompareControls(b, "A", nPieces=nPieces)
+    B = CompareControls(b, "B", nPieces=nPieces)
+    return {
+        "A": {"claim": "1B backward, 6.1 Hz at 3080 rpm: OCT reduces energy by ca. 8 %",
+              "reductionVsPassivePercent": A["reductionVsPassivePercent"],
+              "reductionVsNonePercent": A["reductionVsNonePercent"], "rho": A["rho"], "wMax": A["wMax"],
+              "why": "at (near) resonance the periodic costate gain a ~ 0, lam2 x2 >= 0, so the Pontryagin "
+                     "law is u = u_max all the time: OCT equals the best passive damper; any gain over "
+                     "passive must come from rho != 1"},
+        "B": {"claim": "1F forward, 13.67 Hz at 6600 rpm (unbalance): reduction 'by ?0 %' (digit lost)",
+              "reductionVsPassivePercent": B["reductionVsPassivePercent"],
+              "reductionVsNonePercent": B["reductionVsNonePercent"], "rho": B["rho"], "wMax": B["wMax"],
+              "why": "far above resonance (rho ~ 8) with the reconstructed authority (wMax ~ 0.15) the "
+                     "switching gains only a few percent over passive; larger gains need wMax >= 0.5, "
+                     "see ReductionVsAuthority. The 1F SDOF also carries only part of the bearing response."},
+    }
