@@ -4,6 +4,7 @@
     exurotor unbalance MODEL.toml --rpm START STOP N --nodes I [J ...] [--json FILE] [--plot FILE.png]
     exurotor validate [--json FILE] [--quick]
     exurotor reproduce [--study NAME ...] [--out DIR] [--quick]
+    exurotor sweep SPEC.toml [--out FILE.csv] [--executor serial|processes|dask] [--workers N] ...
 
 Bad input (wrong file, missing key, out-of-range value) prints one line naming the file, key and
 allowed range, and exits with status 2 (no traceback).
@@ -129,6 +130,12 @@ def _CmdReproduce(a):
     return 1 if failed else 0
 
 
+def _CmdSweep(a):
+    from .sweep import SweepMain
+    return SweepMain(a.spec, a.out, executor=a.executor, workers=a.workers, address=a.scheduler,
+                     cacheDir=a.cache, noCache=a.no_cache, log=_Log)
+
+
 def _Parser():
     p = argparse.ArgumentParser(prog="exurotor", description="Rotordynamics for Exudyn.")
     from . import __version__
@@ -155,6 +162,16 @@ def _Parser():
     v.add_argument("--json", metavar="FILE")
     v.add_argument("--quick", action="store_true", help="coarser grids")
     v.set_defaults(func=_CmdValidate)
+
+    s = sub.add_parser("sweep", help="run a parameter study from a TOML spec (docs/sweeps.md)")
+    s.add_argument("spec", help="sweep spec (TOML), e.g. examples/sweep_bearing_montecarlo.toml")
+    s.add_argument("--out", metavar="FILE.csv", help="default: the spec's sweep.output")
+    s.add_argument("--executor", choices=["serial", "processes", "dask"])
+    s.add_argument("--workers", type=int, metavar="N")
+    s.add_argument("--scheduler", metavar="ADDRESS", help="dask: 'local' or tcp://host:8786")
+    s.add_argument("--cache", metavar="DIR")
+    s.add_argument("--no-cache", action="store_true")
+    s.set_defaults(func=_CmdSweep)
 
     r = sub.add_parser("reproduce", help="run every study into results/ and write the report")
     r.add_argument("--study", action="append", metavar="NAME", help="only this study (repeatable)")

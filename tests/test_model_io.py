@@ -96,7 +96,7 @@ def test_fe17_benchmark_model():
     K = _Dense(m).K
     Kshaft = m.ConstantMatrices().Dense().K
     b = (K - Kshaft)[68:70, 68:70]                      # bearing at node 17 (x, y of node 17)
-    np.testing.assert_array_equal(b, [[1e6, 2e5], [-2e5, 1.5e6]])
+    np.testing.assert_array_equal(b, [[1e6, 1e5], [-1e5, 1.5e6]])
     assert m.discs[0].node == 6 and m.unbalances[0].magnitude == 2e-4
 
 

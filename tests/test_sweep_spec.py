@@ -1,0 +1,123 @@
+"""Sweep spec files (TOML): loading, errors naming file and key, SweepMain end to end."""
+
+import csv
+import math
+from pathlib import Path
+
+import pytest
+
+from exurotor.errors import ModelFileError
+from exurotor.sweep import LoadSweepSpec, SweepMain
+from exurotor.sweeptasks import LogDecTask
+
+ROOT = Path(__file__).resolve().parents[1]
+
+SPEC = """
+[sweep]
+task = "campbell"
+output = "out/sweep.csv"
+cache = "cache"
+progress = false
+
+[executor]
+kind = "serial"
+
+[parameters]
+speed = 0.0
+nModes = 2
+
+[parameters.rigid]
+mass = 10.0
+polarInertia = 0.0
+diametralInertia = 0.04
+bearings = [{ axialPosition = -0.2, kxx = 1e6, kyy = 1e6 }, { axialPosition = 0.2, kxx = 1e6, kyy = 1e6 }]
+
+[grid]
+"bearing.kxx" = [5e5, 2e6]
+"bearing.kyy" = [5e5, 2e6]
+"""
+
+
+def _Write(tmp_path, text, name="spec.toml"):
+    p = tmp_path / name
+    p.write_text(text)
+    return p
+
+
+def test_example_spec_loads():
+    spec = LoadSweepSpec(ROOT / "examples" / "sweep_bearing_montecarlo.toml")
+    assert spec.task is LogDecTask and spec.executorKind == "processes" and spec.workers == 2
+    assert len(spec.cases) == 64  # n = 64 samples, no grid
+    assert Path(spec.cases[0]["model"]) == (ROOT / "models" / "fe17_benchmark.toml").resolve()
+    assert spec.output == (ROOT / "examples" / "../results/sweep_bearing_montecarlo.csv")
+    again = LoadSweepSpec(ROOT / "examples" / "sweep_bearing_montecarlo.toml")
+    assert again.cases == spec.cases  # seeded: the same samples every time
+
+
+def test_sweep_main_runs_writes_csv_and_resumes(tmp_path):
+    spec = _Write(tmp_path, SPEC)
+    lines = []
+    assert SweepMain(spec, log=lines.append) == 0
+    with open(tmp_path / "out" / "sweep.csv", newline="") as f:
+        rows = list(csv.DictReader(f))
+    assert len(rows) == 4 and lines[-2] == "4 cases: 4 completed (0 from cache), 0 failed"
+    # kxx = kyy = 2e6 per bearing (case 3): translation sqrt(2*2e6/10) rad/s, undamped -> f_n
+    assert float(rows[3]["frequency_Hz[0]"]) == pytest.approx(math.sqrt(4e6 / 10.0) / (2 * math.pi), rel=1e-10)
+    assert float(rows[0]["bearing.kxx"]) == 5e5 and float(rows[1]["bearing.kyy"]) == 2e6
+    lines.clear()
+    assert SweepMain(spec, outPath=tmp_path / "again.csv", log=lines.append) == 0
+    assert lines[-2] == "4 cases: 4 completed (4 from cache), 0 failed"
+    assert (tmp_path / "again.csv").read_text() == (tmp_path / "out" / "sweep.csv").read_text()
+
+
+def test_sweep_main_returns_1_when_a_case_fails(tmp_path):
+    text = SPEC.replace('"bearing.kyy" = [5e5, 2e6]', '"bearing.cxx" = [-1.0, 10.0]')
+    lines = []
+    assert SweepMain(_Write(tmp_path, text), noCache=True, log=lines.append) == 1
+    assert any("direct damping must be >= 0" in ln for ln in lines)
+    assert not (tmp_path / "cache").exists()
+
+
+@pytest.mark.parametrize("change, key, message", [
+    (('task = "campbell"', 'task = "campbel"'), "sweep.task", "unknown task"),
+    (('task = "campbell"', 'task = "no_such_module:Task"'), "sweep.task", "cannot be loaded"),
+    (("[executor]", "[executors]"), "executors", "unknown table"),
+    (('progress = false', 'progres = false'), "sweep.progres", "unknown key"),
+    (('kind = "serial"', 'kind = "threads"'), "executor.kind", "must be one of"),
+    (('kind = "serial"', 'kind = "serial"\naddress = "local"'), "executor.address", "only used with kind = 'dask'"),
+    (('kind = "serial"', 'kind = "processes"\nworkers = 0'), "executor.workers", "integer in [1, 4096]"),
+    (("nModes = 2", "nModes = 2\nstifness = 1.0"), "parameters.stifness", "unknown parameter"),
+    (("nModes = 2", "nModes = -1"), "parameters.nModes", "must be an integer in [1, 1000]"),
+    (("nModes = 2", 'nModes = 2\nmodel = "m.toml"'), "parameters.model", "give the model file as sweep.model"),
+    (("mass = 10.0", "mass = -10.0"), "parameters.rigid", "mass = -10.0: must be > 0"),
+    (('"bearing.kyy" = [5e5, 2e6]', '"bearing[2].kyy" = [5e5]'), "grid.bearing[2].kyy", "allowed range [0, 1]"),
+    (('"bearing.kyy" = [5e5, 2e6]', '"bearing.kyy" = []'), "grid.bearing.kyy", "non-empty list"),
+    (("speed = 0.0", 'speed = 0.0\nrpm = [0.0, 1.0, 2]'), "parameters.speeds", "exactly one of"),
+    (("[grid]", '[montecarlo]\nn = 3\nseed = 1\n[montecarlo.distributions]\n'
+                '"bearing.cxx" = { kind = "normal", mean = 1.0 }\n[grid]'),
+     "montecarlo.distributions.bearing.cxx", "missing 'std'"),
+    (("[grid]", "[montecarlo]\nn = 0\nseed = 1\ndistributions = {}\n[grid]"), "montecarlo.distributions",
+     "non-empty table"),
+])
+def test_bad_spec_names_file_and_key(tmp_path, change, key, message):
+    text = SPEC.replace(*change)
+    assert text != SPEC
+    p = _Write(tmp_path, text)
+    with pytest.raises(ModelFileError) as e:
+        LoadSweepSpec(p)
+    assert e.value.path == str(p) and e.value.key == key, str(e.value)
+    assert message in str(e.value)
+    assert not (tmp_path / "cache").exists()  # nothing ran
+
+
+def test_missing_and_broken_spec_files(tmp_path):
+    with pytest.raises(ModelFileError, match="file not found"):
+        LoadSweepSpec(tmp_path / "none.toml")
+    with pytest.raises(ModelFileError, match="TOML syntax error"):
+        LoadSweepSpec(_Write(tmp_path, "[sweep\ntask = 1"))
+    with pytest.raises(ModelFileError, match=r"sweep: missing table \[sweep\]"):
+        LoadSweepSpec(_Write(tmp_path, "[parameters]\nspeed = 1.0\n"))
+    # a model file that is not there is reported at the spec's own key
+    with pytest.raises(ModelFileError) as e:
+        LoadSweepSpec(_Write(tmp_path, '[sweep]\ntask = "logdec"\nmodel = "nothere.toml"\n[parameters]\nspeed = 1.0\n'))
+    assert e.value.key == "sweep.model" and "nothere.toml" in str(e.value) and "file not found" in str(e.value)
