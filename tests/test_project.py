@@ -65,3 +65,18 @@ def test_import_is_light():
             "print(int('exudyn' in sys.modules), int('matplotlib' in sys.modules))")
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
     assert out.stdout.split() == ["0", "0"]
+
+
+def test_readme_usage_example_runs(tmp_path):
+    text = (ROOT / "README.md").read_text()
+    code = re.findall(r"```python\n(.*?)```", text, flags=re.S)[0]
+    script = tmp_path / "usage.py"
+    script.write_text(code)
+    env = dict(__import__("os").environ, EXUROTOR_NO_PROGRESS="1", EXUDYN_SUPPRESS_UI_WINDOW_OPEN="1")
+    r = subprocess.run([sys.executable, str(script)], cwd=ROOT, capture_output=True, text=True, env=env,
+                       timeout=300)
+    assert r.returncode == 0, r.stderr[-3000:]
+    # the rotor starts at rest and is driven by unbalance: after 0.2 s the orbit is of the order of the
+    # steady unbalance response at the disc (|X| = 1.19e-5 m, |Y| = 1.48e-5 m in the validation suite)
+    radius = float(re.search(r"radius after 0.2 s: ([0-9.]+) um", r.stdout).group(1)) * 1e-6
+    assert 0.3e-5 < radius < 5e-5

@@ -1,1 +1,11 @@
-"""exurotor.builders"""
+"""The Exudyn layer (the only modules that import exudyn): builders that create Exudyn items from
+exurotor models and laws, plus time-simulation and eigenvalue helpers."""
+
+from .._lazy import LazyExports
+
+__getattr__, __dir__, __all__ = LazyExports(__name__, {
+    ".flexible": ["CreateFlexibleRotor", "FlexibleRotorItems", "AddControlInput"],
+    ".rigid": ["CreateRigidRotor", "RigidRotorItems"],
+    ".simulate": ["SimulateTime", "TimeResult", "SteadyStateAmplitude", "HarmonicComponent"],
+    ".eigen": ["ExudynEigenvalues", "SetRotorSpeed"],
+})
