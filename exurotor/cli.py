@@ -2,7 +2,7 @@
 
     exurotor campbell MODEL.toml --rpm START STOP N [--modes K] [--json FILE] [--plot FILE.png]
     exurotor unbalance MODEL.toml --rpm START STOP N --nodes I [J ...] [--json FILE] [--plot FILE.png]
-    exurotor validate [--json FILE] [--quick]
+    exurotor validate [--json FILE] [--markdown FILE.md] [--quick]
     exurotor reproduce [--study NAME ...] [--out DIR] [--quick]
     exurotor sweep SPEC.toml [--out FILE.csv] [--executor serial|processes|dask] [--workers N] ...
 
@@ -115,6 +115,15 @@ def _CmdValidate(a):
     print(f"{nPass} of {len(cases)} validation cases pass")
     if a.json:
         WriteJsonAtomic(a.json, {"cases": [c.AsDict() for c in cases]})
+    if a.markdown:
+        from . import __version__
+        from .io import WriteTextAtomic
+        WriteTextAtomic(a.markdown, "# Validation (V&V table)\n\nWritten by `exurotor validate --markdown` "
+                        f"(exurotor {__version__}). Each row compares a computed number with an independent "
+                        "reference (closed form, published value or a second method); the relative error is "
+                        "absolute where the reference is 0. Tolerances and their reasons are in the code of "
+                        "each case (`exurotor/studies/`).\n\n" + ValidationTableMarkdown(cases)
+                        + f"\n{nPass} of {len(cases)} validation cases pass.\n")
     return 0 if nPass == len(cases) else 1
 
 
@@ -160,6 +169,7 @@ def _Parser():
 
     v = sub.add_parser("validate", help="run the analytic validation suite, print the V&V table")
     v.add_argument("--json", metavar="FILE")
+    v.add_argument("--markdown", metavar="FILE.md", help="also write the table as Markdown")
     v.add_argument("--quick", action="store_true", help="coarser grids")
     v.set_defaults(func=_CmdValidate)
 

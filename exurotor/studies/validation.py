@@ -384,7 +384,13 @@ def AllValidationCases(quick=False, log=None):
         if fn is None:
             continue
         say(f"validation: {name} cases ...")
-        for c in fn(quick=quick):
+        try:
+            studyCases = fn(quick=quick)
+        except Exception as e:  # a broken study shows as a failing row; the others still run
+            say(f"validation: {name} raised {type(e).__name__}: {e}")
+            studyCases = [ValidationCase(f"cases could not be computed ({type(e).__name__}: {e})",
+                                         float("nan"), 0.0, 0.0, "error")]
+        for c in studyCases:
             c.name = f"{name}: {c.name}"
             cases.append(c)
     return cases
