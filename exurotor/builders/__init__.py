@@ -8,4 +8,5 @@ __getattr__, __dir__, __all__ = LazyExports(__name__, {
     ".rigid": ["CreateRigidRotor", "RigidRotorItems"],
     ".simulate": ["SimulateTime", "TimeResult", "SteadyStateAmplitude", "HarmonicComponent"],
     ".eigen": ["ExudynEigenvalues", "SetRotorSpeed"],
+    ".system": ["NewSystem", "NodeCoordinates"],
 })

@@ -269,9 +269,9 @@ def PeriodicScheduleResponse(model, speed, coefficients, stations=None, force=No
 # Exudyn models
 
 def _NewSystem():
-    """A fresh Exudyn MainSystem (exudyn is imported only when an Exudyn run is asked for)."""
-    import exudyn
-    return exudyn.SystemContainer().AddSystem()
+    """A fresh Exudyn MainSystem (exudyn is loaded only when an Exudyn run is asked for)."""
+    from ..builders.system import NewSystem
+    return NewSystem()[1]
 
 
 def _BuildRotor(mbs, b, speed, controlName="mrfCurrent", initialState=None, sensorPositions=(), unbalance=True,

@@ -65,7 +65,7 @@ def _JeffcottCases(quick):
     from ..analysis.response import UnbalanceResponse
     from ..builders.rigid import CreateRigidRotor
     from ..builders.simulate import HarmonicComponent, SimulateTime
-    import exudyn as exu
+    from ..builders.system import NewSystem
 
     model, p = _LavalRotor()
     W = 2 * math.pi * 100.0
@@ -82,7 +82,7 @@ def _JeffcottCases(quick):
     # Exudyn from rest: the free transient decays as exp(-zeta w t) (zeta w = 18.8 1/s in x); after
     # 1.0 s it is below 1e-8 of the steady amplitude, so DOPRI5 at tol 1e-10 must meet 1e-6.
     endTime = 1.2
-    mbs = exu.SystemContainer().AddSystem()
+    SC, mbs = NewSystem()
     items = CreateRigidRotor(mbs, model, speed=W, sensorPositions=[0.0])
     mbs.Assemble()
     SimulateTime(mbs, endTime, stepSize=1e-3, solver="DOPRI5", tolerance=1e-10, progress=False)
@@ -114,14 +114,14 @@ def _RigidRotorCases():
     from ..builders.eigen import ExudynEigenvalues, SetRotorSpeed
     from ..builders.flexible import CreateFlexibleRotor
     from ..builders.rigid import CreateRigidRotor
-    import exudyn as exu
+    from ..builders.system import NewSystem
 
     model, bearings = _AnisotropicRigid()
     cases = []
-    mbsR = exu.SystemContainer().AddSystem()
+    SCR, mbsR = NewSystem()
     itR = CreateRigidRotor(mbsR, model, speed=0.0)
     mbsR.Assemble()
-    mbsF = exu.SystemContainer().AddSystem()
+    SCF, mbsF = NewSystem()
     itF = CreateFlexibleRotor(mbsF, model, speed=0.0)
     mbsF.Assemble()
     for W in (0.0, 600.0, 1200.0):
@@ -254,7 +254,7 @@ def _StateEig(S, W):
 # --------------------------------------------------------------------------- FE rotor
 def _FeCases(quick):
     import scipy.sparse.linalg as spl
-    import exudyn as exu
+    from ..builders.system import NewSystem
     from ..analysis.modal import Campbell
     from ..builders.eigen import ExudynEigenvalues, SetRotorSpeed
     from ..builders.flexible import CreateFlexibleRotor
@@ -263,7 +263,7 @@ def _FeCases(quick):
 
     rotor = LoadRotorModel(_FE17)
     cases = []
-    mbs = exu.SystemContainer().AddSystem()
+    SC, mbs = NewSystem()
     items = CreateFlexibleRotor(mbs, rotor, speed=0.0)
     mbs.Assemble()
     for W in (0.0, 400.0, 2 * math.pi * 100.0):
@@ -293,7 +293,7 @@ def _FeCases(quick):
     X = spl.spsolve((S.K - W ** 2 * S.M + 1j * W * (S.C + W * S.G)).tocsc(), rotor.UnbalanceForce(W))
     h, tol = (5e-5, 6e-4) if quick else (2.5e-5, 2e-4)
     endTime = 0.05
-    mbs = exu.SystemContainer().AddSystem()
+    SC2, mbs = NewSystem()
     it = CreateFlexibleRotor(mbs, rotor, speed=W, sensorNodes=[_FE17_DISC], initialDisplacement=X.real,
                              initialVelocity=(1j * W * X).real)
     mbs.Assemble()
