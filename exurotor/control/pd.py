@@ -1,0 +1,234 @@
+"""PD control with a filtered derivative for linear rotor models (python-control), and damping maps.
+
+Conventions (docs/gas_bearing_rig.md):
+
+* plant ``x' = A x + B u``, ``y = C x`` with ``x = [q, q']`` of ``M q'' + (C + Omega G) q' + K q = B* u``,
+  ``B*`` the actuator force per volt at the actuator coordinates (N/V; ``B* > 0``: +u pushes the
+  rotor toward +x / +y), ``y`` the measured displacements (m);
+* error ``e = r - y`` with reference ``r = 0``;
+* per axis ``u = (Kp + Kd N / (1 + N/s)) e = (Kp + Kd N s / (s + N)) e`` (Kp in V/m, Kd in V s/m,
+  N > 0 the derivative filter corner in rad/s). Its state-space form is
+  ``z' = -N z + e``, ``u = -Kd N^2 z + (Kp + Kd N) e``.
+
+A closed loop whose eigenvalues have ``Re > 0`` is reported as unstable (``stable`` False, damping
+factors < 0), never hidden.
+"""
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from ..checks import CheckFinite, CheckInteger
+from ..errors import InputError, NumericalError
+
+__all__ = ["PDController", "RotorStateSpace", "ClosedLoop", "ClosedLoopModes", "DampingMap", "ModeDamping",
+           "StableRange"]
+
+
+@dataclass(frozen=True)
+class PDController:
+    """PD law with first-order filtered derivative, ``C(s) = Kp + Kd N s / (s + N)``.
+
+    Args:
+        Kp: proportional gain (V/m). Kd: derivative gain (V s/m). N: filter corner (rad/s), 0 < N < inf
+            (N -> inf would be the ideal, improper derivative).
+
+    Example:
+        >>> c = PDController(-1e5, 0.0, 1e4)
+        >>> float(c.TransferFunction()(0.0).real)
+        -100000.0
+    """
+    Kp: float
+    Kd: float = 0.0
+    N: float = 1e4
+
+    def __post_init__(self):
+        w = "PDController"
+        object.__setattr__(self, "Kp", CheckFinite("Kp", self.Kp, where=w))
+        object.__setattr__(self, "Kd", CheckFinite("Kd", self.Kd, where=w))
+        try:
+            N = float(self.N)
+        except (TypeError, ValueError):
+            raise InputError(f"{w}: N = {self.N!r}: must be a real number (rad/s)") from None
+        if math.isinf(N):
+            raise InputError(f"{w}: N = {self.N!r}: an infinite filter corner makes the derivative improper; "
+                             "allowed range (0, inf) rad/s")
+        if not N > 0.0:
+            raise InputError(f"{w}: N = {self.N!r}: the derivative filter needs N > 0; allowed range (0, inf) rad/s")
+        object.__setattr__(self, "N", N)
+
+    def Matrices(self):
+        """(a, b, c, d) of one axis: z' = a z + b e, u = c z + d e."""
+        return -self.N, 1.0, -self.Kd * self.N ** 2, self.Kp + self.Kd * self.N
+
+    def TransferFunction(self):
+        """python-control TransferFunction ((Kp + Kd N) s + Kp N) / (s + N)."""
+        import control
+        return control.tf([self.Kp + self.Kd * self.N, self.Kp * self.N], [1.0, self.N])
+
+    def StateSpace(self, nAxes=2):
+        """python-control StateSpace of ``nAxes`` equal, independent axes (e -> u)."""
+        import control
+        a, b, c, d = self.Matrices()
+        I = np.eye(CheckInteger("nAxes", nAxes, low=1, where="PDController.StateSpace"))
+        return control.ss(a * I, b * I, c * I, d * I)
+
+
+def RotorStateSpace(system, speed, inputMatrix, outputMatrix):
+    """Plant ``x = [q, q']``: ``A = [[0, I], [-M^-1 K, -M^-1 (C + speed G)]]``, ``B = [0; M^-1 B*]``, ``C = [C*, 0]``.
+
+    Args:
+        system: a LinearRotorSystem (e.g. RotorModel with extra coordinates).
+        speed: spin speed (rad/s).
+        inputMatrix: B* (ndof x nu), force per input unit (N/V).
+        outputMatrix: C* (ny x ndof), measured displacements.
+
+    Returns:
+        (A, B, C) dense arrays.
+    """
+    w = "RotorStateSpace"
+    speed = CheckFinite("speed", speed, where=w)
+    mats = system.Matrices(speed).Dense()
+    n = mats.M.shape[0]
+    Bs = np.asarray(inputMatrix, float)
+    Cs = np.asarray(outputMatrix, float)
+    if Bs.ndim != 2 or Bs.shape[0] != n:
+        raise InputError(f"{w}: inputMatrix has shape {Bs.shape}: must be ({n}, nInputs)")
+    if Cs.ndim != 2 or Cs.shape[1] != n:
+        raise InputError(f"{w}: outputMatrix has shape {Cs.shape}: must be (nOutputs, {n})")
+    import scipy.linalg as sla
+    cf = sla.cho_factor(mats.M)
+    A = np.zeros((2 * n, 2 * n))
+    A[:n, n:] = np.eye(n)
+    A[n:, :n] = -sla.cho_solve(cf, mats.K)
+    A[n:, n:] = -sla.cho_solve(cf, mats.C + speed * mats.G)
+    B = np.vstack([np.zeros_like(Bs), sla.cho_solve(cf, Bs)])
+    C = np.hstack([Cs, np.zeros_like(Cs)])
+    return A, B, C
+
+
+def ClosedLoop(plant, controller):
+    """Closed loop of a plant (A, B, C) or python-control StateSpace with ``u = C(s) (0 - y)`` per axis.
+
+    Built with ``control.feedback(plant, controller)`` (negative feedback). The controller is a
+    :class:`PDController` (the same on every axis) or a python-control system (ny -> nu).
+
+    Returns:
+        python-control StateSpace of the closed loop (reference r -> y).
+    """
+    import control
+    P = plant if isinstance(plant, control.StateSpace) else control.ss(*plant, np.zeros((plant[2].shape[0],
+                                                                                        plant[1].shape[1])))
+    if P.ninputs != P.noutputs:
+        raise InputError(f"ClosedLoop: plant has {P.ninputs} inputs and {P.noutputs} outputs: need one per axis")
+    K = controller.StateSpace(P.ninputs) if isinstance(controller, PDController) else controller
+    return control.feedback(P, K, sign=-1)
+
+
+def _ModeWeights(vectors, nPlant, modeStates):
+    """Share of each eigenvector in the plant states of each mode: (..., nModes, nEig)."""
+    v = np.abs(vectors[..., :nPlant, :]) ** 2
+    tot = v.sum(axis=-2, keepdims=True)
+    tot = np.where(tot > 0, tot, 1.0)
+    return np.stack([v[..., s, :].sum(axis=-2) for s in modeStates], axis=-2) / tot
+
+
+def ClosedLoopModes(A, B, C, Kp, Kd=0.0, N=1e4, axes=None):
+    """Closed-loop eigenvalues of (A, B, C) with PD gains, batched over gain arrays.
+
+    The loop matrix per gain set is ``[[A - B Dc C, B Cc], [-Bc C, Ac]]`` with the PD state space of
+    :class:`PDController` on every axis (or only ``axes``; the others open).
+
+    Args:
+        A, B, C: plant (real arrays). Kp, Kd: gains (broadcast together; V/m, V s/m). N: filter (rad/s).
+        axes: controlled axes (indices of the inputs = outputs), default all.
+
+    Returns:
+        (eigenvalues (..., n + nAxes), eigenvectors (..., n + nAxes, n + nAxes)).
+    """
+    PDController(0.0, 0.0, N)   # checks N
+    Kp, Kd = np.broadcast_arrays(np.asarray(Kp, float), np.asarray(Kd, float))
+    if not (np.all(np.isfinite(Kp)) and np.all(np.isfinite(Kd))):
+        raise InputError("ClosedLoopModes: Kp and Kd must be finite")
+    n = A.shape[0]
+    nu = B.shape[1]
+    axes = list(range(nu)) if axes is None else list(axes)
+    Bs, Cs = B[:, axes], C[axes, :]
+    na = len(axes)
+    sh = Kp.shape
+    d = (Kp + Kd * N).reshape(-1)
+    c = (-Kd * N * N).reshape(-1)
+    BC = Bs @ Cs
+    big = np.zeros((d.size, n + na, n + na))
+    big[:, :n, :n] = A[None] - d[:, None, None] * BC[None]
+    big[:, :n, n:] = c[:, None, None] * Bs[None]
+    big[:, n:, :n] = -Cs[None]
+    big[:, n:, n:] = -N * np.eye(na)[None]
+    lam, vec = np.linalg.eig(big)
+    if not np.all(np.isfinite(lam)):
+        raise NumericalError("ClosedLoopModes: non-finite closed-loop eigenvalues")
+    return lam.reshape(sh + (n + na,)), vec.reshape(sh + (n + na, n + na))
+
+
+def ModeDamping(lam, vec, nPlant, modeStates):
+    """Damping factor of the closed-loop eigenvalue that follows each reduced mode.
+
+    Args:
+        lam, vec: from :func:`ClosedLoopModes` (reduced plant).
+        nPlant: number of plant states.
+        modeStates: list of state-index lists, one per mode to follow (e.g. [[0, 1], [2, 3]]).
+
+    Returns:
+        (damping factors (..., nModes), eigenvalues (..., nModes)): the eigenvalue with Im > 0 whose
+        eigenvector has the largest share in the mode's states; damping < 0 means unstable.
+    """
+    wts = _ModeWeights(vec, nPlant, modeStates)                 # (..., nModes, nEig)
+    wts = np.where((lam.imag > 0)[..., None, :], wts, -1.0)
+    j = np.argmax(wts, axis=-1)
+    sel = np.take_along_axis(lam, j, axis=-1)
+    return -sel.real / np.abs(sel), sel
+
+
+def DampingMap(reduced, KpGrid, KdGrid, N=1e4, modeStates=None, axes=None):
+    """Damping factors over a grid of gains on a reduced model (batched eig of the small loops).
+
+    Args:
+        reduced: :class:`~exurotor.control.reduction.ReducedModel` (or (A, B, C)).
+        KpGrid, KdGrid: 1-D gain arrays (V/m, V s/m).
+        N: derivative filter (rad/s).
+        modeStates: modes to follow (default every reduced mode: [[0, 1], [2, 3], ...]).
+        axes: controlled axes (default all).
+
+    Returns:
+        dict 'damping' (nKd, nKp, nModes), 'eigenvalues' (same), 'stable' (nKd, nKp) bool (all
+        closed-loop eigenvalues with Re < 0), 'Kp', 'Kd'.
+    """
+    A, B, C = (reduced.A, reduced.B, reduced.C) if hasattr(reduced, "A") else reduced
+    kp = np.asarray(KpGrid, float).ravel()
+    kd = np.asarray(KdGrid, float).ravel()
+    if kp.size == 0 or kd.size == 0:
+        raise InputError("DampingMap: KpGrid and KdGrid must not be empty")
+    KP, KD = np.meshgrid(kp, kd)
+    lam, vec = ClosedLoopModes(A, B, C, KP, KD, N, axes)
+    n = A.shape[0]
+    if modeStates is None:
+        modeStates = [[2 * m, 2 * m + 1] for m in range(n // 2)]
+    z, e = ModeDamping(lam, vec, n, modeStates)
+    return {"damping": z, "eigenvalues": e, "stable": np.all(lam.real < 0, axis=-1), "Kp": kp, "Kd": kd}
+
+
+def StableRange(gains, mask):
+    """(low, high) of the contiguous run of ``mask`` True that contains the gain nearest 0, or None."""
+    g = np.asarray(gains, float)
+    m = np.asarray(mask, bool)
+    i0 = int(np.argmin(np.abs(g)))
+    if not m[i0]:
+        return None
+    lo = i0
+    while lo > 0 and m[lo - 1]:
+        lo -= 1
+    hi = i0
+    while hi < g.size - 1 and m[hi + 1]:
+        hi += 1
+    return float(g[lo]), float(g[hi])

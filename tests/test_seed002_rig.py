@@ -1,0 +1,145 @@
+"""Seed 002 part 2: FE rig with the frequency-dependent gas bearing, reduction and PD control."""
+
+import math
+
+import numpy as np
+import pytest
+
+from exurotor.control.pd import ClosedLoop, ClosedLoopModes, PDController, RotorStateSpace
+from exurotor.control.reduction import PseudoModalReduction
+from exurotor.errors import InputError, ModelFileError
+from exurotor.studies import gas_bearing_rig as rigstudy
+
+
+@pytest.fixture(scope="module")
+def rig(tmp_path_factory):
+    return rigstudy.LoadGasBearingRig(cacheDir=tmp_path_factory.mktemp("gbcache"))
+
+
+@pytest.fixture(scope="module")
+def plant(rig):
+    return RotorStateSpace(rig.rotor, 0.0, rig.InputMatrix(), rig.OutputMatrix())
+
+
+def test_reduced_vs_full_two_lowest_modes(plant):
+    A, B, C = plant
+    red = PseudoModalReduction(A, B, C, nModes=4)
+    assert red.A.dtype == float and red.A.shape == (8, 8)
+    for kp in (0.0, -1e5, -1.5e5, 2e5):
+        lf, vf = ClosedLoopModes(A, B, C, kp, 0.0, 1e4)
+        _, ef = rigstudy.FirstModes(lf, vf, C)
+        lr, _ = ClosedLoopModes(red.A, red.B, red.C, kp, 0.0, 1e4)
+        lr = lr[lr.imag > 0]
+        for d in ("vertical", "horizontal"):
+            near = lr[np.argmin(np.abs(lr - ef[d]))]
+            # seed: the 4-DOF reduced model estimates the two lowest modes well; 1 % is the brief's bound
+            assert abs(near - ef[d]) / abs(ef[d]) < 1e-2
+            # damping factor too (truncated modes spill over through the non-collocated loop)
+            zf, zr = -ef[d].real / abs(ef[d]), -near.real / abs(near)
+            assert abs(zr - zf) / zf < 1e-2
+
+
+def test_python_control_vs_exudyn_log_decrement(rig, plant):
+    A, B, C = plant
+    cl = ClosedLoop(plant, PDController(-1e5, 0.0, 1e4))
+    poles = np.asarray(cl.poles())
+    lf, vf = ClosedLoopModes(A, B, C, -1e5, 0.0, 1e4)
+    _, ef = rigstudy.FirstModes(lf, vf, C)
+    r = rigstudy.SimulateImpulse(rig, -1e5, 0.0, 1e4, endTime=0.05)
+    for d, sig in (("vertical", r["y"]), ("horizontal", r["x"])):
+        p = poles[np.argmin(np.abs(poles - ef[d]))]
+        zPc = -p.real / abs(p)
+        zId, wId = rigstudy.IdentifyDamping(r["t"], sig, [(zPc, p.imag), (0.09, 2.3 * p.imag)])
+        # zero-order hold (one 1e-5 s step of delay) adds ~1-2 % damping; 5 % is the brief's bound
+        assert abs(zId - zPc) / zPc < 0.05
+        assert abs(wId - p.imag) / p.imag < 1e-2
+
+
+def test_rational_fit_vs_reynolds_coefficients(rig):
+    from exurotor.reynolds.perturbation import DynamicCoefficients
+    from exurotor.reynolds.static import EquilibriumPosition
+    from exurotor.reynolds.grid import Grid
+    gb = rig.gasBearing
+    t = rig.table
+    # tabulated points
+    for k in (0, 7, 15, 30):
+        K, D = gb.Coefficients(t.frequencies[k], 0.0)
+        assert np.max(np.abs(K - t.stiffness[0, k])) / np.max(np.abs(t.stiffness[0, k])) < 1e-4
+        assert np.max(np.abs(D - t.damping[0, k])) / np.max(np.abs(t.damping[0, k])) < 1e-3
+    # off-table frequencies: independent Reynolds solves (the fit interpolates, 3 poles)
+    eq = EquilibriumPosition(rig.bearing, rig.staticLoad, speed=0.0, grid=Grid(72, 24))
+    wOff = 2 * np.pi * np.array([77.0, 333.0, 1234.0])
+    r = DynamicCoefficients(eq.solution, wOff, includeInputs=False)
+    for k, w in enumerate(wOff):
+        K, D = gb.Coefficients(w, 0.0)
+        assert np.max(np.abs(K - r.stiffness[k])) / np.max(np.abs(r.stiffness[k])) < 1e-3
+        assert np.max(np.abs(D - r.damping[k])) / np.max(np.abs(r.damping[k])) < 2e-3
+
+
+def test_exudyn_eigenvalues_of_augmented_model(rig):
+    import exudyn as exu
+    from exurotor.analysis.modal import ModalAnalysis
+    from exurotor.builders.eigen import ExudynEigenvalues
+    from exurotor.builders.flexible import CreateFlexibleRotor
+    assert rig.rotor.ndof == 72 + 6
+    mbs = exu.SystemContainer().AddSystem()
+    CreateFlexibleRotor(mbs, rig.rotor, speed=0.0)
+    mbs.Assemble()
+    le = ExudynEigenvalues(mbs)
+    le = le[np.abs(le) > 1.0][:6]     # drop the integration-constant zeros of the extra coordinates
+    lm = ModalAnalysis(rig.rotor, 0.0, nModes=6).eigenvalues
+    # the same augmented M, K, C in C++ and in the matrix path: eigen-solver round-off only
+    assert np.max(np.abs(le - lm) / np.abs(lm)) < 1e-7
+
+
+def test_case_ordering_and_instability_two_methods(rig, plant):
+    A, B, C = plant
+    z = {c: rigstudy.ClosedLoopTable(rig, 0.0, g) for c, g in rigstudy.CASES.items()}
+    # model: C and D stabler than B (as the seed); A less damped than B but still stable in this model
+    for d in ("vertical", "horizontal"):
+        assert z["D"][d] > z["C"][d] > z["B"][d] > z["A"][d]
+    assert z["A"]["stable"]   # differs from the seed (see docs/gas_bearing_rig.md)
+    # second method: the same ordering from the Exudyn impulse responses
+    ident = {}
+    for c in ("B", "D"):
+        r = rigstudy.SimulateImpulse(rig, rigstudy.CASES[c], endTime=0.05)
+        lam = complex(*z[c]["eigenvalues"]["vertical"])
+        ident[c] = rigstudy.IdentifyDamping(r["t"], r["y"], [(z[c]["vertical"], lam.imag), (0.09, 2.3 * lam.imag)])[0]
+    assert ident["D"] > ident["B"]
+    # a gain beyond the model's limit: matrix path unstable, Exudyn grows at the predicted rate
+    kp = 1.2e6
+    zU = rigstudy.ClosedLoopTable(rig, 0.0, kp)
+    assert not zU["stable"]
+    sigma = zU["eigenvalues"]["vertical"][0]
+    assert sigma > 0
+    r = rigstudy.SimulateImpulse(rig, kp, endTime=0.08, stepSize=2.5e-6, impulse=(0.0, 1e-3), uMax=1e6)
+    lam = complex(*zU["eigenvalues"]["vertical"])
+    zId, _ = rigstudy.IdentifyDamping(r["t"], r["y"], [(-sigma / abs(lam), lam.imag), (0.09, 2.3 * lam.imag)])
+    sId = -zId * abs(lam)
+    # growth rate of the Exudyn response vs Re(lambda); 5 %: the one-step zero-order hold of the
+    # high-gain loop adds an O(h) error (15 % at h = 1e-5 s, below 5 % at 2.5e-6 s)
+    assert sId > 0 and abs(sId - sigma) / sigma < 0.05
+
+
+def test_bad_input(rig, tmp_path, plant):
+    with pytest.raises(InputError, match="N"):
+        PDController(1e5, 1.0, 0.0)
+    with pytest.raises(InputError, match="improper"):
+        PDController(1e5, 1.0, math.inf)
+    with pytest.raises(InputError, match="Kp"):
+        PDController(math.nan)
+    with pytest.raises(InputError, match="inputMatrix"):
+        RotorStateSpace(rig.rotor, 0.0, np.zeros((3, 2)), rig.OutputMatrix())
+    src = rigstudy._MODEL.read_text().replace("sensorNode = 0 ", "sensorNode = 40 ")
+    p = tmp_path / "gas_bearing_rig.toml"
+    p.write_text(src)
+    (tmp_path / "gas_bearing.toml").write_text((rigstudy._MODEL.parent / "gas_bearing.toml").read_text())
+    with pytest.raises(ModelFileError, match="sensorNode"):
+        rigstudy.LoadGasBearingRig(p, cacheDir=tmp_path)
+    from exurotor.model.gasbearingelement import FrequencyDependentBearing
+    fit = rig.gasBearing.fits[0]
+    b = FrequencyDependentBearing(6, [fit, fit], speeds=[0.0, 100.0])
+    with pytest.raises(InputError, match="speed"):
+        b.Parameters(200.0)
+    with pytest.raises(InputError, match="nModes"):
+        PseudoModalReduction(*plant, nModes=1000)
