@@ -266,9 +266,9 @@ def SimulateImpulse(rig, Kp=None, Kd=0.0, N=1e4, speedRpm=0.0, impulse=(1e-3, 1e
     Returns:
         dict 't', 'x', 'y' (disc, m), 'ux', 'uy' (V), 'saturated' (bool), 'wallTime' (s).
     """
-    import exudyn as exu
     from ..builders.flexible import AddControlInput, CreateFlexibleRotor
     from ..builders.simulate import SimulateTime
+    from ..builders.system import NewSystem, NodeCoordinates
     from ..checks import CheckPositive
     from ..control.pd import PDController
     pd = PDController(0.0 if Kp is None else Kp, Kd, N)
@@ -280,8 +280,7 @@ def SimulateImpulse(rig, Kp=None, Kd=0.0, N=1e4, speedRpm=0.0, impulse=(1e-3, 1e
     P[d[0]], P[d[1]] = impulse
     v0 = np.linalg.solve(M, P)
     Bm = np.diag(rig.measuredB) if source == "measured" else rig.reynoldsB
-    SC = exu.SystemContainer()
-    mbs = SC.AddSystem()
+    SC, mbs = NewSystem()
     laws = [] if Kp is None else [(rig.gasNode, _ActuatorLaw(float(Bm[0, 0]), 0), "ux"),
                                   (rig.gasNode, _ActuatorLaw(float(Bm[1, 1]), 1), "uy")]
     items = CreateFlexibleRotor(mbs, rotor, speed=speedRpm * _TWO_PI / 60.0, stationLaws=laws,
@@ -293,7 +292,7 @@ def SimulateImpulse(rig, Kp=None, Kd=0.0, N=1e4, speedRpm=0.0, impulse=(1e-3, 1e
         alpha = 1.0 - math.exp(-pd.N * stepSize)
 
         def Control(mbs, t):
-            q = mbs.GetNodeOutput(nd, exu.OutputVariableType.Coordinates)
+            q = NodeCoordinates(mbs, nd)
             out = []
             for k, i in enumerate((ix, iy)):
                 e = -float(q[i])
@@ -643,10 +642,10 @@ def ValidationCases(quick=False, rig=None, table=None, ident=None, acc=None):
     out.append(V("rational fit max rel. error vs Reynolds table (0 rpm)", fit.fitError, 0.0, 1e-4, "second method", "-",
                  "3 poles, 0-1.5 kHz"))
     # Exudyn eigenvalues of the augmented model vs matrix path
-    import exudyn as exu
     from ..builders.eigen import ExudynEigenvalues
     from ..builders.flexible import CreateFlexibleRotor
-    mbs = exu.SystemContainer().AddSystem()
+    from ..builders.system import NewSystem
+    SC, mbs = NewSystem()
     CreateFlexibleRotor(mbs, rig.rotor, speed=0.0)
     mbs.Assemble()
     le = ExudynEigenvalues(mbs)

@@ -1,0 +1,483 @@
+"""Study: the seed-001 centrifuge -- gyroscopic rigid rotor, cubic rubber support, non-ideal DC motor.
+
+Frequency responses (C3 = +-0.1, mu3 = 0.01, 0.02), the boundaries of the instability region vs mu3,
+slow passages through resonance (nu = 0.00025) up and down, ideal and non-ideal source, by three
+methods on one figure (Exudyn multibody model, full dimensionless equations, averaged equations),
+the anisotropic passage with two resonances, critical speeds vs c12 (closed form and Exudyn), and
+phase trajectories of the averaged equations. Equations and choices: docs/centrifuge.md.
+
+``summary.json`` layout (all dimensionless unless the key says otherwise)::
+
+    omega1_rad_s, omega2_rad_s, e_over_r, JP1, mu3VanishIdeal, mu3VanishNonideal, ...
+    passageUp / passageDown
+        ideal / nonideal
+            aMax, OmegaAtMax, u1AtJump, OmegaAtJump      (full dimensionless equations, radial form)
+            byMethod: {full, averaged, exudyn} -> the same keys (+ u1AtMax)
+            averagedValid: fraction of averaged points inside the validity criterion
+            exudynWallTime_s, fullWallTime_s, maxTilt_rad
+
+For the ideal source u1AtJump is the speed W at the jump (u1 is not defined there).
+"""
+
+import math
+import time
+from dataclasses import replace
+from pathlib import Path
+
+import numpy as np
+
+from ..io import WriteBytesAtomic
+from ..progress import Progress
+from .base import StudyResult, ValidationCase
+
+NAME = "centrifuge"
+TITLE = ("Centrifuge (seed 001): gyroscopic rigid rotor on a cubic rubber support with a DC motor -- "
+         "resonance passage, Sommerfeld effect, averaged solutions, Exudyn model")
+
+__all__ = ["NAME", "TITLE", "Run", "ValidationCases", "Provenance", "PassageSet", "PASSAGE_RANGE"]
+
+#: u1 (or W) range of the slow passages, up and down
+PASSAGE_RANGE = (0.9, 1.3)
+#: paper values (TEXT)
+_PAPER = {"omega1": 64.94, "omega2": 71.34, "e_over_r": 0.0346, "JP1": 0.021, "mu3Ideal": 0.03788,
+          "mu3Nonideal": 0.0565}
+
+
+def _Plt():
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    return plt
+
+
+def _Save(fig, outDir, name):
+    import io
+    plt = _Plt()
+    buf = io.BytesIO()
+    fig.savefig(buf, format="png", dpi=110, bbox_inches="tight")
+    plt.close(fig)
+    WriteBytesAtomic(Path(outDir) / name, buf.getvalue())
+    return name
+
+
+def _Model():
+    from ..model.centrifuge import LoadCentrifugeModel
+    return LoadCentrifugeModel("centrifuge")
+
+
+def Provenance(model=None):
+    """Provenance rows: the model file's table plus the multibody-model choices."""
+    m = model or _Model()
+    rows = []
+    for r in m.provenance:
+        src = "paper" if r.get("reconstructed", "") == "same" else "reconstructed"
+        rows.append({"quantity": r.get("key", ""), "value": r.get("reconstructed", ""), "source": src,
+                     "note": f"paper: {r.get('paper', '')}; {r.get('why', '')}"})
+    rows += [
+        {"quantity": "Exudyn amplitude scale eps", "value": 0.1, "source": "reconstructed",
+         "note": "e*eps, c3/eps^2, b3/eps^2, R/eps^2: tilt = eps * dimensionless amplitude (<= 0.13 rad); "
+                 "motor inertia of the X-equations j/eps^2 (docs/centrifuge.md §6)"},
+        {"quantity": "weight point of application", "value": "disc centre on the axis", "source": "reconstructed",
+         "note": "reproduces -m g L exactly; the moment m g e of the eccentric weight (0.5 % of the forcing) "
+                 "is not in the paper's equations"},
+        {"quantity": "support form in the passages", "value": "radial", "source": "reconstructed",
+         "note": "per-axis whirl loses stability near the peak (seed001.md §6.3); radial keeps it exact"},
+    ]
+    return rows
+
+
+def _Summ(passage):
+    from ..analysis.centrifuge import PassageSummary
+    s = PassageSummary(passage)
+    if passage.source == "ideal":
+        s["u1AtJump"] = s["OmegaAtJump"]
+    return s
+
+
+def PassageSet(model, rate, direction, source, form="radial", scale=0.1, withExudyn=True):
+    """One passage by the three methods (Exudyn, full, averaged) on the same ramp.
+
+    Args:
+        model: CentrifugeModel.
+        rate: |nu| (-), > 0.
+        direction: 'up' or 'down' (u1 or W from PASSAGE_RANGE[0] to [1], or back).
+        source: 'ideal' or 'nonIdeal'.
+        form: support form ('radial' for the comparison).
+        scale: eps of the Exudyn rig.
+        withExudyn: also run the multibody model.
+
+    Returns:
+        dict with 'full', 'averaged', 'exudyn' (Passage or None), summaries, wall times, maxTilt.
+    """
+    from ..analysis.averaging import CheckValidity
+    from ..analysis.centrifuge import SimulateAveraged, SimulateFull
+    from .centrifuge_mbs import EquivalentParameters, SimulateCentrifugeMbs
+    lo, hi = PASSAGE_RANGE
+    start, nu = (lo, abs(rate)) if direction == "up" else (hi, -abs(rate))
+    tauEnd = (hi - lo) / abs(rate)
+    par, _ = EquivalentParameters(model, scale, form=form)
+    kw = dict(u1Start=start) if source == "nonIdeal" else dict(speedStart=start)
+    t0 = time.perf_counter()
+    full = SimulateFull(par, tauEnd, form=form, source=source, rate=nu, **kw)
+    tFull = time.perf_counter() - t0
+    av = SimulateAveraged(par, tauEnd, source=source, rate=nu, **kw)
+    out = {"full": full, "averaged": av, "exudyn": None, "fullWallTime_s": tFull, "tauEnd": tauEnd, "par": par}
+    if withExudyn:
+        r = SimulateCentrifugeMbs(model, tauEnd, source=source, rate=nu, form=form, scale=scale, **kw)
+        out.update(exudyn=r.passage, exudynWallTime_s=r.wallTime, maxTilt_rad=r.maxTilt, exudynSteps=r.steps)
+    ok = CheckValidity(av.amplitude, av.speed, par)[0]
+    out["averagedValid"] = float(np.mean(ok))
+    out["summaries"] = {k: _Summ(out[k]) for k in ("full", "averaged", "exudyn") if out[k] is not None}
+    return out
+
+
+def _FrcFigure(base, outDir, quick):
+    from ..analysis.averaging import FrequencyResponseCurve
+    plt = _Plt()
+    fig, axs = plt.subplots(1, 2, figsize=(12, 4.2))
+    res = {}
+    n = 300 if quick else 800
+    for C3, ls in ((0.1, "-"), (-0.1, "--")):
+        for mu3, col in ((0.01, "C0"), (0.02, "C3")):
+            p = base.With(C3=C3, mu3=mu3)
+            frc = FrequencyResponseCurve(p, nPoints=n, speedRange=(0.6, 1.5))
+            st = frc.stableIdeal
+            lbl = f"C3 = {C3:+g}, mu3 = {mu3:g}"
+            axs[0].plot(frc.speed, np.where(st, frc.amplitude, np.nan), ls, color=col, label=lbl)
+            axs[0].plot(frc.speed, np.where(~st, frc.amplitude, np.nan), ":", color=col, lw=1)
+            axs[1].plot(frc.controlParameter, np.where(frc.stableNonIdeal, frc.amplitude, np.nan), ls, color=col,
+                        label=lbl)
+            axs[1].plot(frc.controlParameter, np.where(~frc.stableNonIdeal, frc.amplitude, np.nan), ":", color=col,
+                        lw=1)
+            bad = ~frc.valid
+            axs[0].plot(frc.speed[bad], frc.amplitude[bad], "x", color=col, ms=1.5, alpha=0.25)
+            res[f"C3={C3:+g},mu3={mu3:g}"] = {"aMax": float(frc.peak[0]), "OmegaAtMax": float(frc.peak[1]),
+                                             "invalidPoints": int(np.count_nonzero(bad)),
+                                             "nPoints": int(len(frc.speed))}
+    axs[0].set_xlabel("W = Omega / p")
+    axs[0].set_ylabel("amplitude a")
+    axs[0].set_title("ideal source (dotted: unstable; x: outside the averaging validity)", fontsize=9)
+    axs[1].set_xlabel("u1 (motor voltage parameter)")
+    axs[1].set_ylabel("amplitude a")
+    axs[1].set_title(f"non-ideal source, chi = {base.chi:g} (dotted: unstable, Routh-Hurwitz)", fontsize=9)
+    for ax in axs:
+        ax.legend(fontsize=7)
+        ax.grid(alpha=0.3)
+    name = _Save(fig, outDir, "frequency_response.png")
+    return name, res
+
+
+def _BoundaryFigure(base, outDir):
+    from ..analysis.averaging import IdealStabilityBoundary, NonIdealStabilityFunction
+    plt = _Plt()
+    fig, axs = plt.subplots(1, 2, figsize=(12, 4.2))
+    Ws = np.linspace(0.6, 1.5, 500)
+    for mu3, col in zip((0.0, 0.01, 0.02, 0.03, 0.036), ("k", "C0", "C3", "C2", "C1")):
+        p = base.With(mu3=mu3)
+        lo, hi = [], []
+        for W in Ws:
+            b = IdealStabilityBoundary(W, p)
+            lo.append(b[0] if len(b) == 2 else np.nan)
+            hi.append(b[1] if len(b) == 2 else np.nan)
+        axs[0].plot(Ws, lo, color=col, label=f"mu3 = {mu3:g}")
+        axs[0].plot(Ws, hi, color=col)
+        aa = np.linspace(1e-3, 2.0, 300)
+        S, WW = np.meshgrid(aa ** 2, Ws)
+        Phi = NonIdealStabilityFunction(S, WW, p)
+        axs[1].contour(WW, np.sqrt(S), Phi, levels=[0.0], colors=[col])
+        axs[1].plot([], [], color=col, label=f"mu3 = {mu3:g}")
+    axs[0].set_title("ideal source: boundary dG/ds = 0 (49), region between the branches", fontsize=9)
+    axs[1].set_title(f"non-ideal source (hypothesis B, chi = {base.chi:g}): Phi = 0 (44)", fontsize=9)
+    for ax in axs:
+        ax.set_xlabel("W")
+        ax.set_ylabel("a")
+        ax.set_ylim(0, 2.0)
+        ax.legend(fontsize=7)
+        ax.grid(alpha=0.3)
+    return _Save(fig, outDir, "instability_boundaries.png")
+
+
+def _PassageFigure(sets, outDir, rate):
+    plt = _Plt()
+    fig, axs = plt.subplots(2, 2, figsize=(13, 8))
+    for i, src in enumerate(("nonIdeal", "ideal")):
+        for dirn, shade in (("up", 1.0), ("down", 0.6)):
+            s = sets[(dirn, src)]
+            ax = axs[i, 0]
+            x = lambda p: p.controlParameter  # noqa: E731
+            if s["exudyn"] is not None:
+                ax.plot(x(s["exudyn"]), s["exudyn"].envelope, color="C0", alpha=shade, lw=2.2,
+                        label=f"Exudyn multibody ({dirn})")
+            ax.plot(x(s["full"]), s["full"].envelope, color="C1", alpha=shade, lw=1.2, label=f"full equations ({dirn})")
+            ax.plot(x(s["averaged"]), s["averaged"].amplitude, "--", color="k", alpha=shade, lw=1,
+                    label=f"averaged ({dirn})")
+            ax2 = axs[i, 1]
+            if s["exudyn"] is not None:
+                ax2.plot(x(s["exudyn"]), s["exudyn"].speed, color="C0", alpha=shade, lw=2.2, label=f"Exudyn ({dirn})")
+            ax2.plot(x(s["full"]), s["full"].speed, color="C1", alpha=shade, lw=1.2, label=f"full ({dirn})")
+            ax2.plot(x(s["averaged"]), s["averaged"].speed, "--", color="k", alpha=shade, lw=1,
+                     label=f"averaged ({dirn})")
+        xl = "u1 (voltage)" if src == "nonIdeal" else "W (prescribed speed)"
+        axs[i, 0].set_xlabel(xl)
+        axs[i, 0].set_ylabel("envelope of sqrt(x^2 + y^2)")
+        axs[i, 0].set_title(f"{'non-ideal (DC motor, chi = 1)' if src == 'nonIdeal' else 'ideal'} source, "
+                            f"|nu| = {rate:g}", fontsize=9)
+        axs[i, 1].set_xlabel(xl)
+        axs[i, 1].set_ylabel("spin speed W")
+        axs[i, 1].set_title("spin speed: capture at resonance (Sommerfeld effect)" if src == "nonIdeal"
+                            else "spin speed (prescribed)", fontsize=9)
+        for ax in axs[i]:
+            ax.legend(fontsize=6)
+            ax.grid(alpha=0.3)
+    return _Save(fig, outDir, "passage_three_methods.png")
+
+
+def Run(outDir, quick=False):
+    """Run the study; write PNGs into outDir and return a :class:`StudyResult`.
+
+    quick: passages at |nu| = 0.001 instead of the paper's 0.00025 (4x shorter), coarser curves, one
+    Exudyn critical-speed point; under a minute. Full run: a few minutes.
+    """
+    from ..analysis.averaging import (AmplitudesAtSpeed, FrequencyResponseDerivatives, IdealInstabilityThreshold,
+                                      NonIdealInstabilityThreshold, Phase)
+    from ..analysis.centrifuge import CriticalSpeeds, DimensionlessParameters, SimulateFull, _Envelope
+    from .centrifuge_mbs import CentrifugeCriticalSpeedsMbs, DEFAULT_SCALE
+    plt = _Plt()
+    outDir = Path(outDir)
+    outDir.mkdir(parents=True, exist_ok=True)
+    model = _Model()
+    d = DimensionlessParameters(model, isotropic=True)
+    base = d.Averaged(je=0.0)          # the paper's dimensionless model (kappa 3/4, chi = 1, je = 0)
+    w1, w2 = CriticalSpeeds(model)
+    summary = {"omega1_rad_s": w1, "omega2_rad_s": w2, "e_over_r": d.q, "JP1": d.j, "timeScale_1_s": d.timeScale,
+               "chi": d.chi, "paper": dict(_PAPER)}
+    figures = []
+    steps = ["frequency response", "boundaries", "passages", "anisotropic", "critical speeds", "phase plane"]
+    bar = Progress(total=len(steps), desc="centrifuge")
+
+    # --- frequency responses ----------------------------------------------------------------------
+    name, frcRes = _FrcFigure(base, outDir, quick)
+    summary["frequencyResponse"] = frcRes
+    figures.append((name, "Stationary frequency responses of the averaged model (per-axis cubic terms, kappa = 3/4) "
+                          "for C3 = +0.1 (solid) and -0.1 (dashed), mu3 = 0.01 and 0.02; left against the speed "
+                          "(ideal source), right against the motor parameter u1 (non-ideal, chi = 1). Dotted: "
+                          "unstable; crosses: outside the validity of the first approximation."))
+    bar.update(1)
+
+    # --- thresholds and boundaries ----------------------------------------------------------------
+    mu3I = IdealInstabilityThreshold(base)
+    mu3A = NonIdealInstabilityThreshold(base, "A")
+    mu3B = NonIdealInstabilityThreshold(base, "B")
+    summary.update(mu3VanishIdeal=mu3I, mu3VanishNonideal=mu3A, mu3VanishNonidealHypothesisB_chi1=mu3B)
+    figures.append((_BoundaryFigure(base, outDir),
+                    f"Boundaries of the instability region in the (W, a) plane for growing mu3 (C3 = 0.1). The ideal "
+                    f"region vanishes at mu3 = {mu3I:.5f} (paper 0.03788); the non-ideal one (hypothesis A, W <= 1.5) "
+                    f"at {mu3A:.4f} (paper 0.0565); with the implemented det condition and chi = 1 (hypothesis B) "
+                    f"at {mu3B:.4f}."))
+    bar.update(1)
+
+    # --- passages by three methods ----------------------------------------------------------------
+    rate = 1e-3 if quick else 2.5e-4
+    sets = {}
+    for dirn in ("up", "down"):
+        for src in ("nonIdeal", "ideal"):
+            sets[(dirn, src)] = PassageSet(model, rate, dirn, src, form="radial", scale=DEFAULT_SCALE)
+    for dirn, key in (("up", "passageUp"), ("down", "passageDown")):
+        summary[key] = {}
+        for src, sk in (("ideal", "ideal"), ("nonIdeal", "nonideal")):
+            s = sets[(dirn, src)]
+            full = s["summaries"]["full"]
+            summary[key][sk] = {"aMax": full["aMax"], "OmegaAtMax": full["OmegaAtMax"], "u1AtJump": full["u1AtJump"],
+                                "OmegaAtJump": full["OmegaAtJump"], "byMethod": s["summaries"],
+                                "averagedValid": s["averagedValid"], "exudynWallTime_s": s.get("exudynWallTime_s"),
+                                "fullWallTime_s": s["fullWallTime_s"], "maxTilt_rad": s.get("maxTilt_rad"),
+                                "exudynVsFull_aMaxRelError": s["summaries"]["exudyn"]["aMax"] / full["aMax"] - 1}
+    summary["passageSettings"] = {"nu": rate, "range": list(PASSAGE_RANGE), "form": "radial", "scale": DEFAULT_SCALE,
+                                  "motorInertiaXEquations": sets[("up", "nonIdeal")]["par"].inertia}
+    figures.append((_PassageFigure(sets, outDir, rate),
+                    f"Slow passage through the resonance, |nu| = {rate:g}, up (dark) and down (light), non-ideal source "
+                    f"(top, DC motor, u1 ramp) and ideal source (bottom, W ramp): Exudyn multibody model (rigid body "
+                    f"on a spherical joint, cubic support connector, DC-motor torque; tilt = {DEFAULT_SCALE:g} x the "
+                    f"dimensionless amplitude), full dimensionless equations and averaged equations. Radial cubic "
+                    f"terms (the per-axis form loses the circular whirl near the peak)."))
+    bar.update(1)
+
+    # --- anisotropic passage --------------------------------------------------------------------
+    da = DimensionlessParameters(model, timeScale=65.0, form="perAxis")
+    pa = da.Averaged(je=0.0)
+    tauA = 0.5 / rate
+    aniso = {}
+    fig, axs = plt.subplots(1, 2, figsize=(12, 4))
+    for src, ax in (("ideal", axs[0]), ("nonIdeal", axs[1])):
+        kw = dict(speedStart=0.85) if src == "ideal" else dict(u1Start=0.85, initial=[0.0, 0.0, 0.0, 0.0, 0.0, 0.85])
+        run = SimulateFull(pa, tauA, form="perAxis", source=src, rate=rate, omegaYSq=da.omegaYSq, **kw)
+        W = run.speed
+        ex, ey = _Envelope(np.abs(run.x), run.tau, W), _Envelope(np.abs(run.y), run.tau, W)
+        xv = W if src == "ideal" else run.controlParameter   # the non-ideal speed oscillates at 2 Omega
+        ax.plot(xv, ex, color="C0", lw=1, label="|x| = |alpha| (c11 direction)")
+        ax.plot(xv, ey, color="C3", lw=1, label="|y| = |beta| (c12 direction)")
+        ax.set_xlabel("spin speed W" if src == "ideal" else "u1 (voltage)")
+        ax.set_ylabel("envelope")
+        for wc in (w1 / 65.0, w2 / 65.0):
+            ax.axvline(wc, color="k", lw=0.6, ls=":")
+        ax.set_title(f"anisotropic support c12 = {model.stiffnessY:g} N/m, {src} source, nu = {rate:g}", fontsize=9)
+        ax.legend(fontsize=7)
+        ax.grid(alpha=0.3)
+        kx, ky = int(np.argmax(ex)), int(np.argmax(ey))
+        aniso[src] = {"peakX": {"a": float(ex[kx]), "W": float(W[kx]), "u1": float(run.controlParameter[kx])},
+                      "peakY": {"a": float(ey[ky]), "W": float(W[ky]), "u1": float(run.controlParameter[ky])}}
+    summary["anisotropicPassage"] = {"timeScale_1_s": 65.0, "omegaXSq": da.omegaXSq, "omegaYSq": da.omegaYSq,
+                                     "criticalSpeedsDimensionless": [w1 / 65.0, w2 / 65.0], **aniso}
+    figures.append((_Save(fig, outDir, "anisotropic_passage.png"),
+                    "Passage through both critical speeds of the anisotropic support (c11 = 2e4, c12 = 2.4e4 N/m, "
+                    "time scale 65 1/s, per-axis cubic terms, full equations): the x (alpha) component resonates "
+                    "first, the y (beta) component at the second critical speed; both peaks are bent to higher "
+                    "speed by the hardening support. Dotted: the linear critical speeds 64.94/65 and 71.34/65."))
+    bar.update(1)
+
+    # --- critical speeds vs c12 -------------------------------------------------------------------
+    c12s = np.linspace(1.8e4, 3.0e4, 61)
+    cs = np.array([CriticalSpeeds(replace(model, stiffnessY=c)) for c in c12s])
+    exPts = [2.0e4, 2.4e4, 2.8e4] if not quick else [2.4e4]
+    ex = []
+    for c in exPts:
+        mm = replace(model, stiffnessY=c, damping=0.0, cubicDamping=0.0)
+        ex.append((c, *CentrifugeCriticalSpeedsMbs(mm, isotropic=(c == model.stiffnessX), jointStiffness=1e10)))
+    ex = np.array(ex)
+    fig, ax = plt.subplots(figsize=(6.5, 4))
+    ax.plot(c12s, cs[:, 0], "C0", label="omega1 (closed form)")
+    ax.plot(c12s, cs[:, 1], "C3", label="omega2 (closed form)")
+    ax.plot(ex[:, 0], ex[:, 1], "o", color="C0", mfc="none", label="Exudyn eigenvalues")
+    ax.plot(ex[:, 0], ex[:, 2], "o", color="C3", mfc="none")
+    ax.plot([model.stiffnessY] * 2, [_PAPER["omega1"], _PAPER["omega2"]], "k+", ms=10, label="paper (TEXT)")
+    ax.set_xlabel("c12 (N/m), c11 = 2e4 N/m")
+    ax.set_ylabel("critical speed (rad/s)")
+    ax.legend(fontsize=7)
+    ax.grid(alpha=0.3)
+    figures.append((_Save(fig, outDir, "critical_speeds_c12.png"),
+                    "Critical speeds vs c12 (synchronous whirl of the gyroscopic rotor with gravity destiffening): "
+                    "closed form, Exudyn (fixed point of the linearised eigenfrequency = spin speed), and the paper's "
+                    "64.94 / 71.34 1/s."))
+    summary["criticalSpeedsVsC12"] = {"c12_N_m": c12s.tolist(), "omega1_rad_s": cs[:, 0].tolist(),
+                                      "omega2_rad_s": cs[:, 1].tolist(),
+                                      "exudyn": {"c12_N_m": ex[:, 0].tolist(), "omega1_rad_s": ex[:, 1].tolist(),
+                                                 "omega2_rad_s": ex[:, 2].tolist()}}
+    bar.update(1)
+
+    # --- phase trajectories (averaged, ideal source, bistable speed) ------------------------------
+    W = 1.08
+    amps = AmplitudesAtSpeed(W, base)
+    Gs = FrequencyResponseDerivatives(amps ** 2, W, base)[1]
+    fig, ax = plt.subplots(figsize=(6, 5.5))
+    tauP = 400.0 if quick else 1200.0
+    from scipy.integrate import solve_ivp
+    from ..analysis.averaging import AveragedCartesianRates
+    ends = []
+    for a0 in np.linspace(0.05, 1.6, 6 if quick else 10):
+        for psi0 in (-2.5, -0.5, 1.0):
+            sol = solve_ivp(lambda t, s: list(AveragedCartesianRates(s[0], s[1], W, base)[:2]), (0, tauP),
+                            [a0 * math.cos(psi0), a0 * math.sin(psi0)], rtol=1e-8, atol=1e-10, max_step=2.0)
+            ax.plot(sol.y[0], sol.y[1], lw=0.7, color="C0", alpha=0.7)
+            ax.plot(sol.y[0][0], sol.y[1][0], ".", color="C0", ms=3)
+            ends.append(float(np.hypot(sol.y[0][-1], sol.y[1][-1])))
+    for a, g in zip(amps, Gs):
+        ps = Phase(a, W, base)
+        ax.plot(a * math.cos(ps), a * math.sin(ps), "o" if g > 0 else "x", color="C3" if g > 0 else "k", ms=8,
+                label=f"{'stable' if g > 0 else 'saddle'} a = {a:.3f}")
+    ax.set_xlabel("u = a cos psi")
+    ax.set_ylabel("v = a sin psi")
+    ax.set_aspect("equal")
+    ax.legend(fontsize=7)
+    ax.grid(alpha=0.3)
+    ax.set_title(f"averaged phase trajectories, ideal source, W = {W:g} (bistable), C3 = 0.1, mu3 = 0.01", fontsize=8)
+    figures.append((_Save(fig, outDir, "phase_trajectories.png"),
+                    f"Phase trajectories of the averaged equations at W = {W:g} inside the bistability range: two stable "
+                    f"foci (small and large whirl) separated by the saddle's separatrices."))
+    summary["phasePlane"] = {"W": W, "stationaryAmplitudes": amps.tolist(), "stable": (Gs > 0).tolist(),
+                             "finalAmplitudes": sorted(set(round(float(e), 4) for e in ends))}
+    bar.update(1)
+    bar.close()
+
+    summary["quick"] = bool(quick)
+    validation = ValidationCases(quick=True, _sets=sets)
+    up = summary["passageUp"]["nonideal"]
+    notes = (f"Dimensionless model with time scale p = {d.timeScale:.2f} 1/s; omega1, omega2 = {w1:.3f}, {w2:.3f} 1/s "
+             f"(paper 64.94, 71.34). Instability region (ideal) vanishes at mu3 = {mu3I:.5f} (paper 0.03788, +0.6 %); "
+             f"non-ideal hypothesis A at {mu3A:.4f} (paper 0.0565). Passages at |nu| = {rate:g}"
+             f"{' (quick mode: 4x faster ramp than the paper, 0.00025)' if quick else ''}: non-ideal up-passage "
+             f"aMax = {up['aMax']:.4f}, escape at u1 = {up['u1AtJump']:.4f}; the Exudyn multibody model agrees with the "
+             f"full equations to {abs(up['exudynVsFull_aMaxRelError']) * 100:.2f} % in aMax "
+             f"(tilt <= {up['maxTilt_rad']:.3f} rad). chi (motor slope) is not in the surviving text: chi = 1 is a "
+             f"reconstruction, so non-ideal passage numbers are conditional on it.")
+    return StudyResult(name=NAME, title=TITLE, summary=summary, figures=figures, validation=validation,
+                       provenance=Provenance(model), notes=notes)
+
+
+def ValidationCases(quick=False, _sets=None):
+    """Validation rows computed live (about 10-20 s): paper numbers, closed forms, Exudyn vs dimensionless.
+
+    Args:
+        quick: shorter Exudyn/full passage (|nu| = 0.002 over u1 in [0.9, 1.3]) instead of 0.001.
+        _sets: passages already computed by :func:`Run` (reused instead of a new passage).
+    """
+    return _Cases(quick, _sets)
+
+
+def _Cases(quick, sets):
+    from ..analysis.averaging import IdealInstabilityThreshold, KononenkoThresholdClosedForm, NonIdealInstabilityThreshold
+    from ..analysis.centrifuge import CriticalSpeeds, DimensionlessParameters, StationaryStart
+    from .centrifuge_mbs import (CentrifugeCriticalSpeedsMbs, CentrifugeEigenvalues, EquivalentParameters,
+                                 SimulateCentrifugeMbs)
+    V = ValidationCase
+    model = _Model()
+    d = DimensionlessParameters(model, isotropic=True)
+    base = d.Averaged(je=0.0)
+    w1, w2 = CriticalSpeeds(model)
+    out = [
+        V("omega1 (closed form vs paper)", w1, _PAPER["omega1"], 1e-4, "paper", "1/s", "printed to 4 digits"),
+        V("omega2 (closed form vs paper)", w2, _PAPER["omega2"], 1e-4, "paper", "1/s", "printed to 4 digits"),
+        V("e/r = m e L / J0", d.q, _PAPER["e_over_r"], 1.5e-3, "paper", "-", "printed to 3 digits"),
+        V("JP1 = JP / J0", d.j, _PAPER["JP1"], 0.025, "paper", "-", "paper rounds 0.02143 to 0.021"),
+        V("mu3* ideal (region vanishes)", IdealInstabilityThreshold(base), _PAPER["mu3Ideal"], 0.01, "paper", "-",
+          "+0.6 %: unknown convention (seed001.md §4.1)"),
+        V("mu3* non-ideal, hypothesis A, W <= 1.5", NonIdealInstabilityThreshold(base, "A"), _PAPER["mu3Nonideal"],
+          0.01, "paper", "-", "chi-independent Kononenko form"),
+        V("mu3* non-ideal, hypothesis A, unbounded W", NonIdealInstabilityThreshold(base, "A", speedRange=(0.05, math.inf)),
+          KononenkoThresholdClosedForm(base.C3), 1e-12, "closed form", "-", "C3 / sqrt(3)"),
+    ]
+    # Exudyn eigenvalues at rest (undamped support) vs closed form sqrt(k_i / J0), gravity destiffened
+    mm = replace(model, damping=0.0, cubicDamping=0.0)
+    lam = CentrifugeEigenvalues(mm, 0.0, jointStiffness=1e10)
+    J0, g = mm.hingeInertia, mm.mass * mm.gravity * mm.diskHeight
+    for k, c in enumerate((mm.stiffnessX, mm.stiffnessY)):
+        ref = math.sqrt((c * mm.supportHeight ** 2 - g) / J0)
+        out.append(V(f"Exudyn tilt frequency at rest, c1{k + 1}", abs(lam[k]), ref, 1e-6, "closed form", "1/s",
+                     "penalty joint 1e10 N/m: compliance error ~1.3e-7"))
+    e1, e2 = CentrifugeCriticalSpeedsMbs(mm, jointStiffness=1e10)
+    out.append(V("Exudyn critical speed omega1 (eigenfrequency = spin)", e1, w1, 1e-6, "closed form", "1/s",
+                 "gyroscopic Rxyz linearisation; joint compliance ~2e-7"))
+    out.append(V("Exudyn critical speed omega2", e2, w2, 1e-6, "closed form", "1/s", "as omega1"))
+    # Exudyn stationary whirl (radial form: the circular whirl is exact) vs averaged amplitude
+    par, _ = EquivalentParameters(model, 0.1, form="radial")
+    W = 1.05
+    a = StationaryStart(par, W=W)[0]
+    r = SimulateCentrifugeMbs(model, 300.0, source="ideal", speedStart=W, form="radial", progress=False)
+    aEx = float(np.mean(r.passage.amplitude[-40:]))
+    out.append(V("Exudyn stationary whirl amplitude, W = 1.05, radial (vs averaged = exact)", aEx, a, 3e-3,
+                 "second method", "-", "geometric nonlinearity of the rig (tilt 0.1 rad) + GA h = 5e-4 s: ~1e-3"))
+    # Exudyn vs full equations on a passage
+    if sets is not None and ("up", "nonIdeal") in sets:
+        s = sets[("up", "nonIdeal")]
+        sm = s["summaries"]
+        label = "study passage"
+    else:
+        s = PassageSet(model, 2e-3 if quick else 1e-3, "up", "nonIdeal", form="radial")
+        sm = s["summaries"]
+        label = f"nu = {2e-3 if quick else 1e-3:g}"
+    out.append(V(f"Exudyn vs full equations: non-ideal up-passage aMax ({label})", sm["exudyn"]["aMax"],
+                 sm["full"]["aMax"], 1e-2, "second method", "-", "measured 0.3 % (geometric nonlinearity, eps = 0.1)"))
+    out.append(V(f"Exudyn vs full equations: u1 at the escape jump ({label})", sm["exudyn"]["u1AtJump"],
+                 sm["full"]["u1AtJump"], 3e-3, "second method", "-", "jump located to one revolution"))
+    out.append(V(f"averaged vs full equations: u1 at the escape jump ({label})", sm["averaged"]["u1AtJump"],
+                 sm["full"]["u1AtJump"], 5e-3, "second method", "-", "first approximation; radial form"))
+    return out

@@ -1,0 +1,385 @@
+"""Exudyn multibody model of the seed-001 centrifuge, and its comparison in dimensionless variables.
+
+The model (:func:`CreateCentrifugeMbs`) is built from exurotor's rigid-rotor builder
+(:func:`exurotor.builders.rigid.CreateRigidRotor`):
+
+* one rigid body (``NodeRigidBodyRxyz``, spin = body z) with mass m, transverse inertia JT about the
+  disc centre, polar inertia JP, its node at the disc height L; the unbalance is the centre-of-mass
+  offset e (so that the spin feels the whirl: Sommerfeld effect);
+* a spherical joint at the lower end z = 0 (ideal, for the implicit generalized-alpha solver; or a
+  stiff penalty spring for explicit solvers);
+* the rubber support at z = l0 as a ``CartesianSpringDamper`` carrying
+  :class:`~exurotor.laws.cubic.CubicSupport` (recorded as an ``exudyn.symbolic`` user function);
+* gravity -z: by default the weight m g acts at the disc centre on the axis, which gives exactly the
+  reconstruction's destiffening -m g L (``gravityAt='centerOfMass'`` adds the rotating moment m g e
+  of the eccentric weight, 0.5 % of the unbalance forcing, that the paper's equations do not have);
+* the spin driven by :class:`~exurotor.laws.dcmotor.DCMotor` (``TorsionalSpringDamper``, symbolic) or
+  prescribed by an :class:`~exurotor.laws.dcmotor.IdealSource` (stiff PD drive).
+
+**Scale.** The dimensionless study has whirl amplitudes a ~ 1-1.4, i.e. tilt angles of about one
+radian if taken literally, where the small-angle reconstruction means nothing. The dimensionless
+equations have an exact scaling: with x = eps X, the rig with
+
+    e -> eps e,  c3 -> c3 / eps^2,  b3 -> b3 / eps^2,  R -> R / eps^2 (chi -> eps^2 chi)
+
+has tilt angles eps X, where X solves the *same* dimensionless equations (q, j, mu1, mu3, C3, chi of
+the study) except that the motor equation's inertia becomes ``I' = j / eps^2 + je`` instead of
+``j + je`` (a single rigid body cannot have a gyroscopic polar inertia JP and a spin inertia
+eps^2 JP at once). The stationary regimes, their stability determinant and the jump points do not
+depend on I; in a slow passage (nu = 0.00025) the passage numbers change by about 1e-4 in aMax and
+1e-3 in u1 at the jump for eps = 0.1 (measured, docs/centrifuge.md). :func:`EquivalentParameters`
+gives the parameters of the X-equations *with* I', so the Exudyn model and the dimensionless
+equations describe the same physics; the remaining difference is the geometric nonlinearity of the
+multibody model (sin alpha vs alpha, ~alpha^2/6 = 0.3 % at alpha = 0.13 rad for eps = 0.1).
+
+Default eps = 0.1: the largest tilt in the study's passages is 0.128 rad (support deflection 42 mm);
+the Exudyn passage aMax then agrees with the full equations to 0.3 %, the jump to 4e-4 in u1.
+
+Example:
+    >>> from exurotor.model.centrifuge import LoadCentrifugeModel
+    >>> m = LoadCentrifugeModel("centrifuge")
+    >>> run = SimulateCentrifugeMbs(m, tauEnd=50.0, source="ideal", speedStart=0.9)  # doctest: +SKIP
+    >>> run.passage.amplitude.max() < 0.2                                             # doctest: +SKIP
+    True
+"""
+
+import math
+import time
+from dataclasses import dataclass, field, replace
+from typing import Any
+
+import numpy as np
+
+from ..checks import CheckChoice, CheckFinite, CheckPositive
+from ..errors import InputError
+
+__all__ = ["DEFAULT_SCALE", "ScaledCentrifugeModel", "EquivalentParameters", "CentrifugeMbs",
+           "CreateCentrifugeMbs", "MbsPassage", "SimulateCentrifugeMbs", "CentrifugeEigenvalues",
+           "CentrifugeCriticalSpeedsMbs", "NewSystem"]
+
+#: default amplitude scale eps (tilt = eps * dimensionless amplitude)
+DEFAULT_SCALE = 0.1
+
+
+def NewSystem():
+    """A fresh Exudyn ``(SystemContainer, MainSystem)`` (see exurotor.builders.system.NewSystem)."""
+    from ..builders.system import NewSystem as _New  # lazy: importing this module stays free of exudyn
+    return _New()
+
+
+def ScaledCentrifugeModel(model, scale=DEFAULT_SCALE):
+    """The rig whose tilt angles are ``scale`` times the dimensionless amplitudes (module docstring).
+
+    Args:
+        model: :class:`~exurotor.model.centrifuge.CentrifugeModel` (the seed's data).
+        scale: eps in (0, 1].
+
+    Returns:
+        a copy with e * eps, c3 / eps^2, b3 / eps^2 and R / eps^2.
+
+    Example:
+        >>> from exurotor.model.centrifuge import LoadCentrifugeModel
+        >>> m = ScaledCentrifugeModel(LoadCentrifugeModel("centrifuge"), 0.1)
+        >>> round(m.eccentricity, 5), round(m.cubicStiffness)
+        (0.00193, 1828937)
+    """
+    eps = CheckPositive("scale", scale, where="ScaledCentrifugeModel")
+    if eps > 1.0:
+        raise InputError(f"ScaledCentrifugeModel: scale = {scale!r}: allowed range (0, 1]")
+    return replace(model, eccentricity=model.eccentricity * eps, cubicStiffness=model.cubicStiffness / eps ** 2,
+                   cubicDamping=model.cubicDamping / eps ** 2, resistance=model.resistance / eps ** 2)
+
+
+def EquivalentParameters(model, scale=DEFAULT_SCALE, form=None, isotropic=True):
+    """Dimensionless parameters of the X-equations that the scaled Exudyn rig integrates.
+
+    q, j, mu1, mu3, C3, chi are those of ``model`` (the study's); the motor inertia is
+    I' = j / eps^2 + je (``je`` field set to I' - j).
+
+    Returns:
+        (AveragedRotorParameters, CentrifugeDimensionless of the *unscaled* model).
+    """
+    from ..analysis.centrifuge import DimensionlessParameters
+    eps = CheckPositive("scale", scale, where="EquivalentParameters")
+    d = DimensionlessParameters(model, isotropic=isotropic, form=form)
+    inertia = d.j / eps ** 2 + d.je
+    return d.Averaged(je=inertia - d.j), d
+
+
+@dataclass
+class CentrifugeMbs:
+    """The assembled Exudyn centrifuge and what is needed to read it in dimensionless variables.
+
+    Attributes:
+        mbs: the MainSystem (assembled).
+        items: :class:`~exurotor.builders.rigid.RigidRotorItems`.
+        model: the scaled :class:`CentrifugeModel` that was built.
+        scale: eps.
+        timeScale: p (1/s), tau = p t.
+        source: 'ideal' or 'nonIdeal'.
+        u1Start, rate, speedStart: the dimensionless ramp (u1 = u1Start + rate tau, or W = speedStart + rate tau).
+        motor: the DCMotor (non-ideal) or IdealSource.
+    """
+    mbs: Any = field(repr=False)
+    items: Any = field(repr=False)
+    model: Any
+    scale: float
+    timeScale: float
+    source: str
+    u1Start: float
+    rate: float
+    speedStart: float
+    motor: Any = None
+    systemContainer: Any = field(default=None, repr=False)
+
+
+def CreateCentrifugeMbs(mbs, model, scale=DEFAULT_SCALE, source="nonIdeal", u1Start=None, speedStart=None,
+                        rate=0.0, tauEnd=None, form=None, isotropic=True, initial=None,
+                        jointStiffness=None, symbolic=True, driveBandwidth=2000.0, gravityAt="axis"):
+    """Add the hinged centrifuge rotor (module docstring) to ``mbs`` and assemble it.
+
+    Args:
+        mbs: an Exudyn MainSystem.
+        model: :class:`~exurotor.model.centrifuge.CentrifugeModel` with the seed's data (unscaled).
+        scale: eps (tilt angle = eps * dimensionless amplitude), in (0, 1]; 1 builds the seed's rig.
+        source: 'nonIdeal' (DC motor, voltage ramp u1(tau) = u1Start + rate tau) or 'ideal'
+            (speed W(tau) = speedStart + rate tau).
+        u1Start: dimensionless voltage at tau = 0 (non-ideal); U = c_e p u1.
+        speedStart: dimensionless speed at tau = 0 (ideal source), or initial W (non-ideal; default the
+            stationary speed of the averaged model at u1Start).
+        rate: nu = du1/dtau or dW/dtau.
+        tauEnd: end of the ramp (-), required when rate != 0 (the schedule is constant afterwards).
+        form: support form override ('perAxis' or 'radial').
+        isotropic: c12 = c11 (the study's passages); False uses the model's c12.
+        initial: dimensionless X-state [x, x', y, y'] at tau = 0 (tilts alpha = eps x, beta = eps y);
+            default the stable stationary averaged whirl (:func:`~exurotor.analysis.centrifuge.StationaryStart`).
+        jointStiffness: None for an ideal spherical joint (implicit solvers), or the stiffness (N/m) of a
+            penalty joint with 1 % damping that explicit solvers can integrate (RK44 needs
+            h < 2.8 / sqrt(kj J0 / (m JT)), 5.2e-4 s for kj = 1e7; a compliance of 1e7 N/m lowers the
+            tilt frequency by 3e-4).
+        symbolic: record the support law and the motor torque as exudyn.symbolic user functions.
+        driveBandwidth: bandwidth (rad/s) of the prescribed-spin PD drive (ideal source).
+        gravityAt: 'axis' (default): the weight m g acts at the disc centre on the geometric axis, which
+            gives exactly the reconstruction's destiffening -m g L; 'centerOfMass': at the eccentric
+            centre of mass (the true rig), which adds a rotating moment m g e, i.e. a forcing
+            g / (L Omega^2) = 0.5 % stronger at Omega = 65 1/s, absent from the paper's equations.
+
+    Returns:
+        :class:`CentrifugeMbs`.
+
+    Raises:
+        InputError: bad arguments (also negative damping or zero stiffness in ``model``), or a run-up
+            voltage ramp (rate > 0) whose no-load speed never reaches the critical speed (the forward
+            one for an isotropic support, the lower one otherwise).
+    """
+    from ..analysis.centrifuge import CriticalSpeeds, DimensionlessParameters, StationaryStart
+    from ..builders.rigid import CreateRigidRotor
+    from ..laws.dcmotor import CheckRampReachesSpeed, IdealSource, Schedule
+    w = "CreateCentrifugeMbs"
+    CheckChoice("source", source, ("ideal", "nonIdeal"), where=w)
+    CheckChoice("gravityAt", gravityAt, ("axis", "centerOfMass"), where=w)
+    rate = CheckFinite("rate", rate, where=w)
+    kj = None if jointStiffness is None else CheckPositive("jointStiffness", jointStiffness, where=w)
+    if rate != 0.0:
+        if tauEnd is None:
+            raise InputError(f"{w}: rate = {rate!r} needs tauEnd (end of the ramp)")
+        tauEnd = CheckPositive("tauEnd", tauEnd, where=w)
+    rig = ScaledCentrifugeModel(model, scale)
+    if form is not None:
+        rig = replace(rig, supportForm=CheckChoice("form", form, ("perAxis", "radial"), where=w))
+    support = rig.Support(isotropic=isotropic)   # checks stiffness > 0, damping >= 0 before any work
+    rig.Motor(1.0)                                # checks the motor constants
+    par, d = EquivalentParameters(model, scale, form=rig.supportForm, isotropic=isotropic)
+    p = d.timeScale
+    eps = float(scale)
+    if source == "nonIdeal":
+        u1s = CheckPositive("u1Start", u1Start, where=w)
+        u1e = u1s + rate * (tauEnd or 0.0)
+        if u1e <= 0.0:
+            raise InputError(f"{w}: the voltage ramp u1 = {u1s} + {rate} tau ends at u1 = {u1e:.4g} <= 0")
+        volt = Schedule([0.0, (tauEnd or 1.0) / p], [rig.backEmfConstant * p * u1s, rig.backEmfConstant * p * u1e],
+                        name="voltage")
+        drive = rig.Motor(volt)
+        if rate > 0.0:   # a run-up is meant to pass the resonance: the ramp must get there
+            cs = CriticalSpeeds(rig, isotropic=isotropic)   # isotropic: the unbalance excites the forward one
+            CheckRampReachesSpeed(drive, cs[1] if isotropic else cs[0])
+        if initial is None or speedStart is None:
+            a, psi, W0 = StationaryStart(par, u1=u1s)
+        W0 = CheckPositive("speedStart", speedStart, where=w) if speedStart is not None else W0
+        speed, driveTorque = W0 * p, drive
+    else:
+        W0 = CheckPositive("speedStart", speedStart, where=w)
+        We = W0 + rate * (tauEnd or 0.0)
+        if We <= 0.0:
+            raise InputError(f"{w}: the speed ramp W = {W0} + {rate} tau ends at W = {We:.4g} <= 0")
+        drive = IdealSource(([0.0, (tauEnd or 1.0) / p], [W0 * p, We * p]))
+        if initial is None:
+            a, psi, _ = StationaryStart(par, W=W0)
+        speed, driveTorque = drive, None
+    if initial is None:
+        initial = [a * math.cos(psi), -a * W0 * math.sin(psi), a * math.sin(psi), a * W0 * math.cos(psi)]
+    if len(initial) != 4:
+        raise InputError(f"{w}: initial = {initial!r}: must be [x, x', y, y'] (dimensionless)")
+    x, vx, y, vy = (CheckFinite("initial[]", v, where=w) * eps for v in initial)
+    L, l0 = rig.diskHeight, rig.supportHeight
+    # Rxyz node at the disc centre: alpha = thetaY, beta = -thetaX (docs/conventions.md); rates in 1/s
+    disp = [L * math.sin(x), L * math.sin(y), -y, x]
+    vel = [L * vx * p, L * vy * p, -vy * p, vx * p]
+    items = CreateRigidRotor(mbs, mass=rig.mass, polarInertia=rig.polarInertia,
+                             diametralInertia=rig.transverseInertia, centerOfMass=L,
+                             bearings=[(l0, support)], speed=speed,
+                             driveTorque=driveTorque, unbalanceMagnitude=rig.mass * rig.eccentricity,
+                             sphericalJoint=0.0, sphericalJointStiffness=kj,
+                             gravity=[0.0, 0.0, -rig.gravity] if gravityAt == "centerOfMass" else None,
+                             sensorPositions=[l0], initialDisplacement=disp, initialVelocity=vel,
+                             symbolic=symbolic, driveBandwidth=driveBandwidth, name="centrifuge")
+    # start with the joint carrying the weight (no axial ringing of the penalty spring)
+    if gravityAt == "axis":   # the weight at the body reference point (disc centre on the axis)
+        mbs.CreateForce(name="centrifuge:weight", itemNumber=items.body, localPosition=[0.0, 0.0, 0.0],
+                        loadVector=[0.0, 0.0, -rig.mass * rig.gravity], show=False)
+    if kj is not None:
+        q0 = list(mbs.GetNodeParameter(items.node, "initialCoordinates"))
+        q0[2] = -rig.mass * rig.gravity / kj
+        mbs.SetNodeParameter(items.node, "initialCoordinates", q0)
+    mbs.Assemble()
+    return CentrifugeMbs(mbs=mbs, items=items, model=rig, scale=eps, timeScale=p, source=source,
+                         u1Start=float(u1Start) if u1Start is not None else math.nan, rate=rate,
+                         speedStart=float(W0), motor=drive)
+
+
+@dataclass
+class MbsPassage:
+    """Result of :func:`SimulateCentrifugeMbs`.
+
+    Attributes:
+        passage: :class:`~exurotor.analysis.centrifuge.Passage` in dimensionless X-variables
+            (x = alpha / eps, tau = p t, W = Omega / p), kind 'exudyn'.
+        wallTime: wall-clock time of the Exudyn solve (s).
+        steps: number of solver steps.
+        maxTilt: largest tilt angle of the rig (rad).
+        centrifuge: the :class:`CentrifugeMbs`.
+    """
+    passage: Any
+    wallTime: float
+    steps: int
+    maxTilt: float
+    centrifuge: Any = field(repr=False, default=None)
+
+
+def SimulateCentrifugeMbs(model, tauEnd, source="nonIdeal", u1Start=None, speedStart=None, rate=0.0,
+                          scale=DEFAULT_SCALE, form=None, isotropic=True, initial=None, stepSize=None,
+                          solver="GeneralizedAlpha", sampleStep=0.25, jointStiffness=None, symbolic=True,
+                          progress=None, gravityAt="axis"):
+    """Build the centrifuge in a new mbs, integrate it to ``tauEnd`` and return the dimensionless passage.
+
+    Args:
+        model, scale, source, u1Start, speedStart, rate, form, isotropic, initial, jointStiffness,
+            symbolic, gravityAt: as in :func:`CreateCentrifugeMbs`.
+        tauEnd: dimensionless end time (-), > 0.
+        stepSize: solver step (s); default 5e-4 s (about 190 steps per revolution at 65 1/s).
+        solver: an Exudyn solver name of :func:`~exurotor.builders.simulate.SimulateTime`.
+        sampleStep: output spacing in tau (as :func:`~exurotor.analysis.centrifuge.SimulateFull`).
+        progress: show a progress bar (default: for long runs).
+
+    Returns:
+        :class:`MbsPassage`.
+    """
+    from ..analysis.centrifuge import Passage, _Envelope
+    from ..builders.simulate import SimulateTime
+    tauEnd = CheckPositive("tauEnd", tauEnd, where="SimulateCentrifugeMbs")
+    SC, mbs = NewSystem()
+    cm = CreateCentrifugeMbs(mbs, model, scale=scale, source=source, u1Start=u1Start, speedStart=speedStart,
+                             rate=rate, tauEnd=tauEnd, form=form, isotropic=isotropic, initial=initial,
+                             jointStiffness=jointStiffness, symbolic=symbolic, gravityAt=gravityAt)
+    cm.systemContainer = SC
+    p = cm.timeScale
+    h = 5e-4 if stepSize is None else CheckPositive("stepSize", stepSize, where="SimulateCentrifugeMbs")
+    t0 = time.perf_counter()
+    res = SimulateTime(mbs, tauEnd / p, stepSize=h, solver=solver, sampleTime=sampleStep / p / 4, progress=progress)
+    wall = time.perf_counter() - t0
+    l0, eps = cm.model.supportHeight, cm.scale
+    t, xs, ys = cm.items.Displacement(l0)
+    ts, ang, om = cm.items.Spin()
+    # small-angle reading: x = alpha / eps with alpha = asin(x_s / l0) (support point on the tilted axis)
+    tau = t * p
+    tEval = np.arange(0.0, tauEnd + 0.5 * sampleStep, sampleStep)
+    tEval = tEval[tEval <= tau[-1] + 1e-9]
+    X = np.interp(tEval, tau, np.arcsin(np.clip(xs / l0, -1, 1)) / eps)
+    Y = np.interp(tEval, tau, np.arcsin(np.clip(ys / l0, -1, 1)) / eps)
+    if source == "ideal":   # the prescribed speed
+        W = cm.speedStart + rate * np.minimum(tEval, tauEnd)
+    else:
+        # W = phi' from the third Rxyz angle, averaged over one revolution: the angle and omega_z of the
+        # tilted body carry whirl terms of second order in the tilt (eps^2 a^2 W, ~1 % at 0.13 rad)
+        from scipy.ndimage import uniform_filter1d
+        keep = np.concatenate([[True], np.diff(ts) > 0.0])
+        W = np.interp(tEval, ts[keep] * p, np.gradient(ang[keep], ts[keep]) / p)
+        n = max(1, int(round(2 * math.pi / max(float(np.median(W)), 1e-3) / sampleStep)))
+        W = uniform_filter1d(W, size=n, mode="nearest")
+    if source == "nonIdeal":
+        u1 = cm.u1Start + rate * np.minimum(tEval, tauEnd)
+    else:
+        u1 = cm.speedStart + rate * tEval
+    amp = np.hypot(X, Y)
+    pas = Passage(tau=tEval, amplitude=amp, envelope=_Envelope(amp, tEval, W), speed=W, controlParameter=u1,
+                  x=X, y=Y, kind="exudyn", source=source)
+    return MbsPassage(passage=pas, wallTime=wall, steps=res.numberOfSteps, maxTilt=float(np.max(amp) * eps),
+                      centrifuge=cm)
+
+
+def CentrifugeEigenvalues(model, speed=0.0, isotropic=False, jointStiffness=1e9):
+    """Exudyn eigenvalues (1/s) of the hinged rotor linearised upright at spin ``speed`` (rad/s).
+
+    The rig of ``model`` itself (no scaling; the unbalance is set to zero). The joint starts
+    compressed by m g / kj so that its prestress m g gives the gravity destiffening -m g L in the
+    linearisation. Only the two tilt modes (|lambda| < 0.1 sqrt(kj/m)) are returned, sorted by
+    Im(lambda).
+
+    Example:
+        >>> from exurotor.model.centrifuge import LoadCentrifugeModel
+        >>> lam = CentrifugeEigenvalues(LoadCentrifugeModel("centrifuge"))   # doctest: +SKIP
+        >>> [round(float(v.imag), 2) for v in lam]                            # doctest: +SKIP
+        [65.01, 71.2]
+    """
+    from ..builders.eigen import ExudynEigenvalues
+    from ..builders.rigid import CreateRigidRotor
+    w = "CentrifugeEigenvalues"
+    speed = CheckFinite("speed", speed, where=w)
+    kj = CheckPositive("jointStiffness", jointStiffness, where=w)
+    m = model
+    SC, mbs = NewSystem()
+    items = CreateRigidRotor(mbs, mass=m.mass, polarInertia=m.polarInertia, diametralInertia=m.transverseInertia,
+                             centerOfMass=m.diskHeight, bearings=[(m.supportHeight, m.Support(isotropic=isotropic))],
+                             speed=speed, sphericalJoint=0.0, sphericalJointStiffness=kj,
+                             gravity=[0.0, 0.0, -m.gravity], name="centrifuge")
+    q0 = list(mbs.GetNodeParameter(items.node, "initialCoordinates"))
+    q0[2] = -m.mass * m.gravity / kj
+    mbs.SetNodeParameter(items.node, "initialCoordinates", q0)
+    mbs.Assemble()
+    lam = ExudynEigenvalues(mbs)
+    lam = lam[np.abs(lam) < 0.1 * math.sqrt(kj / m.mass)]
+    return lam[np.argsort(lam.imag)]
+
+
+def CentrifugeCriticalSpeedsMbs(model, isotropic=False, jointStiffness=1e9, tol=1e-10):
+    """Synchronous critical speeds (rad/s) from Exudyn eigenvalues: fixed points Im(lambda_k(Omega)) = Omega.
+
+    Forward whirl frequencies rise with speed (gyroscopic stiffening) slowly, so the fixed-point
+    iteration Omega <- Im(lambda_k(Omega)) converges fast (factor ~ JP/J0 per step).
+
+    Returns:
+        (omega1, omega2) in rad/s.
+    """
+    out = []
+    for k in (0, 1):
+        W = float(CentrifugeEigenvalues(model, 0.0, isotropic, jointStiffness)[k].imag)
+        for _ in range(40):
+            lam = CentrifugeEigenvalues(model, W, isotropic, jointStiffness)
+            # the whirl branch that meets Omega: the k-th after sorting (forward branch is the upper one)
+            Wn = float(lam[k].imag)
+            if abs(Wn - W) < tol * W:
+                W = Wn
+                break
+            W = Wn
+        out.append(W)
+    return tuple(out)

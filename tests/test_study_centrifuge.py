@@ -1,0 +1,79 @@
+"""Seed 001 study: the quick run writes every figure and summary key, and its validation rows pass."""
+
+import json
+import math
+
+import pytest
+
+pytest.importorskip("exudyn")
+
+from exurotor.analysis.averaging import IdealInstabilityThreshold, NonIdealInstabilityThreshold
+from exurotor.analysis.centrifuge import CriticalSpeeds, DimensionlessParameters
+from exurotor.model.centrifuge import LoadCentrifugeModel
+from exurotor.studies import centrifuge as study
+
+PASSAGE_KEYS = ("aMax", "OmegaAtMax", "u1AtJump")
+
+
+@pytest.fixture(scope="module")
+def quickRun(tmp_path_factory):
+    out = tmp_path_factory.mktemp("centrifuge")
+    return out, study.Run(out, quick=True)
+
+
+def test_study_identity():
+    assert study.NAME == "centrifuge" and study.TITLE
+
+
+def test_quick_run_summary_keys_and_values(quickRun):
+    out, res = quickRun
+    s = json.loads(json.dumps(res.summary))          # JSON-able
+    m = LoadCentrifugeModel("centrifuge")
+    d = DimensionlessParameters(m, isotropic=True)
+    w1, w2 = CriticalSpeeds(m)
+    # top-level numbers equal an independent evaluation of the analytic modules (exact) and the paper
+    assert s["omega1_rad_s"] == pytest.approx(w1, rel=1e-12) and s["omega1_rad_s"] == pytest.approx(64.94, abs=0.005)
+    assert s["omega2_rad_s"] == pytest.approx(w2, rel=1e-12) and s["omega2_rad_s"] == pytest.approx(71.34, abs=0.005)
+    assert s["e_over_r"] == pytest.approx(0.0346, abs=5e-5)       # printed digits
+    assert s["JP1"] == pytest.approx(0.021, abs=5e-4)              # paper rounds 0.02143
+    base = d.Averaged(je=0.0)
+    assert s["mu3VanishIdeal"] == pytest.approx(IdealInstabilityThreshold(base), rel=1e-9)
+    assert s["mu3VanishIdeal"] == pytest.approx(0.03788, rel=0.01)   # paper, 0.6 % convention offset
+    assert s["mu3VanishNonideal"] == pytest.approx(NonIdealInstabilityThreshold(base, "A"), rel=1e-9)
+    assert s["mu3VanishNonideal"] == pytest.approx(0.0565, rel=0.01)
+    for key in ("passageUp", "passageDown"):
+        for src in ("ideal", "nonideal"):
+            entry = s[key][src]
+            for k in PASSAGE_KEYS:
+                assert math.isfinite(entry[k])
+                for method in ("full", "averaged", "exudyn"):
+                    assert math.isfinite(entry["byMethod"][method][k])
+            # the three methods describe the same passage: aMax within 3 % (averaged: first approximation),
+            # Exudyn within 1 % of the full equations (geometric nonlinearity of the 0.1 rad tilt)
+            assert entry["byMethod"]["exudyn"]["aMax"] == pytest.approx(entry["aMax"], rel=1e-2)
+            assert entry["byMethod"]["averaged"]["aMax"] == pytest.approx(entry["aMax"], rel=3e-2)
+    # the run-up passes the resonance: the hard support carries the whirl beyond the linear natural
+    # frequency wn = 1/sqrt(1 - j) before it escapes, and the run-down jumps at a lower speed (hysteresis)
+    up, dn = s["passageUp"]["nonideal"], s["passageDown"]["nonideal"]
+    wn = 1.0 / math.sqrt(1.0 - d.j)
+    assert up["OmegaAtMax"] > wn + 0.05
+    assert up["u1AtJump"] > dn["u1AtJump"] + 0.05
+
+
+def test_quick_run_figures_and_validation(quickRun):
+    out, res = quickRun
+    assert len(res.figures) >= 6
+    for name, caption in res.figures:
+        assert (out / name).stat().st_size > 10_000 and caption
+    assert len(res.validation) >= 10
+    failed = [c.name for c in res.validation if not c.passed]
+    assert not failed, failed
+    assert any(r["source"] == "paper" for r in res.provenance)
+    assert any("eps" in r["quantity"] for r in res.provenance)
+
+
+def test_validation_cases_standalone():
+    rows = study.ValidationCases(quick=True)
+    names = [r.name for r in rows]
+    assert len(names) == len(set(names))
+    assert all(r.passed for r in rows), [(r.name, r.computed, r.reference) for r in rows if not r.passed]
