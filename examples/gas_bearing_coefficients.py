@@ -3,6 +3,8 @@
 Headless, about 2 s.
 """
 
+from pathlib import Path
+
 import numpy as np
 
 from exurotor.reynolds.modelfile import LoadGasBearing
@@ -10,7 +12,7 @@ from exurotor.reynolds.rationalfit import RationalFit
 from exurotor.reynolds.static import EquilibriumPosition
 from exurotor.reynolds.perturbation import DynamicCoefficients
 
-b = LoadGasBearing("models/gas_bearing.toml")
+b = LoadGasBearing(Path(__file__).resolve().parents[1] / "models" / "gas_bearing.toml")
 eq = EquilibriumPosition(b, load=(0.0, -20.0), speed=0.0)           # 20 N along -y
 w = 2 * np.pi * np.linspace(0.0, 1000.0, 21)
 r = DynamicCoefficients(eq.solution, w)
