@@ -10,7 +10,7 @@ import time
 import numpy as np
 
 from exurotor.analysis.modal import Campbell
-from exurotor.control.pd import ClosedLoopModes, DampingMap, ModeDamping, RotorStateSpace
+from exurotor.control.pd import ClosedLoopModes, DampingMap, RotorStateSpace
 from exurotor.control.reduction import PseudoModalReduction
 from exurotor.studies.gas_bearing_rig import LoadGasBearingRig
 
@@ -39,7 +39,6 @@ def Main():
     dm = DampingMap(red, kp, kd, 1e4)
     tMap = time.perf_counter() - t
     # baseline: python-control closed loop per gain pair (same reduced plant), on 5 x 5 gains
-    import control
     from exurotor.control.pd import ClosedLoop, PDController
     P = red.StateSpace()
     t = time.perf_counter()

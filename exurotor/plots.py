@@ -14,13 +14,14 @@ import numpy as np
 from .errors import InputError
 
 __all__ = ["PlotCampbell", "PlotModeShape", "PlotBode", "PlotPolar", "PlotOrbit",
-           "PlotTimeHistory"]
+           "PlotTimeHistory", "Pyplot", "SaveFigure", "SaveFigureInto"]
 
 _TWO_PI = 2.0 * math.pi
 _MARKERS = {"forward": ("^", "-"), "backward": ("v", "--"), "mixed": ("o", ":")}
 
 
-def _Pyplot():
+def Pyplot():
+    """matplotlib.pyplot, switched to the Agg backend when there is no display (headless runs)."""
     import os
     import sys
     import matplotlib
@@ -32,14 +33,26 @@ def _Pyplot():
     return plt
 
 
-def _Finish(fig, path):
-    if path is None:
-        return fig
+def SaveFigure(fig, path, dpi=110):
+    """Write ``fig`` as PNG to ``path`` atomically and close it; returns ``path``."""
     from .io import WriteBytesAtomic
     buf = io.BytesIO()
-    fig.savefig(buf, format="png", dpi=110, bbox_inches="tight")
+    fig.savefig(buf, format="png", dpi=dpi, bbox_inches="tight")
     WriteBytesAtomic(path, buf.getvalue())
-    _Pyplot().close(fig)
+    Pyplot().close(fig)
+    return path
+
+
+def SaveFigureInto(fig, folder, name, dpi=110):
+    """Save ``fig`` as ``folder/name`` (PNG, atomic), close it and return ``name`` (for figure lists)."""
+    from pathlib import Path
+    SaveFigure(fig, Path(folder) / name, dpi=dpi)
+    return name
+
+
+def _Finish(fig, path):
+    if path is not None:
+        SaveFigure(fig, path)
     return fig
 
 
@@ -70,7 +83,7 @@ def PlotCampbell(campbellResult, path=None, harmonics=(1,), units="rpm", critica
     from .analysis.modal import CriticalSpeeds
     if units not in ("rpm", "rad/s"):
         raise InputError(f"PlotCampbell: units = {units!r}: must be one of ['rad/s', 'rpm']")
-    plt = _Pyplot()
+    plt = Pyplot()
     cr = campbellResult
     scale = 60.0 / _TWO_PI if units == "rpm" else 1.0
     x = cr.speeds * scale
@@ -128,7 +141,7 @@ def PlotModeShape(rotor, modalResult, modeIndex, path=None):
         modeIndex: mode number in ``modalResult``.
         path: PNG file or None.
     """
-    plt = _Pyplot()
+    plt = Pyplot()
     if not 0 <= int(modeIndex) < modalResult.nModes:
         raise InputError(f"PlotModeShape: modeIndex = {modeIndex!r}: allowed range "
                          f"[0, {modalResult.nModes - 1}]")
@@ -158,7 +171,7 @@ def PlotModeShape(rotor, modalResult, modeIndex, path=None):
 
 def PlotBode(unbalanceResult, node, path=None):
     """Amplitude (um, 0-peak) and phase (deg) of x and y at one station against speed (rpm)."""
-    plt = _Pyplot()
+    plt = Pyplot()
     r = unbalanceResult
     x = r.speedsRpm
     fig, (a1, a2) = plt.subplots(2, 1, sharex=True, figsize=(8, 6))
@@ -180,7 +193,7 @@ def PlotBode(unbalanceResult, node, path=None):
 
 def PlotPolar(unbalanceResult, node, path=None):
     """Polar (Nyquist) plot of X and Y (um) at one station over the speed grid."""
-    plt = _Pyplot()
+    plt = Pyplot()
     r = unbalanceResult
     fig = plt.figure(figsize=(6, 6))
     ax = fig.add_subplot(projection="polar")
@@ -193,7 +206,7 @@ def PlotPolar(unbalanceResult, node, path=None):
 
 def PlotOrbit(x, y, path=None, title="orbit"):
     """Orbit y(x) in um with equal axes; the start point is marked."""
-    plt = _Pyplot()
+    plt = Pyplot()
     x = np.asarray(x, dtype=float) * 1e6
     y = np.asarray(y, dtype=float) * 1e6
     if x.shape != y.shape or x.size == 0:
@@ -213,7 +226,7 @@ def PlotOrbit(x, y, path=None, title="orbit"):
 
 def PlotTimeHistory(t, signals, path=None, ylabel="", title="time history"):
     """Several signals against time; ``signals`` maps label -> array of len(t)."""
-    plt = _Pyplot()
+    plt = Pyplot()
     t = np.asarray(t, dtype=float)
     if not isinstance(signals, dict) or not signals:
         raise InputError("PlotTimeHistory: signals must be a non-empty dict label -> array")

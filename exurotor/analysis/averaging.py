@@ -920,7 +920,6 @@ def JumpPoints(par, source="ideal", speedRange=(0.5, 1.5), nPoints=2000):
         raise InputError(f"{w}: source = 'nonIdeal' needs a finite chi")
     frc = FrequencyResponseCurve(par, nPoints=nPoints, speedRange=speedRange)
     a, W, h = frc.amplitude, frc.speed, frc.half
-    aM = frc.peak[0]
     if source == "ideal":
         f = FrequencyResponseDerivatives(a ** 2, W, par)[1]          # G_s changes sign at W folds
     else:

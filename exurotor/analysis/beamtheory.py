@@ -102,7 +102,6 @@ def SimplySupportedTimoshenko(modeNumber, length, density, youngsModulus, shearM
     G = CheckPositive("shearModulus", shearModulus, where=w)
     kappa = CheckRange("shearCoefficient", shearCoefficient, 0.0, 1.0, lowOpen=True, where=w)
     kGA = kappa * G * A
-    a = rho * rho * A * I
     b = rho * I * kGA * k * k + rho * A * E * I * k * k + rho * A * kGA
     c = kGA * E * I * k ** 4
     # with b = p + q + r and a c = p q the discriminant is (p - q)^2 + r^2 + 2 r (p + q) > 0

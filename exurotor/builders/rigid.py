@@ -378,7 +378,6 @@ def CreateRigidRotor(mbs, rotorModel=None, mass=None, polarInertia=None, diametr
         if symbolic:
             if prescribed:
                 from .symbolic import RecordUserFunction
-                esym = exu.symbolic
                 a0 = float(source.Angle(0.0)) if source is not None else 0.0
 
                 def UFdriveSym(mbs, t, itemNumber, rotation, angularVelocity, stiffness, damping, offset):

@@ -11,7 +11,6 @@ row = force direction, column = displacement direction. The same ``Force`` code 
 import numpy as np
 
 from ..checks import CheckFinite, CheckNonNegative
-from ..model.components import LinearBearing  # noqa: F401  (used by the docstring example)
 from .base import FLOAT_OPS, LateralLaw
 
 __all__ = ["LinearBearingLaw"]

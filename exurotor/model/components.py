@@ -4,7 +4,7 @@ unbalances. Pure numpy/scipy; units SI; see docs/conventions.md for signs.
 
 import math
 import warnings
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 
 import numpy as np
 

@@ -508,8 +508,6 @@ def EquilibriumPosition(bearing, load, speed=0.0, grid=None, inputs=None, scheme
             dx = np.linalg.solve(K, r)
         except np.linalg.LinAlgError:
             raise ConvergenceError("EquilibriumPosition: singular film stiffness", hist) from None
-        xn = x + dx
-        e = np.linalg.norm(xn) / c
         alpha = 1.0
         while np.linalg.norm(x + alpha * dx) / c > 0.95 and alpha > 1e-6:  # damp: stay below 0.95 C
             alpha *= 0.5

@@ -34,7 +34,7 @@ import numpy as np
 
 from ..checks import CheckChoice, CheckFinite, CheckInteger, CheckNonNegative, CheckPositive
 from ..errors import InputError, NumericalError
-from ..io import WriteBytesAtomic
+from ..plots import Pyplot as _Plt, SaveFigureInto as _Save
 from ..progress import Progress
 from .base import StudyResult, ValidationCase
 
@@ -506,23 +506,6 @@ def Provenance(model="R2"):
          "source": "reconstructed", "note": "where the MRF damper physically acts: T(a1)^T [U, V]"},
     ]
     return rows
-
-
-def _Plt():
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-    return plt
-
-
-def _Save(fig, outDir, name):
-    import io
-    plt = _Plt()
-    buf = io.BytesIO()
-    fig.savefig(buf, format="png", dpi=110, bbox_inches="tight")
-    plt.close(fig)
-    WriteBytesAtomic(Path(outDir) / name, buf.getvalue())
-    return name
 
 
 def _FigCampbell(outDir, cw, ex0, ex1):

@@ -26,7 +26,7 @@ from pathlib import Path
 
 import numpy as np
 
-from ..io import WriteBytesAtomic
+from ..plots import Pyplot as _Plt, SaveFigureInto as _Save
 from ..progress import Progress
 from .base import StudyResult, ValidationCase
 
@@ -41,23 +41,6 @@ PASSAGE_RANGE = (0.9, 1.3)
 #: paper values (TEXT)
 _PAPER = {"omega1": 64.94, "omega2": 71.34, "e_over_r": 0.0346, "JP1": 0.021, "mu3Ideal": 0.03788,
           "mu3Nonideal": 0.0565}
-
-
-def _Plt():
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-    return plt
-
-
-def _Save(fig, outDir, name):
-    import io
-    plt = _Plt()
-    buf = io.BytesIO()
-    fig.savefig(buf, format="png", dpi=110, bbox_inches="tight")
-    plt.close(fig)
-    WriteBytesAtomic(Path(outDir) / name, buf.getvalue())
-    return name
 
 
 def _Model():

@@ -172,7 +172,7 @@ def CreateCentrifugeMbs(mbs, model, scale=DEFAULT_SCALE, source="nonIdeal", u1St
             voltage ramp (rate > 0) whose no-load speed never reaches the critical speed (the forward
             one for an isotropic support, the lower one otherwise).
     """
-    from ..analysis.centrifuge import CriticalSpeeds, DimensionlessParameters, StationaryStart
+    from ..analysis.centrifuge import CriticalSpeeds, StationaryStart
     from ..builders.rigid import CreateRigidRotor
     from ..laws.dcmotor import CheckRampReachesSpeed, IdealSource, Schedule
     w = "CreateCentrifugeMbs"

@@ -11,7 +11,7 @@ from pathlib import Path
 
 import numpy as np
 
-from ..io import WriteBytesAtomic
+from ..plots import Pyplot as _Plt, SaveFigureInto as _Save
 from ..progress import Progress
 from .base import StudyResult
 
@@ -51,26 +51,8 @@ PROVENANCE = [
 ]
 
 
-def _Plt():
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-    return plt
-
-
-def _Save(fig, outDir, name):
-    import io
-    plt = _Plt()
-    buf = io.BytesIO()
-    fig.savefig(buf, format="png", dpi=110, bbox_inches="tight")
-    plt.close(fig)
-    WriteBytesAtomic(Path(outDir) / name, buf.getvalue())
-    return name
-
-
 def Run(outDir, quick=False):
     """Run the study; write PNGs into outDir and return a :class:`StudyResult`."""
-    from ..reynolds.geometry import GasBearing
     from ..reynolds.grid import Grid
     from ..reynolds.modelfile import ReadGasBearingFile
     from ..reynolds.perturbation import DynamicCoefficients

@@ -24,7 +24,7 @@ from typing import Any
 import numpy as np
 
 from ..errors import InputError, ModelFileError
-from ..io import WriteBytesAtomic
+from ..plots import Pyplot as _Plt, SaveFigureInto as _Save
 from .base import StudyResult, ValidationCase
 
 NAME = "gas_bearing_rig"
@@ -356,23 +356,6 @@ def IdentifyDamping(t, x, guesses, tStart=0.0):
 # ---------------------------------------------------------------------------------------------------------
 # the study
 
-def _Plt():
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-    return plt
-
-
-def _Save(fig, outDir, name):
-    import io
-    plt = _Plt()
-    buf = io.BytesIO()
-    fig.savefig(buf, format="png", dpi=110, bbox_inches="tight")
-    plt.close(fig)
-    WriteBytesAtomic(Path(outDir) / name, buf.getvalue())
-    return name
-
-
 #: PD derivative filter corner used throughout (rad/s); the seed does not give N
 FILTER_N = 1e4
 #: actuator voltage limit (V) of the PD law in the time domain (piezo amplifier range, reconstructed)
@@ -628,7 +611,7 @@ def Run(outDir, quick=False):
 def ValidationCases(quick=False, rig=None, table=None, ident=None, acc=None):
     """Validation rows of the rig study (fast subset without the Run data: ~10 s)."""
     from ..analysis.modal import ModalAnalysis
-    from ..control.pd import ClosedLoopModes, ModeDamping, RotorStateSpace
+    from ..control.pd import ClosedLoopModes, RotorStateSpace
     from ..control.reduction import PseudoModalReduction
     V = ValidationCase
     rig = rig or LoadGasBearingRig()

@@ -212,8 +212,7 @@ def _ShaftCases(conv):
 def _DiscCases():
     """Disc (m, Jp, Jd) at the free end of a massless cantilever (FE shaft with tiny density)."""
     from ..analysis.jeffcott import CantileverStiffness, DiscWhirlFrequencies
-    from ..analysis.modal import ModalAnalysis
-    from ..model.components import Disc, LinearBearing
+    from ..model.components import Disc
     from ..model.material import Material
     from ..model.rotor import RotorModel
     from ..model.shaft import ShaftElement
