@@ -80,6 +80,7 @@ def RunStudies(names=None, outDir="results", quick=False, log=print):
         log(f"[{i}/{len(names)}] study {n} ...")
         folder = out / n
         folder.mkdir(parents=True, exist_ok=True)
+        (folder / "error.txt").unlink(missing_ok=True)  # from an earlier failed run
         t0 = time.perf_counter()
         try:
             mod = importlib.import_module(STUDIES[n])
