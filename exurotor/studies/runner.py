@@ -18,7 +18,12 @@ __all__ = ["RunStudies", "ValidationTableMarkdown", "ProvenanceTableMarkdown"]
 def _Fmt(v):
     if isinstance(v, float):
         return f"{v:.6g}"
-    return str(v)
+    return _Cell(v)
+
+
+def _Cell(text):
+    """Table-cell text: a '|' inside a cell would end it."""
+    return str(text).replace("|", "\\|")
 
 
 def ValidationTableMarkdown(cases):
@@ -26,8 +31,8 @@ def ValidationTableMarkdown(cases):
     lines = ["| case | computed | reference | rel. error | tolerance | reference kind | pass |",
              "|---|---|---|---|---|---|---|"]
     for c in cases:
-        lines.append(f"| {c.name} | {_Fmt(float(c.computed))} {c.unit} | {_Fmt(float(c.reference))} {c.unit} | "
-                     f"{c.relError:.2e} | {c.tolerance:.1e} | {c.referenceKind} | "
+        lines.append(f"| {_Cell(c.name)} | {_Fmt(float(c.computed))} {c.unit} | {_Fmt(float(c.reference))} {c.unit} | "
+                     f"{c.relError:.2e} | {c.tolerance:.1e} | {_Cell(c.referenceKind)} | "
                      f"{'yes' if c.passed else '**NO**'} |")
     return "\n".join(lines) + "\n"
 
@@ -38,8 +43,8 @@ def ProvenanceTableMarkdown(rows):
         return "(no parameters)\n"
     lines = ["| quantity | value | source | note |", "|---|---|---|---|"]
     for r in rows:
-        lines.append(f"| {r.get('quantity', '')} | {_Fmt(r.get('value', ''))} | {r.get('source', '')} | "
-                     f"{r.get('note', '')} |")
+        lines.append(f"| {_Cell(r.get('quantity', ''))} | {_Fmt(r.get('value', ''))} | {_Cell(r.get('source', ''))} | "
+                     f"{_Cell(r.get('note', ''))} |")
     return "\n".join(lines) + "\n"
 
 
