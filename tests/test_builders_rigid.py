@@ -204,3 +204,62 @@ def test_eigenvalues_with_speed_tables_follow_set_rotor_speed(builder):
         ref = _StateSpaceEigenvalues(model, W)
         # exact linearisation at the new speed's coefficients: round-off only
         assert np.max(np.abs(lam - ref) / np.abs(ref)) < 1e-8
+
+
+def test_unbalance_at_a_station_vs_matrix_path():
+    """Static unbalance at z_u != z_c (centre-of-mass offset + products of inertia) against the
+    harmonic solution of RigidRotorModel(..., unbalancePosition=z_u) (rotating force at z_u)."""
+    zu, U = 0.25, 1e-4
+    b = _AnisotropicModel().bearings
+    model = RigidRotorModel(MASS, 0.05, 0.025, b, centerOfMass=0.05, unbalanceMagnitude=U, unbalancePhase=0.7,
+                            unbalancePosition=zu)
+    q0 = _MatrixPath(model, SPEED)
+    mbs = exu.SystemContainer().AddSystem()
+    items = CreateRigidRotor(mbs, model, speed=SPEED, sensorPositions=[-0.2, 0.3], initialDisplacement=q0.real,
+                             initialVelocity=(1j * SPEED * q0).real)
+    mbs.Assemble()
+    SimulateTime(mbs, 0.1, stepSize=1e-4, solver="DOPRI5", tolerance=1e-10)
+    from exurotor.model.rigidrotor import StationMatrix
+    for z in (-0.2, 0.3):
+        t, x, y = items.Displacement(z)
+        X = StationMatrix(model.Arm(z)) @ q0
+        # started on the harmonic orbit: measured 8e-9 / 3e-8 of |X| (DOPRI5 1e-10 and the rigid
+        # body's terms of second order in the motion, ~ (U a) theta, which the matrix path drops)
+        assert _Check(t, x, y, X[0], X[1]) * abs(X[0]) / np.max(np.abs(X)) < 1e-6
+    # the tilt forcing is there: the same U at the centre of mass gives another orbit at z = 0.3
+    # (the assertion above would fail by > 10 %)
+    atCom = RigidRotorModel(MASS, 0.05, 0.025, b, centerOfMass=0.05, unbalanceMagnitude=U, unbalancePhase=0.7)
+    Xc = StationMatrix(model.Arm(0.3)) @ _MatrixPath(atCom, SPEED)
+    assert np.max(np.abs(Xc - StationMatrix(model.Arm(0.3)) @ q0)) > 0.1 * np.max(np.abs(Xc))
+
+
+def test_unbalanced_inertia_equals_point_mass_limit():
+    """Products of inertia and centre of mass of the redistribution equal those of a point mass m_u
+    at (e cos, e sin, a) with m_u e = U (Exudyn's own parallel-axis theorem), up to the m_u e^2,
+    m_u a^2 terms that the redistribution leaves out (here 1e-10 of Jd)."""
+    from exudyn.rigidBodyUtilities import InertiaMassPoint
+    from exurotor.builders.rigid import UnbalancedInertia
+    U, phase, a = 2e-3, 1.1, -0.15
+    mu = 1e-8
+    e = U / mu
+    i = UnbalancedInertia(MASS, 0.05, 0.025, U, phase, a)
+    p = InertiaMassPoint(mu).Translated([e * math.cos(phase), e * math.sin(phase), a])
+    # first moments (kg m) and the xz/yz products (kg m^2): the same closed form, round-off only
+    assert np.allclose(MASS * i.com[:2], mu * p.com[:2], rtol=1e-12, atol=0.0)
+    assert i.inertiaTensor[0, 2] == pytest.approx(p.inertiaTensor[0, 2], rel=1e-12)
+    assert i.inertiaTensor[1, 2] == pytest.approx(p.inertiaTensor[1, 2], rel=1e-12)
+    assert i.inertiaTensor[0, 2] == i.inertiaTensor[2, 0] and i.com[2] == 0.0
+
+
+def test_unbalance_station_input_errors():
+    from exurotor.errors import InputError
+    from exurotor.laws.linear import LinearBearingLaw
+    law = LinearBearingLaw(kxx=1e6, kyy=1e6)
+    mbs = exu.SystemContainer().AddSystem()
+    with pytest.raises(InputError, match="unbalancePosition"):
+        CreateRigidRotor(mbs, mass=10.0, polarInertia=0.05, diametralInertia=0.025, bearings=[(0.0, law)],
+                         unbalanceMagnitude=1e-3, unbalancePosition=float("nan"))
+    # U a = 0.1 kg m^2 at a = 1 m: (U a)^2 = 1e-2 > Jd Jp = 1.25e-3, no such mass distribution exists
+    with pytest.raises(InputError, match="indefinite"):
+        CreateRigidRotor(mbs, mass=10.0, polarInertia=0.05, diametralInertia=0.025, bearings=[(0.0, law)],
+                         unbalanceMagnitude=0.1, unbalancePosition=1.0)

@@ -164,9 +164,11 @@ def test_prescribed_speed_ramp_genericode2_equals_rigid_body():
     assert np.max(np.abs(xg - xr)) < 5e-5 * scale
 
 
-def test_run_up_with_speed_tables_rigid_body_equals_genericode2():
+@pytest.mark.parametrize("solver, endTime, minSpeed", [("RK44", 0.3, 300.0), ("GeneralizedAlpha", 0.1, 100.0)])
+def test_run_up_with_speed_tables_rigid_body_equals_genericode2(solver, endTime, minSpeed):
     """Free run-up with speed-tabulated bearings: the rigid body's bearing laws read the spin speed,
-    the GenericODE2 corrects K_b(phi_t) - K_b(Omega_r); both are the same equations."""
+    the GenericODE2 corrects K_b(phi_t) - K_b(Omega_r); both are the same equations. The implicit
+    solver also uses the analytic Jacobian with its bearing correction."""
     b = [LinearBearing(axialPosition=z, speeds=[0.0, 1000.0], kxx=[1e6, 3e6], kyy=[1.5e6, 4e6],
                        cxx=[200.0, 400.0], cyy=[200.0, 400.0]) for z in (-0.2, 0.2)]
     model = RigidRotorModel(10.0, 0.05, 0.025, b, unbalanceMagnitude=1e-3)
@@ -180,10 +182,40 @@ def test_run_up_with_speed_tables_rigid_body_equals_genericode2():
             items = CreateFlexibleRotor(mbs, model, speed=0.0, driveTorque=motor, sensorNodes=[0],
                                         spinInertia=0.05 + 10.0 * 1e-4 ** 2)
         mbs.Assemble()
-        SimulateTime(mbs, 0.3, stepSize=1e-4, solver="RK44")
+        SimulateTime(mbs, endTime, stepSize=1e-4, solver=solver, modifiedNewton=False)
         out.append((items.Displacement(0.0 if kind == "rigid" else 0)[1], items.Spin()[2]))
     (xr, wr), (xg, wg) = out
-    assert wr[-1] > 300.0
-    # measured 1e-15: identical physics
+    assert wr[-1] > minSpeed
+    # measured 1e-15 (RK44) / 3e-13 (GA, full Newton): identical physics
     assert np.max(np.abs(xg - xr)) < 1e-9 * np.max(np.abs(xr))
     assert np.max(np.abs(wg - wr)) < 1e-9 * np.max(wr)
+
+
+def test_free_spin_with_unbalance_at_a_station_rigid_body_equals_genericode2():
+    """DC-motor run-up with the unbalance outboard of the centre of mass: the reaction of the tilt
+    motion on the spin comes from the products of inertia (rigid body) and from the mass-matrix
+    coupling of the tilt rows (GenericODE2); the two must agree."""
+    e, zu = 1e-3, 0.15
+    b = [LinearBearing(axialPosition=z, kxx=10.0 * (2 * math.pi * 60) ** 2 / 2, kyy=10.0 * (2 * math.pi * 60) ** 2 / 2,
+                       cxx=30.0, cyy=30.0) for z in (-0.2, 0.2)]
+    motor = DCMotor(torqueConstant=0.5, backEmfConstant=0.5, resistance=2.0, voltage=2 * math.pi * 100 * 0.5)
+    spin = {}
+    for kind, z in (("rigid", zu), ("generic", zu), ("rigid", 0.0)):
+        model = RigidRotorModel(10.0, 0.05, 0.025, b, unbalanceMagnitude=10.0 * e, unbalancePosition=z)
+        mbs = exu.SystemContainer().AddSystem()
+        if kind == "rigid":
+            items = CreateRigidRotor(mbs, model, speed=0.0, driveTorque=motor)
+        else:
+            items = CreateFlexibleRotor(mbs, model, speed=0.0, driveTorque=motor, spinInertia=0.05 + 10.0 * e * e)
+        mbs.Assemble()
+        SimulateTime(mbs, 0.3, stepSize=1e-4, solver="RK44")
+        spin[kind, z] = items.Spin()[2]
+    w = spin["rigid", zu]
+    assert w[-1] > 300.0  # it ran up through the critical speeds
+    effect = np.max(np.abs(w - spin["rigid", 0.0])) / np.max(w)
+    diff = np.max(np.abs(w - spin["generic", zu])) / np.max(w)
+    # moving the unbalance to z_u changes the speed history by 1.5e-4; the two formulations agree
+    # to 3.8e-6 (they differ at O(theta) ~ 1e-2 of that effect: the rigid body's exact tilt kinematics)
+    assert effect > 1e-4
+    assert diff < 1e-5
+

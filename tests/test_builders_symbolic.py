@@ -86,3 +86,26 @@ def test_symbolic_time_history_equals_python():
     assert scale > 1e-6  # the rotor moves
     # identical equations and zero-order-hold inputs; C++ and Python round differently (1e-12)
     assert np.max(np.abs(xp - xs)) < 1e-10 * scale and np.max(np.abs(yp - ys)) < 1e-10 * scale
+
+
+def _FreeSpinRun(symbolic):
+    """DC-motor run-up (free spin) of a rigid rotor with the unbalance outboard of the centre of mass."""
+    mbs = exu.SystemContainer().AddSystem()
+    motor = DCMotor(torqueConstant=0.5, backEmfConstant=0.5, resistance=2.0, voltage=300.0)
+    law = LinearBearingLaw(kxx=1e6, kyy=1.5e6, cxx=200.0, cyy=200.0)
+    items = CreateRigidRotor(mbs, mass=10.0, polarInertia=0.05, diametralInertia=0.025,
+                             bearings=[(-0.2, law), (0.2, law)], speed=0.0, driveTorque=motor,
+                             unbalanceMagnitude=1e-3, unbalancePosition=0.1, sensorPositions=[0.2],
+                             symbolic=symbolic)
+    mbs.Assemble()
+    SimulateTime(mbs, 0.1, stepSize=1e-4, solver="RK44")
+    return items.Displacement(0.2)[1], items.Spin()[2]
+
+
+def test_symbolic_free_spin_equals_python():
+    xp, wp = _FreeSpinRun(False)
+    xs, ws = _FreeSpinRun(True)
+    assert wp[-1] > 100.0 and np.max(np.abs(xp)) > 1e-6  # it spins up and whirls
+    # the recorded motor law and the bearing laws with a symbolic speed variable: same equations (1e-10)
+    assert np.max(np.abs(xp - xs)) < 1e-10 * np.max(np.abs(xp))
+    assert np.max(np.abs(wp - ws)) < 1e-10 * np.max(wp)

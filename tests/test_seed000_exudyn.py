@@ -74,7 +74,7 @@ def test_exudyn_eigenvalues_anisotropic_cross_coupled(r2):
 @pytest.mark.parametrize("convention", ["consistent", "paper"])
 def test_exudyn_passive_steady_state_vs_harmonic(r2, convention):
     # passive c_max: the Exudyn run started on the harmonic orbit stays on it. 'consistent' puts the
-    # unbalance on a rotating load at the impeller, 'paper' uses the COM offset at the mass centre.
+    # unbalance at the impeller station (COM offset plus products of inertia), 'paper' at the mass centre.
     b = ConventionModel(r2, convention)
     cmax = b.mrf.maxCoefficient
     Q = HarmonicResponse(b.rotor, OMEGA_B, b.rotor.UnbalanceForce(OMEGA_B), OMEGA_B,

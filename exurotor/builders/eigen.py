@@ -11,17 +11,11 @@ import numpy as np
 
 from ..checks import CheckFinite
 from ..errors import InputError, NumericalError
-from .flexible import ROTORS_KEY, FlexibleRotorItems, _Container, _ExtendedMatrices
+from .flexible import FlexibleRotorItems
+from .linearmodel import Container, ExtendedMatrices
+from .registry import NonLateralIndices
 
 __all__ = ["ExudynEigenvalues", "SetRotorSpeed"]
-
-
-def _NonLateralIndices(mbs):
-    idx = []
-    for entry in mbs.variables.get(ROTORS_KEY, []):
-        for node, local in entry["nonLateral"]:
-            idx.append(int(mbs.GetNodeODE2Index(node)) + int(local))
-    return idx
 
 
 def ExudynEigenvalues(mbs, dropRigid=True, returnVectors=False, positiveOnly=True):
@@ -54,7 +48,7 @@ def ExudynEigenvalues(mbs, dropRigid=True, returnVectors=False, positiveOnly=Tru
     """
     if not mbs.systemIsConsistent:
         mbs.Assemble()
-    nl = _NonLateralIndices(mbs) if dropRigid else []
+    nl = NonLateralIndices(mbs) if dropRigid else []
     hasAE = len(mbs.systemData.GetAECoordinates()) > 0
     if hasAE:
         # constraints (ideal joint, velocity-constrained spin): Exudyn's projection returns no
@@ -113,9 +107,9 @@ def SetRotorSpeed(mbs, items, speed):
             raise InputError("SetRotorSpeed: the spin follows an IdealSource schedule; build a new "
                              "model for another schedule")
         J = items.state["spinInertia"]
-        Mx, Kx, Dx, _ = _ExtendedMatrices(items.rotorModel, speed, J)
-        mbs.SetObjectParameter(items.object, "stiffnessMatrix", _Container(Kx, items.useSparse))
-        mbs.SetObjectParameter(items.object, "dampingMatrix", _Container(Dx, items.useSparse))
+        _, Kx, Dx, _ = ExtendedMatrices(items.rotorModel, speed, J)
+        mbs.SetObjectParameter(items.object, "stiffnessMatrix", Container(Kx, items.useSparse))
+        mbs.SetObjectParameter(items.object, "dampingMatrix", Container(Dx, items.useSparse))
         items.state["speedRef"] = speed
         items.state["bearingCache"] = {}
         mbs.SetNodeParameter(items.spinNode, "initialCoordinates_t", [speed])

@@ -45,177 +45,16 @@ from exudyn.itemInterface import (MarkerNodeCoordinate, NodeGenericODE2, ObjectG
 from ..checks import CheckChoice, CheckFinite, CheckInteger, CheckPositive
 from ..errors import InputError
 from ..laws.base import LateralLaw, TorqueLaw
+from .controls import AddControlInput, ControlSymbol
+from .linearmodel import (Container, Csr, Dense, ExtendedMatrices, IsIdealSource, NodeLayout,
+                          SpinInertia)
+from .registry import RegisterRotor
+from .speedbearings import SpeedBearingCorrection
 
+# AddControlInput, ControlSymbol and SpinInertia live in .controls / .linearmodel and stay
+# importable from here, where scripts and studies have always found them
 __all__ = ["FlexibleRotorItems", "CreateFlexibleRotor", "AddControlInput", "ControlSymbol", "SpinInertia"]
 
-PRE_STEP_KEY = "exurotor.preStep"
-ROTORS_KEY = "exurotor.rotors"
-
-
-# ------------------------------------------------------------------------------------------------
-# control inputs (zero-order hold through one chained pre-step user function)
-
-def _EnsurePreStep(mbs):
-    """Install the single exurotor pre-step function (chaining any earlier one) once per mbs."""
-    if PRE_STEP_KEY in mbs.variables:
-        return mbs.variables[PRE_STEP_KEY]
-    tasks = []
-    mbs.variables[PRE_STEP_KEY] = tasks
-    previous = mbs.GetPreStepUserFunction()
-    previous = previous if callable(previous) else None
-
-    def UFpreStep(mbs, t):
-        for task in tasks:
-            task(mbs, t)
-        if previous is not None:
-            return previous(mbs, t)
-        return True
-
-    mbs.SetPreStepUserFunction(UFpreStep)
-    return tasks
-
-
-def _SymbolicControls(mbs):
-    return mbs.variables.setdefault("exurotor.symbolicControls", {})
-
-
-def ControlSymbol(mbs, name):
-    """Named symbolic variable that follows the control input ``name`` (created on first use)."""
-    from .symbolic import SymbolicVariable
-    reg = _SymbolicControls(mbs)
-    if name not in reg:
-        reg[name] = SymbolicVariable(mbs, name, mbs.variables.get(name, 0.0))
-    return reg[name]
-
-
-def AddControlInput(mbs, name, function, samplePeriod=0.0, initialValue=0.0):
-    """Compute a control value once per step (zero-order hold) into ``mbs.variables[name]``.
-
-    ``function(mbs, t) -> float`` is called in the pre-step user function (``t`` is the end of the
-    coming step; the state is that of the step start). Station laws with ``usesControl`` read the
-    value (Python user functions from ``mbs.variables``, symbolic ones through a named symbolic
-    variable that is set at the same time). Several inputs can be added; an existing pre-step user
-    function set before the first call is chained (one set *after* it replaces exurotor's).
-
-    Args:
-        mbs: the MainSystem.
-        name: key of the value in ``mbs.variables`` (str).
-        function: callable (mbs, t) -> float.
-        samplePeriod: hold the value for this time (s); 0 updates every step.
-        initialValue: value before the first step.
-
-    Example:
-        >>> import exudyn as exu
-        >>> mbs = exu.SystemContainer().AddSystem()
-        >>> AddControlInput(mbs, "u", lambda mbs, t: 0.5 if t > 0.1 else 0.0)
-        >>> mbs.variables["u"]
-        0.0
-    """
-    if not isinstance(name, str) or not name:
-        raise InputError(f"AddControlInput: name = {name!r}: must be a non-empty str")
-    if not callable(function):
-        raise InputError(f"AddControlInput: function = {function!r}: must be callable (mbs, t) -> float")
-    period = CheckFinite("samplePeriod", samplePeriod, where="AddControlInput")
-    if period < 0.0:
-        raise InputError(f"AddControlInput: samplePeriod = {samplePeriod!r}: allowed range [0, inf)")
-    mbs.variables[name] = CheckFinite("initialValue", initialValue, where="AddControlInput")
-    if name in _SymbolicControls(mbs):
-        _SymbolicControls(mbs)[name].SetValue(mbs.variables[name])
-    state = {"next": -math.inf}
-    symbols = _SymbolicControls(mbs)
-
-    def Task(mbs, t):
-        if period > 0.0 and t < state["next"]:
-            return
-        state["next"] = t + period - 1e-12 * max(1.0, abs(t))
-        value = float(function(mbs, t))
-        mbs.variables[name] = value
-        sym = symbols.get(name)
-        if sym is not None:
-            sym.SetValue(value)
-
-    _EnsurePreStep(mbs).append(Task)
-
-
-# ------------------------------------------------------------------------------------------------
-# helpers on the model protocol
-
-def _Dense(A):
-    return np.asarray(A.toarray() if hasattr(A, "toarray") else A, dtype=float)
-
-
-def _Csr(A):
-    import scipy.sparse as sp
-    return sp.csr_matrix(A if sp.issparse(A) else np.asarray(A, dtype=float))
-
-
-def _NodeLayout(model):
-    """Return (nodeDofs list or None, nNodes): per-node 4-coordinate blocks if the model has them."""
-    nNodes = getattr(model, "nNodes", None)
-    if nNodes is None or not hasattr(model, "NodeDofs"):
-        return None, None
-    blocks = []
-    for k in range(int(nNodes)):
-        d = [int(i) for i in model.NodeDofs(k)]
-        if d != [4 * k, 4 * k + 1, 4 * k + 2, 4 * k + 3]:
-            return None, None
-        blocks.append(d)
-    return blocks, int(nNodes)
-
-
-def _AxialPositions(model, nNodes):
-    pos = getattr(model, "nodePositions", None)
-    return None if pos is None else [float(z) for z in np.asarray(pos).ravel()[:nNodes]]
-
-
-def SpinInertia(rotorModel):
-    """Polar inertia J (kg m^2) of a linear rotor model, from its gyroscopic matrix.
-
-    J = v_x^T G v_y with the rigid tilt fields v_x (thetaX = 1, y = -(z - z0)) and v_y
-    (thetaY = 1, x = z - z0): exact for any element whose shape functions contain the rigid
-    motions (Hermite beams, rigid discs). For a model without per-node layout (the 4-DOF rigid
-    rotor) J = G[2, 3].
-
-    Example:
-        >>> from exurotor.model.rigidrotor import RigidRotorModel
-        >>> from exurotor.model.components import LinearBearing
-        >>> r = RigidRotorModel(10.0, 0.05, 0.025, [LinearBearing(axialPosition=0.0, kxx=1e6, kyy=1e6)])
-        >>> SpinInertia(r)
-        0.05
-    """
-    G = _Dense(rotorModel.Matrices(0.0).G)
-    blocks, nNodes = _NodeLayout(rotorModel)
-    if blocks is None:
-        return float(G[2, 3])
-    z = _AxialPositions(rotorModel, nNodes) or [0.0] * nNodes
-    vx = np.zeros(G.shape[0])
-    vy = np.zeros(G.shape[0])
-    for k, d in enumerate(blocks):
-        a = z[k] - z[0]
-        vx[d[1]], vx[d[2]] = -a, 1.0
-        vy[d[0]], vy[d[3]] = a, 1.0
-    return float(vx @ G @ vy)
-
-
-def _BearingStations(model):
-    """(bearing, T) pairs: T (2 x ndof, dense) maps the coordinates to the bearing's (x, y)."""
-    out = []
-    n = model.ndof
-    lateral = np.asarray(model.lateralDofs)
-    for b in getattr(model, "bearings", []):
-        T = np.zeros((2, n))
-        if getattr(b, "axialPosition", None) is not None and hasattr(model, "Arm"):
-            from ..model.rigidrotor import StationMatrix
-            T[:, :4] = StationMatrix(model.Arm(b.axialPosition))
-        else:
-            ix, iy = lateral[b.node]
-            T[0, ix] = 1.0
-            T[1, iy] = 1.0
-        out.append((b, T))
-    return out
-
-
-# ------------------------------------------------------------------------------------------------
 
 @dataclass
 class FlexibleRotorItems:
@@ -234,6 +73,9 @@ class FlexibleRotorItems:
         speed: reference (prescribed) speed (rad/s).
         prescribedSpin: True for the ideal source.
         unbalanceLoads: LoadCoordinates of the symbolic unbalance form (empty for 'python').
+        useSparse: the MatrixContainers are sparse.
+        state: run-time values shared with the user functions (reference speed 'speedRef' in rad/s,
+            'spinInertia' in kg m^2, the IdealSource 'source', caches); changed by SetRotorSpeed.
     """
     mbs: Any = field(repr=False)
     rotorModel: Any = field(repr=False)
@@ -272,25 +114,6 @@ class FlexibleRotorItems:
         a = self.mbs.GetSensorStoredData(self.spinSensors[0])
         w = self.mbs.GetSensorStoredData(self.spinSensors[1])
         return a[:, 0], a[:, 1], w[:, 1]
-
-
-def _Container(A, sparse):
-    mc = exu.MatrixContainer()
-    if sparse:
-        mc.SetWithSparseMatrix(_Csr(A))
-    else:
-        mc.SetWithDenseMatrix(_Dense(A))
-    return mc
-
-
-def _ExtendedMatrices(model, speed, spinInertia):
-    """M_e, K_e, D_e (csr, n+1) at reference speed ``speed``."""
-    import scipy.sparse as sp
-    mats = model.Matrices(speed)
-    Mx = sp.block_diag([_Csr(mats.M), sp.csr_matrix([[spinInertia]])], format="csr")
-    Kx = sp.block_diag([_Csr(mats.K), sp.csr_matrix((1, 1))], format="csr")
-    Dx = sp.block_diag([_Csr(mats.C) + speed * _Csr(mats.G), sp.csr_matrix((1, 1))], format="csr")
-    return Mx, Kx, Dx, mats
 
 
 def CreateFlexibleRotor(mbs, rotorModel, speed=0.0, driveTorque=None, stationLaws=(),
@@ -346,7 +169,7 @@ def CreateFlexibleRotor(mbs, rotorModel, speed=0.0, driveTorque=None, stationLaw
     """
     w = "CreateFlexibleRotor"
     n = CheckInteger("rotorModel.ndof", getattr(rotorModel, "ndof", None), low=1, where=w)
-    source = speed if all(hasattr(speed, a) for a in ("Speed", "Angle", "Acceleration")) else None
+    source = speed if IsIdealSource(speed) else None
     if source is not None:
         if driveTorque is not None:
             raise InputError(f"{w}: speed is an IdealSource and driveTorque = {driveTorque!r}: give one of them")
@@ -359,28 +182,11 @@ def CreateFlexibleRotor(mbs, rotorModel, speed=0.0, driveTorque=None, stationLaw
     varSpeed = (not prescribed) or source is not None  # speed differs from the reference in time
     lateral = np.asarray(rotorModel.lateralDofs, dtype=int)
     nStations = lateral.shape[0]
-    laws = []
-    for i, entry in enumerate(stationLaws):
-        if not isinstance(entry, (tuple, list)) or len(entry) not in (2, 3):
-            raise InputError(f"{w}: stationLaws[{i}] = {entry!r}: must be (node, law) or (node, law, controlName)")
-        node = CheckInteger(f"stationLaws[{i}] node", entry[0], low=0, high=nStations - 1, where=w)
-        law = entry[1]
-        if not isinstance(law, LateralLaw):
-            raise InputError(f"{w}: stationLaws[{i}] law = {law!r}: must be a LateralLaw")
-        control = entry[2] if len(entry) == 3 else "u"
-        laws.append((node, law, str(control)))
+    laws = _StationLaws(stationLaws, nStations, w)
     sensorNodes = [CheckInteger(f"sensorNodes[{i}]", s, low=0, high=nStations - 1, where=w)
                    for i, s in enumerate(sensorNodes)]
-
-    def Vec(name_, v):
-        if v is None:
-            return np.zeros(n)
-        a = np.asarray(v, dtype=float).ravel()
-        if a.shape != (n,) or not np.all(np.isfinite(a)):
-            raise InputError(f"{w}: {name_} has shape {a.shape}: must be {n} finite values")
-        return a
-    q0 = Vec("initialDisplacement", initialDisplacement)
-    v0 = Vec("initialVelocity", initialVelocity)
+    q0 = _Vector(initialDisplacement, n, "initialDisplacement", w)
+    v0 = _Vector(initialVelocity, n, "initialVelocity", w)
     phi0 = CheckFinite("initialAngle", initialAngle, where=w)
     if source is not None:
         phi0 = float(source.Angle(0.0))
@@ -390,9 +196,9 @@ def CreateFlexibleRotor(mbs, rotorModel, speed=0.0, driveTorque=None, stationLaw
         if not prescribed:
             raise InputError(f"{w}: the model has no polar inertia; give spinInertia (> 0) for a free spin")
 
-    Mx, Kx, Dx, mats = _ExtendedMatrices(rotorModel, speed, J)
-    Gd = _Dense(mats.G)
-    Gs = _Csr(mats.G)
+    Mx, Kx, Dx, mats = ExtendedMatrices(rotorModel, speed, J)
+    Gd = Dense(mats.G)
+    Gs = Csr(mats.G)
     iS = n
     nTot = n + 1
 
@@ -407,93 +213,32 @@ def CreateFlexibleRotor(mbs, rotorModel, speed=0.0, driveTorque=None, stationLaw
     symbolicUnbalance = prescribed and source is None and unbalanceForm != "python" and bool(unbAll)
     unb = [] if symbolicUnbalance else unbAll
 
+    state = {"speedRef": speed, "acc": 0.0, "bearingCache": {}}
     speedDependent = bool(getattr(rotorModel, "isSpeedDependent",
                                   any(getattr(b, "isSpeedDependent", False)
                                       for b in getattr(rotorModel, "bearings", []))))
-    stations, generic = [], False
+    bearingCorrection = None
     if speedDependent and varSpeed:
-        from ..model.components import LinearBearing, BEARING_COEFFICIENTS
-        from scipy.interpolate import PchipInterpolator
-        for b, T in _BearingStations(rotorModel):
-            if not getattr(b, "isSpeedDependent", False):
-                continue
-            if isinstance(b, LinearBearing):
-                # one PCHIP over all 8 coefficients (same interpolant as LinearBearing: PCHIP is
-                # fixed by the knot values), clamped to the table like LinearBearing
-                table = np.array([[b.Value(nm, sp_) for nm in BEARING_COEFFICIENTS] for sp_ in b.speeds])
-                pp = PchipInterpolator(b.speeds, table)
-                rows = [[(int(j), float(T[r, j])) for j in np.flatnonzero(T[r])] for r in (0, 1)]
-                stations.append((list(pp.x), pp.c, T, rows))
-            else:
-                generic = True
-        if generic and not hasattr(rotorModel, "BearingMatrices"):
-            raise InputError(f"{w}: a speed-dependent bearing is not a LinearBearing and the model has "
-                             "no BearingMatrices(speed): cannot follow a free spin")
-
-    state = {"speedRef": speed, "acc": 0.0, "bearingCache": {}}
+        bearingCorrection = SpeedBearingCorrection(rotorModel, state, where=w)
+        if not bearingCorrection.active:
+            bearingCorrection = None
+    tabulatedOnly = bearingCorrection is not None and not bearingCorrection.generic
     variables = mbs.variables
     cos, sin = math.cos, math.sin
     useCsrGyro = n > 400
+    lateralIdx = [(int(a), int(b)) for a, b in lateral]
 
-    from bisect import bisect_right
-
-    def Coefficients8(x, c, s):
-        """The 8 bearing coefficients at speed s (clamped to the table), piecewise cubic (PCHIP)."""
-        s = min(max(s, x[0]), x[-1])
-        i = min(max(bisect_right(x, s) - 1, 0), len(x) - 2)
-        d = s - x[i]
-        return ((c[0, i] * d + c[1, i]) * d + c[2, i]) * d + c[3, i]
-
-    def StationCorrections(s):
-        """Per station (rows, dK (4 values), dC (4 values)) relative to the reference speed."""
-        cache = state["bearingCache"]
-        if cache.get("speed") == s:
-            return cache["st"]
-        if cache.get("ref") != state["speedRef"]:
-            cache["ref"] = state["speedRef"]
-            cache["v0"] = [Coefficients8(x, c, state["speedRef"]) for x, c, _, _ in stations]
-        out = []
-        for (x, c, _, rows), v0 in zip(stations, cache["v0"]):
-            dv = (Coefficients8(x, c, s) - v0).tolist()
-            out.append((rows, dv))
-        cache.update(speed=s, st=out)
-        return out
-
-    def BearingKC(s):
-        """sum_b T^T K_b T and T^T C_b T (dense) of the speed-dependent bearings at speed s."""
-        if generic:
-            Kb, Cb = rotorModel.BearingMatrices(s)
-            return _Dense(Kb), _Dense(Cb)
-        Ks = np.zeros((n, n))
-        Cs = np.zeros((n, n))
-        for x, c, T, _ in stations:
-            v = Coefficients8(x, c, s)
-            Ks += T.T @ np.array([[v[0], v[1]], [v[2], v[3]]]) @ T
-            Cs += T.T @ np.array([[v[4], v[5]], [v[6], v[7]]]) @ T
-        return Ks, Cs
-
-    def BearingCorrection(s):
-        """(K_b(s) - K_b(ref), C_b(s) - C_b(ref)), dense ndof x ndof, cached for the last speed."""
-        cache = state["bearingCache"]
-        if cache.get("speed") == s:
-            return cache["dK"], cache["dC"]
-        if cache.get("ref") != state["speedRef"]:
-            cache["ref"] = state["speedRef"]
-            cache["K0"], cache["C0"] = BearingKC(state["speedRef"])
-        Ks, Cs = BearingKC(s)
-        dK, dC = Ks - cache["K0"], Cs - cache["C0"]
-        cache.update(speed=s, dK=dK, dC=dC)
-        return dK, dC
+    def SpinState(t, q, q_t):
+        """(phi, phi_t): the spin coordinate, or the exact kinematics of an ideal source."""
+        if source is None:
+            return q[iS], q_t[iS]
+        return source.Angle(t), source.Speed(t)
 
     def UFforce(mbs, t, itemNumber, q, q_t):
         f = [0.0] * nTot
-        if source is None:
-            phi = q[iS]
-            wS = q_t[iS]
-        else:
-            # ideal source: exact kinematics from t; the spin coordinate follows the acceleration
-            phi = source.Angle(t)
-            wS = source.Speed(t)
+        phi, wS = SpinState(t, q, q_t)
+        if source is not None:
+            # ideal source: the spin coordinate follows the acceleration
             state["acc"] = source.Acceleration(t)
             f[iS] = J * state["acc"]
         if not prescribed:
@@ -520,11 +265,9 @@ def CreateFlexibleRotor(mbs, rotorModel, speed=0.0, driveTorque=None, stationLaw
                 fa = np.array(f)
                 qt = np.asarray(q_t[:n])
                 fa[:n] -= dw * (Gs @ qt if useCsrGyro else Gd @ qt)
-                if generic:
-                    dK, dC = BearingCorrection(wS)
-                    fa[:n] -= dK @ np.asarray(q[:n]) + dC @ qt
-                elif stations:
-                    for rows, dv in StationCorrections(wS):
+                if tabulatedOnly:
+                    # tabulated LinearBearings: a few sparse station rows instead of ndof x ndof products
+                    for rows, dv in bearingCorrection.StationCorrections(wS):
                         xs = [sum(a * q[j] for j, a in r) for r in rows]
                         vs = [sum(a * q_t[j] for j, a in r) for r in rows]
                         fxs = -(dv[0] * xs[0] + dv[1] * xs[1] + dv[4] * vs[0] + dv[5] * vs[1])
@@ -533,10 +276,11 @@ def CreateFlexibleRotor(mbs, rotorModel, speed=0.0, driveTorque=None, stationLaw
                             fa[j] += a * fxs
                         for j, a in rows[1]:
                             fa[j] += a * fys
+                elif bearingCorrection is not None:
+                    dK, dC = bearingCorrection.Matrices(wS)
+                    fa[:n] -= dK @ np.asarray(q[:n]) + dC @ qt
                 return fa
         return f
-
-    lateralIdx = [(int(a), int(b)) for a, b in lateral]
 
     def UFjacobian(mbs, t, itemNumber, q, q_t, fODE2, fODE2_t):
         # analytic Jacobian of UFforce (LHS convention: -fODE2*df/dq - fODE2_t*df/dq_t); it keeps
@@ -549,12 +293,7 @@ def CreateFlexibleRotor(mbs, rotorModel, speed=0.0, driveTorque=None, stationLaw
                 rows.append(i)
                 cols.append(j)
                 vals.append(v)
-        if source is None:
-            phi = q[iS]
-            wS = q_t[iS]
-        else:
-            phi = source.Angle(t)
-            wS = source.Speed(t)
+        phi, wS = SpinState(t, q, q_t)
         spinCol = source is None  # with an ideal source the forces do not depend on the spin coordinate
         dacc = 0.0
         if not prescribed:
@@ -564,7 +303,7 @@ def CreateFlexibleRotor(mbs, rotorModel, speed=0.0, driveTorque=None, stationLaw
             Add(iS, iS, dTdphi, dTdw)
             if not sommerfeld:
                 dacc = dTdw / J
-        if unb:
+        if unb and spinCol:
             c = cos(phi)
             s = sin(phi)
             w2 = wS * wS
@@ -572,8 +311,7 @@ def CreateFlexibleRotor(mbs, rotorModel, speed=0.0, driveTorque=None, stationLaw
             for i, re, im in unb:
                 a = re * c - im * s
                 b = re * s + im * c
-                if spinCol:
-                    Add(i, iS, -b * w2 + a * acc, 2.0 * wS * a + b * dacc)
+                Add(i, iS, -b * w2 + a * acc, 2.0 * wS * a + b * dacc)
         for node, law, control in laws:
             ix, iy = lateralIdx[node]
             u = variables.get(control, 0.0) if law.usesControl else 0.0
@@ -605,8 +343,8 @@ def CreateFlexibleRotor(mbs, rotorModel, speed=0.0, driveTorque=None, stationLaw
                 gr, gc = np.nonzero(Gd)
                 for i, j in zip(gr, gc):
                     Add(int(i), int(j), 0.0, -dw * float(Gd[i, j]))
-                if stations or generic:
-                    dK, dC = BearingCorrection(wS)
+                if bearingCorrection is not None:
+                    dK, dC = bearingCorrection.Matrices(wS)
                     for (i, j) in zip(*np.nonzero(dK)):
                         Add(int(i), int(j), -float(dK[i, j]), 0.0)
                     for (i, j) in zip(*np.nonzero(dC)):
@@ -614,14 +352,71 @@ def CreateFlexibleRotor(mbs, rotorModel, speed=0.0, driveTorque=None, stationLaw
         if useSparse:
             import scipy.sparse as sp
             Jm = sp.coo_matrix((vals, (rows, cols)), shape=(nTot, nTot)).tocsr()
-            return _Container(Jm, True)
+            return Container(Jm, True)
         Jm = np.zeros((nTot, nTot))
         for i, j, v in zip(rows, cols, vals):
             Jm[i, j] += v
-        return _Container(Jm, False)
+        return Container(Jm, False)
 
-    # nodes: per FE node (4 coordinates) when the model uses the standard layout
-    blocks, nNodes = _NodeLayout(rotorModel)
+    nodes, extraNode, spinNode = _AddNodes(mbs, rotorModel, name, q0, v0, phi0, speed)
+    massUF = 0
+    if not prescribed and sommerfeld and unb:
+        massUF = _SommerfeldMassUF(Mx, unb, iS, nTot, useSparse)
+
+    allNodes = list(nodes) + ([extraNode] if extraNode is not None else []) + [spinNode]
+    needUF = bool(unb or laws or varSpeed)
+    obj = mbs.AddObject(ObjectGenericODE2(
+        name=name, nodeNumbers=allNodes,
+        massMatrix=Container(Mx, useSparse), stiffnessMatrix=Container(Kx, useSparse),
+        dampingMatrix=Container(Dx, useSparse), forceVector=[0.0] * nTot,
+        forceUserFunction=UFforce if needUF else 0, massMatrixUserFunction=massUF,
+        jacobianUserFunction=UFjacobian if needUF else 0,
+        visualization={"show": False, "color": [-1.0, -1.0, -1.0, -1.0], "triangleMesh": [],
+                       "showNodes": False, "graphicsDataUserFunction": 0}))
+
+    items = FlexibleRotorItems(mbs=mbs, rotorModel=rotorModel, nodes=nodes, extraNode=extraNode,
+                               spinNode=spinNode, object=obj, spinCoordinate=iS, markers={},
+                               sensors={}, spinSensors=(), speed=speed, prescribedSpin=prescribed,
+                               useSparse=useSparse, state=state)
+    items.state["spinInertia"] = J
+    items.state["source"] = source
+    _AddMarkersAndSensors(mbs, items, sensorNodes, sorted({nd for nd, _, _ in laws}), name)
+    if symbolicUnbalance:
+        _AddSymbolicUnbalance(mbs, items, unbAll, speed, phi0, name)
+    RegisterRotor(mbs, items, [(spinNode, 0)])
+    return items
+
+
+def _StationLaws(stationLaws, nStations, where):
+    """Checked [(node, law, controlName)] of the ``stationLaws`` argument."""
+    laws = []
+    for i, entry in enumerate(stationLaws):
+        if not isinstance(entry, (tuple, list)) or len(entry) not in (2, 3):
+            raise InputError(f"{where}: stationLaws[{i}] = {entry!r}: must be (node, law) or (node, law, controlName)")
+        node = CheckInteger(f"stationLaws[{i}] node", entry[0], low=0, high=nStations - 1, where=where)
+        law = entry[1]
+        if not isinstance(law, LateralLaw):
+            raise InputError(f"{where}: stationLaws[{i}] law = {law!r}: must be a LateralLaw")
+        control = entry[2] if len(entry) == 3 else "u"
+        laws.append((node, law, str(control)))
+    return laws
+
+
+def _Vector(v, n, name, where):
+    """``v`` as n finite floats (zeros for None)."""
+    if v is None:
+        return np.zeros(n)
+    a = np.asarray(v, dtype=float).ravel()
+    if a.shape != (n,) or not np.all(np.isfinite(a)):
+        raise InputError(f"{where}: {name} has shape {a.shape}: must be {n} finite values")
+    return a
+
+
+def _AddNodes(mbs, rotorModel, name, q0, v0, phi0, speed):
+    """(nodes, extraNode, spinNode): one 4-coordinate node per FE node when the model uses the
+    standard layout (else one node for all coordinates), the extra coordinates, the spin angle."""
+    n = q0.size
+    blocks, nNodes = NodeLayout(rotorModel)
     nodes = []
     extraNode = None
     if blocks is not None:
@@ -645,60 +440,49 @@ def CreateFlexibleRotor(mbs, rotorModel, speed=0.0, driveTorque=None, stationLaw
     spinNode = mbs.AddNode(NodeGenericODE2(
         name=f"{name}:spin", referenceCoordinates=[0.0], initialCoordinates=[phi0],
         initialCoordinates_t=[speed], numberOfODE2Coordinates=1))
+    return nodes, extraNode, spinNode
 
-    massUF = 0
-    if not prescribed and sommerfeld and unb:
-        # constant triplets (row, col, value) of M_e followed by the coupling entries, whose values
-        # alone change per call (fast: no scipy matrix is built in the loop)
-        coo = Mx.tocoo()
-        nBase = coo.nnz
-        triplets = np.zeros((nBase + 2 * len(unb), 3))
-        triplets[:nBase, 0], triplets[:nBase, 1], triplets[:nBase, 2] = coo.row, coo.col, coo.data
-        for k, (i, _, _) in enumerate(unb):
-            triplets[nBase + 2 * k] = (i, iS, 0.0)
-            triplets[nBase + 2 * k + 1] = (iS, i, 0.0)
-        if not useSparse:
-            Mdense = Mx.toarray()
 
-        def UFmass(mbs, t, itemNumber, q, q_t):
-            phi = q[iS]
-            c = cos(phi)
-            s = sin(phi)
-            if useSparse:
-                for k, (i, re, im) in enumerate(unb):
-                    m = -(re * s + im * c)
-                    triplets[nBase + 2 * k, 2] = m
-                    triplets[nBase + 2 * k + 1, 2] = m
-                mc = exu.MatrixContainer()
-                mc.SetWithSparseMatrix(triplets, nTot, nTot)
-                return mc
-            Mm = Mdense.copy()
-            for i, re, im in unb:
+def _SommerfeldMassUF(Mx, unb, iS, nTot, useSparse):
+    """massMatrixUserFunction: M_e plus the unbalance coupling M[i, phi] = M[phi, i] = -Im(U_i e^{i phi})."""
+    cos, sin = math.cos, math.sin
+    # constant triplets (row, col, value) of M_e followed by the coupling entries, whose values
+    # alone change per call (fast: no scipy matrix is built in the loop)
+    coo = Mx.tocoo()
+    nBase = coo.nnz
+    triplets = np.zeros((nBase + 2 * len(unb), 3))
+    triplets[:nBase, 0], triplets[:nBase, 1], triplets[:nBase, 2] = coo.row, coo.col, coo.data
+    for k, (i, _, _) in enumerate(unb):
+        triplets[nBase + 2 * k] = (i, iS, 0.0)
+        triplets[nBase + 2 * k + 1] = (iS, i, 0.0)
+    Mdense = None if useSparse else Mx.toarray()
+
+    def UFmass(mbs, t, itemNumber, q, q_t):
+        phi = q[iS]
+        c = cos(phi)
+        s = sin(phi)
+        if useSparse:
+            for k, (i, re, im) in enumerate(unb):
                 m = -(re * s + im * c)
-                Mm[i, iS] += m
-                Mm[iS, i] += m
-            return Mm
-        massUF = UFmass
+                triplets[nBase + 2 * k, 2] = m
+                triplets[nBase + 2 * k + 1, 2] = m
+            mc = exu.MatrixContainer()
+            mc.SetWithSparseMatrix(triplets, nTot, nTot)
+            return mc
+        Mm = Mdense.copy()
+        for i, re, im in unb:
+            m = -(re * s + im * c)
+            Mm[i, iS] += m
+            Mm[iS, i] += m
+        return Mm
+    return UFmass
 
-    allNodes = list(nodes) + ([extraNode] if extraNode is not None else []) + [spinNode]
-    needUF = bool(unb or laws or varSpeed)
-    obj = mbs.AddObject(ObjectGenericODE2(
-        name=name, nodeNumbers=allNodes,
-        massMatrix=_Container(Mx, useSparse), stiffnessMatrix=_Container(Kx, useSparse),
-        dampingMatrix=_Container(Dx, useSparse), forceVector=[0.0] * nTot,
-        forceUserFunction=UFforce if needUF else 0, massMatrixUserFunction=massUF,
-        jacobianUserFunction=UFjacobian if needUF else 0,
-        visualization={"show": False, "color": [-1.0, -1.0, -1.0, -1.0], "triangleMesh": [],
-                       "showNodes": False, "graphicsDataUserFunction": 0}))
 
-    items = FlexibleRotorItems(mbs=mbs, rotorModel=rotorModel, nodes=nodes, extraNode=extraNode,
-                               spinNode=spinNode, object=obj, spinCoordinate=iS, markers={},
-                               sensors={}, spinSensors=(), speed=speed, prescribedSpin=prescribed,
-                               useSparse=useSparse, state=state)
-    items.state["spinInertia"] = J
-    items.state["source"] = source
-    items.markers["spin"] = mbs.AddMarker(MarkerNodeCoordinate(nodeNumber=spinNode, coordinate=0))
-    for node in sorted(set(sensorNodes) | {nd for nd, _, _ in laws}):
+def _AddMarkersAndSensors(mbs, items, sensorNodes, lawNodes, name):
+    """Coordinate markers of phi and of the sensor and law nodes; stored sensors of the sensor
+    nodes and of the spin angle and speed."""
+    items.markers["spin"] = mbs.AddMarker(MarkerNodeCoordinate(nodeNumber=items.spinNode, coordinate=0))
+    for node in sorted(set(sensorNodes) | set(lawNodes)):
         nd, (i, j) = items.NodeCoordinates(node)
         items.markers[(node, "x")] = mbs.AddMarker(MarkerNodeCoordinate(nodeNumber=nd, coordinate=i))
         items.markers[(node, "y")] = mbs.AddMarker(MarkerNodeCoordinate(nodeNumber=nd, coordinate=j))
@@ -708,13 +492,9 @@ def CreateFlexibleRotor(mbs, rotorModel, speed=0.0, driveTorque=None, stationLaw
             name=f"{name}:sensor{node}", nodeNumber=nd, storeInternal=True, writeToFile=False,
             outputVariableType=exu.OutputVariableType.Coordinates))
     items.spinSensors = tuple(mbs.AddSensor(SensorNode(
-        name=f"{name}:spin{kind}", nodeNumber=spinNode, storeInternal=True, writeToFile=False,
+        name=f"{name}:spin{kind}", nodeNumber=items.spinNode, storeInternal=True, writeToFile=False,
         outputVariableType=ovt)) for kind, ovt in (("Angle", exu.OutputVariableType.Coordinates),
                                                     ("Speed", exu.OutputVariableType.Coordinates_t)))
-    if symbolicUnbalance:
-        _AddSymbolicUnbalance(mbs, items, unbAll, speed, phi0, name)
-    _Register(mbs, items, [spinNode], [0])
-    return items
 
 
 def _AddSymbolicUnbalance(mbs, items, unb, speed, phi0, name):
@@ -737,9 +517,3 @@ def _AddSymbolicUnbalance(mbs, items, unb, speed, phi0, name):
         ld = mbs.AddLoad(LoadCoordinate(name=f"{name}:unbalance{i}", markerNumber=mk, load=0.0))
         mbs.SetLoadParameter(ld, "loadUserFunction", RecordUserFunction(mbs, Make(re, im), "loadUserFunction", ld))
         items.unbalanceLoads.append(ld)
-
-
-def _Register(mbs, items, spinNodes, spinLocal):
-    """Record the non-lateral coordinates (spin, axial, drive) for :func:`ExudynEigenvalues`."""
-    reg = mbs.variables.setdefault(ROTORS_KEY, [])
-    reg.append({"items": items, "nonLateral": list(zip(spinNodes, spinLocal))})

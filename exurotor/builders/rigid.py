@@ -3,8 +3,22 @@
 * Body: ``mbs.CreateRigidBody`` on a ``NodeRigidBodyRxyz`` (the third Tait-Bryan angle is the
   spin; the only parametrisation whose linearisation has the right gyroscopic terms, so that
   ``ComputeODE2Eigenvalues`` gives the Campbell diagram). The node sits on the rotor axis at the
-  axial position of the centre of mass; the unbalance is the centre-of-mass offset
-  ``com = [e cos(phase), e sin(phase), 0]`` with e = U/m (exact unbalance and Sommerfeld coupling).
+  axial position z_c of the centre of mass.
+* Unbalance: part of the body's mass distribution, so that it is exact for any spin law (forcing,
+  reaction on the spin: the Sommerfeld effect, gyroscopic terms). A static unbalance U = m e (kg m)
+  at phase phi and axial station z_u (arm a = z_u - z_c) is the mass redistribution with first
+  radial moment int (x, y) dm = U (cos phi, sin phi) and, about the centre of mass, first axial-radial
+  moment int (z - z_c)(x, y) dm = U a (cos phi, sin phi), at unchanged total mass, axial centre of
+  mass and Jd, Jp at the centre of mass. In Exudyn's inertia terms (J_ij = int (r.r delta_ij - r_i r_j) dm)
+  that is the centre-of-mass offset ``com = [e cos phi, e sin phi, 0]``, e = U/m, and the products of
+  inertia J_xz = -U a cos phi, J_yz = -U a sin phi (the same about the centre of mass and about the
+  node, the offset being radial). At a prescribed speed Omega the body-fixed products give the
+  angular momentum H = -U a Omega (cos, sin)(Omega t + phi) across the axis, whose rate is the
+  moment (-a Fy, a Fx) of the rotating force F = U Omega^2 e^{i(Omega t + phi)} at the axis point
+  z_u: to first order these are the equations of the matrix path
+  (``RigidRotorModel(..., unbalancePosition=z_u)``). Only the parallel-axis terms m e^2 = U^2/m of
+  the offset itself change the inertia about the axis (as for z_u = z_c); a point mass m_u at radius
+  e would add m_u e^2 and m_u a^2 as well, which the redistribution leaves out by construction.
 * Bearings: one ``CartesianSpringDamper`` (ground -> axis point) per ``(axialPosition, law)``, the
   law wired in as ``springForceUserFunction`` (Python, or recorded symbolically). The first bearing
   also carries a linear axial spring (the axial mode is dropped from eigen-analyses).
@@ -31,13 +45,146 @@ from ..checks import CheckChoice, CheckFinite, CheckNonNegative, CheckPositive
 from ..errors import InputError
 from ..laws.base import LateralLaw, TorqueLaw
 from ..laws.linear import LinearBearingLaw
-from .flexible import ControlSymbol, _EnsurePreStep, _Register
+from .controls import ControlSymbol, PreStepTasks
+from .linearmodel import BearingTable, IsIdealSource
+from .registry import RegisterRotor
 
-__all__ = ["RigidRotorItems", "CreateRigidRotor"]
+__all__ = ["RigidRotorItems", "CreateRigidRotor", "UnbalancedInertia"]
 
 
-def _IsIdealSource(obj):
-    return all(hasattr(obj, a) for a in ("Speed", "Angle", "Acceleration"))
+def UnbalancedInertia(mass, polarInertia, diametralInertia, unbalanceMagnitude=0.0, unbalancePhase=0.0,
+                      unbalanceArm=0.0, where="UnbalancedInertia"):
+    """Exudyn ``RigidBodyInertia`` of a rotor with a static unbalance at an axial station.
+
+    The unbalance is a mass redistribution (module docstring): total mass, axial centre of mass and
+    the inertias at the centre of mass stay; the centre of mass moves radially by e = U/m and the
+    products of inertia become J_xz = -U a cos(phase), J_yz = -U a sin(phase). The reference point
+    is the axis point at the axial centre of mass.
+
+    Args:
+        mass: m (kg), > 0.
+        polarInertia: Jp about the spin axis through the centre of mass (kg m^2), > 0.
+        diametralInertia: Jd about a transverse axis through the centre of mass (kg m^2), > 0.
+        unbalanceMagnitude: U = m e (kg m), >= 0.
+        unbalancePhase: angle of the unbalance in the body (rad).
+        unbalanceArm: a = z_u - z_c (m), axial station of the unbalance from the centre of mass.
+        where: function name for error messages.
+
+    Raises:
+        InputError: the products make the inertia tensor indefinite (U a too large for Jd, Jp).
+
+    Example:
+        >>> i = UnbalancedInertia(10.0, 0.05, 0.025, 1e-3, 0.0, 0.2)
+        >>> round(float(i.inertiaTensor[0, 2]), 12), round(float(i.com[0]), 12)
+        (-0.0002, 0.0001)
+    """
+    m = CheckPositive("mass", mass, where=where)
+    Jp = CheckPositive("polarInertia", polarInertia, where=where)
+    Jd = CheckPositive("diametralInertia", diametralInertia, where=where)
+    U = CheckNonNegative("unbalanceMagnitude", unbalanceMagnitude, where=where)
+    phase = CheckFinite("unbalancePhase", unbalancePhase, where=where)
+    a = CheckFinite("unbalanceArm", unbalanceArm, where=where)
+    c, s = math.cos(phase), math.sin(phase)
+    pxz, pyz = -U * a * c, -U * a * s
+    J = np.array([[Jd, 0.0, pxz], [0.0, Jd, pyz], [pxz, pyz, Jp]])
+    if not np.all(np.linalg.eigvalsh(J) > 0.0):
+        raise InputError(f"{where}: unbalance U*a = {U * a!r} kg m^2 (U = {U!r} kg m, arm {a!r} m): products of "
+                         f"inertia make the tensor indefinite; allowed range (U a)^2 < Jd*Jp = {Jd * Jp!r} kg^2 m^4")
+    e = U / m
+    return RigidBodyInertia(mass=m, inertiaTensor=J, com=[e * c, e * s, 0.0], inertiaTensorAtCOM=True)
+
+
+def _BearingEntries(bearings, rotorModel, varSpeed, symbolic, omega0, where):
+    """Checked [(z, law, controlName, bearing or None)] of the ``bearings`` argument; for None the
+    model's LinearBearings: a law at ``omega0`` (re-evaluated by SetSpeed), or, if the speed varies
+    in time and the bearing has speed tables, a law that follows the spin speed."""
+    w = where
+    if bearings is None:
+        if rotorModel is None:
+            raise InputError(f"{w}: bearings is None and no rotorModel: give bearings=[(z, law), ...]")
+        bearings = []
+        for b in rotorModel.bearings:
+            if b.isSpeedDependent and varSpeed:
+                if symbolic:
+                    raise InputError(f"{w}: bearing at z = {b.axialPosition!r} has speed tables and the "
+                                     "spin speed varies: only the Python form follows it; use symbolic=False")
+                bearings.append((b.axialPosition, _TableBearingLaw(b)))
+            else:
+                bearings.append((b.axialPosition, LinearBearingLaw.FromBearing(b, omega0), None, b))
+    entries = []
+    for i, entry in enumerate(bearings):
+        if not isinstance(entry, (tuple, list)) or len(entry) not in (2, 3, 4):
+            raise InputError(f"{w}: bearings[{i}] = {entry!r}: must be (axialPosition, law[, controlName])")
+        z = CheckFinite(f"bearings[{i}] axialPosition", entry[0], where=w)
+        law = entry[1]
+        if not isinstance(law, LateralLaw):
+            raise InputError(f"{w}: bearings[{i}] law = {law!r}: must be a LateralLaw")
+        control = entry[2] if len(entry) > 2 and entry[2] is not None else "u"
+        table = entry[3] if len(entry) > 3 else None
+        if symbolic and not getattr(law, "symbolic", False):
+            raise InputError(f"{w}: bearings[{i}] law {type(law).__name__} has symbolic = False; "
+                             "use symbolic=False")
+        entries.append((z, law, str(control), table))
+    return entries
+
+
+def _AddDrive(mbs, items, prescribedSpin, driveTorque, Jspin, wc, speedSymbol, name):
+    """The spin drive: velocity constraint, stiff PD drive (prescribed spin) or the torque law (free
+    spin) as a TorsionalSpringDamper ground -> body about the global z axis.
+
+    Args:
+        Jspin: inertia about the spin axis through the node (kg m^2), Jp + m e^2; scales the PD gains.
+        wc: PD bandwidth (rad/s).
+        speedSymbol: the named symbolic speed variable (symbolic laws) or None (Python laws).
+    """
+    st = items.state
+    source, omega0, node, zc = st["source"], items.speed, items.node, items.centerOfMass
+    ground, body = items.ground, items.body
+    prescribed = driveTorque is None
+    symbolic = speedSymbol is not None
+    if prescribed and prescribedSpin == "constraint":
+        items.drive = mbs.CreateCoordinateConstraint(name=f"{name}:drive", itemNumbers=[None, node],
+                                                     coordinates=[None, 5], offset=omega0,
+                                                     velocityLevel=True, show=False)
+        st["constraint"] = True
+    else:
+        if prescribed:
+            kp, dp = Jspin * wc * wc, 2.0 * Jspin * wc
+            if source is None:
+                def UFdrive(mbs, t, itemNumber, rotation, angularVelocity, stiffness, damping, offset):
+                    s = st["speed"]
+                    return kp * (rotation - s * t) + dp * (angularVelocity - s)
+            else:
+                a0 = float(source.Angle(0.0))
+
+                def UFdrive(mbs, t, itemNumber, rotation, angularVelocity, stiffness, damping, offset):
+                    return (kp * (rotation - (source.Angle(t) - a0))
+                            + dp * (angularVelocity - source.Speed(t)))
+        else:
+            law = driveTorque
+
+            def UFdrive(mbs, t, itemNumber, rotation, angularVelocity, stiffness, damping, offset):
+                return -law.Torque(t, rotation, angularVelocity)
+        items.drive = mbs.CreateTorsionalSpringDamper(
+            name=f"{name}:drive", itemNumbers=[ground, body], position=[0.0, 0.0, zc], axis=[0.0, 0.0, 1.0],
+            springTorqueUserFunction=0 if symbolic else UFdrive, show=False)
+        if symbolic:
+            from .symbolic import SYMBOLIC_OPS, RecordUserFunction, SymbolicTorqueUF
+            if prescribed:
+                a0 = float(source.Angle(0.0)) if source is not None else 0.0
+
+                def UFdriveSym(mbs, t, itemNumber, rotation, angularVelocity, stiffness, damping, offset):
+                    if source is None:
+                        ang, spd = speedSymbol * t, speedSymbol
+                    else:
+                        ang = source.Angle(t, SYMBOLIC_OPS) - a0
+                        spd = source.Speed(t, SYMBOLIC_OPS)
+                    return kp * (rotation - ang) + dp * (angularVelocity - spd)
+                tf = RecordUserFunction(mbs, UFdriveSym, "springTorqueUserFunction", items.drive)
+            else:
+                tf = SymbolicTorqueUF(mbs, driveTorque, items.drive)
+            items.symbolicFunctions.append(tf)
+            mbs.SetObjectParameter(items.drive, "springTorqueUserFunction", tf)
 
 
 class _TableBearingLaw(LateralLaw):
@@ -47,10 +194,7 @@ class _TableBearingLaw(LateralLaw):
     isSpeedDependent = True
 
     def __init__(self, bearing):
-        from scipy.interpolate import PchipInterpolator
-        from ..model.components import BEARING_COEFFICIENTS
-        table = np.array([[bearing.Value(nm, s) for nm in BEARING_COEFFICIENTS] for s in bearing.speeds])
-        self._pp = PchipInterpolator(bearing.speeds, table)  # same interpolant as LinearBearing
+        self._pp = BearingTable(bearing)
         self._lo, self._hi = float(bearing.speeds[0]), float(bearing.speeds[-1])
         self.bearing = bearing
 
@@ -134,7 +278,7 @@ class RigidRotorItems:
 
 def CreateRigidRotor(mbs, rotorModel=None, mass=None, polarInertia=None, diametralInertia=None,
                      centerOfMass=None, bearings=None, speed=0.0, driveTorque=None,
-                     unbalanceMagnitude=None, unbalancePhase=None, axialStiffness=None,
+                     unbalanceMagnitude=None, unbalancePhase=None, unbalancePosition=None, axialStiffness=None,
                      axialDamping=None, sphericalJoint=None, sphericalJointStiffness=None,
                      gravity=None, sensorPositions=(), initialDisplacement=None,
                      initialVelocity=None, prescribedSpin="pd", driveBandwidth=1e4,
@@ -144,7 +288,8 @@ def CreateRigidRotor(mbs, rotorModel=None, mass=None, polarInertia=None, diametr
     Args:
         mbs: the MainSystem.
         rotorModel: a :class:`~exurotor.model.rigidrotor.RigidRotorModel` giving mass, inertias,
-            centre of mass, unbalance and bearings (explicit arguments override it).
+            centre of mass, unbalance (magnitude, phase, station) and bearings (explicit arguments
+            override it, each on its own).
         mass: m (kg). polarInertia: Jp (kg m^2). diametralInertia: Jd about the centre of mass (kg m^2).
         centerOfMass: axial position of the centre of mass z_c (m); default 0.
         bearings: list of ``(axialPosition, law)`` or ``(axialPosition, law, controlName)`` with a
@@ -154,6 +299,8 @@ def CreateRigidRotor(mbs, rotorModel=None, mass=None, polarInertia=None, diametr
             initial speed.
         driveTorque: None (prescribed spin) or a TorqueLaw (free spin).
         unbalanceMagnitude: U = m e (kg m). unbalancePhase: phase (rad) at t = 0.
+        unbalancePosition: axial station z_u (m) of the static unbalance; default the centre of
+            mass (see the module docstring: centre-of-mass offset plus products of inertia).
         axialStiffness, axialDamping: axial spring of the first bearing (N/m, N s/m); default the
             largest lateral stiffness of that bearing and 5 % damping.
         sphericalJoint: axial position (m) of a spherical joint to ground, or None.
@@ -192,13 +339,9 @@ def CreateRigidRotor(mbs, rotorModel=None, mass=None, polarInertia=None, diametr
         polarInertia = rotorModel.polarInertia if polarInertia is None else polarInertia
         diametralInertia = rotorModel.diametralInertia if diametralInertia is None else diametralInertia
         centerOfMass = rotorModel.centerOfMass if centerOfMass is None else centerOfMass
-        if unbalanceMagnitude is None:
-            unbalanceMagnitude = rotorModel.unbalanceMagnitude
-            if unbalanceMagnitude > 0.0 and abs(rotorModel.unbalancePosition - rotorModel.centerOfMass) > 0.0:
-                raise InputError(f"{w}: rotorModel.unbalancePosition = {rotorModel.unbalancePosition!r} "
-                                 f"differs from centerOfMass = {rotorModel.centerOfMass!r}: only a static "
-                                 "unbalance at the centre of mass is modelled as a COM offset")
+        unbalanceMagnitude = rotorModel.unbalanceMagnitude if unbalanceMagnitude is None else unbalanceMagnitude
         unbalancePhase = rotorModel.unbalancePhase if unbalancePhase is None else unbalancePhase
+        unbalancePosition = rotorModel.unbalancePosition if unbalancePosition is None else unbalancePosition
     if mass is None or polarInertia is None or diametralInertia is None:
         raise InputError(f"{w}: give rotorModel or all of mass, polarInertia, diametralInertia")
     m = CheckPositive("mass", mass, where=w)
@@ -207,57 +350,36 @@ def CreateRigidRotor(mbs, rotorModel=None, mass=None, polarInertia=None, diametr
     zc = CheckFinite("centerOfMass", 0.0 if centerOfMass is None else centerOfMass, where=w)
     U = CheckNonNegative("unbalanceMagnitude", 0.0 if unbalanceMagnitude is None else unbalanceMagnitude, where=w)
     phase = CheckFinite("unbalancePhase", 0.0 if unbalancePhase is None else unbalancePhase, where=w)
+    zu = zc if unbalancePosition is None else CheckFinite("unbalancePosition", unbalancePosition, where=w)
+    inertia = UnbalancedInertia(m, Jp, Jd, U, phase, zu - zc, where=w)
     prescribedSpin = CheckChoice("prescribedSpin", prescribedSpin, ("pd", "constraint"), where=w)
     wc = CheckPositive("driveBandwidth", driveBandwidth, where=w)
     if driveTorque is not None and not isinstance(driveTorque, TorqueLaw):
         raise InputError(f"{w}: driveTorque = {driveTorque!r}: must be None or a TorqueLaw")
     prescribed = driveTorque is None
-    source = speed if _IsIdealSource(speed) else None
+    source = speed if IsIdealSource(speed) else None
     omega0 = float(source.Speed(0.0)) if source is not None else CheckFinite("speed", speed, where=w)
     if source is not None and prescribedSpin == "constraint":
         raise InputError(f"{w}: prescribedSpin = 'constraint' needs a constant speed; use 'pd' for an IdealSource")
 
-    if bearings is None:
-        if rotorModel is None:
-            raise InputError(f"{w}: bearings is None and no rotorModel: give bearings=[(z, law), ...]")
-        varSpeed = (not prescribed) or source is not None
-        bearings = []
-        for b in rotorModel.bearings:
-            if b.isSpeedDependent and varSpeed:
-                if symbolic:
-                    raise InputError(f"{w}: bearing at z = {b.axialPosition!r} has speed tables and the "
-                                     "spin speed varies: only the Python form follows it; use symbolic=False")
-                bearings.append((b.axialPosition, _TableBearingLaw(b)))
-            else:
-                bearings.append((b.axialPosition, LinearBearingLaw.FromBearing(b, omega0), None, b))
-    entries = []
-    for i, entry in enumerate(bearings):
-        if not isinstance(entry, (tuple, list)) or len(entry) not in (2, 3, 4):
-            raise InputError(f"{w}: bearings[{i}] = {entry!r}: must be (axialPosition, law[, controlName])")
-        z = CheckFinite(f"bearings[{i}] axialPosition", entry[0], where=w)
-        law = entry[1]
-        if not isinstance(law, LateralLaw):
-            raise InputError(f"{w}: bearings[{i}] law = {law!r}: must be a LateralLaw")
-        control = entry[2] if len(entry) > 2 and entry[2] is not None else "u"
-        table = entry[3] if len(entry) > 3 else None
-        if symbolic and not getattr(law, "symbolic", False):
-            raise InputError(f"{w}: bearings[{i}] law {type(law).__name__} has symbolic = False; "
-                             "use symbolic=False")
-        entries.append((z, law, str(control), table))
+    entries = _BearingEntries(bearings, rotorModel, (not prescribed) or source is not None, symbolic, omega0, w)
     if not entries and sphericalJoint is None:
         raise InputError(f"{w}: bearings is empty and no sphericalJoint: the rotor would be free")
 
-    e = U / m
     x0 = [0.0] * 4 if initialDisplacement is None else [CheckFinite("initialDisplacement", v, where=w)
                                                         for v in initialDisplacement]
     v0 = [0.0] * 4 if initialVelocity is None else [CheckFinite("initialVelocity", v, where=w)
                                                     for v in initialVelocity]
     if len(x0) != 4 or len(v0) != 4:
         raise InputError(f"{w}: initialDisplacement/initialVelocity must have 4 values [x, y, thetaX, thetaY]")
+    zj = None if sphericalJoint is None else CheckFinite("sphericalJoint", sphericalJoint, where=w)
+    kj = (None if sphericalJointStiffness is None
+          else CheckPositive("sphericalJointStiffness", sphericalJointStiffness, where=w))
+    kzGiven = None if axialStiffness is None else CheckNonNegative("axialStiffness", axialStiffness, where=w)
+    dzGiven = None if axialDamping is None else CheckNonNegative("axialDamping", axialDamping, where=w)
+    sensorPositions = [CheckFinite(f"sensorPositions[{i}]", z, where=w) for i, z in enumerate(sensorPositions)]
 
     ground = mbs.AddObject(ObjectGround(referencePosition=[0.0, 0.0, 0.0]))
-    inertia = RigidBodyInertia(mass=m, inertiaTensor=np.diag([Jd, Jd, Jp]),
-                               com=[e * math.cos(phase), e * math.sin(phase), 0.0], inertiaTensorAtCOM=True)
     d = mbs.CreateRigidBody(name=name, referencePosition=[0.0, 0.0, zc], inertia=inertia,
                             nodeType=exu.NodeType.RotationRxyz,
                             gravity=[0.0, 0.0, 0.0] if gravity is None else [float(g) for g in gravity],
@@ -279,25 +401,23 @@ def CreateRigidRotor(mbs, rotorModel=None, mass=None, polarInertia=None, diametr
 
     speedSymbol = None
     if symbolic:
-        from .symbolic import SymbolicLateralForceUF, SymbolicTorqueUF, SymbolicVariable
+        from .symbolic import SymbolicLateralForceUF, SymbolicVariable
         speedSymbol = SymbolicVariable(mbs, f"{name}.speed", omega0)
         st["speedSymbol"] = speedSymbol
         if not prescribed or source is not None:
             def UpdateSpeed(mbs, t):
                 speedSymbol.SetValue(SpinSpeed() if source is None else source.Speed(t))
-            _EnsurePreStep(mbs).append(UpdateSpeed)
+            PreStepTasks(mbs).append(UpdateSpeed)
 
     # bearings
     for k, (z, law, control, table) in enumerate(entries):
-        if k == 0 and sphericalJoint is None:
+        if k == 0 and zj is None:
             try:
                 Kl = law.Linearization(speed=omega0)[0]
             except Exception:  # a law without a usable linearisation: fall back to 1e6 N/m
                 Kl = np.zeros((2, 2))
-            kz = (float(np.max(np.abs(Kl))) or 1e6) if axialStiffness is None else CheckNonNegative(
-                "axialStiffness", axialStiffness, where=w)
-            dz = (2 * 0.05 * math.sqrt(kz * m)) if axialDamping is None else CheckNonNegative(
-                "axialDamping", axialDamping, where=w)
+            kz = (float(np.max(np.abs(Kl))) or 1e6) if kzGiven is None else kzGiven
+            dz = (2 * 0.05 * math.sqrt(kz * m)) if dzGiven is None else dzGiven  # 5 % of critical
         else:
             kz = dz = 0.0
         usesSpeed = bool(getattr(law, "isSpeedDependent", False))
@@ -334,69 +454,18 @@ def CreateRigidRotor(mbs, rotorModel=None, mass=None, polarInertia=None, diametr
             st["speedUpdates"].append(Update)
 
     # spherical joint at one end
-    if sphericalJoint is not None:
-        zj = CheckFinite("sphericalJoint", sphericalJoint, where=w)
-        if sphericalJointStiffness is None:
+    if zj is not None:
+        if kj is None:
             items.joint = mbs.CreateSphericalJoint(name=f"{name}:joint", itemNumbers=[ground, body],
                                                    position=[0.0, 0.0, zj], show=False)
         else:
-            kj = CheckPositive("sphericalJointStiffness", sphericalJointStiffness, where=w)
-            dj = 2 * 0.01 * math.sqrt(kj * m)
+            dj = 2 * 0.01 * math.sqrt(kj * m)  # 1 % of critical
             items.joint = mbs.CreateCartesianSpringDamper(
                 name=f"{name}:joint", itemNumbers=[ground, body], localPosition0=[0.0, 0.0, zj],
                 localPosition1=[0.0, 0.0, zj - zc], stiffness=[kj] * 3, damping=[dj] * 3, show=False)
 
-    # spin
-    nonLateral = [(node, 2), (node, 5)]
-    if prescribed and prescribedSpin == "constraint":
-        items.drive = mbs.CreateCoordinateConstraint(name=f"{name}:drive", itemNumbers=[None, node],
-                                                     coordinates=[None, 5], offset=omega0,
-                                                     velocityLevel=True, show=False)
-        st["constraint"] = True
-    else:
-        Jspin = Jp + m * e * e
-        if prescribed:
-            kp, dp = Jspin * wc * wc, 2.0 * Jspin * wc
-            if source is None:
-                def UFdrive(mbs, t, itemNumber, rotation, angularVelocity, stiffness, damping, offset):
-                    s = st["speed"]
-                    return kp * (rotation - s * t) + dp * (angularVelocity - s)
-            else:
-                a0 = float(source.Angle(0.0))
-
-                def UFdrive(mbs, t, itemNumber, rotation, angularVelocity, stiffness, damping, offset):
-                    return (kp * (rotation - (source.Angle(t) - a0))
-                            + dp * (angularVelocity - source.Speed(t)))
-        else:
-            law = driveTorque
-
-            def UFdrive(mbs, t, itemNumber, rotation, angularVelocity, stiffness, damping, offset):
-                return -law.Torque(t, rotation, angularVelocity)
-        items.drive = mbs.CreateTorsionalSpringDamper(
-            name=f"{name}:drive", itemNumbers=[ground, body], position=[0.0, 0.0, zc], axis=[0.0, 0.0, 1.0],
-            springTorqueUserFunction=0 if symbolic else UFdrive, show=False)
-        if symbolic:
-            if prescribed:
-                from .symbolic import RecordUserFunction
-                a0 = float(source.Angle(0.0)) if source is not None else 0.0
-
-                def UFdriveSym(mbs, t, itemNumber, rotation, angularVelocity, stiffness, damping, offset):
-                    if source is None:
-                        ang, spd = speedSymbol * t, speedSymbol
-                    else:
-                        from .symbolic import SYMBOLIC_OPS
-                        ang = source.Angle(t, SYMBOLIC_OPS) - a0
-                        spd = source.Speed(t, SYMBOLIC_OPS)
-                    return kp * (rotation - ang) + dp * (angularVelocity - spd)
-                tf = RecordUserFunction(mbs, UFdriveSym, "springTorqueUserFunction", items.drive)
-            else:
-                tf = SymbolicTorqueUF(mbs, driveTorque, items.drive)
-            items.symbolicFunctions.append(tf)
-            mbs.SetObjectParameter(items.drive, "springTorqueUserFunction", tf)
-
-    # sensors
+    _AddDrive(mbs, items, prescribedSpin, driveTorque, float(inertia.inertiaTensor[2, 2]), wc, speedSymbol, name)
     for z in sensorPositions:
-        z = CheckFinite("sensorPositions[]", z, where=w)
         items.sensors[z] = mbs.AddSensor(SensorBody(
             name=f"{name}:sensor{z:g}", bodyNumber=body, localPosition=[0.0, 0.0, z - zc],
             storeInternal=True, writeToFile=False, outputVariableType=exu.OutputVariableType.Displacement))
@@ -405,5 +474,5 @@ def CreateRigidRotor(mbs, rotorModel=None, mass=None, polarInertia=None, diametr
                                  writeToFile=False, outputVariableType=exu.OutputVariableType.Coordinates)),
         mbs.AddSensor(SensorNode(name=f"{name}:spinSpeed", nodeNumber=node, storeInternal=True,
                                  writeToFile=False, outputVariableType=exu.OutputVariableType.AngularVelocity)))
-    _Register(mbs, items, [n for n, _ in nonLateral], [c for _, c in nonLateral])
+    RegisterRotor(mbs, items, [(node, 2), (node, 5)])
     return items

@@ -204,8 +204,6 @@ def SimulateTime(mbs, endTime, stepSize=None, solver="RK44", tolerance=1e-8, sam
     try:
         ok = mbs.SolveDynamic(s, solverType=SOLVERS[solver])
     except Exception as err:  # Exudyn raises its own error types on solver failure
-        if isinstance(err, (KeyboardInterrupt,)):
-            raise
         msg = f"{w}: solver {solver} (step {h:g} s) stopped: {err}"
         if not _StateFinite(mbs) or (solver in EXPLICIT_SOLVERS and "singular" in str(err)):
             # a diverged explicit run ends as NaN state or as a 'singular mass matrix' of NaN angles

@@ -50,6 +50,7 @@ class LinearBearingLaw(LateralLaw):
         """Law with the coefficients of a :class:`LinearBearing` evaluated at ``speed`` (rad/s).
 
         Example:
+            >>> from exurotor.model.components import LinearBearing
             >>> b = LinearBearing(axialPosition=0.1, kxx=1e6, kyy=2e6)
             >>> LinearBearingLaw.FromBearing(b).kyy
             2000000.0
@@ -59,7 +60,11 @@ class LinearBearingLaw(LateralLaw):
                    cxx=C[0, 0], cxy=C[0, 1], cyx=C[1, 0], cyy=C[1, 1])
 
     def Force(self, x, y, vx, vy, speed=0.0, u=0.0, ops=FLOAT_OPS):
-        """Return (fx, fy) in N on the rotor; see the module docstring."""
+        """Return (fx, fy) in N on the rotor for x, y (m) and vx, vy (m/s); see the module docstring.
+
+        ``speed`` and ``u`` are unused (constant coefficients); ``ops`` is not needed by this
+        polynomial law but kept for the LateralLaw signature.
+        """
         fx = -(self.kxx * x + self.kxy * y + self.cxx * vx + self.cxy * vy)
         fy = -(self.kyx * x + self.kyy * y + self.cyx * vx + self.cyy * vy)
         return fx, fy

@@ -276,33 +276,23 @@ def _NewSystem():
 
 def _BuildRotor(mbs, b, speed, controlName="mrfCurrent", initialState=None, sensorPositions=(), unbalance=True,
                 symbolic=False):
-    """CreateRigidRotor with the rubber bearings and the MRF connector; unbalance by COM offset when it
-    sits at the mass centre, else by a rotating load at its station (prescribed spin); none for
-    ``unbalance=False`` (eigen-analyses: a COM offset makes the initial state a non-equilibrium)."""
+    """CreateRigidRotor with the rubber bearings and the MRF connector; the unbalance at its station
+    (``rotor.unbalancePosition``) as part of the body's mass distribution (centre-of-mass offset and,
+    off the mass centre, products of inertia); none for ``unbalance=False`` (eigen-analyses: a
+    centre-of-mass offset makes the initial state a non-equilibrium)."""
     from ..builders.rigid import CreateRigidRotor
     from ..laws.linear import LinearBearingLaw
     r = b.rotor
     bear = [(be.axialPosition, LinearBearingLaw.FromBearing(be, speed)) for be in r.bearings]
     bear.append((b.mrfPosition, b.mrf, controlName))
-    atCom = abs(r.unbalancePosition - r.centerOfMass) == 0.0
-    U = r.unbalanceMagnitude if unbalance else 0.0
     q0 = v0 = None
     if initialState is not None:
         s = np.asarray(initialState, dtype=float).reshape(8)
         q0, v0 = s[:4].tolist(), s[4:].tolist()
-    items = CreateRigidRotor(mbs, rotorModel=r, bearings=bear, speed=speed,
-                             unbalanceMagnitude=U if atCom else 0.0,
-                             unbalancePhase=r.unbalancePhase, initialDisplacement=q0, initialVelocity=v0,
-                             sensorPositions=list(sensorPositions), symbolic=symbolic)
-    if not atCom and U > 0.0:
-        ph, Om = r.unbalancePhase, float(speed)
-        a = U * Om * Om
-
-        def UFunbalance(mbs, t, load):
-            return [a * math.cos(Om * t + ph), a * math.sin(Om * t + ph), 0.0]
-        mbs.CreateForce(name="unbalance", itemNumber=items.body, localPosition=[0.0, 0.0, r.Arm(r.unbalancePosition)],
-                        loadVector=[0.0, 0.0, 0.0], loadVectorUserFunction=UFunbalance, show=False)
-    return items
+    return CreateRigidRotor(mbs, rotorModel=r, bearings=bear, speed=speed,
+                            unbalanceMagnitude=r.unbalanceMagnitude if unbalance else 0.0,
+                            initialDisplacement=q0, initialVelocity=v0, sensorPositions=list(sensorPositions),
+                            symbolic=symbolic)
 
 
 def ExudynCampbellCheck(model="R2", speedsRpm=(0.0, 1000.0, 3080.0, 6600.0, 7200.0), mrfCoefficient=0.0):
