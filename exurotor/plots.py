@@ -11,6 +11,7 @@ import math
 
 import numpy as np
 
+from .checks import CheckPositive
 from .errors import InputError
 
 __all__ = ["PlotCampbell", "PlotModeShape", "PlotBode", "PlotPolar", "PlotOrbit",
@@ -80,9 +81,13 @@ def PlotCampbell(campbellResult, path=None, harmonics=(1,), units="rpm", critica
         >>> cr = CampbellResult(s, e, abs(e), e.imag, 0*s[:, None], 0*s[:, None], [["mixed"]] * 2)
         >>> fig = PlotCampbell(cr)
     """
-    from .analysis.modal import CriticalSpeeds
+    from .analysis.modal import CampbellResult, CriticalSpeeds
+    if not isinstance(campbellResult, CampbellResult):
+        raise InputError(f"PlotCampbell: campbellResult = {type(campbellResult).__name__}: "
+                         f"must be a CampbellResult")
     if units not in ("rpm", "rad/s"):
         raise InputError(f"PlotCampbell: units = {units!r}: must be one of ['rad/s', 'rpm']")
+    harmonics = [CheckPositive(f"harmonics[{i}]", h, where="PlotCampbell") for i, h in enumerate(harmonics)]
     plt = Pyplot()
     cr = campbellResult
     scale = 60.0 / _TWO_PI if units == "rpm" else 1.0

@@ -50,6 +50,10 @@ def test_campbell_plot(tmp_path):
     assert len(fig.axes) == 2                                # the damping colour bar
     with pytest.raises(InputError, match="units"):
         PlotCampbell(cr, units="Hz")
+    with pytest.raises(InputError, match="harmonics"):
+        PlotCampbell(cr, harmonics=(1, -2))
+    with pytest.raises(InputError, match="campbellResult"):
+        PlotCampbell(ref)
 
 
 def test_mode_shape_plot(tmp_path):

@@ -29,12 +29,13 @@ import numpy as np
 from ..checks import CheckChoice, CheckFinite, CheckPositive
 from ..errors import InputError, NumericalError
 from ..laws.cubic import KappaOfForm
+from ..model.centrifuge import DEFAULT_SCALE
 from .averaging import (AveragedCartesianRates, AveragedRotorParameters, AmplitudesAtSpeed,
                         FrequencyResponseCurve, FrequencyResponseDerivatives, Phase)
 
-__all__ = ["CentrifugeDimensionless", "DimensionlessParameters", "CriticalSpeeds", "FullRates",
-           "Passage", "StationaryStart", "SimulateFull", "SimulateAveraged", "StationaryAmplitudeFull",
-           "PassageSummary"]
+__all__ = ["CentrifugeDimensionless", "DimensionlessParameters", "EquivalentParameters", "CriticalSpeeds", "FullRates",
+           "Passage", "StationaryStart", "WhirlState", "SimulateFull", "SimulateAveraged", "StationaryAmplitudeFull",
+           "RevolutionEnvelope", "PassageSummary"]
 
 
 @dataclass(frozen=True)
@@ -67,6 +68,15 @@ class CentrifugeDimensionless:
         return AveragedRotorParameters(**kw)
 
 
+def _TiltStiffness(model, isotropic):
+    """(J0, k1, k2): hinge inertia (kg m^2) and tilt stiffnesses k_i = c1i l0^2 - m g L (N m/rad)."""
+    m = model
+    g = m.mass * m.gravity * m.diskHeight
+    k1 = m.stiffnessX * m.supportHeight ** 2 - g
+    k2 = (m.stiffnessX if isotropic else m.stiffnessY) * m.supportHeight ** 2 - g
+    return m.hingeInertia, k1, k2
+
+
 def DimensionlessParameters(model, timeScale=None, isotropic=False, form=None):
     """Dimensionless parameters of a :class:`~exurotor.model.centrifuge.CentrifugeModel`.
 
@@ -83,10 +93,7 @@ def DimensionlessParameters(model, timeScale=None, isotropic=False, form=None):
         (0.0346, 0.02143, 65.01)
     """
     m = model
-    J0 = m.hingeInertia
-    g = m.mass * m.gravity * m.diskHeight
-    k1 = m.stiffnessX * m.supportHeight ** 2 - g
-    k2 = (m.stiffnessX if isotropic else m.stiffnessY) * m.supportHeight ** 2 - g
+    J0, k1, k2 = _TiltStiffness(m, isotropic)
     if k1 <= 0 or k2 <= 0:
         raise InputError(f"DimensionlessParameters: support stiffness minus gravity destiffening "
                          f"k = ({k1:.6g}, {k2:.6g}) N m must be > 0")
@@ -101,6 +108,33 @@ def DimensionlessParameters(model, timeScale=None, isotropic=False, form=None):
         omegaXSq=k1 / (J0 * p ** 2), omegaYSq=k2 / (J0 * p ** 2), form=form or m.supportForm)
 
 
+def EquivalentParameters(model, scale=DEFAULT_SCALE, form=None, isotropic=True):
+    """Dimensionless parameters of the X-equations that the scaled rig integrates (docs/centrifuge.md §6).
+
+    q, j, mu1, mu3, C3, chi are those of ``model`` (the study's); the motor inertia is
+    I' = j / eps^2 + je (``je`` field set to I' - j).
+
+    Args:
+        model: :class:`~exurotor.model.centrifuge.CentrifugeModel` (unscaled).
+        scale: eps of :func:`~exurotor.model.centrifuge.ScaledCentrifugeModel`, > 0.
+        form: support form override.
+        isotropic: use c11 for both directions.
+
+    Returns:
+        (AveragedRotorParameters, CentrifugeDimensionless of the *unscaled* model).
+
+    Example:
+        >>> from exurotor.model.centrifuge import LoadCentrifugeModel
+        >>> par, d = EquivalentParameters(LoadCentrifugeModel("centrifuge"), 0.1)
+        >>> round((par.inertia - d.je) / d.j, 6)      # I' = j / eps^2 + je
+        100.0
+    """
+    eps = CheckPositive("scale", scale, where="EquivalentParameters")
+    d = DimensionlessParameters(model, isotropic=isotropic, form=form)
+    inertia = d.j / eps ** 2 + d.je
+    return d.Averaged(je=inertia - d.j), d
+
+
 def CriticalSpeeds(model, isotropic=False):
     """Synchronous critical speeds (1/s) of the anisotropic gyroscopic rotor with gravity destiffening.
 
@@ -112,11 +146,8 @@ def CriticalSpeeds(model, isotropic=False):
         >>> round(w1, 2), round(w2, 2)
         (64.94, 71.34)
     """
-    m = model
-    J0, JP = m.hingeInertia, m.polarInertia
-    g = m.mass * m.gravity * m.diskHeight
-    k1 = m.stiffnessX * m.supportHeight ** 2 - g
-    k2 = (m.stiffnessX if isotropic else m.stiffnessY) * m.supportHeight ** 2 - g
+    J0, k1, k2 = _TiltStiffness(model, isotropic)
+    JP = model.polarInertia
     a2, a1, a0 = J0 ** 2 - JP ** 2, -J0 * (k1 + k2), k1 * k2
     disc = a1 * a1 - 4 * a2 * a0
     if disc < 0 or a2 <= 0:
@@ -190,6 +221,44 @@ def _Ramp(start, rate):
     return lambda tau: start + rate * tau
 
 
+def _SampleTimes(tauEnd, sampleStep):
+    """Output times 0, sampleStep, ... <= tauEnd."""
+    tEval = np.arange(0.0, tauEnd + 0.5 * sampleStep, sampleStep)
+    return tEval[tEval <= tauEnd]
+
+
+def _RunSetup(where, par, tauEnd, source, rate, sampleStep, u1Start):
+    """Checked (tauEnd, rate, output times, u1Start, u1 ramp) of a passage; the last two None for 'ideal'."""
+    if not isinstance(par, AveragedRotorParameters):
+        raise InputError(f"{where}: par = {par!r}: must be an AveragedRotorParameters")
+    tauEnd = CheckPositive("tauEnd", tauEnd, where=where)
+    CheckChoice("source", source, ("ideal", "nonIdeal"), where=where)
+    rate = CheckFinite("rate", rate, where=where)
+    sampleStep = CheckPositive("sampleStep", sampleStep, where=where)
+    u1s = u1 = None
+    if source == "nonIdeal":
+        if par.ideal:
+            raise InputError(f"{where}: source = 'nonIdeal' needs a finite chi")
+        u1s = CheckFinite("u1Start", u1Start, where=where)
+        u1 = _Ramp(u1s, rate)
+    return tauEnd, rate, _SampleTimes(tauEnd, sampleStep), u1s, u1
+
+
+def WhirlState(a, psi, W):
+    """Full-equation state [x, x', y, y'] of the forward whirl x = a cos(phi + psi), y = a sin(phi + psi) at phi = 0.
+
+    Args:
+        a: amplitude (-).
+        psi: phase behind the unbalance (rad).
+        W: spin speed (-).
+
+    Example:
+        >>> WhirlState(0.5, 0.0, 1.0)
+        [0.5, -0.0, 0.0, 0.5]
+    """
+    return [a * math.cos(psi), -a * W * math.sin(psi), a * math.sin(psi), a * W * math.cos(psi)]
+
+
 def StationaryStart(par, u1=None, W=None):
     """Stable stationary whirl (a, psi, W) of the averaged model with the smallest amplitude.
 
@@ -225,13 +294,30 @@ def StationaryStart(par, u1=None, W=None):
     return a, float(Phase(a, Wk, par)), float(Wk)
 
 
-def _Envelope(amp, tau, W):
+def _SamplesPerRevolution(tau, speed):
+    """Samples of the uniform time grid ``tau`` in one revolution at the median speed (at least 3)."""
+    dt = tau[1] - tau[0] if len(tau) > 1 else 1.0
+    return max(3, int(round(2 * math.pi / max(np.median(speed), 1e-3) / dt)))
+
+
+def RevolutionEnvelope(amplitude, tau, speed):
+    """Running maximum of ``amplitude`` over one revolution (window at the median speed).
+
+    Args:
+        amplitude: samples on the uniform dimensionless time grid ``tau``.
+        tau: times (-), uniformly spaced.
+        speed: W(tau) (-).
+
+    Example:
+        >>> tau = np.arange(0.0, 20.0, 0.1)
+        >>> env = RevolutionEnvelope(np.abs(np.sin(tau)), tau, np.ones_like(tau))
+        >>> bool(env.min() > 0.99)
+        True
+    """
     if len(tau) < 3:
-        return amp.copy()
+        return amplitude.copy()
     from scipy.ndimage import maximum_filter1d   # lazy: keep the module import cheap
-    dt = tau[1] - tau[0]
-    n = max(3, int(round(2 * math.pi / max(np.median(W), 1e-3) / dt)))
-    return maximum_filter1d(amp, size=n, mode="nearest")
+    return maximum_filter1d(amplitude, size=_SamplesPerRevolution(tau, speed), mode="nearest")
 
 
 def _Solve(fun, span, y0, tEval, rtol, atol, maxStep, method="DOP853"):
@@ -265,22 +351,12 @@ def SimulateFull(par, tauEnd, form="perAxis", source="nonIdeal", u1Start=None, r
         :class:`Passage`.
     """
     w = "SimulateFull"
-    tauEnd = CheckPositive("tauEnd", tauEnd, where=w)
     CheckChoice("form", form, ("perAxis", "radial"), where=w)
-    CheckChoice("source", source, ("ideal", "nonIdeal"), where=w)
-    rate = CheckFinite("rate", rate, where=w)
-    sampleStep = CheckPositive("sampleStep", sampleStep, where=w)
-    tEval = np.arange(0.0, tauEnd + 0.5 * sampleStep, sampleStep)
-    tEval = tEval[tEval <= tauEnd]
+    tauEnd, rate, tEval, u1s, u1 = _RunSetup(w, par, tauEnd, source, rate, sampleStep, u1Start)
     if source == "nonIdeal":
-        if par.ideal:
-            raise InputError(f"{w}: source = 'nonIdeal' needs a finite chi")
-        u1s = CheckFinite("u1Start", u1Start, where=w)
-        u1 = _Ramp(u1s, rate)
         if initial is None:
             a, psi, W0 = StationaryStart(par, u1=u1s)
-            initial = [a * math.cos(psi), -a * W0 * math.sin(psi), a * math.sin(psi), a * W0 * math.cos(psi),
-                       0.0, W0]
+            initial = WhirlState(a, psi, W0) + [0.0, W0]
         fun = lambda t, s: FullRates(t, s, par, form, omegaYSq, u1=u1)  # noqa: E731
         sol = _Solve(fun, (0.0, tauEnd), initial, tEval, rtol, atol, 0.5)
         x, y, W = sol.y[0], sol.y[2], sol.y[5]
@@ -293,14 +369,14 @@ def SimulateFull(par, tauEnd, form="perAxis", source="nonIdeal", u1Start=None, r
 
         if initial is None:
             a, psi, _ = StationaryStart(par, W=W0)
-            initial = [a * math.cos(psi), -a * W0 * math.sin(psi), a * math.sin(psi), a * W0 * math.cos(psi)]
+            initial = WhirlState(a, psi, W0)
         fun = lambda t, s: FullRates(t, s, par, form, omegaYSq, speed=speed)  # noqa: E731
         sol = _Solve(fun, (0.0, tauEnd), initial, tEval, rtol, atol, 0.5)
         x, y = sol.y[0], sol.y[2]
         W = W0 + rate * sol.t
         u1v = W.copy()
     amp = np.hypot(x, y)
-    return Passage(tau=sol.t, amplitude=amp, envelope=_Envelope(amp, sol.t, W), speed=W, controlParameter=u1v,
+    return Passage(tau=sol.t, amplitude=amp, envelope=RevolutionEnvelope(amp, sol.t, W), speed=W, controlParameter=u1v,
                    x=x, y=y, kind="full", source=source)
 
 
@@ -313,16 +389,8 @@ def SimulateAveraged(par, tauEnd, source="nonIdeal", u1Start=None, rate=0.0, spe
     ``initial`` is (a, psi, W) (non-ideal) or (a, psi); default the stable stationary start.
     """
     w = "SimulateAveraged"
-    tauEnd = CheckPositive("tauEnd", tauEnd, where=w)
-    CheckChoice("source", source, ("ideal", "nonIdeal"), where=w)
-    rate = CheckFinite("rate", rate, where=w)
-    tEval = np.arange(0.0, tauEnd + 0.5 * sampleStep, sampleStep)
-    tEval = tEval[tEval <= tauEnd]
+    tauEnd, rate, tEval, u1s, u1 = _RunSetup(w, par, tauEnd, source, rate, sampleStep, u1Start)
     if source == "nonIdeal":
-        if par.ideal:
-            raise InputError(f"{w}: source = 'nonIdeal' needs a finite chi")
-        u1s = CheckFinite("u1Start", u1Start, where=w)
-        u1 = _Ramp(u1s, rate)
         a, psi, W0 = initial if initial is not None else StationaryStart(par, u1=u1s)
 
         def fun(t, s):
@@ -362,7 +430,7 @@ def StationaryAmplitudeFull(par, speed, form="radial", tauEnd=600.0, omegaYSq=No
     W = CheckPositive("speed", speed, where="StationaryAmplitudeFull")
     a, psi, _ = StationaryStart(par, W=W)
     a0 = a * (1.0 + CheckFinite("perturbation", perturbation, where="StationaryAmplitudeFull"))
-    init = [a0 * math.cos(psi), -a0 * W * math.sin(psi), a0 * math.sin(psi), a0 * W * math.cos(psi)]
+    init = WhirlState(a0, psi, W)
     T = 2 * math.pi / W
     tEval = np.linspace(tauEnd - 10 * T, tauEnd, 2001)
 
@@ -387,9 +455,7 @@ def PassageSummary(passage):
     env = passage.envelope
     k = int(np.argmax(env))
     tau = passage.tau
-    dt = tau[1] - tau[0] if len(tau) > 1 else 1.0
-    n = max(3, int(round(2 * math.pi / max(np.median(passage.speed), 1e-3) / dt)))
-    sm = uniform_filter1d(env, size=n, mode="nearest")
+    sm = uniform_filter1d(env, size=_SamplesPerRevolution(tau, passage.speed), mode="nearest")
     d = np.gradient(sm, tau)
     kj = int(np.argmax(np.abs(d)))
     return {"aMax": float(env[k]), "OmegaAtMax": float(passage.speed[k]), "u1AtMax": float(passage.controlParameter[k]),

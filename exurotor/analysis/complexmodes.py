@@ -2,7 +2,7 @@
 
 The rotor ``M q'' + (C + speed*G) q' + K q = f(t)`` is written in first-order form
 ``s' = S s + b(t)`` with ``s = [q; q']``, ``S = [[0, I], [-M^-1 K, -M^-1 (C + speed G)]]`` and
-``b = [0; M^-1 f]``. For a gyroscopic or non-proportionally damped rotor the right eigenvectors
+``b = [0; M^-1 f]`` (:func:`exurotor.analysis.statespace.StateMatrix`). For a gyroscopic or non-proportionally damped rotor the right eigenvectors
 (``S v = lambda v``) and the left ones (``w^T S = lambda w^T``) differ; both are returned,
 biorthonormalised so that ``w_j^T v_k = delta_jk``. The modal coordinates ``eta_j = w_j^T s`` then
 obey the exact, uncoupled equations ``eta_j' = lambda_j eta_j + w_j^T b``.
@@ -27,13 +27,12 @@ import scipy.linalg
 from ..checks import CheckFinite, CheckInteger, CheckNonNegative
 from ..errors import InputError, NumericalError
 from ..model.base import SystemMatrices
+from .response import _DenseSolve, _Z
+from .statespace import StateMatrix, _Dense
+from .whirl import ForwardRatio, WhirlStations, _Classify
 
 __all__ = ["StateMatrix", "ComplexModes", "ModalSdof", "ModalSdofResult", "ModalResponseSum",
            "HarmonicResponse"]
-
-
-def _Dense(A):
-    return np.asarray(A.toarray() if hasattr(A, "toarray") else A, dtype=float)
 
 
 def _SystemMatrices(system, speed):
@@ -50,42 +49,6 @@ def _SystemMatrices(system, speed):
     raise InputError(f"system = {system!r}: must be a LinearRotorSystem, a SystemMatrices or (M, C, K, G)")
 
 
-def StateMatrix(M, K, C, G=None, speed=0.0):
-    """First-order state matrix S = [[0, I], [-M^-1 K, -M^-1 (C + speed G)]] (2n x 2n).
-
-    Example:
-        >>> S = StateMatrix(np.eye(1), 4.0 * np.eye(1), np.zeros((1, 1)))
-        >>> sorted(np.linalg.eigvals(S).imag.round(6).tolist())
-        [-2.0, 2.0]
-    """
-    M, K, C = _Dense(M), _Dense(K), _Dense(C)
-    n = M.shape[0]
-    D = C + (0.0 if G is None else speed * _Dense(G))
-    Minv = np.linalg.inv(M)
-    S = np.zeros((2 * n, 2 * n))
-    S[:n, n:] = np.eye(n)
-    S[n:, :n] = -Minv @ K
-    S[n:, n:] = -Minv @ D
-    return S
-
-
-def _WhirlStations(system, n):
-    """List of (2, n) matrices picking the (x, y) displacement of the stations used for whirl labels."""
-    if hasattr(system, "bearings") and hasattr(system, "Arm") and n == 4:
-        from ..model.rigidrotor import StationMatrix
-        return [StationMatrix(system.Arm(b.axialPosition)) for b in system.bearings]
-    lat = getattr(system, "lateralDofs", None)
-    if lat is None:
-        return []
-    out = []
-    for ix, iy in np.asarray(lat, dtype=int).reshape(-1, 2):
-        T = np.zeros((2, n))
-        T[0, ix] = 1.0
-        T[1, iy] = 1.0
-        out.append(T)
-    return out
-
-
 class ComplexModes:
     """Right and left eigenvectors of the first-order state matrix, biorthonormalised.
 
@@ -94,8 +57,8 @@ class ComplexModes:
         speed: spin speed (rad/s).
         extraDamping: optional (n x n) damping matrix added to C (e.g. a passive damper).
         whirlStations: optional list of (2 x n) matrices giving the (x, y) displacement of stations
-            used for forward/backward labels; default: the bearing stations of a rigid rotor, else
-            ``system.lateralDofs``.
+            used for forward/backward labels; default :func:`~exurotor.analysis.whirl.WhirlStations`
+            (the bearing stations of a rigid rotor, else ``system.lateralDofs``).
 
     Attributes:
         eigenvalues: (2n,) complex; the modes with Im > 0 come first, sorted by |Im|, then their
@@ -105,8 +68,10 @@ class ComplexModes:
         nPairs: number of oscillatory pairs (Im lambda > 0 modes, indices 0 .. nPairs-1).
         conjugateIndex: (nPairs,) index of the conjugate of pair j.
         forwardRatio: (2n,) sum of |X + iY|^2 / sum(|X + iY|^2 + |X - iY|^2) over the stations, for
-            the motion Re(v e^{lambda t}) (1 = pure forward, 0 = pure backward).
-        whirl: (2n,) 'forward', 'backward', 'mixed' (or 'real' for real eigenvalues).
+            the motion Re(v e^{lambda t}) (1 = pure forward, 0 = pure backward; NaN for real
+            eigenvalues).
+        whirl: (2n,) 'forward', 'backward', 'mixed' (the rule of exurotor.analysis.whirl), or
+            'real' for real eigenvalues.
         frequencyHz: (2n,) |Im lambda| / 2 pi; dampingExponent: (2n,) delta = -Re lambda (1/s).
         S, matrices, speed: the state matrix, the dense SystemMatrices and the speed used.
 
@@ -148,7 +113,9 @@ class ComplexModes:
         self.conjugateIndex = np.arange(self.nPairs) + self.nPairs
         self.frequencyHz = np.abs(imag) / (2.0 * np.pi)
         self.dampingExponent = -self.eigenvalues.real
-        self._Classify(_WhirlStations(system, n) if whirlStations is None else list(whirlStations), tol)
+        stations = (WhirlStations(system, n) if whirlStations is None
+                    else np.array(list(whirlStations), dtype=float).reshape(-1, 2, n))
+        self._Classify(stations, tol)
 
     @staticmethod
     def _Order(lam):
@@ -166,35 +133,19 @@ class ComplexModes:
         return np.array(pos + neg + real, dtype=int)
 
     def _Classify(self, stations, tol):
-        n = self.ndof
-        N = 2 * n
+        N = 2 * self.ndof
         self.forwardRatio = np.full(N, np.nan)
         self.whirl = np.array(["real"] * N, dtype=object)
-        if not stations:
-            for j in range(N):
-                if abs(self.eigenvalues[j].imag) > tol:
-                    self.whirl[j] = "mixed"
+        osc = np.nonzero(np.abs(self.eigenvalues.imag) > tol)[0]
+        if not len(stations):
+            self.whirl[osc] = "mixed"
             return
-        for j in range(N):
-            if abs(self.eigenvalues[j].imag) <= tol:
-                continue
-            # the motion of mode j and its conjugate is Re(v e^{i omega t}) with omega > 0
-            v = self.right[:n, j] if self.eigenvalues[j].imag > 0 else np.conj(self.right[:n, j])
-            fw, bw = [], []
-            for T in stations:
-                X, Y = T @ v
-                fw.append(abs(X + 1j * Y) ** 2)
-                bw.append(abs(X - 1j * Y) ** 2)
-            fw, bw = np.array(fw), np.array(bw)
-            tot = fw + bw
-            self.forwardRatio[j] = fw.sum() / tot.sum()
-            big = tot > 1e-6 * tot.max()
-            if np.all(fw[big] > bw[big]):
-                self.whirl[j] = "forward"
-            elif np.all(bw[big] > fw[big]):
-                self.whirl[j] = "backward"
-            else:
-                self.whirl[j] = "mixed"
+        # the motion of a mode and its conjugate is Re(v e^{i omega t}) with omega > 0
+        v = self.right[:self.ndof, osc]
+        v = np.where(self.eigenvalues[osc].imag > 0, v, np.conj(v))
+        XY = np.einsum("sin,nm->sim", stations, v)           # (nStations, 2, nOsc)
+        self.forwardRatio[osc] = ForwardRatio(XY[:, 0], XY[:, 1])
+        self.whirl[osc] = _Classify(XY[:, 0], XY[:, 1])
 
     def ModeNames(self):
         """Names '1B', '1F', '2B', ... of the oscillatory pairs (list of length nPairs).
@@ -240,11 +191,16 @@ def HarmonicResponse(system, speed, force, frequency, extraDamping=None):
         ...                          0.0, np.array([1.0]), 0.5)[0]))
         1.3333333333333333
     """
+    w = "HarmonicResponse"
+    speed = CheckFinite("speed", speed, where=w)
+    nu = CheckFinite("frequency", frequency, where=w)
     mats = _SystemMatrices(system, speed)
-    C = mats.C if extraDamping is None else mats.C + _Dense(extraDamping)
-    nu = CheckFinite("frequency", frequency, where="HarmonicResponse")
-    Z = mats.K - nu * nu * mats.M + 1j * nu * (C + speed * mats.G)
-    return np.linalg.solve(Z, np.asarray(force, dtype=complex))
+    if extraDamping is not None:
+        mats = SystemMatrices(mats.M, mats.K, mats.C + _Dense(extraDamping), mats.G)
+    F = np.asarray(force, dtype=complex).reshape(-1)
+    if F.shape != (mats.M.shape[0],):
+        raise InputError(f"{w}: force has shape {F.shape}: must be ({mats.M.shape[0]},)")
+    return _DenseSolve(_Z(mats, nu, speed), F)
 
 
 class ModalSdofResult:

@@ -26,26 +26,11 @@ import scipy.sparse as sps
 
 from ..checks import CheckChoice, CheckFinite, CheckInteger
 from ..errors import InputError, NumericalError
+from .speedgrid import _CheckSpeeds, _CheckSystem, _MatrixFeed
 
 __all__ = ["UnbalanceResult", "UnbalanceResponse", "HarmonicResponse"]
 
 _TWO_PI = 2.0 * math.pi
-
-
-def _CheckSystem(system, where, needForce=True):
-    names = ("ndof", "lateralDofs", "Matrices") + (("UnbalanceForce",) if needForce else ())
-    for name in names:
-        if not hasattr(system, name):
-            raise InputError(f"{where}: system = {system!r}: has no attribute '{name}' "
-                             f"(must be a LinearRotorSystem, see exurotor/model/base.py)")
-    return CheckInteger("system.ndof", system.ndof, low=1, where=where)
-
-
-def _CheckSpeeds(speeds, where):
-    arr = np.atleast_1d(np.asarray(speeds, dtype=object))
-    if arr.ndim != 1 or arr.size == 0:
-        raise InputError(f"{where}: speeds = {speeds!r}: must be a non-empty sequence (rad/s)")
-    return np.array([CheckFinite(f"speeds[{i}]", s, where=where) for i, s in enumerate(arr)])
 
 
 @dataclass
@@ -227,49 +212,17 @@ class _BandedSolver:
         return x[self.inv]
 
 
-class _MatrixFeed:
-    """The system matrices at each speed, asking the model as little as needed.
+def _PatternValues(solver, base, feed, speed):
+    """(M, K, C, G) values on the solver's pattern at this speed: constant part plus bearings.
 
-    * not speed dependent: ``Matrices`` is called once;
-    * a model with the constant/bearing split of :class:`exurotor.model.rotor.RotorModel`
-      (``ConstantMatrices()`` and ``BearingMatrices(speed) -> (K_b, C_b)``, whose sum is
-      ``Matrices(speed)``): the constant part once, only the bearing part per speed;
-    * otherwise ``Matrices(speed)`` at every speed (M and G are speed independent by the
-      LinearRotorSystem protocol).
+    Raises KeyError if a coefficient lies outside the pattern (see :meth:`_BandedSolver.Values`).
     """
-
-    def __init__(self, system, speedDependent, speed0):
-        self.system = system
-        self.varies = bool(speedDependent)
-        self.split = (self.varies and callable(getattr(system, "ConstantMatrices", None))
-                      and callable(getattr(system, "BearingMatrices", None)))
-        first = system.Matrices(speed0)
-        self.first = first
-        self.sparse = all(sps.issparse(getattr(first, k)) for k in ("M", "K", "C", "G"))
-        n = first.M.shape[0]
-        if not self.varies:
-            self.const = [first.M, first.K, first.C, first.G]
-        elif self.split:
-            c = system.ConstantMatrices()
-            self.const = [c.M, c.K, c.C, c.G]
-        else:
-            zero = sps.csr_matrix((n, n))
-            self.const = [first.M, zero, zero, first.G]
-
-    def VariableParts(self, speed):
-        """(K, C) parts at this speed that add to the constant ones."""
-        if self.split:
-            return self.system.BearingMatrices(speed)
-        m = self.system.Matrices(speed)
-        return m.K, m.C
-
-    def PatternMatrices(self, speed):
-        """Matrices whose union pattern holds every non-zero at this speed."""
-        return list(self.const) + (list(self.VariableParts(speed)) if self.varies else [])
-
-    def Full(self, speed):
-        """SystemMatrices at this speed."""
-        return self.system.Matrices(speed) if self.varies else self.first
+    vm, vk, vc, vg = (b.copy() for b in base)
+    if feed.varies:
+        Kv, Cv = feed.VariableParts(speed)
+        vk += solver.Values(Kv)
+        vc += solver.Values(Cv)
+    return vm, vk, vc, vg
 
 
 def _Z(mats, w, speed):
@@ -318,7 +271,7 @@ def UnbalanceResponse(system, speeds, nodes=None, method="fast", speedDependent=
         1.05
     """
     w = "UnbalanceResponse"
-    n = _CheckSystem(system, w)
+    n = _CheckSystem(system, w, needForce=True)
     speeds = _CheckSpeeds(speeds, w)
     method = CheckChoice("method", method, ("fast", "dense"), where=w)
     ld = np.asarray(system.lateralDofs, dtype=int).reshape(-1, 2)
@@ -355,11 +308,7 @@ def UnbalanceResponse(system, speeds, nodes=None, method="fast", speedDependent=
             try:
                 if base is None:
                     base = [solver.Values(A) for A in feed.const]
-                vm, vk, vc, vg = (b.copy() for b in base)
-                if feed.varies:
-                    Kv, Cv = feed.VariableParts(s)
-                    vk += solver.Values(Kv)
-                    vc += solver.Values(Cv)
+                vm, vk, vc, vg = _PatternValues(solver, base, feed, s)
             except KeyError:
                 # a coefficient appeared outside the pattern seen so far: widen the pattern
                 # (or go dense if the band is no longer narrow) and redo this speed
@@ -368,11 +317,7 @@ def UnbalanceResponse(system, speeds, nodes=None, method="fast", speedDependent=
                 if solver.isNarrow:
                     info.update({"kl": solver.kl, "ku": solver.ku})
                     base = [solver.Values(A) for A in feed.const]
-                    vm, vk, vc, vg = (b.copy() for b in base)
-                    if feed.varies:
-                        Kv, Cv = feed.VariableParts(s)
-                        vk += solver.Values(Kv)
-                        vc += solver.Values(Cv)
+                    vm, vk, vc, vg = _PatternValues(solver, base, feed, s)
                 else:
                     solver = None
                     info["solver"] = "dense-lu"
@@ -411,7 +356,7 @@ def HarmonicResponse(system, speed, force, frequency):
         (4,)
     """
     w = "HarmonicResponse"
-    n = _CheckSystem(system, w, needForce=False)
+    n = _CheckSystem(system, w)
     speed = CheckFinite("speed", speed, where=w)
     om = CheckFinite("frequency", frequency, where=w)
     F = np.asarray(force, dtype=complex)

@@ -4,20 +4,25 @@
 header) and returns a :class:`CentrifugeModel`: the dimensional data of the rigid rotor on a lower
 spherical hinge, the rubber support (:class:`~exurotor.laws.cubic.CubicSupport`) and the DC motor
 (:class:`~exurotor.laws.dcmotor.DCMotor`), plus the study's dimensionless target values and the
-provenance table. Conversions to dimensionless parameters and the critical speeds live in
-:mod:`exurotor.analysis.centrifuge`.
+provenance table. :func:`ScaledCentrifugeModel` gives the rig with tilt angles scaled by eps (the
+Exudyn model's rig, docs/centrifuge.md §6). Conversions to dimensionless parameters and the critical
+speeds live in :mod:`exurotor.analysis.centrifuge`.
 """
 
 import math
 import tomllib
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 
-from ..errors import ModelFileError
+from ..checks import CheckPositive
+from ..errors import InputError, ModelFileError
 from ..laws.cubic import SUPPORT_FORMS, CubicSupport
 from ..laws.dcmotor import DCMotor
 
-__all__ = ["CentrifugeModel", "LoadCentrifugeModel"]
+__all__ = ["CentrifugeModel", "LoadCentrifugeModel", "ScaledCentrifugeModel", "DEFAULT_SCALE"]
+
+#: default amplitude scale eps of the scaled rig (tilt = eps * dimensionless amplitude, docs/centrifuge.md §6)
+DEFAULT_SCALE = 0.1
 
 _MODELS = Path(__file__).resolve().parents[2] / "models"
 
@@ -86,6 +91,28 @@ class CentrifugeModel:
         """The DC motor with the given voltage (V, float, Schedule or (times, voltages))."""
         return DCMotor(torqueConstant=self.torqueConstant, backEmfConstant=self.backEmfConstant,
                        resistance=self.resistance, voltage=voltage, lossTorque=self.lossTorque)
+
+
+def ScaledCentrifugeModel(model, scale=DEFAULT_SCALE):
+    """The rig whose tilt angles are ``scale`` times the dimensionless amplitudes (docs/centrifuge.md §6).
+
+    Args:
+        model: :class:`CentrifugeModel` (the seed's data).
+        scale: eps in (0, 1].
+
+    Returns:
+        a copy with e * eps, c3 / eps^2, b3 / eps^2 and R / eps^2.
+
+    Example:
+        >>> m = ScaledCentrifugeModel(LoadCentrifugeModel("centrifuge"), 0.1)
+        >>> round(m.eccentricity, 5), round(m.cubicStiffness)
+        (0.00193, 1828937)
+    """
+    eps = CheckPositive("scale", scale, where="ScaledCentrifugeModel")
+    if eps > 1.0:
+        raise InputError(f"ScaledCentrifugeModel: scale = {scale!r}: allowed range (0, 1]")
+    return replace(model, eccentricity=model.eccentricity * eps, cubicStiffness=model.cubicStiffness / eps ** 2,
+                   cubicDamping=model.cubicDamping / eps ** 2, resistance=model.resistance / eps ** 2)
 
 
 def _Resolve(pathOrName):

@@ -18,7 +18,9 @@ import math
 
 import numpy as np
 
-from ..analysis.complexmodes import ComplexModes, ModalResponseSum, ModalSdof, StateMatrix
+from ..analysis.complexmodes import ComplexModes, ModalResponseSum, ModalSdof
+from ..analysis.statespace import StateMatrix
+from ..analysis.whirl import ForwardRatio, WhirlStations
 from ..checks import CheckNonNegative, CheckPositive
 from ..control.optimal import (NumericalOptimisationBaseline, PassiveEnergy, PeriodicOCT, ReplayControl)
 from ..errors import InputError
@@ -62,17 +64,16 @@ def BlowerCampbell(model="R2", speedsRpm=None, mrfCoefficient=0.0):
         raise InputError("BlowerCampbell: speedsRpm must be a non-empty array of finite speeds (rpm)")
     mats = b.rotor.Matrices(0.0).Dense()
     C = mats.C + b.MrfDampingMatrix(c)
+    # S(speed) = S0 + speed * SG is affine in the speed: one batched eig over all speeds
     S0 = StateMatrix(mats.M, mats.K, C)
-    SG = StateMatrix(mats.M, np.zeros((4, 4)), mats.G) - StateMatrix(mats.M, np.zeros((4, 4)), np.zeros((4, 4)))
+    Z = np.zeros_like(mats.M)
+    SG = StateMatrix(mats.M, Z, Z, mats.G, speed=1.0) - StateMatrix(mats.M, Z, Z)   # [[0, 0], [0, -M^-1 G]]
     om = rpm * RPM
     S = S0[None] + om[:, None, None] * SG[None]
     lam, V = np.linalg.eig(S)                                   # (nS, 8), (nS, 8, 8)
-    from ..model.rigidrotor import StationMatrix
-    Ts = np.array([StationMatrix(b.rotor.Arm(be.axialPosition)) for be in b.rotor.bearings])   # (nb, 2, 4)
+    Ts = WhirlStations(b.rotor)                                 # the two bearings, (nb, 2, 4)
     XY = np.einsum("bij,sjm->sbim", Ts, V[:, :4, :])            # (nS, nb, 2, 8)
-    fw = np.sum(np.abs(XY[:, :, 0] + 1j * XY[:, :, 1]) ** 2, axis=1)
-    bw = np.sum(np.abs(XY[:, :, 0] - 1j * XY[:, :, 1]) ** 2, axis=1)
-    ratio = fw / (fw + bw)
+    ratio = ForwardRatio(XY[:, :, 0], XY[:, :, 1], axis=1)
     nS = rpm.size
     f = np.full((4, nS), np.nan)
     d = np.full((4, nS), np.nan)

@@ -215,17 +215,123 @@ def _PassageFigure(sets, outDir, rate):
     return _Save(fig, outDir, "passage_three_methods.png")
 
 
+def _AnisotropicFigure(model, rate, criticalSpeeds, outDir):
+    """Full-equation passage through both critical speeds of the anisotropic support: (figure, summary)."""
+    from ..analysis.centrifuge import DimensionlessParameters, RevolutionEnvelope, SimulateFull
+    plt = _Plt()
+    w1, w2 = criticalSpeeds
+    da = DimensionlessParameters(model, timeScale=65.0, form="perAxis")
+    pa = da.Averaged(je=0.0)
+    tauA = 0.5 / rate
+    aniso = {}
+    fig, axs = plt.subplots(1, 2, figsize=(12, 4))
+    for src, ax in (("ideal", axs[0]), ("nonIdeal", axs[1])):
+        kw = dict(speedStart=0.85) if src == "ideal" else dict(u1Start=0.85, initial=[0.0, 0.0, 0.0, 0.0, 0.0, 0.85])
+        run = SimulateFull(pa, tauA, form="perAxis", source=src, rate=rate, omegaYSq=da.omegaYSq, **kw)
+        W = run.speed
+        ex, ey = RevolutionEnvelope(np.abs(run.x), run.tau, W), RevolutionEnvelope(np.abs(run.y), run.tau, W)
+        xv = W if src == "ideal" else run.controlParameter   # the non-ideal speed oscillates at 2 Omega
+        ax.plot(xv, ex, color="C0", lw=1, label="|x| = |alpha| (c11 direction)")
+        ax.plot(xv, ey, color="C3", lw=1, label="|y| = |beta| (c12 direction)")
+        ax.set_xlabel("spin speed W" if src == "ideal" else "u1 (voltage)")
+        ax.set_ylabel("envelope")
+        for wc in (w1 / 65.0, w2 / 65.0):
+            ax.axvline(wc, color="k", lw=0.6, ls=":")
+        ax.set_title(f"anisotropic support c12 = {model.stiffnessY:g} N/m, {src} source, nu = {rate:g}", fontsize=9)
+        ax.legend(fontsize=7)
+        ax.grid(alpha=0.3)
+        kx, ky = int(np.argmax(ex)), int(np.argmax(ey))
+        aniso[src] = {"peakX": {"a": float(ex[kx]), "W": float(W[kx]), "u1": float(run.controlParameter[kx])},
+                      "peakY": {"a": float(ey[ky]), "W": float(W[ky]), "u1": float(run.controlParameter[ky])}}
+    figure = (_Save(fig, outDir, "anisotropic_passage.png"),
+              "Passage through both critical speeds of the anisotropic support (c11 = 2e4, c12 = 2.4e4 N/m, "
+              "time scale 65 1/s, per-axis cubic terms, full equations): the x (alpha) component resonates "
+              "first, the y (beta) component at the second critical speed; both peaks are bent to higher "
+              "speed by the hardening support. Dotted: the linear critical speeds 64.94/65 and 71.34/65.")
+    result = {"timeScale_1_s": 65.0, "omegaXSq": da.omegaXSq, "omegaYSq": da.omegaYSq,
+              "criticalSpeedsDimensionless": [w1 / 65.0, w2 / 65.0], **aniso}
+    return figure, result
+
+
+def _CriticalSpeedFigure(model, quick, outDir):
+    """Critical speeds against c12, closed form and Exudyn: (figure, summary)."""
+    from ..analysis.centrifuge import CriticalSpeeds
+    from .centrifuge_mbs import CentrifugeCriticalSpeedsMbs
+    plt = _Plt()
+    c12s = np.linspace(1.8e4, 3.0e4, 61)
+    cs = np.array([CriticalSpeeds(replace(model, stiffnessY=c)) for c in c12s])
+    exPts = [2.0e4, 2.4e4, 2.8e4] if not quick else [2.4e4]
+    ex = []
+    for c in exPts:
+        mm = replace(model, stiffnessY=c, damping=0.0, cubicDamping=0.0)
+        ex.append((c, *CentrifugeCriticalSpeedsMbs(mm, isotropic=(c == model.stiffnessX), jointStiffness=1e10)))
+    ex = np.array(ex)
+    fig, ax = plt.subplots(figsize=(6.5, 4))
+    ax.plot(c12s, cs[:, 0], "C0", label="omega1 (closed form)")
+    ax.plot(c12s, cs[:, 1], "C3", label="omega2 (closed form)")
+    ax.plot(ex[:, 0], ex[:, 1], "o", color="C0", mfc="none", label="Exudyn eigenvalues")
+    ax.plot(ex[:, 0], ex[:, 2], "o", color="C3", mfc="none")
+    ax.plot([model.stiffnessY] * 2, [_PAPER["omega1"], _PAPER["omega2"]], "k+", ms=10, label="paper (TEXT)")
+    ax.set_xlabel("c12 (N/m), c11 = 2e4 N/m")
+    ax.set_ylabel("critical speed (rad/s)")
+    ax.legend(fontsize=7)
+    ax.grid(alpha=0.3)
+    figure = (_Save(fig, outDir, "critical_speeds_c12.png"),
+              "Critical speeds vs c12 (synchronous whirl of the gyroscopic rotor with gravity destiffening): "
+              "closed form, Exudyn (fixed point of the linearised eigenfrequency = spin speed), and the paper's "
+              "64.94 / 71.34 1/s.")
+    result = {"c12_N_m": c12s.tolist(), "omega1_rad_s": cs[:, 0].tolist(),
+              "omega2_rad_s": cs[:, 1].tolist(),
+              "exudyn": {"c12_N_m": ex[:, 0].tolist(), "omega1_rad_s": ex[:, 1].tolist(),
+                         "omega2_rad_s": ex[:, 2].tolist()}}
+    return figure, result
+
+
+def _PhasePlaneFigure(base, quick, outDir):
+    """Averaged phase trajectories at a bistable speed (ideal source): (figure, summary)."""
+    from scipy.integrate import solve_ivp
+    from ..analysis.averaging import AmplitudesAtSpeed, AveragedCartesianRates, FrequencyResponseDerivatives, Phase
+    plt = _Plt()
+    W = 1.08
+    amps = AmplitudesAtSpeed(W, base)
+    Gs = FrequencyResponseDerivatives(amps ** 2, W, base)[1]
+    fig, ax = plt.subplots(figsize=(6, 5.5))
+    tauP = 400.0 if quick else 1200.0
+    ends = []
+    for a0 in np.linspace(0.05, 1.6, 6 if quick else 10):
+        for psi0 in (-2.5, -0.5, 1.0):
+            sol = solve_ivp(lambda t, s: list(AveragedCartesianRates(s[0], s[1], W, base)[:2]), (0, tauP),
+                            [a0 * math.cos(psi0), a0 * math.sin(psi0)], rtol=1e-8, atol=1e-10, max_step=2.0)
+            ax.plot(sol.y[0], sol.y[1], lw=0.7, color="C0", alpha=0.7)
+            ax.plot(sol.y[0][0], sol.y[1][0], ".", color="C0", ms=3)
+            ends.append(float(np.hypot(sol.y[0][-1], sol.y[1][-1])))
+    for a, g in zip(amps, Gs):
+        ps = Phase(a, W, base)
+        ax.plot(a * math.cos(ps), a * math.sin(ps), "o" if g > 0 else "x", color="C3" if g > 0 else "k", ms=8,
+                label=f"{'stable' if g > 0 else 'saddle'} a = {a:.3f}")
+    ax.set_xlabel("u = a cos psi")
+    ax.set_ylabel("v = a sin psi")
+    ax.set_aspect("equal")
+    ax.legend(fontsize=7)
+    ax.grid(alpha=0.3)
+    ax.set_title(f"averaged phase trajectories, ideal source, W = {W:g} (bistable), C3 = 0.1, mu3 = 0.01", fontsize=8)
+    figure = (_Save(fig, outDir, "phase_trajectories.png"),
+              f"Phase trajectories of the averaged equations at W = {W:g} inside the bistability range: two stable "
+              f"foci (small and large whirl) separated by the saddle's separatrices.")
+    result = {"W": W, "stationaryAmplitudes": amps.tolist(), "stable": (Gs > 0).tolist(),
+              "finalAmplitudes": sorted(set(round(float(e), 4) for e in ends))}
+    return figure, result
+
+
 def Run(outDir, quick=False):
     """Run the study; write PNGs into outDir and return a :class:`StudyResult`.
 
     quick: passages at |nu| = 0.001 instead of the paper's 0.00025 (4x shorter), coarser curves, one
     Exudyn critical-speed point; under a minute. Full run: a few minutes.
     """
-    from ..analysis.averaging import (AmplitudesAtSpeed, FrequencyResponseDerivatives, IdealInstabilityThreshold,
-                                      NonIdealInstabilityThreshold, Phase)
-    from ..analysis.centrifuge import CriticalSpeeds, DimensionlessParameters, SimulateFull, _Envelope
-    from .centrifuge_mbs import CentrifugeCriticalSpeedsMbs, DEFAULT_SCALE
-    plt = _Plt()
+    from ..analysis.averaging import IdealInstabilityThreshold, NonIdealInstabilityThreshold
+    from ..analysis.centrifuge import CriticalSpeeds, DimensionlessParameters
+    from .centrifuge_mbs import DEFAULT_SCALE
     outDir = Path(outDir)
     outDir.mkdir(parents=True, exist_ok=True)
     model = _Model()
@@ -285,99 +391,17 @@ def Run(outDir, quick=False):
                     f"terms (the per-axis form loses the circular whirl near the peak)."))
     bar.update(1)
 
-    # --- anisotropic passage --------------------------------------------------------------------
-    da = DimensionlessParameters(model, timeScale=65.0, form="perAxis")
-    pa = da.Averaged(je=0.0)
-    tauA = 0.5 / rate
-    aniso = {}
-    fig, axs = plt.subplots(1, 2, figsize=(12, 4))
-    for src, ax in (("ideal", axs[0]), ("nonIdeal", axs[1])):
-        kw = dict(speedStart=0.85) if src == "ideal" else dict(u1Start=0.85, initial=[0.0, 0.0, 0.0, 0.0, 0.0, 0.85])
-        run = SimulateFull(pa, tauA, form="perAxis", source=src, rate=rate, omegaYSq=da.omegaYSq, **kw)
-        W = run.speed
-        ex, ey = _Envelope(np.abs(run.x), run.tau, W), _Envelope(np.abs(run.y), run.tau, W)
-        xv = W if src == "ideal" else run.controlParameter   # the non-ideal speed oscillates at 2 Omega
-        ax.plot(xv, ex, color="C0", lw=1, label="|x| = |alpha| (c11 direction)")
-        ax.plot(xv, ey, color="C3", lw=1, label="|y| = |beta| (c12 direction)")
-        ax.set_xlabel("spin speed W" if src == "ideal" else "u1 (voltage)")
-        ax.set_ylabel("envelope")
-        for wc in (w1 / 65.0, w2 / 65.0):
-            ax.axvline(wc, color="k", lw=0.6, ls=":")
-        ax.set_title(f"anisotropic support c12 = {model.stiffnessY:g} N/m, {src} source, nu = {rate:g}", fontsize=9)
-        ax.legend(fontsize=7)
-        ax.grid(alpha=0.3)
-        kx, ky = int(np.argmax(ex)), int(np.argmax(ey))
-        aniso[src] = {"peakX": {"a": float(ex[kx]), "W": float(W[kx]), "u1": float(run.controlParameter[kx])},
-                      "peakY": {"a": float(ey[ky]), "W": float(W[ky]), "u1": float(run.controlParameter[ky])}}
-    summary["anisotropicPassage"] = {"timeScale_1_s": 65.0, "omegaXSq": da.omegaXSq, "omegaYSq": da.omegaYSq,
-                                     "criticalSpeedsDimensionless": [w1 / 65.0, w2 / 65.0], **aniso}
-    figures.append((_Save(fig, outDir, "anisotropic_passage.png"),
-                    "Passage through both critical speeds of the anisotropic support (c11 = 2e4, c12 = 2.4e4 N/m, "
-                    "time scale 65 1/s, per-axis cubic terms, full equations): the x (alpha) component resonates "
-                    "first, the y (beta) component at the second critical speed; both peaks are bent to higher "
-                    "speed by the hardening support. Dotted: the linear critical speeds 64.94/65 and 71.34/65."))
+    # --- anisotropic passage, critical speeds vs c12, phase trajectories ------------------------------
+    figure, summary["anisotropicPassage"] = _AnisotropicFigure(model, rate, (w1, w2), outDir)
+    figures.append(figure)
     bar.update(1)
 
-    # --- critical speeds vs c12 -------------------------------------------------------------------
-    c12s = np.linspace(1.8e4, 3.0e4, 61)
-    cs = np.array([CriticalSpeeds(replace(model, stiffnessY=c)) for c in c12s])
-    exPts = [2.0e4, 2.4e4, 2.8e4] if not quick else [2.4e4]
-    ex = []
-    for c in exPts:
-        mm = replace(model, stiffnessY=c, damping=0.0, cubicDamping=0.0)
-        ex.append((c, *CentrifugeCriticalSpeedsMbs(mm, isotropic=(c == model.stiffnessX), jointStiffness=1e10)))
-    ex = np.array(ex)
-    fig, ax = plt.subplots(figsize=(6.5, 4))
-    ax.plot(c12s, cs[:, 0], "C0", label="omega1 (closed form)")
-    ax.plot(c12s, cs[:, 1], "C3", label="omega2 (closed form)")
-    ax.plot(ex[:, 0], ex[:, 1], "o", color="C0", mfc="none", label="Exudyn eigenvalues")
-    ax.plot(ex[:, 0], ex[:, 2], "o", color="C3", mfc="none")
-    ax.plot([model.stiffnessY] * 2, [_PAPER["omega1"], _PAPER["omega2"]], "k+", ms=10, label="paper (TEXT)")
-    ax.set_xlabel("c12 (N/m), c11 = 2e4 N/m")
-    ax.set_ylabel("critical speed (rad/s)")
-    ax.legend(fontsize=7)
-    ax.grid(alpha=0.3)
-    figures.append((_Save(fig, outDir, "critical_speeds_c12.png"),
-                    "Critical speeds vs c12 (synchronous whirl of the gyroscopic rotor with gravity destiffening): "
-                    "closed form, Exudyn (fixed point of the linearised eigenfrequency = spin speed), and the paper's "
-                    "64.94 / 71.34 1/s."))
-    summary["criticalSpeedsVsC12"] = {"c12_N_m": c12s.tolist(), "omega1_rad_s": cs[:, 0].tolist(),
-                                      "omega2_rad_s": cs[:, 1].tolist(),
-                                      "exudyn": {"c12_N_m": ex[:, 0].tolist(), "omega1_rad_s": ex[:, 1].tolist(),
-                                                 "omega2_rad_s": ex[:, 2].tolist()}}
+    figure, summary["criticalSpeedsVsC12"] = _CriticalSpeedFigure(model, quick, outDir)
+    figures.append(figure)
     bar.update(1)
 
-    # --- phase trajectories (averaged, ideal source, bistable speed) ------------------------------
-    W = 1.08
-    amps = AmplitudesAtSpeed(W, base)
-    Gs = FrequencyResponseDerivatives(amps ** 2, W, base)[1]
-    fig, ax = plt.subplots(figsize=(6, 5.5))
-    tauP = 400.0 if quick else 1200.0
-    from scipy.integrate import solve_ivp
-    from ..analysis.averaging import AveragedCartesianRates
-    ends = []
-    for a0 in np.linspace(0.05, 1.6, 6 if quick else 10):
-        for psi0 in (-2.5, -0.5, 1.0):
-            sol = solve_ivp(lambda t, s: list(AveragedCartesianRates(s[0], s[1], W, base)[:2]), (0, tauP),
-                            [a0 * math.cos(psi0), a0 * math.sin(psi0)], rtol=1e-8, atol=1e-10, max_step=2.0)
-            ax.plot(sol.y[0], sol.y[1], lw=0.7, color="C0", alpha=0.7)
-            ax.plot(sol.y[0][0], sol.y[1][0], ".", color="C0", ms=3)
-            ends.append(float(np.hypot(sol.y[0][-1], sol.y[1][-1])))
-    for a, g in zip(amps, Gs):
-        ps = Phase(a, W, base)
-        ax.plot(a * math.cos(ps), a * math.sin(ps), "o" if g > 0 else "x", color="C3" if g > 0 else "k", ms=8,
-                label=f"{'stable' if g > 0 else 'saddle'} a = {a:.3f}")
-    ax.set_xlabel("u = a cos psi")
-    ax.set_ylabel("v = a sin psi")
-    ax.set_aspect("equal")
-    ax.legend(fontsize=7)
-    ax.grid(alpha=0.3)
-    ax.set_title(f"averaged phase trajectories, ideal source, W = {W:g} (bistable), C3 = 0.1, mu3 = 0.01", fontsize=8)
-    figures.append((_Save(fig, outDir, "phase_trajectories.png"),
-                    f"Phase trajectories of the averaged equations at W = {W:g} inside the bistability range: two stable "
-                    f"foci (small and large whirl) separated by the saddle's separatrices."))
-    summary["phasePlane"] = {"W": W, "stationaryAmplitudes": amps.tolist(), "stable": (Gs > 0).tolist(),
-                             "finalAmplitudes": sorted(set(round(float(e), 4) for e in ends))}
+    figure, summary["phasePlane"] = _PhasePlaneFigure(base, quick, outDir)
+    figures.append(figure)
     bar.update(1)
     bar.close()
 

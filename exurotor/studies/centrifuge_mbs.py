@@ -32,6 +32,10 @@ gives the parameters of the X-equations *with* I', so the Exudyn model and the d
 equations describe the same physics; the remaining difference is the geometric nonlinearity of the
 multibody model (sin alpha vs alpha, ~alpha^2/6 = 0.3 % at alpha = 0.13 rad for eps = 0.1).
 
+The scaled rig (:func:`~exurotor.model.centrifuge.ScaledCentrifugeModel`) and its parameters
+(:func:`~exurotor.analysis.centrifuge.EquivalentParameters`) live in the model and analysis layers and
+are re-exported here; this module holds only the Exudyn side (build, simulate, eigenvalues).
+
 Default eps = 0.1: the largest tilt in the study's passages is 0.128 rad (support deflection 42 mm);
 the Exudyn passage aMax then agrees with the full equations to 0.3 %, the jump to 4e-4 in u1.
 
@@ -50,15 +54,15 @@ from typing import Any
 
 import numpy as np
 
+from ..analysis.centrifuge import EquivalentParameters
 from ..checks import CheckChoice, CheckFinite, CheckPositive
 from ..errors import InputError
+from ..model.centrifuge import DEFAULT_SCALE, ScaledCentrifugeModel
 
 __all__ = ["DEFAULT_SCALE", "ScaledCentrifugeModel", "EquivalentParameters", "CentrifugeMbs",
            "CreateCentrifugeMbs", "MbsPassage", "SimulateCentrifugeMbs", "CentrifugeEigenvalues",
            "CentrifugeCriticalSpeedsMbs", "NewSystem"]
 
-#: default amplitude scale eps (tilt = eps * dimensionless amplitude)
-DEFAULT_SCALE = 0.1
 
 
 def NewSystem():
@@ -67,43 +71,12 @@ def NewSystem():
     return _New()
 
 
-def ScaledCentrifugeModel(model, scale=DEFAULT_SCALE):
-    """The rig whose tilt angles are ``scale`` times the dimensionless amplitudes (module docstring).
-
-    Args:
-        model: :class:`~exurotor.model.centrifuge.CentrifugeModel` (the seed's data).
-        scale: eps in (0, 1].
-
-    Returns:
-        a copy with e * eps, c3 / eps^2, b3 / eps^2 and R / eps^2.
-
-    Example:
-        >>> from exurotor.model.centrifuge import LoadCentrifugeModel
-        >>> m = ScaledCentrifugeModel(LoadCentrifugeModel("centrifuge"), 0.1)
-        >>> round(m.eccentricity, 5), round(m.cubicStiffness)
-        (0.00193, 1828937)
-    """
-    eps = CheckPositive("scale", scale, where="ScaledCentrifugeModel")
-    if eps > 1.0:
-        raise InputError(f"ScaledCentrifugeModel: scale = {scale!r}: allowed range (0, 1]")
-    return replace(model, eccentricity=model.eccentricity * eps, cubicStiffness=model.cubicStiffness / eps ** 2,
-                   cubicDamping=model.cubicDamping / eps ** 2, resistance=model.resistance / eps ** 2)
-
-
-def EquivalentParameters(model, scale=DEFAULT_SCALE, form=None, isotropic=True):
-    """Dimensionless parameters of the X-equations that the scaled Exudyn rig integrates.
-
-    q, j, mu1, mu3, C3, chi are those of ``model`` (the study's); the motor inertia is
-    I' = j / eps^2 + je (``je`` field set to I' - j).
-
-    Returns:
-        (AveragedRotorParameters, CentrifugeDimensionless of the *unscaled* model).
-    """
-    from ..analysis.centrifuge import DimensionlessParameters
-    eps = CheckPositive("scale", scale, where="EquivalentParameters")
-    d = DimensionlessParameters(model, isotropic=isotropic, form=form)
-    inertia = d.j / eps ** 2 + d.je
-    return d.Averaged(je=inertia - d.j), d
+def _PrestressJoint(mbs, node, weight, jointStiffness):
+    """Start the penalty joint compressed by its static load, weight / kj (no axial ringing; the
+    prestress also gives the linearisation its gravity destiffening -m g L)."""
+    q0 = list(mbs.GetNodeParameter(node, "initialCoordinates"))
+    q0[2] = -weight / jointStiffness
+    mbs.SetNodeParameter(node, "initialCoordinates", q0)
 
 
 @dataclass
@@ -172,7 +145,7 @@ def CreateCentrifugeMbs(mbs, model, scale=DEFAULT_SCALE, source="nonIdeal", u1St
             voltage ramp (rate > 0) whose no-load speed never reaches the critical speed (the forward
             one for an isotropic support, the lower one otherwise).
     """
-    from ..analysis.centrifuge import CriticalSpeeds, StationaryStart
+    from ..analysis.centrifuge import CriticalSpeeds, StationaryStart, WhirlState
     from ..builders.rigid import CreateRigidRotor
     from ..laws.dcmotor import CheckRampReachesSpeed, IdealSource, Schedule
     w = "CreateCentrifugeMbs"
@@ -217,7 +190,7 @@ def CreateCentrifugeMbs(mbs, model, scale=DEFAULT_SCALE, source="nonIdeal", u1St
             a, psi, _ = StationaryStart(par, W=W0)
         speed, driveTorque = drive, None
     if initial is None:
-        initial = [a * math.cos(psi), -a * W0 * math.sin(psi), a * math.sin(psi), a * W0 * math.cos(psi)]
+        initial = WhirlState(a, psi, W0)
     if len(initial) != 4:
         raise InputError(f"{w}: initial = {initial!r}: must be [x, x', y, y'] (dimensionless)")
     x, vx, y, vy = (CheckFinite("initial[]", v, where=w) * eps for v in initial)
@@ -233,14 +206,11 @@ def CreateCentrifugeMbs(mbs, model, scale=DEFAULT_SCALE, source="nonIdeal", u1St
                              gravity=[0.0, 0.0, -rig.gravity] if gravityAt == "centerOfMass" else None,
                              sensorPositions=[l0], initialDisplacement=disp, initialVelocity=vel,
                              symbolic=symbolic, driveBandwidth=driveBandwidth, name="centrifuge")
-    # start with the joint carrying the weight (no axial ringing of the penalty spring)
     if gravityAt == "axis":   # the weight at the body reference point (disc centre on the axis)
         mbs.CreateForce(name="centrifuge:weight", itemNumber=items.body, localPosition=[0.0, 0.0, 0.0],
                         loadVector=[0.0, 0.0, -rig.mass * rig.gravity], show=False)
     if kj is not None:
-        q0 = list(mbs.GetNodeParameter(items.node, "initialCoordinates"))
-        q0[2] = -rig.mass * rig.gravity / kj
-        mbs.SetNodeParameter(items.node, "initialCoordinates", q0)
+        _PrestressJoint(mbs, items.node, rig.mass * rig.gravity, kj)
     mbs.Assemble()
     return CentrifugeMbs(mbs=mbs, items=items, model=rig, scale=eps, timeScale=p, source=source,
                          u1Start=float(u1Start) if u1Start is not None else math.nan, rate=rate,
@@ -284,7 +254,7 @@ def SimulateCentrifugeMbs(model, tauEnd, source="nonIdeal", u1Start=None, speedS
     Returns:
         :class:`MbsPassage`.
     """
-    from ..analysis.centrifuge import Passage, _Envelope
+    from ..analysis.centrifuge import Passage, RevolutionEnvelope
     from ..builders.simulate import SimulateTime
     tauEnd = CheckPositive("tauEnd", tauEnd, where="SimulateCentrifugeMbs")
     SC, mbs = NewSystem()
@@ -321,7 +291,7 @@ def SimulateCentrifugeMbs(model, tauEnd, source="nonIdeal", u1Start=None, speedS
     else:
         u1 = cm.speedStart + rate * tEval
     amp = np.hypot(X, Y)
-    pas = Passage(tau=tEval, amplitude=amp, envelope=_Envelope(amp, tEval, W), speed=W, controlParameter=u1,
+    pas = Passage(tau=tEval, amplitude=amp, envelope=RevolutionEnvelope(amp, tEval, W), speed=W, controlParameter=u1,
                   x=X, y=Y, kind="exudyn", source=source)
     return MbsPassage(passage=pas, wallTime=wall, steps=res.numberOfSteps, maxTilt=float(np.max(amp) * eps),
                       centrifuge=cm)
@@ -352,9 +322,7 @@ def CentrifugeEigenvalues(model, speed=0.0, isotropic=False, jointStiffness=1e9)
                              centerOfMass=m.diskHeight, bearings=[(m.supportHeight, m.Support(isotropic=isotropic))],
                              speed=speed, sphericalJoint=0.0, sphericalJointStiffness=kj,
                              gravity=[0.0, 0.0, -m.gravity], name="centrifuge")
-    q0 = list(mbs.GetNodeParameter(items.node, "initialCoordinates"))
-    q0[2] = -m.mass * m.gravity / kj
-    mbs.SetNodeParameter(items.node, "initialCoordinates", q0)
+    _PrestressJoint(mbs, items.node, m.mass * m.gravity, kj)
     mbs.Assemble()
     lam = ExudynEigenvalues(mbs)
     lam = lam[np.abs(lam) < 0.1 * math.sqrt(kj / m.mass)]

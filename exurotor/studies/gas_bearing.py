@@ -13,7 +13,15 @@ import numpy as np
 
 from ..plots import Pyplot as _Plt, SaveFigureInto as _Save
 from ..progress import Progress
-from .base import StudyResult
+from ..reynolds import closedform as cf   # the reynolds modules are cheap to import (no work at import)
+from ..reynolds.geometry import GasBearing
+from ..reynolds.grid import Grid
+from ..reynolds.modelfile import LoadGasBearing
+from ..reynolds.perturbation import DynamicCoefficients
+from ..reynolds.static import EquilibriumPosition, SolveStatic, StaticStiffness
+from ..reynolds.validation import (FiniteDifferenceActiveForce, FiniteDifferenceStiffness, GridConvergence,
+                                   PlainBearing)
+from .base import StudyResult, ValidationCase
 
 NAME = "gas_bearing"
 TITLE = "Controllable hybrid gas bearing: compressible Reynolds equation with injection, K(w), D(w), B(w)"
@@ -53,12 +61,8 @@ PROVENANCE = [
 
 def Run(outDir, quick=False):
     """Run the study; write PNGs into outDir and return a :class:`StudyResult`."""
-    from ..reynolds.grid import Grid
     from ..reynolds.modelfile import ReadGasBearingFile
-    from ..reynolds.perturbation import DynamicCoefficients
     from ..reynolds.rationalfit import RationalFit
-    from ..reynolds.static import EquilibriumPosition, SolveStatic
-    from ..reynolds import closedform as cf
 
     plt = _Plt()
     outDir = Path(outDir)
@@ -279,15 +283,6 @@ def Run(outDir, quick=False):
 
 
 # --- validation rows (computed live; also for `exurotor validate`) ------------------------------------
-from ..reynolds import closedform as cf  # noqa: E402  (cheap modules, no work at import)
-from ..reynolds.geometry import GasBearing  # noqa: E402
-from ..reynolds.grid import Grid  # noqa: E402
-from ..reynolds.modelfile import LoadGasBearing  # noqa: E402
-from ..reynolds.perturbation import DynamicCoefficients  # noqa: E402
-from ..reynolds.static import EquilibriumPosition, SolveStatic, StaticStiffness  # noqa: E402
-from ..reynolds.validation import (FiniteDifferenceActiveForce, FiniteDifferenceStiffness,  # noqa: E402
-                                   GridConvergence, PlainBearing)
-from .base import ValidationCase  # noqa: E402
 
 
 def _Cases(quick):

@@ -242,11 +242,9 @@ def _DiscCases():
 
 
 def _StateEig(S, W):
-    import scipy.linalg as sl
-    n = S.M.shape[0]
-    A = np.block([[np.zeros((n, n)), np.eye(n)],
-                  [-np.linalg.solve(S.M, S.K), -np.linalg.solve(S.M, S.C + W * S.G)]])
-    lam = sl.eigvals(A)
+    """Eigenvalues with Im > 0 of the dense SystemMatrices S at speed W (the matrix path)."""
+    from ..analysis.statespace import DampedEigenvalues
+    lam = DampedEigenvalues(S.M, S.K, S.C + W * S.G, vectors=False)
     return lam[lam.imag > 0]
 
 
@@ -396,10 +394,8 @@ def AllValidationCases(quick=False, log=None):
 
 
 def _Figures(outDir, d):
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-    from ..plots import PlotCampbell
+    from ..plots import PlotCampbell, Pyplot, SaveFigureInto
+    plt = Pyplot()
     figs = []
     conv = d["convergence"]
     fig, ax = plt.subplots(figsize=(6, 4))
@@ -413,9 +409,7 @@ def _Figures(outDir, d):
     ax.grid(True, which="both", alpha=0.3)
     ax.legend(fontsize=7)
     fig.tight_layout()
-    fig.savefig(outDir / "shaft_convergence.png", dpi=120)
-    plt.close(fig)
-    figs.append(("shaft_convergence.png", "FE frequency error of a pinned-pinned shaft vs element size "
+    figs.append((SaveFigureInto(fig, outDir, "shaft_convergence.png", dpi=120), "FE frequency error of a pinned-pinned shaft vs element size "
                  f"(observed order {conv['orderEB'][0]:.2f} Euler-Bernoulli, {conv['orderTimoshenko'][0]:.2f} "
                  "Timoshenko)"))
     PlotCampbell(d["fe"]["campbell"], path=outDir / "fe17_campbell.png")
@@ -430,9 +424,7 @@ def _Figures(outDir, d):
     ax.set_title("Jeffcott rotor run from rest to steady state, 6000 rpm")
     ax.legend(fontsize=8)
     fig.tight_layout()
-    fig.savefig(outDir / "jeffcott_time.png", dpi=120)
-    plt.close(fig)
-    figs.append(("jeffcott_time.png", "Jeffcott rotor: Exudyn time history vs closed-form steady state"))
+    figs.append((SaveFigureInto(fig, outDir, "jeffcott_time.png", dpi=120), "Jeffcott rotor: Exudyn time history vs closed-form steady state"))
     return figs
 
 

@@ -1,0 +1,276 @@
+"""Reduced-basis damped eigen-solver of the Campbell diagram, with per-mode error control.
+
+Used by :func:`exurotor.analysis.campbell.Campbell` (``method="reduced"``); the dense reference
+is :func:`exurotor.analysis.statespace.DampedEigenvalues` at every speed.
+
+At every speed the matrices are projected onto a Galerkin basis ``V`` of the lowest undamped
+modes of the non-rotating system and a small dense eigen-problem is solved. Every mode is checked against the
+full matrices: with the right and left Ritz vectors ``phi = V y``, ``psi = V u`` and their
+residuals ``rR = Q(lambda) phi``, ``rL = Q(lambda)^H psi`` (``Q(s) = s^2 M + s D + K``), the
+Galerkin eigenvalue error is second order,
+``dLambda ~ rL^H F rR / (psi^H Q'(lambda) phi)``, with ``F = (K + sigma M)^-1`` standing in for
+``Q^-1`` on the modes left out (the lowest left-out undamped mode is kept at least 1.25 times
+above the highest requested frequency, and the estimate is scaled by the resulting bound
+``(wc^2 + sigma)/(wc^2 - |lambda|^2)``). The basis starts as the lowest ``nModes + 4``
+undamped modes plus residual vectors, the static response ``F [C V, speedMax G V]`` to the
+damping and gyroscopic loads of those modes. Where the estimate exceeds ``tolerance``
+the basis is enriched with the correction vectors ``F rR`` (and ``F^H rL``) and the speed is
+solved again; after ``maxEnrichments`` rounds the speed falls back to the dense solver. So the
+fast path is never silently inaccurate.
+"""
+
+import math
+
+import numpy as np
+import scipy.linalg as sla
+import scipy.sparse as sps
+
+from ..errors import NumericalError
+from .statespace import DampedEigenvalues, _Dense, _SelectOscillatory, _ZeroLevel
+
+__all__ = []
+
+
+class _NotReducible(Exception):
+    """The reduced method does not apply (mass matrix not positive definite); use dense."""
+
+
+class _ReducedSolver:
+    """Modal (Galerkin) reduction with per-mode a-posteriori error control (see module docstring)."""
+
+    def __init__(self, system, speeds, nModes, tolerance, basisSize, maxEnrichments, mats):
+        self.system = system
+        self.n = system.ndof
+        self.nModes = nModes
+        self.tolerance = tolerance
+        self.maxEnrichments = maxEnrichments
+        self.residualRank = 1e-4
+        self.separation = 1.25   # lowest left-out mode at least this factor above the highest kept
+        self.maxResidual = nModes // 2 + 2
+        self.stats = {"basisSize": 0, "enrichments": 0, "denseFallbacks": 0,
+                      "maxErrorEstimate": 0.0, "basisRebuilds": 0}
+        self._prev = {}
+        self._fact = None
+        self.zero = _ZeroLevel(mats)
+        M = _Dense(mats.M)
+        Ks = _Dense(mats.K)
+        Ks = 0.5 * (Ks + Ks.T)
+        try:
+            w2, Phi = sla.eigh(Ks, M, check_finite=False)
+        except np.linalg.LinAlgError:
+            raise _NotReducible("M is not positive definite") from None
+        self.allW2 = w2
+        self.allPhi = Phi
+        nb = basisSize if basisSize is not None else nModes + 4
+        self.nb = min(self.n, nb)
+        self.V = Phi[:, :self.nb].copy()
+        self.Vcorr = np.zeros((self.n, 0))
+        self.maxSpeed = float(np.max(np.abs(speeds)))
+        self._mats0 = mats
+        self.nResidual = self._AddResidualVectors(mats)
+
+    def _AddResidualVectors(self, mats):
+        """Static correction of the velocity-proportional loads: span of F [C V, maxSpeed G V].
+
+        The gyroscopic and damping forces of the kept modes excite the left-out modes mostly
+        quasi-statically; the static flexibility F = (K + sigma M)^-1 applied to those loads is
+        the classic residual-vector enrichment. Only directions outside the basis that carry a
+        significant part of that response are kept (rank-revealing SVD in the M inner product).
+        """
+        M = mats.M
+        D = np.hstack([np.asarray(mats.C @ self.V), self.maxSpeed * np.asarray(mats.G @ self.V)])
+        if not np.any(D):
+            return 0
+        sigma = 0.1 * self._TopFrequency2() if self._TopFrequency2() > 0 else 1.0
+        Ks = _Dense(mats.K)
+        Ks = 0.5 * (Ks + Ks.T) + sigma * _Dense(M)
+        R = sla.solve(Ks, D, assume_a="sym", check_finite=False)
+        V = self.V
+        for _ in range(2):
+            R = R - V @ (V.T @ np.asarray(M @ R))
+        # M-orthonormal basis of the complement part, ordered by significance
+        Mr = R.T @ np.asarray(M @ R)
+        Mr = 0.5 * (Mr + Mr.T)
+        s2, Q = sla.eigh(Mr)
+        s2, Q = s2[::-1], Q[:, ::-1]
+        keep = s2 > (self.residualRank ** 2) * max(s2[0], 1e-300)
+        keep &= np.arange(len(s2)) < self.maxResidual
+        if not np.any(keep):
+            return 0
+        W = R @ (Q[:, keep] / np.sqrt(s2[keep]))
+        self.Vcorr = np.zeros((self.n, 0))
+        return self._AddCorrections(W, M)
+
+    # --- basis ------------------------------------------------------------------------------
+    def _Basis(self):
+        return np.hstack([self.V, self.Vcorr]) if self.Vcorr.shape[1] else self.V
+
+    def _TopFrequency2(self):
+        return self.allW2[self.nb - 1]
+
+    def _FirstLeftOut2(self):
+        """Squared frequency of the lowest undamped mode not in the basis (inf if none)."""
+        return self.allW2[self.nb] if self.nb < self.n else np.inf
+
+    def _GrowModal(self, wantedW2):
+        """Take more undamped modes until the basis reaches wantedW2 (or all modes)."""
+        nb = self.nb
+        while nb < self.n and self.allW2[nb - 1] < wantedW2:
+            nb = min(self.n, nb + max(4, nb // 4))
+        if nb != self.nb:
+            self.nb = nb
+            self.V = self.allPhi[:, :nb].copy()
+            self.Vcorr = np.zeros((self.n, 0))
+            self._prev = {}
+            self._fact = None
+            self.nResidual = self._AddResidualVectors(self._mats0)
+            self.stats["basisRebuilds"] += 1
+
+    def _AddCorrections(self, vecs, M):
+        """M-orthonormalise new vectors against the basis and append them."""
+        B = self._Basis()
+        new = []
+        for v in vecs.T:
+            for _ in range(2):
+                v = v - B @ (B.T @ (M @ v))
+                for u in new:
+                    v = v - u * (u @ (M @ v))
+            nrm = math.sqrt(max(float(v @ (M @ v)), 0.0))
+            if nrm > 1e-10:
+                new.append(v / nrm)
+        if new:
+            self.Vcorr = np.hstack([self.Vcorr, np.array(new).T])
+            self._prev = {}
+        return len(new)
+
+    # --- one speed --------------------------------------------------------------------------
+    def _Same(self, key, A):
+        """True if matrix A equals the one seen under key at the previous speed (reuse)."""
+        old = self._prev.get(key)
+        if old is None:
+            return False
+        if sps.issparse(A) != sps.issparse(old) or A.shape != old.shape:
+            return False
+        if sps.issparse(A):
+            if A.format != old.format or A.format not in ("csr", "csc"):
+                return A.nnz == old.nnz and (A != old).nnz == 0
+            return (np.array_equal(A.indptr, old.indptr) and np.array_equal(A.indices, old.indices)
+                    and np.array_equal(A.data, old.data))
+        return np.array_equal(A, old)
+
+    def Solve(self, speed, mats):
+        M, K, C, G = mats.M, mats.K, mats.C, mats.G
+        for attempt in range(self.maxEnrichments + 2):
+            out = self._SolveWithBasis(speed, M, K, C, G)
+            if out is None:               # basis needed to grow; solve again
+                continue
+            lam, Phi, est, corr = out
+            emax = float(np.max(est)) if len(est) else 0.0
+            if emax <= self.tolerance:
+                self.stats["maxErrorEstimate"] = max(self.stats["maxErrorEstimate"], emax)
+                return lam, Phi
+            if attempt >= self.maxEnrichments:
+                break
+            added = self._AddCorrections(corr, M)
+            self.stats["enrichments"] += 1
+            if added == 0:
+                break
+        self.stats["denseFallbacks"] += 1
+        d = mats.Dense()
+        lam, Phi = DampedEigenvalues(d.M, d.K, d.C + speed * d.G)
+        idx = _SelectOscillatory(lam, self.zero)[:self.nModes]
+        return lam[idx], Phi[:, idx]
+
+    def _Project(self, key, A, B):
+        """B^T A B, reused when A did not change since the previous speed."""
+        if self._Same(key, A) and key + "r" in self._prev:
+            return self._prev[key + "r"], self._prev[key + "B"], self._prev[key + "T"]
+        AB = np.asarray(A @ B)
+        ATB = np.asarray(A.T @ B)
+        Ar = B.T @ AB
+        self._prev[key] = A.copy()
+        self._prev[key + "r"] = Ar
+        self._prev[key + "B"] = AB
+        self._prev[key + "T"] = ATB
+        return Ar, AB, ATB
+
+    def _Factor(self, K, M, sigma):
+        """LU of K + sigma M (the flexibility standing in for the left-out modes), reused."""
+        if self._fact is not None and self._Same("Kf", K) and self._fact[1] == sigma:
+            return self._fact[0]
+        Ks = K + sigma * M
+        if sps.issparse(Ks) and self.n > 400:
+            import scipy.sparse.linalg as spla
+            lu = spla.splu(sps.csc_matrix(Ks))
+            solve = (lambda b, lu=lu: lu.solve(b), lambda b, lu=lu: lu.solve(b, trans="T"))
+        else:
+            f = sla.lu_factor(_Dense(Ks), check_finite=False)
+            solve = (lambda b, f=f: sla.lu_solve(f, b, check_finite=False),
+                     lambda b, f=f: sla.lu_solve(f, b, trans=1, check_finite=False))
+        self._prev["Kf"] = K.copy()
+        self._fact = (solve, sigma)
+        return solve
+
+    def _SolveWithBasis(self, speed, M, K, C, G):
+        V = self._Basis()
+        N = V.shape[1]
+        Mr, MV, MtV = self._Project("M", M, V)
+        Kr, KV, KtV = self._Project("K", K, V)
+        Cr, CV, CtV = self._Project("C", C, V)
+        Gr, GV, GtV = self._Project("G", G, V)
+        Dr = Cr + speed * Gr
+        try:
+            cf = sla.cho_factor(Mr, check_finite=False)
+        except np.linalg.LinAlgError:
+            raise _NotReducible("projected mass matrix is not positive definite") from None
+        A = np.zeros((2 * N, 2 * N))
+        A[:N, N:] = np.eye(N)
+        A[N:, :] = -sla.cho_solve(cf, np.hstack([Kr, Dr]), check_finite=False)
+        lam, Z = sla.eig(A, check_finite=False, overwrite_a=True)
+        if not np.all(np.isfinite(lam)):
+            raise NumericalError(f"Campbell: reduced eigen-problem at speed {speed:g} rad/s "
+                                 f"returned non-finite eigenvalues")
+        idx = _SelectOscillatory(lam, self.zero)[:self.nModes]
+        lam = lam[idx]
+        m = len(idx)
+        # the basis must reach well above the highest requested mode (the left-out modes are
+        # then represented by the static flexibility F in the error estimate)
+        if m:
+            wanted = self.separation ** 2 * float(np.max(np.abs(lam))) ** 2
+            if self.nb < self.n and self._FirstLeftOut2() < wanted:
+                self._GrowModal(wanted)
+                return None
+        Y = Z[:N, idx]
+        # left eigenvectors of A are the rows of Z^-1; their lower half times Mr^-1 is the
+        # left vector of the reduced quadratic problem
+        E = np.zeros((2 * N, m), dtype=complex)
+        E[idx, np.arange(m)] = 1.0
+        L2 = sla.lu_solve(sla.lu_factor(Z, check_finite=False), E, trans=1,
+                          check_finite=False)[N:].T            # rows l2 of Z^-1 (m, N)
+        U = sla.cho_solve(cf, L2.T, check_finite=False).conj()  # columns u with u^H = l2 Mr^-1
+        Phi = V @ Y
+        lam2 = lam ** 2
+        rR = KV @ Y + (CV + speed * GV) @ Y * lam + MV @ Y * lam2
+        # Q(lambda)^H psi with psi = V u: K^T V u + conj(lambda) D^T V u + conj(lambda)^2 M V u
+        rL = KtV @ U + (CtV + speed * GtV) @ U * lam.conj() + MtV @ U * lam2.conj()
+        den = np.einsum("ij,ij->j", U.conj(), (2.0 * Mr) @ Y * lam + Dr @ Y)
+        sigma = 0.1 * self._TopFrequency2() if self._TopFrequency2() > 0 else 1.0
+        solve, solveT = self._Factor(K, M, sigma)
+        zz = solve(np.hstack([rR.real, rR.imag]))
+        zR = zz[:, :m] + 1j * zz[:, m:]
+        zz = solveT(np.hstack([rL.real, rL.imag]))
+        corrL = zz[:, :m] + 1j * zz[:, m:]                  # (K + sigma M)^-H rL (real factor)
+        a = np.einsum("ij,ij->j", rL.conj(), zR)
+        with np.errstate(invalid="ignore", divide="ignore"):
+            est = np.abs(a) / (np.abs(den) * np.maximum(np.abs(lam), 1e-300))
+        # F = (K + sigma M)^-1 underestimates Q(lambda)^-1 on a left-out mode of frequency wc by
+        # (wc^2 + sigma) / (wc^2 - |lambda|^2); bound that factor with the lowest left-out mode
+        wc2 = self._FirstLeftOut2()
+        if np.isfinite(wc2):
+            est = est * (wc2 + sigma) / np.maximum(wc2 - np.abs(lam) ** 2, 1e-300 * wc2)
+        est = np.where(np.isfinite(est), est, np.inf)
+        bad = est > self.tolerance
+        # correction vectors (right and left) of the modes that failed the check
+        corr = np.hstack([zR.real[:, bad], zR.imag[:, bad], corrL.real[:, bad], corrL.imag[:, bad]])
+        self.stats["basisSize"] = max(self.stats["basisSize"], N)
+        return lam, Phi, est, corr
