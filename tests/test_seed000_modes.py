@@ -262,3 +262,7 @@ def test_model_file_errors(tmp_path):
     p.write_text(text.replace("speedRangeRpm = [0.0, 7200.0]", "speedRangeRpm = [7200.0]"))
     with pytest.raises(ModelFileError, match="speedRangeRpm"):
         LoadBlowerModel(p)
+    # a bad bearing coefficient is named with its bearing's index
+    p.write_text(text.replace("kxx = 407245.503", "kxx = 'stiff'", 1))
+    with pytest.raises(ModelFileError, match=r"bearings\[0\]\.kxx"):
+        LoadBlowerModel(p)

@@ -16,7 +16,7 @@ from exurotor.control.optimal import (CostateGains, FiniteHorizonBVP, FiniteHori
                                       NumericalOptimisationBaseline, OptimalControlLaw, PassiveEnergy,
                                       PeriodicEnergy, PeriodicOCT, PeriodicPMPShooting, ReplayControl,
                                       SdofOscillator, SingleShootingOCT, StateCostateRhs)
-from exurotor.control import optimal as opt
+from exurotor.control.oct.pieces import EvaluateSchedule, PieceCache
 from exurotor.errors import ConvergenceError, InputError
 
 CASE_B = (0.02457, 8.045, 0.14896)
@@ -48,8 +48,8 @@ def test_piecewise_energy_vs_solve_ivp():
     w = rng.uniform(0, 0.4, 8)
     T = 2 * math.pi / r
     h = T / 8
-    cache = opt._PieceCache(z, r, h)
-    E, _, _, xs, _, _ = opt._Evaluate(cache, w, True, 0.0, False)
+    cache = PieceCache(z, r, h)
+    E, _, _, xs, _, _ = EvaluateSchedule(cache, w, True, 0.0, False)
     y = xs[0].copy()
     Eint = 0.0
     for k in range(8):
@@ -66,8 +66,8 @@ def test_piecewise_energy_vs_solve_ivp():
 def test_costate_closed_form():
     # [M] item 19: periodic costate of constant w from the exact adjoint equals lam2 = a x1 + b x2
     for z, r, w in ((0.02, 0.5, 0.1), (0.02, 1.0, 0.15), (0.05, 3.0, 0.4)):
-        cache = opt._PieceCache(z, r, 2 * math.pi / r / 32)
-        _, _, _, xs, lams, _ = opt._Evaluate(cache, np.full(32, w), True, 0.0, True)
+        cache = PieceCache(z, r, 2 * math.pi / r / 32)
+        _, _, _, xs, lams, _ = EvaluateSchedule(cache, np.full(32, w), True, 0.0, True)
         a, b = CostateGains(z, r, w)
         res = lams[:, 1] - (a * xs[:, 0] + b * xs[:, 1])
         assert np.max(np.abs(res)) < 1e-12 * np.max(np.abs(lams))
@@ -95,13 +95,13 @@ def test_adjoint_gradient_vs_finite_differences():
             fd.append((PeriodicEnergy(z, r, w + e, eps, True)[1] - PeriodicEnergy(z, r, w - e, eps, True)[1]) / (2 * h))
         assert np.max(np.abs(np.array(fd) - g[list(idx)])) < 1e-5 * np.max(np.abs(g))
     # finite horizon: gradient of J through x(0) = 0, lam(Tf) = 0
-    cache = opt._PieceCache(z, 0.5, 4 * math.pi / 32)
+    cache = PieceCache(z, 0.5, 4 * math.pi / 32)
     w = rng.uniform(0, wm, 64)
-    _, J, g, *_ = opt._Evaluate(cache, w, False, 0.0, True)
+    _, J, g, *_ = EvaluateSchedule(cache, w, False, 0.0, True)
     k = 17
     e = np.zeros(64)
     e[k] = 1e-6
-    fd = (opt._Evaluate(cache, w + e, False, 0.0, False)[1] - opt._Evaluate(cache, w - e, False, 0.0, False)[1]) / 2e-6
+    fd = (EvaluateSchedule(cache, w + e, False, 0.0, False)[1] - EvaluateSchedule(cache, w - e, False, 0.0, False)[1]) / 2e-6
     assert fd == pytest.approx(g[k], rel=1e-5)
 
 
@@ -205,6 +205,8 @@ def test_single_shooting_raises_on_long_horizon():
 
 
 def test_control_law():
+    # closed form of the minimiser of H over [0, wMax]: bang-bang by the sign of lam2 x2, or the clipped
+    # ratio lam2 x2 / eps (exact arithmetic; 0.2 = 2 * 0.1 / 1 up to round-off)
     assert OptimalControlLaw(2.0, 3.0, 0.4) == 0.4
     assert OptimalControlLaw(2.0, -3.0, 0.4) == 0.0
     assert OptimalControlLaw(2.0, 0.1, 0.4, epsilon=1.0) == pytest.approx(0.2)
@@ -237,3 +239,7 @@ def test_bad_inputs():
         SdofOscillator(1.0, 1.0, 0.1, 1.0, 1.0, uMax=1.0).FiniteHorizonOCT(horizon=1.0)
     with pytest.raises(InputError, match="rho"):
         PassiveEnergy(0.02, 0.0)
+    with pytest.raises(InputError, match="w must be"):
+        ReplayControl(0.02, 1.0, [0.1, -0.1, 0.1, 0.1], 3)
+    with pytest.raises(InputError, match="start"):
+        SingleShootingOCT(0.02, 0.5, 0.15, 1, start="zero")

@@ -143,3 +143,23 @@ def test_bad_input(rig, tmp_path, plant):
         b.Parameters(200.0)
     with pytest.raises(InputError, match="nModes"):
         PseudoModalReduction(*plant, nModes=1000)
+    A, B, C = plant
+    with pytest.raises(InputError, match="shapes"):
+        ClosedLoopModes(A, B, C[:1], 1e5)
+    with pytest.raises(InputError, match="axes"):
+        ClosedLoopModes(A, B, C, 1e5, axes=[2])
+
+
+def test_speed_interpolated_blocks_are_linear_in_speed(rig):
+    # the realised blocks are linear in (poles, k0, residues), which are interpolated linearly in
+    # speed: at 30 % of the way they equal the 70/30 mix of the end blocks (round-off, 1e-12)
+    from exurotor.model.gasbearingelement import FrequencyDependentBearing
+    f0 = rig.gasBearing.fits[0]
+    f1 = type(f0)(poles=1.5 * f0.poles, k0=0.8 * f0.k0, residues=1.3 * f0.residues, fitError=0.0,
+                  coefficientErrors=np.zeros((2, 2)), frequencies=f0.frequencies)
+    b = FrequencyDependentBearing(6, [f0, f1], speeds=[0.0, 100.0], massScale=2.5)
+    mid, lo, hi = b.Blocks(30.0), b.Blocks(0.0), b.Blocks(100.0)
+    for key in ("Kxx", "Kxw", "Mww", "Dww", "Dwx"):
+        ref = 0.7 * lo[key] + 0.3 * hi[key]
+        assert np.max(np.abs(mid[key] - ref)) <= 1e-12 * np.max(np.abs(ref))
+    assert np.max(np.abs(lo["Dww"] - 2.5 * np.kron(np.diag(f0.poles), np.eye(2)))) == 0.0   # mass scale on the extra rows

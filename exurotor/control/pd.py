@@ -18,12 +18,28 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
+import scipy.linalg
 
+from ..analysis.complexmodes import StateMatrix
 from ..checks import CheckFinite, CheckInteger
 from ..errors import InputError, NumericalError
 
 __all__ = ["PDController", "RotorStateSpace", "ClosedLoop", "ClosedLoopModes", "DampingMap", "ModeDamping",
            "StableRange"]
+
+
+def _CheckFilterCorner(N, where):
+    """The derivative filter corner N (rad/s) as a float in (0, inf)."""
+    try:
+        v = float(N)
+    except (TypeError, ValueError):
+        raise InputError(f"{where}: N = {N!r}: must be a real number (rad/s)") from None
+    if math.isinf(v):
+        raise InputError(f"{where}: N = {N!r}: an infinite filter corner makes the derivative improper; "
+                         "allowed range (0, inf) rad/s")
+    if not v > 0.0:
+        raise InputError(f"{where}: N = {N!r}: the derivative filter needs N > 0; allowed range (0, inf) rad/s")
+    return v
 
 
 @dataclass(frozen=True)
@@ -47,16 +63,7 @@ class PDController:
         w = "PDController"
         object.__setattr__(self, "Kp", CheckFinite("Kp", self.Kp, where=w))
         object.__setattr__(self, "Kd", CheckFinite("Kd", self.Kd, where=w))
-        try:
-            N = float(self.N)
-        except (TypeError, ValueError):
-            raise InputError(f"{w}: N = {self.N!r}: must be a real number (rad/s)") from None
-        if math.isinf(N):
-            raise InputError(f"{w}: N = {self.N!r}: an infinite filter corner makes the derivative improper; "
-                             "allowed range (0, inf) rad/s")
-        if not N > 0.0:
-            raise InputError(f"{w}: N = {self.N!r}: the derivative filter needs N > 0; allowed range (0, inf) rad/s")
-        object.__setattr__(self, "N", N)
+        object.__setattr__(self, "N", _CheckFilterCorner(self.N, w))
 
     def Matrices(self):
         """(a, b, c, d) of one axis: z' = a z + b e, u = c z + d e."""
@@ -86,6 +93,15 @@ def RotorStateSpace(system, speed, inputMatrix, outputMatrix):
 
     Returns:
         (A, B, C) dense arrays.
+
+    Example:
+        >>> from exurotor.model.components import LinearBearing
+        >>> from exurotor.model.rigidrotor import RigidRotorModel
+        >>> b = [LinearBearing(axialPosition=z, kxx=1e6, kyy=1e6) for z in (-0.2, 0.2)]
+        >>> r = RigidRotorModel(mass=10.0, polarInertia=0.05, diametralInertia=0.025, bearings=b)
+        >>> A, B, C = RotorStateSpace(r, 0.0, np.eye(4)[:, :2], np.eye(4)[:2])
+        >>> A.shape, float(B[4, 0])   # 1 / mass
+        ((8, 8), 0.1)
     """
     w = "RotorStateSpace"
     speed = CheckFinite("speed", speed, where=w)
@@ -97,13 +113,8 @@ def RotorStateSpace(system, speed, inputMatrix, outputMatrix):
         raise InputError(f"{w}: inputMatrix has shape {Bs.shape}: must be ({n}, nInputs)")
     if Cs.ndim != 2 or Cs.shape[1] != n:
         raise InputError(f"{w}: outputMatrix has shape {Cs.shape}: must be (nOutputs, {n})")
-    import scipy.linalg as sla
-    cf = sla.cho_factor(mats.M)
-    A = np.zeros((2 * n, 2 * n))
-    A[:n, n:] = np.eye(n)
-    A[n:, :n] = -sla.cho_solve(cf, mats.K)
-    A[n:, n:] = -sla.cho_solve(cf, mats.C + speed * mats.G)
-    B = np.vstack([np.zeros_like(Bs), sla.cho_solve(cf, Bs)])
+    A = StateMatrix(mats.M, mats.K, mats.C, mats.G, speed)
+    B = np.vstack([np.zeros_like(Bs), scipy.linalg.solve(mats.M, Bs, assume_a="pos")])
     C = np.hstack([Cs, np.zeros_like(Cs)])
     return A, B, C
 
@@ -118,8 +129,11 @@ def ClosedLoop(plant, controller):
         python-control StateSpace of the closed loop (reference r -> y).
     """
     import control
-    P = plant if isinstance(plant, control.StateSpace) else control.ss(*plant, np.zeros((plant[2].shape[0],
-                                                                                        plant[1].shape[1])))
+    if isinstance(plant, control.StateSpace):
+        P = plant
+    else:
+        A, B, C = plant
+        P = control.ss(A, B, C, np.zeros((C.shape[0], B.shape[1])))
     if P.ninputs != P.noutputs:
         raise InputError(f"ClosedLoop: plant has {P.ninputs} inputs and {P.noutputs} outputs: need one per axis")
     K = controller.StateSpace(P.ninputs) if isinstance(controller, PDController) else controller
@@ -147,13 +161,19 @@ def ClosedLoopModes(A, B, C, Kp, Kd=0.0, N=1e4, axes=None):
     Returns:
         (eigenvalues (..., n + nAxes), eigenvectors (..., n + nAxes, n + nAxes)).
     """
-    PDController(0.0, 0.0, N)   # checks N
+    w = "ClosedLoopModes"
+    N = _CheckFilterCorner(N, w)
+    A, B, C = (np.asarray(X, float) for X in (A, B, C))
+    n = A.shape[0]
+    if A.shape != (n, n) or B.ndim != 2 or B.shape[0] != n or C.ndim != 2 or C.shape != (B.shape[1], n):
+        raise InputError(f"{w}: shapes A {A.shape}, B {B.shape}, C {C.shape}: need A (n, n), B (n, nu), "
+                         "C (nu, n) (one measured output per actuated axis)")
     Kp, Kd = np.broadcast_arrays(np.asarray(Kp, float), np.asarray(Kd, float))
     if not (np.all(np.isfinite(Kp)) and np.all(np.isfinite(Kd))):
-        raise InputError("ClosedLoopModes: Kp and Kd must be finite")
-    n = A.shape[0]
+        raise InputError(f"{w}: Kp and Kd must be finite")
     nu = B.shape[1]
-    axes = list(range(nu)) if axes is None else list(axes)
+    axes = list(range(nu)) if axes is None else [CheckInteger(f"axes[{i}]", a, low=0, high=nu - 1, where=w)
+                                                 for i, a in enumerate(axes)]
     Bs, Cs = B[:, axes], C[axes, :]
     na = len(axes)
     sh = Kp.shape
@@ -219,9 +239,19 @@ def DampingMap(reduced, KpGrid, KdGrid, N=1e4, modeStates=None, axes=None):
 
 
 def StableRange(gains, mask):
-    """(low, high) of the contiguous run of ``mask`` True that contains the gain nearest 0, or None."""
-    g = np.asarray(gains, float)
-    m = np.asarray(mask, bool)
+    """(low, high) of the contiguous run of ``mask`` True that contains the gain nearest 0, or None.
+
+    Args:
+        gains: 1-D increasing gain grid (V/m or V s/m). mask: same length, True where the loop is stable.
+
+    Example:
+        >>> StableRange([-2.0, -1.0, 0.0, 1.0, 2.0], [False, True, True, True, False])
+        (-1.0, 1.0)
+    """
+    g = np.asarray(gains, float).ravel()
+    m = np.asarray(mask, bool).ravel()
+    if g.size == 0 or m.shape != g.shape:
+        raise InputError(f"StableRange: gains has {g.size} values and mask {m.size}: need the same, at least one")
     i0 = int(np.argmin(np.abs(g)))
     if not m[i0]:
         return None

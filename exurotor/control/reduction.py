@@ -15,7 +15,7 @@ from dataclasses import dataclass
 import numpy as np
 import scipy.linalg as sla
 
-from ..checks import CheckInteger
+from ..checks import CheckInteger, CheckNonNegative
 from ..errors import InputError, NumericalError
 
 __all__ = ["ReducedModel", "PseudoModalReduction"]
@@ -41,6 +41,7 @@ class ReducedModel:
 
     @property
     def nModes(self):
+        """Number of kept modes (conjugate pairs)."""
         return len(self.eigenvalues)
 
     def StateSpace(self):
@@ -56,7 +57,8 @@ def PseudoModalReduction(A, B, C, nModes=4, modes=None, minFrequency=None):
         A: state matrix (n x n), real. B: input matrix (n x nu). C: output matrix (ny x n).
         nModes: number of modes (conjugate pairs) kept, the lowest by damped frequency (>= 1).
         modes: explicit indices into the lowest-frequency-ordered oscillatory modes instead.
-        minFrequency: ignore eigenvalues with Im below this (rad/s); default 1e-6 |A| scale.
+        minFrequency: ignore eigenvalues with Im below this (rad/s), >= 0; default 1e-6 times the
+            largest |eigenvalue| (eigenvalues with a smaller Im count as real: not modes).
 
     Returns:
         :class:`ReducedModel`.
@@ -79,7 +81,7 @@ def PseudoModalReduction(A, B, C, nModes=4, modes=None, minFrequency=None):
     if not np.all(np.isfinite(lam)):
         raise NumericalError(f"{w}: non-finite eigenvalues")
     scale = np.max(np.abs(lam)) if lam.size else 1.0
-    fmin = 1e-6 * scale if minFrequency is None else float(minFrequency)
+    fmin = 1e-6 * scale if minFrequency is None else CheckNonNegative("minFrequency", minFrequency, where=w)
     osc = np.nonzero(lam.imag > fmin)[0]
     osc = osc[np.argsort(lam.imag[osc], kind="stable")]
     if modes is None:

@@ -13,10 +13,11 @@ model file (models/blower_R2.toml). The current is saturated to [0, maxCurrent] 
 instantly (the paper's assumption); the builders apply it by zero-order hold.
 """
 
-from ..checks import CheckFinite, CheckNonNegative, CheckPositive
-from .base import FLOAT_OPS, LateralLaw
-
 import numpy as np
+
+from ..checks import CheckFinite, CheckNonNegative, CheckPositive
+from ..errors import InputError
+from .base import FLOAT_OPS, LateralLaw
 
 __all__ = ["MRFDamper"]
 
@@ -75,13 +76,13 @@ class MRFDamper(LateralLaw):
         c = CheckFinite("coefficient", coefficient, where="MRFDamper.CurrentForCoefficient")
         lo, hi = self.minCoefficient, self.maxCoefficient
         if c < lo or c > hi:
-            from ..errors import InputError
             raise InputError(f"MRFDamper.CurrentForCoefficient: coefficient = {c!r}: allowed range [{lo:g}, {hi:g}]")
         if self.coefficientSlope == 0.0:
             return 0.0
         if self.saturationCurrent is None:
             return (c - lo) / self.coefficientSlope
         s = self.saturationCurrent
+        # c <= hi keeps the argument below 1; the cap only guards round-off at c = hi
         return float(s * np.arctanh(min((c - lo) / (self.coefficientSlope * s), 1.0 - 1e-16)))
 
     def Force(self, x, y, vx, vy, speed=0.0, u=0.0, ops=FLOAT_OPS):

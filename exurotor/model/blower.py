@@ -161,20 +161,22 @@ def CalibrateBlower(mass, polarInertia, diametralInertia, span, targets=(("1B", 
     return math.exp(sol[0]), float(sol[1])
 
 
-def _Get(d, key, path, kind=float, positive=False, nonneg=False):
+def _Get(d, key, path, kind=float, positive=False, nonneg=False, prefix=""):
+    """Value at the dotted ``key`` of the parsed TOML ``d``; errors name ``prefix + key`` in the file."""
+    name = prefix + key
     cur = d
     for part in key.split("."):
         if not isinstance(cur, dict) or part not in cur:
-            raise ModelFileError(path, key, "missing key")
+            raise ModelFileError(path, name, "missing key")
         cur = cur[part]
     if kind is float:
         try:
             v = float(cur)
         except (TypeError, ValueError):
-            raise ModelFileError(path, key, f"= {cur!r}: must be a number") from None
+            raise ModelFileError(path, name, f"= {cur!r}: must be a number") from None
         if not math.isfinite(v) or (positive and v <= 0) or (nonneg and v < 0):
             rng = "(0, inf)" if positive else "[0, inf)" if nonneg else "finite"
-            raise ModelFileError(path, key, f"= {cur!r}: allowed range {rng}")
+            raise ModelFileError(path, name, f"= {cur!r}: allowed range {rng}")
         return v
     return cur
 
@@ -223,13 +225,12 @@ def LoadBlowerModel(pathOrName="R2"):
         raise ModelFileError(path, "bearings", "must be an array of tables [[bearings]] (at least one)")
     bearings = []
     for i, b in enumerate(blist):
-        coeff = {}
-        for nm in ("kxx", "kxy", "kyx", "kyy", "cxx", "cxy", "cyx", "cyy"):
-            if nm in b:
-                coeff[nm] = _Get(b, nm, path)
-        z = _Get(b, "axialPosition", path) if "axialPosition" in b else None
-        if z is None:
-            raise ModelFileError(path, f"bearings[{i}].axialPosition", "missing key")
+        if not isinstance(b, dict):
+            raise ModelFileError(path, f"bearings[{i}]", f"= {b!r}: must be a table [[bearings]]")
+        where = f"bearings[{i}]."
+        z = _Get(b, "axialPosition", path, prefix=where)
+        coeff = {nm: _Get(b, nm, path, prefix=where)
+                 for nm in ("kxx", "kxy", "kyx", "kyy", "cxx", "cxy", "cyx", "cyy") if nm in b}
         try:
             bearings.append(LinearBearing(axialPosition=z, **coeff))
         except InputError as ex:

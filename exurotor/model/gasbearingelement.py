@@ -95,19 +95,43 @@ class FrequencyDependentBearing:
         """Names of the 2 M extra coordinates: w1x, w1y, w2x, ..."""
         return [f"{self.name}.w{m + 1}{c}" for m in range(self.nPoles) for c in "xy"]
 
-    def Parameters(self, speed=0.0):
-        """(poles (M,), k0 (2, 2), residues (M, 2, 2)) at ``speed`` (rad/s), linear in speed."""
-        s = CheckFinite("speed", speed, where="FrequencyDependentBearing.Parameters")
+    def _Bracket(self, speed, where):
+        """(i, a): ``speed`` lies at fraction a between the tabulated speeds i and i + 1 (speed table only)."""
+        s = CheckFinite("speed", speed, where=where)
         sp = self.speeds
-        if sp.size == 1:
-            return self._poles[0], self._k0[0], self._res[0]
         if not sp[0] - 1e-9 * max(1.0, abs(sp[0])) <= s <= sp[-1] + 1e-9 * max(1.0, abs(sp[-1])):
             raise InputError(f"FrequencyDependentBearing: speed = {speed!r}: outside the fitted speeds "
                              f"[{sp[0]:g}, {sp[-1]:g}] rad/s")
         i = int(np.clip(np.searchsorted(sp, s) - 1, 0, sp.size - 2))
-        a = (s - sp[i]) / (sp[i + 1] - sp[i])
-        mix = lambda A: (1 - a) * A[i] + a * A[i + 1]
-        return mix(self._poles), mix(self._k0), mix(self._res)
+        return i, (s - sp[i]) / (sp[i + 1] - sp[i])
+
+    def Parameters(self, speed=0.0):
+        """(poles (M,), k0 (2, 2), residues (M, 2, 2)) at ``speed`` (rad/s), linear in speed."""
+        if self.speeds.size == 1:
+            CheckFinite("speed", speed, where="FrequencyDependentBearing.Parameters")
+            return self._poles[0], self._k0[0], self._res[0]
+        i, a = self._Bracket(speed, "FrequencyDependentBearing.Parameters")
+
+        def Mix(A):
+            return (1 - a) * A[i] + a * A[i + 1]
+        return Mix(self._poles), Mix(self._k0), Mix(self._res)
+
+    def FitAt(self, speed=0.0):
+        """The :class:`~exurotor.reynolds.rationalfit.RationalFit` realised at ``speed`` (rad/s).
+
+        Between tabulated speeds its poles, k0 and residues are interpolated (:meth:`Parameters`);
+        its error fields are the larger of the two neighbouring fits' (not re-checked).
+        """
+        if self.speeds.size == 1:
+            CheckFinite("speed", speed, where="FrequencyDependentBearing.FitAt")
+            return self.fits[0]
+        from ..reynolds.rationalfit import RationalFit
+        i, _ = self._Bracket(speed, "FrequencyDependentBearing.FitAt")
+        poles, k0, res = self.Parameters(speed)
+        lo, hi = self.fits[i], self.fits[i + 1]
+        return RationalFit(poles=poles, k0=k0, residues=res, fitError=max(lo.fitError, hi.fitError),
+                           coefficientErrors=np.maximum(lo.coefficientErrors, hi.coefficientErrors),
+                           frequencies=lo.frequencies)
 
     def Coefficients(self, frequency, speed=0.0):
         """(K, D) (2x2) of the realised model at excitation frequency w (rad/s) and ``speed``."""
@@ -119,13 +143,10 @@ class FrequencyDependentBearing:
         return Z.real, D
 
     def Blocks(self, speed=0.0):
-        """Second-order blocks at ``speed`` (see RationalFit.SecondOrderBlocks), mass scale applied."""
-        poles, k0, res = self.Parameters(speed)
-        M = self.nPoles
+        """Second-order blocks at ``speed`` (RationalFit.SecondOrderBlocks) with the mass scale on the extra rows."""
+        b = self.FitAt(speed).SecondOrderBlocks()
         mu = self.massScale
-        return {"Kxx": k0 + res.sum(axis=0), "Kxw": -np.hstack(list(res)) if M else np.zeros((2, 0)),
-                "Mww": mu * np.eye(2 * M), "Dww": mu * np.kron(np.diag(poles), np.eye(2)),
-                "Dwx": -mu * np.vstack([a * np.eye(2) for a in poles])}
+        return {"Kxx": b["Kxx"], "Kxw": b["Kxw"], "Mww": mu * b["Mww"], "Dww": mu * b["Dww"], "Dwx": mu * b["Dwx"]}
 
     def AddToMatrices(self, add, nodeDofs, extraDofs, speed):
         """RotorModel hook: add the augmented M, K, C blocks (module docstring)."""
