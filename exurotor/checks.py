@@ -57,8 +57,7 @@ def CheckRange(name, value, low=-math.inf, high=math.inf, lowOpen=False, highOpe
 
 def CheckInteger(name, value, low=None, high=None, where=""):
     """Return int(value); raise unless value is an integer in [low, high]."""
-    if isinstance(value, bool) or not isinstance(value, (int,)) and not (
-            hasattr(value, "__index__")):
+    if isinstance(value, bool) or not hasattr(value, "__index__"):  # int and numpy integers
         raise InputError(f"{_Where(where)}{name} = {value!r}: must be an integer")
     v = int(value)
     if (low is not None and v < low) or (high is not None and v > high):

@@ -50,7 +50,6 @@ def _SpeedGrid(rpmArgs):
 def _CmdCampbell(a):
     from .model.modelio import LoadRotorModel
     from .analysis.modal import Campbell
-    from .io import WriteJsonAtomic
     rpm = _SpeedGrid(a.rpm)
     if a.modes < 1:
         raise InputError(f"--modes = {a.modes}: allowed range [1, {10**6}]")
@@ -58,14 +57,22 @@ def _CmdCampbell(a):
     if a.modes > model.ndof:
         raise InputError(f"--modes = {a.modes}: allowed range [1, {model.ndof}] for {a.model} ({model.ndof} coordinates)")
     res = Campbell(model, rpm * RPM, nModes=a.modes)
-    data = res.ToDict()
+
+    def Plot(path):
+        from .plots import PlotCampbell
+        PlotCampbell(res, path=path)
+    return _Output(a, res.ToDict(), Plot, _PrintCampbell)
+
+
+def _Output(a, data, Plot, Print):
+    """--json FILE (else the table ``Print(data)`` on stdout) and --plot FILE.png (``Plot(path)``)."""
+    from .io import WriteJsonAtomic
     if a.json:
         WriteJsonAtomic(a.json, data)
     if a.plot:
-        from .plots import PlotCampbell
-        PlotCampbell(res, path=a.plot)
+        Plot(a.plot)
     if not a.json:
-        _PrintCampbell(data)
+        Print(data)
     return 0
 
 
@@ -80,7 +87,6 @@ def _PrintCampbell(d):
 def _CmdUnbalance(a):
     from .model.modelio import LoadRotorModel
     from .analysis.response import UnbalanceResponse
-    from .io import WriteJsonAtomic
     rpm = _SpeedGrid(a.rpm)
     model = LoadRotorModel(a.model)
     for n in a.nodes:
@@ -89,20 +95,20 @@ def _CmdUnbalance(a):
     if not getattr(model, "unbalances", None):
         raise InputError(f"{a.model}: unbalance: the model has no [[unbalance]] entry: nothing excites the rotor")
     res = UnbalanceResponse(model, rpm * RPM, nodes=a.nodes)
-    data = res.ToDict()
-    if a.json:
-        WriteJsonAtomic(a.json, data)
-    if a.plot:
+
+    def Plot(path):
         from .plots import PlotBode
-        PlotBode(res, a.nodes[0], path=a.plot)
-    if not a.json:
-        for n in a.nodes:
-            d = data[str(n)]
-            print(f"node {n}: speed_rpm amplitudeX_m amplitudeY_m phaseX_deg phaseY_deg")
-            for k, s in enumerate(data["speeds_rpm"]):
-                print(f"{s:9.1f} {d['amplitudeX_m'][k]:.6e} {d['amplitudeY_m'][k]:.6e} "
-                      f"{d['phaseX_deg'][k]:8.2f} {d['phaseY_deg'][k]:8.2f}")
-    return 0
+        PlotBode(res, a.nodes[0], path=path)
+    return _Output(a, res.ToDict(), Plot, lambda data: _PrintUnbalance(data, a.nodes))
+
+
+def _PrintUnbalance(data, nodes):
+    for n in nodes:
+        d = data[str(n)]
+        print(f"node {n}: speed_rpm amplitudeX_m amplitudeY_m phaseX_deg phaseY_deg")
+        for k, s in enumerate(data["speeds_rpm"]):
+            print(f"{s:9.1f} {d['amplitudeX_m'][k]:.6e} {d['amplitudeY_m'][k]:.6e} "
+                  f"{d['phaseX_deg'][k]:8.2f} {d['phaseY_deg'][k]:8.2f}")
 
 
 def _CmdValidate(a):
@@ -140,9 +146,20 @@ def _CmdReproduce(a):
 
 
 def _CmdSweep(a):
-    from .sweep import SweepMain
+    from .sweepspec import SweepMain
     return SweepMain(a.spec, a.out, executor=a.executor, workers=a.workers, address=a.scheduler,
                      cacheDir=a.cache, noCache=a.no_cache, log=_Log)
+
+
+def _ModelCommand(sub, name, help, func):
+    """Subcommand on a rotor model file over a speed grid, with --json and --plot."""
+    c = sub.add_parser(name, help=help)
+    c.add_argument("model", help="rotor model (TOML, see docs/models.md)")
+    c.add_argument("--rpm", nargs=3, required=True, metavar=("START", "STOP", "N"))
+    c.add_argument("--json", metavar="FILE", help="write the results as JSON (instead of the table)")
+    c.add_argument("--plot", metavar="FILE.png")
+    c.set_defaults(func=func)
+    return c
 
 
 def _Parser():
@@ -151,21 +168,11 @@ def _Parser():
     p.add_argument("--version", action="version", version=f"exurotor {__version__}")
     sub = p.add_subparsers(dest="command", required=True)
 
-    c = sub.add_parser("campbell", help="Campbell diagram of a rotor model file")
-    c.add_argument("model", help="rotor model (TOML, see docs/models.md)")
-    c.add_argument("--rpm", nargs=3, required=True, metavar=("START", "STOP", "N"))
+    c = _ModelCommand(sub, "campbell", "Campbell diagram of a rotor model file", _CmdCampbell)
     c.add_argument("--modes", type=int, default=8, help="lowest lateral modes to keep (default 8)")
-    c.add_argument("--json", metavar="FILE")
-    c.add_argument("--plot", metavar="FILE.png")
-    c.set_defaults(func=_CmdCampbell)
 
-    u = sub.add_parser("unbalance", help="unbalance response over speed")
-    u.add_argument("model")
-    u.add_argument("--rpm", nargs=3, required=True, metavar=("START", "STOP", "N"))
+    u = _ModelCommand(sub, "unbalance", "unbalance response over speed", _CmdUnbalance)
     u.add_argument("--nodes", nargs="+", type=int, required=True, metavar="I")
-    u.add_argument("--json", metavar="FILE")
-    u.add_argument("--plot", metavar="FILE.png")
-    u.set_defaults(func=_CmdUnbalance)
 
     v = sub.add_parser("validate", help="run the analytic validation suite, print the V&V table")
     v.add_argument("--json", metavar="FILE")
@@ -176,7 +183,7 @@ def _Parser():
     s = sub.add_parser("sweep", help="run a parameter study from a TOML spec (docs/sweeps.md)")
     s.add_argument("spec", help="sweep spec (TOML), e.g. examples/sweep_bearing_montecarlo.toml")
     s.add_argument("--out", metavar="FILE.csv", help="default: the spec's sweep.output")
-    s.add_argument("--executor", choices=["serial", "processes", "dask"])
+    s.add_argument("--executor", choices=["serial", "processes", "dask"])  # = sweepspec.EXECUTOR_KINDS
     s.add_argument("--workers", type=int, metavar="N")
     s.add_argument("--scheduler", metavar="ADDRESS", help="dask: 'local' or tcp://host:8786")
     s.add_argument("--cache", metavar="DIR")

@@ -19,6 +19,14 @@ def Progress(iterable=None, desc="", total=None, enabled=None, **kw):
         desc: label shown before the bar.
         total: number of items, if ``iterable`` has no len().
         enabled: force on/off; default from :func:`ProgressEnabled`.
+        **kw: further ``tqdm`` arguments.
+
+    Returns:
+        the tqdm bar (iterate over it, or call ``update(n)`` and ``close()``).
+
+    Example:
+        >>> [x for x in Progress(range(3), desc="cases", enabled=False)]
+        [0, 1, 2]
     """
     from tqdm.auto import tqdm
     if enabled is None:

@@ -17,6 +17,7 @@ def _Fmt(v):
 
 
 def _MdStudy(name, res, err):
+    from .studies.runner import ProvenanceTableMarkdown, ValidationTableMarkdown
     out = []
     if res is None:
         out.append(f"## {name}: FAILED\n\nThe study raised an error; see `{name}/error.txt`.\n\n```\n"
@@ -31,20 +32,10 @@ def _MdStudy(name, res, err):
     for fname, caption in res.figures:
         out.append(f"![{caption}]({name}/{fname})\n\n*{caption}*\n")
     out.append("### Validation\n")
-    out.append(_ValidationMd(res.validation))
+    out.append(ValidationTableMarkdown(res.validation) if res.validation else "(no validation cases)\n")
     out.append("### Provenance of the parameters\n")
-    out.append(_ProvenanceMd(res.provenance))
+    out.append(ProvenanceTableMarkdown(res.provenance))
     return "\n".join(out)
-
-
-def _ValidationMd(cases):
-    from .studies.runner import ValidationTableMarkdown
-    return ValidationTableMarkdown(cases) if cases else "(no validation cases)\n"
-
-
-def _ProvenanceMd(rows):
-    from .studies.runner import ProvenanceTableMarkdown
-    return ProvenanceTableMarkdown(rows)
 
 
 def _HtmlTable(header, rows):

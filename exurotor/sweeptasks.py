@@ -1,4 +1,4 @@
-"""Built-in sweep tasks: plain parameters in, a dict of numbers out (see :mod:`exurotor.sweep`).
+"""Built-in sweep tasks: plain parameters in, a dict of numbers out (:mod:`exurotor.sweep`, docs/sweeps.md).
 
 Every task builds its own rotor from plain parameters, so it can run in any worker process:
 
@@ -320,12 +320,9 @@ def UnbalanceTask(params):
         dict with ``peakAmplitude_m``, ``peakSpeed`` (rad/s), ``peakSpeed_rpm`` and
         ``amplitude_m`` ((nSpeeds,) for a speed list).
     """
-    node = params.get("node", 0)
     system = BuildSystem(params)
     speeds, single = _Speeds(params)
-    lat = np.asarray(system.lateralDofs, dtype=int).reshape(-1, 2)
-    if isinstance(node, bool) or not isinstance(node, int) or not 0 <= node < len(lat):
-        raise ParameterError("node", f"= {node!r}: allowed range [0, {len(lat) - 1}]")
+    node = _CheckNode(params, system)
     from .analysis.response import UnbalanceResponse
     res = UnbalanceResponse(system, speeds, nodes=[node])
     amp = np.maximum(np.abs(res.X[:, 0]), np.abs(res.Y[:, 0]))
@@ -338,12 +335,17 @@ def UnbalanceTask(params):
     return out
 
 
-def _CheckUnbalance(params):
-    model = _CheckCommon(params, ("node",))
+def _CheckNode(params, system):
+    """The ``node`` parameter (default 0), a station index of ``system.lateralDofs``."""
     node = params.get("node", 0)
-    n = len(np.asarray(model.lateralDofs).reshape(-1, 2))
+    n = len(np.asarray(system.lateralDofs).reshape(-1, 2))
     if isinstance(node, bool) or not isinstance(node, int) or not 0 <= node < n:
         raise ParameterError("node", f"= {node!r}: allowed range [0, {n - 1}]")
+    return node
+
+
+def _CheckUnbalance(params):
+    _CheckNode(params, _CheckCommon(params, ("node",)))
 
 
 UnbalanceTask.Check = _CheckUnbalance

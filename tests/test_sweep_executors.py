@@ -6,7 +6,8 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from exurotor.sweep import BlasThreadLimit, GridCases, LimitBlasThreads, MonteCarloCases, RunSweep, SweepMain
+from exurotor.sweep import BlasThreadLimit, GridCases, LimitBlasThreads, MonteCarloCases, RunSweep
+from exurotor.sweepspec import SweepMain
 from exurotor.sweeptasks import LogDecTask, UnbalanceTask
 
 FE17 = str(Path(__file__).resolve().parents[1] / "models" / "fe17_benchmark.toml")

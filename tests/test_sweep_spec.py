@@ -1,13 +1,15 @@
-"""Sweep spec files (TOML): loading, errors naming file and key, SweepMain end to end."""
+"""Sweep spec files (TOML): loading, errors naming file and key before anything runs (also through the
+exurotor command), SweepMain end to end, and the own-task example of docs/sweeps.md."""
 
 import csv
 import math
+import sys
 from pathlib import Path
 
 import pytest
 
 from exurotor.errors import ModelFileError
-from exurotor.sweep import LoadSweepSpec, SweepMain
+from exurotor.sweepspec import LoadSweepSpec, SweepMain
 from exurotor.sweeptasks import LogDecTask
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -98,9 +100,17 @@ def test_sweep_main_returns_1_when_a_case_fails(tmp_path):
      "montecarlo.distributions.bearing.cxx", "missing 'std'"),
     (("[grid]", "[montecarlo]\nn = 0\nseed = 1\ndistributions = {}\n[grid]"), "montecarlo.distributions",
      "non-empty table"),
+
+    (("progress = false", 'progress = false\nspeeds = "fast"'), "sweep.speeds", "non-empty list of speeds"),
+    (("progress = false", "progress = false\nspeeds = [0.0, 1.0]"), "sweep.speeds", "which [parameters] gives too"),
+    (("speed = 0.0", ""), "sweep.speeds", "speed = -1.0: must be a number in [0, inf)"),
+    (("speed = 0.0", "speed = 0.0\nday = 1979-05-27"), "parameters.day", "must be plain data"),
+    (('"bearing.kyy" = [5e5, 2e6]', '"bearing.kyy" = [5e5, nan]'), "grid.bearing.kyy", "kyy[1] = nan: must be finite"),
 ])
 def test_bad_spec_names_file_and_key(tmp_path, change, key, message):
     text = SPEC.replace(*change)
+    if "-1.0" in message:  # speeds from [sweep] with one negative value
+        text = text.replace("progress = false", "progress = false\nspeeds = [0.0, -1.0]")
     assert text != SPEC
     p = _Write(tmp_path, text)
     with pytest.raises(ModelFileError) as e:
@@ -121,3 +131,79 @@ def test_missing_and_broken_spec_files(tmp_path):
     with pytest.raises(ModelFileError) as e:
         LoadSweepSpec(_Write(tmp_path, '[sweep]\ntask = "logdec"\nmodel = "nothere.toml"\n[parameters]\nspeed = 1.0\n'))
     assert e.value.key == "sweep.model" and "nothere.toml" in str(e.value) and "file not found" in str(e.value)
+
+
+def test_cache_that_is_a_file_and_output_that_is_a_folder(tmp_path):
+    (tmp_path / "cache").write_text("not a folder")
+    with pytest.raises(ModelFileError) as e:
+        LoadSweepSpec(_Write(tmp_path, SPEC))
+    assert e.value.key == "sweep.cache" and "exists and is not a folder" in str(e.value)
+    (tmp_path / "cache").unlink()
+    (tmp_path / "out" / "sweep.csv").mkdir(parents=True)
+    spec = LoadSweepSpec(_Write(tmp_path, SPEC))
+    with pytest.raises(ModelFileError) as e:
+        spec.Run()  # found before the cases run, not when the CSV is written at the end
+    assert e.value.key == "sweep.output" and "is a folder" in str(e.value)
+    assert not (tmp_path / "cache").exists()
+
+
+def test_task_module_failing_on_import_names_the_task_key(tmp_path, monkeypatch):
+    (tmp_path / "xr_broken_task.py").write_text('raise ValueError("broken at import")\n')
+    monkeypatch.syspath_prepend(str(tmp_path))
+    with pytest.raises(ModelFileError) as e:
+        LoadSweepSpec(_Write(tmp_path, SPEC.replace('task = "campbell"', 'task = "xr_broken_task:Task"')))
+    assert e.value.key == "sweep.task" and "cannot be loaded (ValueError: broken at import)" in str(e.value)
+
+
+@pytest.mark.parametrize("change, key", [
+    (("[executor]", "[executors]"), "executors"),
+    (("nModes = 2", "nModes = -1"), "parameters.nModes"),  # refused by the task's own Check
+    (('output = "out/sweep.csv"', 'output = "out"'), "sweep.output"),  # a folder
+])
+def test_cli_bad_spec_is_one_line_with_status_2_and_nothing_runs(tmp_path, capsys, change, key):
+    from exurotor.cli import main
+    (tmp_path / "out").mkdir()
+    p = _Write(tmp_path, SPEC.replace(*change))
+    assert main(["sweep", str(p)]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and err[0].startswith(f"exurotor: error: {p}: {key}: "), err
+    assert not (tmp_path / "cache").exists() and list((tmp_path / "out").iterdir()) == []
+
+
+def test_unreachable_dask_scheduler_is_one_line_with_status_2(tmp_path, capsys):
+    dask = pytest.importorskip("dask")
+    pytest.importorskip("distributed")
+    from exurotor.cli import main
+    p = _Write(tmp_path, SPEC)
+    with dask.config.set({"distributed.comm.timeouts.connect": "1s"}):  # port 1: nothing listens
+        assert main(["sweep", str(p), "--executor", "dask", "--scheduler", "tcp://127.0.0.1:1"]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert err[-1].startswith("exurotor: error: executor address = 'tcp://127.0.0.1:1': cannot connect"), err
+    assert not (tmp_path / "out").exists()
+
+
+def test_own_task_example_of_the_user_guide_runs(tmp_path, monkeypatch):
+    import re
+    text = (ROOT / "docs" / "sweeps.md").read_text()
+    code = next(b for b in re.findall(r"```python\n(.*?)```", text, flags=re.S) if "def JeffcottTask" in b)
+    spec = next(b for b in re.findall(r"```toml\n(.*?)```", text, flags=re.S) if "JeffcottTask" in b)
+    (tmp_path / "mypackage").mkdir()
+    (tmp_path / "mypackage" / "__init__.py").write_text("")
+    (tmp_path / "mypackage" / "tasks.py").write_text(code)
+    monkeypatch.syspath_prepend(str(tmp_path))
+    monkeypatch.delitem(sys.modules, "mypackage.tasks", raising=False)
+    p = _Write(tmp_path, spec + "[executor]\nkind = \"serial\"\n", name="jeffcott.toml")
+    assert SweepMain(p, log=lambda s: None) == 0
+    with open(tmp_path / "jeffcott.csv", newline="") as f:
+        rows = list(csv.DictReader(f))
+    assert len(rows) == 6 and [float(r["speed"]) for r in rows[:3]] == [100.0, 200.0, 300.0]
+    # k = 1e5 N/m, m = 10 kg: w_n = 100 rad/s; at W = w_n the amplitude is e / (2 zeta),
+    # zeta = c / (2 sqrt(k m)) = 0.025 -> 2e-4 m (closed form, round-off only)
+    assert float(rows[0]["criticalSpeed"]) == pytest.approx(100.0, rel=1e-14)
+    assert float(rows[0]["amplitude_m"]) == pytest.approx(2e-4, rel=1e-12)
+    # k = 4e5 N/m: w_n = 200 rad/s, zeta = 50 / (2 sqrt(4e6)) = 0.0125 -> 4e-4 m at W = 200 rad/s
+    assert float(rows[4]["amplitude_m"]) == pytest.approx(4e-4, rel=1e-12)
+    with pytest.raises(ModelFileError) as e:  # the example's Check, named at the key it was written
+        LoadSweepSpec(_Write(tmp_path, spec.replace("stiffness = [1e5, 4e5]", "stiffness = [1e5, -4e5]"),
+                             name="bad.toml"))
+    assert e.value.key == "grid.stiffness" and "must be a number >= 0" in str(e.value)
