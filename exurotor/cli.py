@@ -113,7 +113,7 @@ def _PrintUnbalance(data, nodes):
 
 def _CmdValidate(a):
     from .studies.validation import AllValidationCases
-    from .studies.runner import ValidationTableMarkdown
+    from .report import ValidationTableMarkdown
     from .io import WriteJsonAtomic
     cases = AllValidationCases(quick=a.quick, log=_Log)
     print(ValidationTableMarkdown(cases))
@@ -134,7 +134,7 @@ def _CmdValidate(a):
 
 
 def _CmdReproduce(a):
-    from .studies.runner import RunStudies
+    from .reproduce import RunStudies
     outcomes = RunStudies(names=a.study or None, outDir=a.out, quick=a.quick, log=_Log)
     failed = [n for n, r, e in outcomes if r is None]
     bad = [n for n, r, e in outcomes if r is not None and not all(c.passed for c in r.validation)]

@@ -29,8 +29,10 @@ class ModelFileError(InputError):
     def __init__(self, path, key, message):
         self.path = str(path)
         self.key = key
-        where = f"{self.path}: {key}: " if key else f"{self.path}: "
-        super().__init__(where + message)
+        where = f"{self.path}: {key}" if key else self.path
+        # "key = value: ..." reads better than "key: = value: ..."
+        sep = " " if key and message.startswith("=") else ": "
+        super().__init__(where + sep + message)
 
 
 class ConvergenceError(ExurotorError, RuntimeError):

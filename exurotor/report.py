@@ -9,15 +9,48 @@ from pathlib import Path
 
 from .io import WriteTextAtomic
 
-__all__ = ["WriteReport"]
+__all__ = ["WriteReport", "ValidationTableMarkdown", "ProvenanceTableMarkdown"]
 
 
 def _Fmt(v):
+    if isinstance(v, float):
+        return f"{v:.6g}"
+    return _Cell(v)
+
+
+def _Cell(text):
+    """Table-cell text: a '|' inside a cell would end it."""
+    return str(text).replace("|", "\\|")
+
+
+def ValidationTableMarkdown(cases):
+    """Markdown table of ValidationCase rows."""
+    lines = ["| case | computed | reference | rel. error | tolerance | reference kind | pass |",
+             "|---|---|---|---|---|---|---|"]
+    for c in cases:
+        lines.append(f"| {_Cell(c.name)} | {_Fmt(float(c.computed))} {c.unit} | {_Fmt(float(c.reference))} {c.unit} | "
+                     f"{c.relError:.2e} | {c.tolerance:.1e} | {_Cell(c.referenceKind)} | "
+                     f"{'yes' if c.passed else '**NO**'} |")
+    return "\n".join(lines) + "\n"
+
+
+def ProvenanceTableMarkdown(rows):
+    """Markdown table of provenance rows (dicts with quantity, value, source, note)."""
+    if not rows:
+        return "(no parameters)\n"
+    lines = ["| quantity | value | source | note |", "|---|---|---|---|"]
+    for r in rows:
+        lines.append(f"| {_Cell(r.get('quantity', ''))} | {_Fmt(r.get('value', ''))} | {_Cell(r.get('source', ''))} | "
+                     f"{_Cell(r.get('note', ''))} |")
+    return "\n".join(lines) + "\n"
+
+
+def _Plain(v):
+    """Number or text for an HTML cell (escaped by the caller)."""
     return f"{v:.6g}" if isinstance(v, float) else str(v)
 
 
 def _MdStudy(name, res, err):
-    from .studies.runner import ProvenanceTableMarkdown, ValidationTableMarkdown
     out = []
     if res is None:
         out.append(f"## {name}: FAILED\n\nThe study raised an error; see `{name}/error.txt`.\n\n```\n"
@@ -75,13 +108,13 @@ def _HtmlStudy(outDir, name, res, err):
             b64 = base64.b64encode(p.read_bytes()).decode("ascii")
             parts.append(f"<figure><img src='data:image/png;base64,{b64}' alt='{html.escape(caption)}'>"
                          f"<figcaption>{html.escape(caption)}</figcaption></figure>")
-    rows = [[html.escape(c.name), f"{_Fmt(float(c.computed))} {html.escape(c.unit)}",
-             f"{_Fmt(float(c.reference))} {html.escape(c.unit)}", f"{c.relError:.2e}", f"{c.tolerance:.1e}",
+    rows = [[html.escape(c.name), f"{_Plain(float(c.computed))} {html.escape(c.unit)}",
+             f"{_Plain(float(c.reference))} {html.escape(c.unit)}", f"{c.relError:.2e}", f"{c.tolerance:.1e}",
              html.escape(c.referenceKind), "yes" if c.passed else "<b class='fail'>NO</b>"]
             for c in res.validation]
     parts.append("<h3>Validation</h3>" + _HtmlTable(
         ["case", "computed", "reference", "rel. error", "tolerance", "reference kind", "pass"], rows))
-    prow = [[html.escape(str(r.get("quantity", ""))), html.escape(_Fmt(r.get("value", ""))),
+    prow = [[html.escape(str(r.get("quantity", ""))), html.escape(_Plain(r.get("value", ""))),
              html.escape(str(r.get("source", ""))), html.escape(str(r.get("note", "")))]
             for r in res.provenance]
     parts.append("<h3>Provenance of the parameters</h3>" +

@@ -80,3 +80,18 @@ def test_readme_usage_example_runs(tmp_path):
     # steady unbalance response at the disc (|X| = 1.19e-5 m, |Y| = 1.48e-5 m in the validation suite)
     radius = float(re.search(r"radius after 0.2 s: ([0-9.]+) um", r.stdout).group(1)) * 1e-6
     assert 0.3e-5 < radius < 5e-5
+
+
+def test_atomic_write_gives_ordinary_file_mode(tmp_path):
+    import os
+    p = WriteJsonAtomic(tmp_path / "m.json", {"a": 1})
+    umask = os.umask(0)
+    os.umask(umask)
+    assert (p.stat().st_mode & 0o777) == (0o666 & ~umask)
+
+
+def test_model_file_error_reads_key_equals_value():
+    from exurotor.errors import ModelFileError
+    e = ModelFileError("rotor.toml", "shaft[2].length", "= -1.0: allowed range (0, inf) m")
+    assert str(e) == "rotor.toml: shaft[2].length = -1.0: allowed range (0, inf) m"
+    assert str(ModelFileError("rotor.toml", "", "file not found")) == "rotor.toml: file not found"

@@ -7,7 +7,7 @@ import textwrap
 import pytest
 
 import exurotor.studies as studies
-from exurotor.studies.runner import RunStudies
+from exurotor.reproduce import RunStudies
 from exurotor.errors import InputError
 
 GOOD = textwrap.dedent('''

@@ -10,7 +10,8 @@ import pytest
 from exurotor.analysis.complexmodes import (ComplexModes, HarmonicResponse, ModalResponseSum, ModalSdof,
                                             StateMatrix)
 from exurotor.errors import InputError, ModelFileError
-from exurotor.model.blower import RPM, BlowerRotor, CalibrateBlower, LoadBlowerModel
+from exurotor.model.blower import RPM, BlowerRotor, LoadBlowerModel
+from exurotor.studies.blower_matrix import CalibrateBlower
 from exurotor.model.components import LinearBearing
 from exurotor.model.rigidrotor import RigidRotorModel, StationMatrix
 from exurotor.studies.blower_matrix import BlowerCampbell, ModalCase, SynchronousCrossings

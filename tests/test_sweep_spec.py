@@ -166,7 +166,8 @@ def test_cli_bad_spec_is_one_line_with_status_2_and_nothing_runs(tmp_path, capsy
     p = _Write(tmp_path, SPEC.replace(*change))
     assert main(["sweep", str(p)]) == 2
     err = capsys.readouterr().err.strip().splitlines()
-    assert len(err) == 1 and err[0].startswith(f"exurotor: error: {p}: {key}: "), err
+    assert len(err) == 1 and (err[0].startswith(f"exurotor: error: {p}: {key}: ")
+                              or err[0].startswith(f"exurotor: error: {p}: {key} = ")), err
     assert not (tmp_path / "cache").exists() and list((tmp_path / "out").iterdir()) == []
 
 

@@ -7,22 +7,21 @@ plus the MRF damper law and its station. The seed's x-axis model with r = [y, z,
 maps onto exurotor's as (y, z, theta_z, theta_y)_seed -> (x, y, thetaY, thetaX); the bearing stations
 a1 = -l1, a2 = -l2 measured from the mass centre become ``axialPosition`` (centre of mass at z = 0).
 
-``CalibrateBlower`` re-derives the reconstructed bearing stiffness and overhang from the two
-frequencies the paper prints (1B at 3080 rpm and 1F at 6600 rpm, undamped).
+``exurotor.studies.blower_matrix.CalibrateBlower`` re-derives the reconstructed bearing stiffness
+and overhang from the two frequencies the paper prints (1B at 3080 rpm and 1F at 6600 rpm).
 """
 
 import math
 from dataclasses import dataclass, field
 from pathlib import Path
 
-import numpy as np
 
 from ..checks import CheckNonNegative, CheckPositive
-from ..errors import InputError, ModelFileError, ConvergenceError
+from ..errors import InputError, ModelFileError
 from .components import LinearBearing
 from .rigidrotor import RigidRotorModel, StationMatrix
 
-__all__ = ["BlowerModel", "LoadBlowerModel", "BlowerRotor", "CalibrateBlower", "RPM"]
+__all__ = ["BlowerModel", "LoadBlowerModel", "BlowerRotor", "RPM"]
 
 #: rad/s per rpm
 RPM = 2.0 * math.pi / 60.0
@@ -110,55 +109,6 @@ def BlowerRotor(mass, polarInertia, diametralInertia, stiffness, overhang, span,
     return RigidRotorModel(mass=m, polarInertia=polarInertia, diametralInertia=diametralInertia,
                            bearings=bearings, centerOfMass=0.0, unbalanceMagnitude=m * e,
                            unbalancePosition=unbalancePosition, name=name)
-
-
-def _UndampedFrequencies(m, Jp, Jd, k, l1, span, speed):
-    """Undamped whirl frequencies (Hz) at speed: dict name -> f, names 1B, 1F, 2B, 2F."""
-    from ..analysis.complexmodes import ComplexModes
-    cm = ComplexModes(BlowerRotor(m, Jp, Jd, k, l1, span), speed)
-    names = cm.ModeNames()
-    return {nm: cm.frequencyHz[j] for j, nm in enumerate(names)}
-
-
-def CalibrateBlower(mass, polarInertia, diametralInertia, span, targets=(("1B", 3080.0, 6.1), ("1F", 6600.0, 13.67)),
-                    guess=(4e5, 0.08)):
-    """Bearing stiffness k and overhang l1 such that the undamped model meets two frequencies.
-
-    Args:
-        mass, polarInertia, diametralInertia: rotor data (kg, kg m^2).
-        span: bearing span l2 - l1 (m).
-        targets: two (mode name, speed rpm, frequency Hz) triples.
-        guess: starting (k N/m, l1 m).
-
-    Returns:
-        (k, l1) in (N/m, m).
-
-    Example:
-        >>> k, l1 = CalibrateBlower(60.13, 0.702, 1.275, 0.275)
-        >>> round(k, -1), round(l1, 5)
-        (407250.0, 0.0837)
-    """
-    import scipy.optimize
-    w = "CalibrateBlower"
-    m = CheckPositive("mass", mass, where=w)
-    Jp = CheckNonNegative("polarInertia", polarInertia, where=w)
-    Jd = CheckPositive("diametralInertia", diametralInertia, where=w)
-    s = CheckPositive("span", span, where=w)
-    if len(targets) != 2:
-        raise InputError(f"{w}: targets has {len(targets)} entries: need exactly 2 (two unknowns k, l1)")
-
-    def Res(p):
-        k, l1 = math.exp(p[0]), p[1]
-        out = []
-        for name, rpm, f in targets:
-            out.append(_UndampedFrequencies(m, Jp, Jd, k, l1, s, rpm * RPM)[name] / f - 1.0)
-        return out
-
-    sol, info, ok, msg = scipy.optimize.fsolve(Res, [math.log(guess[0]), guess[1]], full_output=True, xtol=1e-13)
-    r = np.abs(Res(sol))
-    if ok != 1 or np.max(r) > 1e-9:
-        raise ConvergenceError(f"{w}: could not meet the target frequencies ({msg}); residuals {r.tolist()}")
-    return math.exp(sol[0]), float(sol[1])
 
 
 def _Get(d, key, path, kind=float, positive=False, nonneg=False, prefix=""):

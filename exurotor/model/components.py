@@ -60,7 +60,7 @@ class Disc:
         Example:
             >>> d = Disc.FromGeometry(0, outerDiameter=0.4, width=0.05, density=7810.0)
             >>> round(d.mass, 3)
-            49.071
+            49.072
         """
         w = "Disc.FromGeometry"
         Do = CheckPositive("outerDiameter", outerDiameter, where=w)
@@ -138,7 +138,7 @@ class LinearBearing:
     Example:
         >>> b = LinearBearing(node=0, kxx=1e6, kyy=2e6, cxx=100.0)
         >>> K, C = b.Coefficients(0.0)
-        >>> K.tolist(), C[0, 0]
+        >>> K.tolist(), float(C[0, 0])
         ([[1000000.0, 0.0], [0.0, 2000000.0]], 100.0)
     """
 

@@ -42,7 +42,7 @@ class RigidRotorModel:
         >>> b = [LinearBearing(axialPosition=-0.2, kxx=1e6, kyy=1e6),
         ...      LinearBearing(axialPosition=0.2, kxx=1e6, kyy=1e6)]
         >>> r = RigidRotorModel(mass=10.0, polarInertia=0.05, diametralInertia=0.025, bearings=b)
-        >>> r.Matrices(0.0).K[0, 0]
+        >>> float(r.Matrices(0.0).K[0, 0])
         2000000.0
     """
 

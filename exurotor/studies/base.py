@@ -7,7 +7,7 @@ A study is a module in :mod:`exurotor.studies` with::
     def Run(outDir, quick=False) -> StudyResult
 
 ``Run`` writes its PNG figures into ``outDir`` and returns a :class:`StudyResult`; the runner
-(:mod:`exurotor.studies.runner`) writes ``summary.json``, ``validation.json``, ``validation.md``
+(:mod:`exurotor.reproduce`) writes ``summary.json``, ``validation.json``, ``validation.md``
 atomically next to the figures and builds the report. Long loops inside a study use
 :func:`exurotor.progress.Progress`.
 """

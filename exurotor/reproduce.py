@@ -1,51 +1,19 @@
-"""Run studies into a results folder: per study a folder with figures, summary.json,
-validation.json/.md and provenance.md; then the report. A failing study is recorded and the
-others still run."""
+"""``exurotor reproduce``: run studies into a results folder (per study a folder with figures,
+summary.json, validation.json/.md and provenance.md), then write the report. A failing study is
+recorded and the others still run."""
 
 import importlib
 import time
 import traceback
 from pathlib import Path
 
-from ..io import WriteJsonAtomic, WriteTextAtomic
-from ..errors import InputError
-from . import STUDIES, AvailableStudies
-from .base import StudyResult
+from .errors import InputError
+from .io import WriteJsonAtomic, WriteTextAtomic
+from .report import ProvenanceTableMarkdown, ValidationTableMarkdown, WriteReport
+from .studies import STUDIES, AvailableStudies
+from .studies.base import StudyResult
 
-__all__ = ["RunStudies", "ValidationTableMarkdown", "ProvenanceTableMarkdown"]
-
-
-def _Fmt(v):
-    if isinstance(v, float):
-        return f"{v:.6g}"
-    return _Cell(v)
-
-
-def _Cell(text):
-    """Table-cell text: a '|' inside a cell would end it."""
-    return str(text).replace("|", "\\|")
-
-
-def ValidationTableMarkdown(cases):
-    """Markdown table of ValidationCase rows."""
-    lines = ["| case | computed | reference | rel. error | tolerance | reference kind | pass |",
-             "|---|---|---|---|---|---|---|"]
-    for c in cases:
-        lines.append(f"| {_Cell(c.name)} | {_Fmt(float(c.computed))} {c.unit} | {_Fmt(float(c.reference))} {c.unit} | "
-                     f"{c.relError:.2e} | {c.tolerance:.1e} | {_Cell(c.referenceKind)} | "
-                     f"{'yes' if c.passed else '**NO**'} |")
-    return "\n".join(lines) + "\n"
-
-
-def ProvenanceTableMarkdown(rows):
-    """Markdown table of provenance rows (dicts with quantity, value, source, note)."""
-    if not rows:
-        return "(no parameters)\n"
-    lines = ["| quantity | value | source | note |", "|---|---|---|---|"]
-    for r in rows:
-        lines.append(f"| {_Cell(r.get('quantity', ''))} | {_Fmt(r.get('value', ''))} | {_Cell(r.get('source', ''))} | "
-                     f"{_Cell(r.get('note', ''))} |")
-    return "\n".join(lines) + "\n"
+__all__ = ["RunStudies"]
 
 
 def _WriteStudyFiles(res: StudyResult, folder: Path, seconds: float):
@@ -101,7 +69,6 @@ def RunStudies(names=None, outDir="results", quick=False, log=print):
             WriteTextAtomic(folder / "error.txt", err)
             log(f"[{i}/{len(names)}] study {n}: FAILED ({err.strip().splitlines()[-1]})")
             outcomes.append((n, None, err))
-    from ..report import WriteReport
     WriteReport(out, outcomes, quick=quick)
     log(f"report: {out / 'report.md'} and {out / 'report.html'}")
     return outcomes
