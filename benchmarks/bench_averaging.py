@@ -10,13 +10,15 @@ amplitude of each against PeakAmplitude. Target: <= 0.5 s for the method.
 Run: .venv/bin/python benchmarks/bench_averaging.py
 """
 
-import time
 
 import numpy as np
 from scipy.optimize import brentq
 
 from exurotor.analysis.averaging import (AveragedRotorParameters, FrequencyResponseCurve, FrequencyResponseFunction,
                                          PeakAmplitude)
+
+# the script's folder is on sys.path (Python adds it for `python benchmarks/<name>.py`)
+from timing import BestOf
 
 
 def Baseline(par, speeds, nScan=200, aMax=2.0):
@@ -31,22 +33,12 @@ def Baseline(par, speeds, nScan=200, aMax=2.0):
     return np.array(out)
 
 
-def Best(fun, repeat=5):
-    best = np.inf
-    res = None
-    for _ in range(repeat):
-        t = time.perf_counter()
-        res = fun()
-        best = min(best, time.perf_counter() - t)
-    return best, res
-
-
 def main():
     par = AveragedRotorParameters(q=0.0346, j=0.021, mu1=0.01, mu3=0.01, C3=0.1, chi=1.0)
     PeakAmplitude(par)  # warm-up (imports)
-    tM, frc = Best(lambda: FrequencyResponseCurve(par, nPoints=500, speedRange=(0.5, 1.5)))
+    tM, frc = BestOf(lambda: FrequencyResponseCurve(par, nPoints=500, speedRange=(0.5, 1.5)), 5)
     speeds = np.linspace(0.5, 1.5, 500)
-    tB, base = Best(lambda: Baseline(par, speeds), repeat=3)
+    tB, base = BestOf(lambda: Baseline(par, speeds), 3)
     aM, WM = PeakAmplitude(par)
 
     def Res(W, a):

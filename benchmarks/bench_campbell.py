@@ -14,7 +14,6 @@ os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
 os.environ.setdefault("EXUROTOR_NO_PROGRESS", "1")
 
 import sys  # noqa: E402
-import time  # noqa: E402
 from pathlib import Path  # noqa: E402
 
 import numpy as np  # noqa: E402
@@ -22,25 +21,19 @@ import numpy as np  # noqa: E402
 from exurotor.analysis.modal import Campbell, CriticalSpeeds  # noqa: E402
 from exurotor.model.modelio import LoadRotorModel  # noqa: E402
 
+# the script's folder is on sys.path (Python adds it for `python benchmarks/<name>.py`)
+from timing import BestOf  # noqa: E402
+
 MODEL = Path(__file__).resolve().parents[1] / "models" / "fe17_benchmark.toml"
 N_SPEEDS, N_MODES, MAX_SPEED = 50, 12, 3000.0
-
-
-def Best(f, repeats):
-    best, out = np.inf, None
-    for _ in range(repeats):
-        t = time.perf_counter()
-        out = f()
-        best = min(best, time.perf_counter() - t)
-    return best, out
 
 
 def main():
     rotor = LoadRotorModel(MODEL)
     speeds = np.linspace(0.0, MAX_SPEED, N_SPEEDS)
     Campbell(rotor, speeds[:2], nModes=N_MODES)            # warm-up (imports, caches)
-    tDense, dense = Best(lambda: Campbell(rotor, speeds, nModes=N_MODES, method="dense"), 3)
-    tRed, red = Best(lambda: Campbell(rotor, speeds, nModes=N_MODES, method="reduced"), 7)
+    tDense, dense = BestOf(lambda: Campbell(rotor, speeds, nModes=N_MODES, method="dense"), 3)
+    tRed, red = BestOf(lambda: Campbell(rotor, speeds, nModes=N_MODES, method="reduced"), 7)
     a, b = np.sort(dense.dampedFrequencies, 1), np.sort(red.dampedFrequencies, 1)
     an, bn = np.sort(dense.naturalFrequencies, 1), np.sort(red.naturalFrequencies, 1)
     errD = float(np.max(np.abs(a - b) / a))

@@ -3,26 +3,24 @@ bare interpreter measured in the same run, each in a fresh process (best of 5)."
 
 import subprocess
 import sys
-import time
+
+# the script's folder is on sys.path (Python adds it for `python benchmarks/<name>.py`)
+from timing import BestOf
 
 
-def _Best(code, repeat=5):
-    best = float("inf")
-    for _ in range(repeat):
-        t0 = time.perf_counter()
-        subprocess.run([sys.executable, "-c", code], check=True)
-        best = min(best, time.perf_counter() - t0)
-    return best
+def _ImportTime(code, repeat=5):
+    """Best wall time (s) of ``python -c code`` in a fresh process."""
+    return BestOf(lambda: subprocess.run([sys.executable, "-c", code], check=True), repeat)[0]
 
 
 def main():
-    bare = _Best("pass")
+    bare = _ImportTime("pass")
     rows = [("python -c pass (baseline)", bare),
-            ("import numpy", _Best("import numpy")),
-            ("import exurotor", _Best("import exurotor")),
-            ("import exurotor; exurotor.LoadRotorModel (model layer)", _Best("import exurotor; exurotor.LoadRotorModel")),
+            ("import numpy", _ImportTime("import numpy")),
+            ("import exurotor", _ImportTime("import exurotor")),
+            ("import exurotor; exurotor.LoadRotorModel (model layer)", _ImportTime("import exurotor; exurotor.LoadRotorModel")),
             ("import exurotor; exurotor.CreateFlexibleRotor (pulls in exudyn)",
-             _Best("import exurotor; exurotor.CreateFlexibleRotor"))]
+             _ImportTime("import exurotor; exurotor.CreateFlexibleRotor"))]
     print(f"{'what':62s} {'wall (s)':>9s} {'minus bare':>11s} {'ratio to bare':>14s}")
     for name, t in rows:
         print(f"{name:62s} {t:9.3f} {t - bare:11.3f} {t / bare:14.2f}")

@@ -12,7 +12,6 @@ Run:  .venv/bin/python benchmarks/bench_oct.py
 
 import math
 import os
-import time
 
 # tiny dense matrices: multi-threaded BLAS only adds overhead (and contends on a shared machine)
 for _v in ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS"):
@@ -21,24 +20,17 @@ for _v in ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS"):
 import numpy as np  # noqa: E402
 import scipy.integrate  # noqa: E402
 
-
-def Best(fn, repeat=3):
-    best = math.inf
-    out = None
-    for _ in range(repeat):
-        t = time.perf_counter()
-        out = fn()
-        best = min(best, time.perf_counter() - t)
-    return best, out
+# the script's folder is on sys.path (Python adds it for `python benchmarks/<name>.py`)
+from timing import BestOf  # noqa: E402
 
 
 def BenchOct(zeta=0.02457, rho=8.045, wMax=0.14896):
     from exurotor.control.optimal import PeriodicEnergy, PeriodicOCT
     PeriodicOCT(zeta, rho, wMax, nPieces=32, polish=False)   # warm-up (imports)
-    tDirect, res = Best(lambda: PeriodicOCT(zeta, rho, wMax, nPieces=256, polish=False))
-    tFull, resP = Best(lambda: PeriodicOCT(zeta, rho, wMax, nPieces=256, polish=True))
+    tDirect, res = BestOf(lambda: PeriodicOCT(zeta, rho, wMax, nPieces=256, polish=False), 3)
+    tFull, resP = BestOf(lambda: PeriodicOCT(zeta, rho, wMax, nPieces=256, polish=True), 3)
     w = res.w
-    tExact, E = Best(lambda: PeriodicEnergy(zeta, rho, w), repeat=5)
+    tExact, E = BestOf(lambda: PeriodicEnergy(zeta, rho, w), 5)
 
     def IvpEnergy():
         T = 2 * math.pi / rho
@@ -51,7 +43,7 @@ def BenchOct(zeta=0.02457, rho=8.045, wMax=0.14896):
                 (k * h, (k + 1) * h), y, rtol=1e-10, atol=1e-14)
             y = sol.y[:, -1]
         return y[2] / T
-    tIvp, Eivp = Best(IvpEnergy, repeat=1)
+    tIvp, Eivp = BestOf(IvpEnergy, 1)
     print(f"Periodic OCT, one oscillator (zeta={zeta}, rho={rho}, wMax={wMax}), 256 pieces/period")
     print(f"  direct method (L-BFGS-B, exact adjoint):      {tDirect * 1e3:8.1f} ms  ({res.iterations} iterations), "
           f"target <= 500 ms: {'met' if tDirect <= 0.5 else 'NOT met'}")
@@ -71,7 +63,7 @@ def BenchCampbell():
     b = LoadBlowerModel("R2")
     rpm = np.linspace(0.0, 7200.0, 145)
     BlowerCampbell(b, rpm)   # warm-up
-    tBatch, c = Best(lambda: BlowerCampbell(b, rpm), repeat=5)
+    tBatch, c = BestOf(lambda: BlowerCampbell(b, rpm), 5)
 
     def Loop():
         f = np.zeros((4, rpm.size))
@@ -81,7 +73,7 @@ def BenchCampbell():
             for i, nm in enumerate(("1B", "1F", "2B", "2F")):
                 f[i, k] = cm.frequencyHz[names.index(nm)]
         return f
-    tLoop, f = Best(Loop, repeat=2)
+    tLoop, f = BestOf(Loop, 2)
     err = np.max(np.abs(f - c["frequencyHz"]) / f)
     print("Campbell diagram of the blower (R2), 145 speeds 0..7200 rpm, 4 modes with labels")
     print(f"  batched numpy eig (8x8 x 145):                {tBatch * 1e3:8.2f} ms, target <= 50 ms: "

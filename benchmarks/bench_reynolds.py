@@ -10,7 +10,6 @@ Run:  .venv/bin/python benchmarks/bench_reynolds.py [--quick]
 import argparse
 import math
 import statistics
-import time
 from pathlib import Path
 
 import numpy as np
@@ -22,18 +21,10 @@ from exurotor.reynolds.perturbation import DynamicCoefficients
 from exurotor.reynolds.static import FilmGridFor, FilmOperator, SolveStatic, StaticStiffness
 from exurotor.reynolds.validation import FiniteDifferenceStiffness
 
+# the script's folder is on sys.path (Python adds it for `python benchmarks/<name>.py`)
+from timing import BestOf, Timings
+
 MODEL = Path(__file__).resolve().parents[1] / "models" / "gas_bearing.toml"
-
-
-def Best(f, n):
-    """Median and min wall time of n calls (s)."""
-    ts = []
-    out = None
-    for _ in range(n):
-        t = time.perf_counter()
-        out = f()
-        ts.append(time.perf_counter() - t)
-    return statistics.median(ts), min(ts), out
 
 
 def main():
@@ -47,13 +38,15 @@ def main():
     nRep = 5 if a.quick else 20
 
     print("== static solve, seed bearing (8 bar, 0 rpm, eps = 0.1), 72 x 24 ==")
-    tMed, tMin, s = Best(lambda: SolveStatic(b, pos, grid=g), nRep)
+    times, s = Timings(lambda: SolveStatic(b, pos, grid=g), nRep)
+    tMed, tMin = statistics.median(times), min(times)
     print(f"time median {tMed * 1e3:.2f} ms (min {tMin * 1e3:.2f} ms), Newton iterations {s.iterations}; "
           f"target 20 ms -> ratio target/median {0.020 / tMed:.2f}")
 
     print("\n== dynamic coefficients at 20 frequencies (0..1 kHz), incl. B(w), 72 x 24 ==")
     w = 2 * math.pi * np.linspace(0.0, 1000.0, 20)
-    dMed, dMin, r = Best(lambda: DynamicCoefficients(s, w), max(3, nRep // 4))
+    times, r = Timings(lambda: DynamicCoefficients(s, w), max(3, nRep // 4))
+    dMed, dMin = statistics.median(times), min(times)
     print(f"time median {dMed:.3f} s (min {dMin:.3f} s); target 0.2 s -> ratio target/median {0.2 / dMed:.2f}")
 
     print("\n== solve time vs grid (static + 20-frequency dynamic) ==")
@@ -62,8 +55,9 @@ def main():
     rows = []
     for gg in grids:
         SolveStatic(b, pos, grid=gg)
-        ts, _, ss = Best(lambda: SolveStatic(b, pos, grid=gg), 3)
-        td, _, _ = Best(lambda: DynamicCoefficients(ss, w), 1)
+        times, ss = Timings(lambda: SolveStatic(b, pos, grid=gg), 3)
+        ts = statistics.median(times)
+        td, _ = BestOf(lambda: DynamicCoefficients(ss, w), 1)
         n = gg.nUnknowns
         rows.append((n, ts, td))
         print(f"{gg.nTheta:>4}x{gg.nZ:<4} {n:>9} {ts * 1e3:>10.2f} {td:>9.3f} {ts / n * 1e6:>18.3f} {ss.force[1]:>10.4f}")
@@ -75,9 +69,7 @@ def main():
     fg = FilmGridFor(b, g)
     op = FilmOperator(b, fg, 0.0, pos[0] / b.clearance, pos[1] / b.clearance, b.InjectorGaps(), "auto")
     p0 = op.AerostaticStart()
-    t = time.perf_counter()
-    sol = root(op.Residual, p0, method="hybr", options={"xtol": 1e-12})
-    tGen = time.perf_counter() - t
+    tGen, sol = BestOf(lambda: root(op.Residual, p0, method="hybr", options={"xtol": 1e-12}), 1)
     pGen = op.Full(sol.x)
     fGen = -b.gas.ambientPressure * b.radius ** 2 * np.array([fg.areaFlat * (pGen - 1) @ fg.nodeCos,
                                                                fg.areaFlat * (pGen - 1) @ fg.nodeSin])
@@ -87,10 +79,9 @@ def main():
     print(f"speed-up (generic / exurotor): {tGen / tMed:.0f}x; force difference {abs(fGen[1] - s.force[1]):.2e} N")
 
     print("\n== generic stiffness: central finite differences of the nonlinear solver (5 solves) vs perturbation ==")
-    t = time.perf_counter()
-    Kfd, _ = FiniteDifferenceStiffness(b, pos, g)
-    tFd = time.perf_counter() - t
-    kMed, _, K = Best(lambda: StaticStiffness(s), nRep)
+    tFd, (Kfd, _) = BestOf(lambda: FiniteDifferenceStiffness(b, pos, g), 1)
+    times, K = Timings(lambda: StaticStiffness(s), nRep)
+    kMed = statistics.median(times)
     print(f"FD: {tFd * 1e3:.1f} ms, perturbation: {kMed * 1e3:.2f} ms, ratio {tFd / kMed:.0f}x, "
           f"max rel difference {np.max(np.abs(K - Kfd)) / np.max(np.abs(Kfd)):.2e}")
 

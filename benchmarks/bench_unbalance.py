@@ -12,7 +12,6 @@ os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
 os.environ.setdefault("EXUROTOR_NO_PROGRESS", "1")
 
 import sys  # noqa: E402
-import time  # noqa: E402
 import tracemalloc  # noqa: E402
 from pathlib import Path  # noqa: E402
 
@@ -21,25 +20,19 @@ import numpy as np  # noqa: E402
 from exurotor.analysis.response import UnbalanceResponse  # noqa: E402
 from exurotor.model.modelio import LoadRotorModel  # noqa: E402
 
+# the script's folder is on sys.path (Python adds it for `python benchmarks/<name>.py`)
+from timing import BestOf  # noqa: E402
+
 MODEL = Path(__file__).resolve().parents[1] / "models" / "fe17_benchmark.toml"
 N_SPEEDS, MAX_SPEED = 500, 3000.0
-
-
-def Best(f, repeats):
-    best, out = np.inf, None
-    for _ in range(repeats):
-        t = time.perf_counter()
-        out = f()
-        best = min(best, time.perf_counter() - t)
-    return best, out
 
 
 def main():
     rotor = LoadRotorModel(MODEL)
     speeds = np.linspace(10.0, MAX_SPEED, N_SPEEDS)
     UnbalanceResponse(rotor, speeds[:2])                   # warm-up
-    tDense, dense = Best(lambda: UnbalanceResponse(rotor, speeds, method="dense"), 3)
-    tFast, fast = Best(lambda: UnbalanceResponse(rotor, speeds), 7)
+    tDense, dense = BestOf(lambda: UnbalanceResponse(rotor, speeds, method="dense"), 3)
+    tFast, fast = BestOf(lambda: UnbalanceResponse(rotor, speeds), 7)
     tracemalloc.start()
     UnbalanceResponse(rotor, speeds)
     peak = tracemalloc.get_traced_memory()[1]

@@ -170,22 +170,9 @@ class FrequencyDependentBearing:
         The poles are fitted at the first speed and shared by all speeds (residues by linear least
         squares per speed), so that interpolating the residues in speed interpolates Z(s) itself.
         """
-        from ..reynolds.rationalfit import RationalFit, _SolveResidues
+        from ..reynolds.rationalfit import RationalFit
         base = RationalFit.Fit(table.frequencies, table.impedance[0], nPoles=nPoles)
-        fits = [base]
-        for k in range(1, table.speeds.size):
-            Z = table.impedance[k]
-            scale = np.max(np.abs(Z), axis=0)
-            big = scale.max()
-            counted = scale >= 1e-6 * big
-            scale = np.where(counted, scale, big)
-            coef, _ = _SolveResidues(table.frequencies, Z, base.poles, scale)
-            f = RationalFit(poles=base.poles.copy(), k0=coef[0], residues=coef[1:], fitError=0.0,
-                            coefficientErrors=np.zeros((2, 2)), frequencies=table.frequencies)
-            err = np.max(np.abs(f.Evaluate(table.frequencies) - Z), axis=0) / scale
-            f.coefficientErrors = np.where(counted, err, 0.0)
-            f.fitError = float(np.max(f.coefficientErrors))
-            fits.append(f)
+        fits = [base] + [RationalFit.FitWithPoles(table.frequencies, Z, base.poles) for Z in table.impedance[1:]]
         return cls(node, fits, speeds=table.speeds if len(fits) > 1 else None, **kwargs)
 
     def __repr__(self):

@@ -50,6 +50,31 @@ def _SolveResidues(w, Z, poles, scale):
     return coef, np.concatenate(res)
 
 
+def _CheckSamples(frequencies, impedance, M):
+    """(w (n,), Z (n, 2, 2)) as arrays, checked for a fit with M poles."""
+    w = np.asarray(frequencies, float).reshape(-1)
+    Z = np.asarray(impedance, complex)
+    if Z.shape != (w.size, 2, 2):
+        raise InputError(f"impedance: shape {Z.shape}, expected (len(frequencies)={w.size}, 2, 2)")
+    if not np.all(np.isfinite(w)) or np.any(w < 0) or np.unique(w).size < M + 2:
+        raise InputError(f"frequencies: need >= nPoles + 2 = {M + 2} distinct finite values >= 0 (rad/s)")
+    if not np.all(np.isfinite(Z)):
+        raise InputError("impedance: contains non-finite values")
+    return w, Z
+
+
+def _Scale(Z, significant):
+    """Per-coefficient weights max_w |Z_ij| and the mask of coefficients counted in fitError.
+
+    Numerically zero coefficients (below ``significant * max |Z|``) get the largest scale instead:
+    dividing by their own tiny maximum would blow their round-off up into the fit.
+    """
+    scale = np.max(np.abs(Z), axis=0)
+    big = scale.max()
+    counted = scale >= significant * big
+    return np.where(counted, scale, big), counted
+
+
 @dataclass
 class RationalFit:
     """Fitted rational model of Z(w) = K(w) + i w D(w).
@@ -89,19 +114,9 @@ class RationalFit:
             >>> f = RationalFit.Fit(w, Z, nPoles=1); round(float(f.poles[0]))
             2000
         """
-        w = np.asarray(frequencies, float).reshape(-1)
-        Z = np.asarray(impedance, complex)
         M = CheckInteger("nPoles", nPoles, low=1, high=8, where="RationalFit.Fit")
-        if Z.shape != (w.size, 2, 2):
-            raise InputError(f"impedance: shape {Z.shape}, expected (len(frequencies)={w.size}, 2, 2)")
-        if not np.all(np.isfinite(w)) or np.any(w < 0) or np.unique(w).size < M + 2:
-            raise InputError(f"frequencies: need >= nPoles + 2 = {M + 2} distinct finite values >= 0 (rad/s)")
-        if not np.all(np.isfinite(Z)):
-            raise InputError("impedance: contains non-finite values")
-        scale = np.max(np.abs(Z), axis=0)
-        big = scale.max()
-        counted = scale >= significant * big
-        scale = np.where(counted, scale, big)
+        w, Z = _CheckSamples(frequencies, impedance, M)
+        scale, _ = _Scale(Z, significant)
         wpos = w[w > 0]
         lo, hi = wpos.min(), wpos.max()
         p0 = np.geomspace(lo * 0.5, hi * 2.0, M) if M > 1 else np.array([np.sqrt(lo * hi)])
@@ -110,9 +125,43 @@ class RationalFit:
         sol = least_squares(fun, np.log(p0), bounds=bounds, x_scale=1.0, xtol=1e-12, ftol=1e-12, max_nfev=400)
         if not np.all(np.isfinite(sol.x)):
             raise ConvergenceError("RationalFit: pole optimisation failed")
-        poles = np.sort(np.exp(sol.x))
-        coef, _ = _SolveResidues(w, Z, poles, scale)
-        fit = cls(poles=poles, k0=coef[0], residues=coef[1:], fitError=0.0, coefficientErrors=np.zeros((2, 2)),
+        return cls.FitWithPoles(w, Z, np.sort(np.exp(sol.x)), significant=significant)
+
+    @classmethod
+    def FitWithPoles(cls, frequencies, impedance, poles, significant=1e-6):
+        """Fit the residues k0, k_m to tabulated Z(w) for fixed poles a_m (linear least squares).
+
+        The same weighting (1/max_w |Z_ij| per coefficient) and fitError as :meth:`Fit`, which ends with
+        this solve for its optimised poles; used alone it refits a table with poles shared from another
+        one (e.g. one set of poles for all speeds of a coefficient table).
+
+        Args:
+            frequencies: w (rad/s), >= 0, at least len(poles) + 2 distinct values.
+            impedance: Z (n, 2, 2) complex (N/m).
+            poles: a_m (rad/s), finite and > 0, 1 to 8 of them; kept in the given order.
+            significant: as in :meth:`Fit`.
+
+        Returns:
+            :class:`RationalFit` with these poles.
+
+        Example:
+            >>> w = np.linspace(0, 1e4, 30); a = 2e3
+            >>> Z = (1e6 + 5e5 * (1j * w) / (1j * w + a))[:, None, None] * np.eye(2)
+            >>> f = RationalFit.FitWithPoles(w, Z, [a]); round(float(f.residues[0, 0, 0]))
+            500000
+        """
+        where = "RationalFit.FitWithPoles"
+        try:
+            a = np.array(poles, dtype=float).reshape(-1)
+        except (TypeError, ValueError):
+            raise InputError(f"{where}: poles = {poles!r}: must be a sequence of numbers (rad/s)") from None
+        CheckInteger("len(poles)", a.size, low=1, high=8, where=where)
+        if not np.all(np.isfinite(a)) or np.any(a <= 0):
+            raise InputError(f"{where}: poles = {poles!r}: must be finite values in (0, inf) (rad/s)")
+        w, Z = _CheckSamples(frequencies, impedance, a.size)
+        scale, counted = _Scale(Z, significant)
+        coef, _ = _SolveResidues(w, Z, a, scale)
+        fit = cls(poles=a, k0=coef[0], residues=coef[1:], fitError=0.0, coefficientErrors=np.zeros((2, 2)),
                   frequencies=w)
         err = np.max(np.abs(fit.Evaluate(w) - Z), axis=0) / scale
         fit.coefficientErrors = np.where(counted, err, 0.0)

@@ -165,20 +165,6 @@ def OctSchedule(caseB, stepsPerPeriod=128, maxCurrent=None, mrfMax=None):
     return out
 
 
-def _VanLoan(A, Q, h):
-    """(Phi, int_0^h Phi^T Q Phi dt) of Y' = A Y (one matrix)."""
-    import scipy.linalg
-    n = A.shape[0]
-    big = np.zeros((2 * n, 2 * n))
-    big[:n, :n] = -A.T
-    big[:n, n:] = Q
-    big[n:, n:] = A
-    E = scipy.linalg.expm(big * h)
-    Phi = E[n:, n:]
-    W = Phi.T @ E[:n, n:]
-    return Phi, 0.5 * (W + W.T)
-
-
 def PeriodicScheduleResponse(model, speed, coefficients, stations=None, force=None):
     """Exact periodic steady state of the 4-DOF rotor with a piecewise-constant MRF coefficient.
 
@@ -205,6 +191,7 @@ def PeriodicScheduleResponse(model, speed, coefficients, stations=None, force=No
         True
     """
     from ..analysis.complexmodes import StateMatrix
+    from ..control.oct.pieces import VanLoan
     from ..model.rigidrotor import StationMatrix
     b = _Model(model)
     where = "PeriodicScheduleResponse"
@@ -241,9 +228,9 @@ def PeriodicScheduleResponse(model, speed, coefficients, stations=None, force=No
             Qs.append(Q)
     cache = {}
     for cv in np.unique(c):
-        A = Aug(cv)
-        Phi, _ = _VanLoan(A, Qs[0], h)
-        cache[float(cv)] = (Phi, [_VanLoan(A, Q, h)[1] for Q in Qs])
+        A = Aug(cv)[None]                  # VanLoan works on a stack of matrices: a stack of one
+        pieces = [VanLoan(A, Q, h) for Q in Qs]
+        cache[float(cv)] = (pieces[0][0][0], [W[0] for _, W in pieces])
     P = np.eye(nq)
     for k in range(N):
         P = cache[float(c[k])][0] @ P

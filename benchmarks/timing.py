@@ -1,0 +1,44 @@
+"""Wall-time helpers shared by the benchmark scripts.
+
+The scripts run from the checkout (``python benchmarks/bench_x.py``); Python puts the script's folder
+on ``sys.path``, so they import this module as ``from timing import BestOf``. It imports only the
+standard library, so importing it does not load numpy before a script has set its BLAS thread variables.
+
+Example:
+    >>> seconds, value = BestOf(lambda: sum(range(1000)), repeat=3)
+    >>> value, seconds > 0
+    (499500, True)
+"""
+
+import time
+
+__all__ = ["Timings", "BestOf"]
+
+
+def Timings(function, repeat):
+    """Wall times (s) of ``repeat`` calls of ``function()`` and the last call's result.
+
+    Args:
+        function: callable without arguments.
+        repeat: number of calls, >= 1.
+
+    Returns:
+        (list of seconds per call, result of the last call).
+    """
+    if isinstance(repeat, bool) or not isinstance(repeat, int) or repeat < 1:
+        raise ValueError(f"Timings: repeat = {repeat!r}: must be an integer >= 1")
+    times, result = [], None
+    for _ in range(repeat):
+        t = time.perf_counter()
+        result = function()
+        times.append(time.perf_counter() - t)
+    return times, result
+
+
+def BestOf(function, repeat):
+    """Best (minimum) wall time (s) of ``repeat`` calls of ``function()`` and the last call's result.
+
+    The minimum is the run least disturbed by the other load on the machine.
+    """
+    times, result = Timings(function, repeat)
+    return min(times), result
