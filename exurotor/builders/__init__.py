@@ -6,6 +6,7 @@ from .._lazy import LazyExports
 __getattr__, __dir__, __all__ = LazyExports(__name__, {
     ".flexible": ["CreateFlexibleRotor", "FlexibleRotorItems", "AddControlInput"],
     ".rigid": ["CreateRigidRotor", "RigidRotorItems"],
+    ".hinged": ["CreateHingedRotor", "HingedRotorEigenvalues"],
     ".simulate": ["SimulateTime", "TimeResult", "SteadyStateAmplitude", "HarmonicComponent"],
     ".eigen": ["ExudynEigenvalues", "SetRotorSpeed"],
     ".system": ["NewSystem", "NodeCoordinates"],

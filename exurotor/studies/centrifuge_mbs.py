@@ -1,7 +1,7 @@
 """Exudyn multibody model of the seed-001 centrifuge, and its comparison in dimensionless variables.
 
-The model (:func:`CreateCentrifugeMbs`) is built from exurotor's rigid-rotor builder
-(:func:`exurotor.builders.rigid.CreateRigidRotor`):
+The model (:func:`CreateCentrifugeMbs`) is the scaled seed rig built with the generic hinged-rotor
+builder (:func:`exurotor.builders.hinged.CreateHingedRotor`):
 
 * one rigid body (``NodeRigidBodyRxyz``, spin = body z) with mass m, transverse inertia JT about the
   disc centre, polar inertia JP, its node at the disc height L; the unbalance is the centre-of-mass
@@ -34,7 +34,8 @@ multibody model (sin alpha vs alpha, ~alpha^2/6 = 0.3 % at alpha = 0.13 rad for 
 
 The scaled rig (:func:`~exurotor.model.centrifuge.ScaledCentrifugeModel`) and its parameters
 (:func:`~exurotor.analysis.centrifuge.EquivalentParameters`) live in the model and analysis layers and
-are re-exported here; this module holds only the Exudyn side (build, simulate, eigenvalues).
+are re-exported here; this module maps the seed's data and dimensionless ramps onto the builder
+and reads the runs back in dimensionless variables.
 
 Default eps = 0.1: the largest tilt in the study's passages is 0.128 rad (support deflection 42 mm);
 the Exudyn passage aMax then agrees with the full equations to 0.3 %, the jump to 4e-4 in u1.
@@ -64,19 +65,10 @@ __all__ = ["DEFAULT_SCALE", "ScaledCentrifugeModel", "EquivalentParameters", "Ce
            "CentrifugeCriticalSpeedsMbs", "NewSystem"]
 
 
-
 def NewSystem():
     """A fresh Exudyn ``(SystemContainer, MainSystem)`` (see exurotor.builders.system.NewSystem)."""
     from ..builders.system import NewSystem as _New  # lazy: importing this module stays free of exudyn
     return _New()
-
-
-def _PrestressJoint(mbs, node, weight, jointStiffness):
-    """Start the penalty joint compressed by its static load, weight / kj (no axial ringing; the
-    prestress also gives the linearisation its gravity destiffening -m g L)."""
-    q0 = list(mbs.GetNodeParameter(node, "initialCoordinates"))
-    q0[2] = -weight / jointStiffness
-    mbs.SetNodeParameter(node, "initialCoordinates", q0)
 
 
 @dataclass
@@ -85,13 +77,16 @@ class CentrifugeMbs:
 
     Attributes:
         mbs: the MainSystem (assembled).
-        items: :class:`~exurotor.builders.rigid.RigidRotorItems`.
+        items: :class:`~exurotor.builders.rigid.RigidRotorItems` (from
+            :func:`~exurotor.builders.hinged.CreateHingedRotor`).
         model: the scaled :class:`CentrifugeModel` that was built.
         scale: eps.
         timeScale: p (1/s), tau = p t.
         source: 'ideal' or 'nonIdeal'.
         u1Start, rate, speedStart: the dimensionless ramp (u1 = u1Start + rate tau, or W = speedStart + rate tau).
         motor: the DCMotor (non-ideal) or IdealSource.
+        systemContainer: the SystemContainer owning ``mbs`` when :func:`SimulateCentrifugeMbs` made it
+            (kept alive with the result), else None.
     """
     mbs: Any = field(repr=False)
     items: Any = field(repr=False)
@@ -146,7 +141,7 @@ def CreateCentrifugeMbs(mbs, model, scale=DEFAULT_SCALE, source="nonIdeal", u1St
             one for an isotropic support, the lower one otherwise).
     """
     from ..analysis.centrifuge import CriticalSpeeds, StationaryStart, WhirlState
-    from ..builders.rigid import CreateRigidRotor
+    from ..builders.hinged import CreateHingedRotor
     from ..laws.dcmotor import CheckRampReachesSpeed, IdealSource, Schedule
     w = "CreateCentrifugeMbs"
     CheckChoice("source", source, ("ideal", "nonIdeal"), where=w)
@@ -194,23 +189,12 @@ def CreateCentrifugeMbs(mbs, model, scale=DEFAULT_SCALE, source="nonIdeal", u1St
     if len(initial) != 4:
         raise InputError(f"{w}: initial = {initial!r}: must be [x, x', y, y'] (dimensionless)")
     x, vx, y, vy = (CheckFinite("initial[]", v, where=w) * eps for v in initial)
-    L, l0 = rig.diskHeight, rig.supportHeight
-    # Rxyz node at the disc centre: alpha = thetaY, beta = -thetaX (docs/conventions.md); rates in 1/s
-    disp = [L * math.sin(x), L * math.sin(y), -y, x]
-    vel = [L * vx * p, L * vy * p, -vy * p, vx * p]
-    items = CreateRigidRotor(mbs, mass=rig.mass, polarInertia=rig.polarInertia,
-                             diametralInertia=rig.transverseInertia, centerOfMass=L,
-                             bearings=[(l0, support)], speed=speed,
-                             driveTorque=driveTorque, unbalanceMagnitude=rig.mass * rig.eccentricity,
-                             sphericalJoint=0.0, sphericalJointStiffness=kj,
-                             gravity=[0.0, 0.0, -rig.gravity] if gravityAt == "centerOfMass" else None,
-                             sensorPositions=[l0], initialDisplacement=disp, initialVelocity=vel,
-                             symbolic=symbolic, driveBandwidth=driveBandwidth, name="centrifuge")
-    if gravityAt == "axis":   # the weight at the body reference point (disc centre on the axis)
-        mbs.CreateForce(name="centrifuge:weight", itemNumber=items.body, localPosition=[0.0, 0.0, 0.0],
-                        loadVector=[0.0, 0.0, -rig.mass * rig.gravity], show=False)
-    if kj is not None:
-        _PrestressJoint(mbs, items.node, rig.mass * rig.gravity, kj)
+    items = CreateHingedRotor(mbs, rig.mass, rig.polarInertia, rig.transverseInertia, centerOfMass=rig.diskHeight,
+                              supportPosition=rig.supportHeight, support=support, speed=speed,
+                              driveTorque=driveTorque, unbalanceMagnitude=rig.mass * rig.eccentricity,
+                              gravity=rig.gravity, gravityAt=gravityAt, jointStiffness=kj, initialTilt=[x, y],
+                              initialTiltRate=[vx * p, vy * p], sensorPositions=[rig.supportHeight],
+                              symbolic=symbolic, driveBandwidth=driveBandwidth, name="centrifuge")
     mbs.Assemble()
     return CentrifugeMbs(mbs=mbs, items=items, model=rig, scale=eps, timeScale=p, source=source,
                          u1Start=float(u1Start) if u1Start is not None else math.nan, rate=rate,
@@ -300,10 +284,10 @@ def SimulateCentrifugeMbs(model, tauEnd, source="nonIdeal", u1Start=None, speedS
 def CentrifugeEigenvalues(model, speed=0.0, isotropic=False, jointStiffness=1e9):
     """Exudyn eigenvalues (1/s) of the hinged rotor linearised upright at spin ``speed`` (rad/s).
 
-    The rig of ``model`` itself (no scaling; the unbalance is set to zero). The joint starts
-    compressed by m g / kj so that its prestress m g gives the gravity destiffening -m g L in the
-    linearisation. Only the two tilt modes (|lambda| < 0.1 sqrt(kj/m)) are returned, sorted by
-    Im(lambda).
+    The rig of ``model`` itself (no scaling, no unbalance) through
+    :func:`~exurotor.builders.hinged.HingedRotorEigenvalues`: penalty joint of stiffness
+    ``jointStiffness`` (N/m) prestressed by m g (so that the linearisation has the gravity
+    destiffening -m g L); the two tilt modes, sorted by Im(lambda).
 
     Example:
         >>> from exurotor.model.centrifuge import LoadCentrifugeModel
@@ -311,22 +295,14 @@ def CentrifugeEigenvalues(model, speed=0.0, isotropic=False, jointStiffness=1e9)
         >>> [round(float(v.imag), 2) for v in lam]                            # doctest: +SKIP
         [65.01, 71.2]
     """
-    from ..builders.eigen import ExudynEigenvalues
-    from ..builders.rigid import CreateRigidRotor
+    from ..builders.hinged import HingedRotorEigenvalues
     w = "CentrifugeEigenvalues"
     speed = CheckFinite("speed", speed, where=w)
     kj = CheckPositive("jointStiffness", jointStiffness, where=w)
     m = model
-    SC, mbs = NewSystem()
-    items = CreateRigidRotor(mbs, mass=m.mass, polarInertia=m.polarInertia, diametralInertia=m.transverseInertia,
-                             centerOfMass=m.diskHeight, bearings=[(m.supportHeight, m.Support(isotropic=isotropic))],
-                             speed=speed, sphericalJoint=0.0, sphericalJointStiffness=kj,
-                             gravity=[0.0, 0.0, -m.gravity], name="centrifuge")
-    _PrestressJoint(mbs, items.node, m.mass * m.gravity, kj)
-    mbs.Assemble()
-    lam = ExudynEigenvalues(mbs)
-    lam = lam[np.abs(lam) < 0.1 * math.sqrt(kj / m.mass)]
-    return lam[np.argsort(lam.imag)]
+    return HingedRotorEigenvalues(m.mass, m.polarInertia, m.transverseInertia, m.diskHeight, m.supportHeight,
+                                  m.Support(isotropic=isotropic), speed=speed, gravity=m.gravity,
+                                  jointStiffness=kj)
 
 
 def CentrifugeCriticalSpeedsMbs(model, isotropic=False, jointStiffness=1e9, tol=1e-10):
