@@ -21,7 +21,7 @@ os.environ.setdefault("EXUROTOR_NO_PROGRESS", "1")
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 
 from exurotor.analysis.centrifuge import PassageSummary, SimulateFull  # noqa: E402
-from exurotor.model.centrifuge import LoadCentrifugeModel  # noqa: E402
+from exurotor.machines.centrifuge import LoadCentrifugeModel  # noqa: E402
 from exurotor.studies.centrifuge_mbs import EquivalentParameters, SimulateCentrifugeMbs  # noqa: E402
 
 

@@ -58,7 +58,7 @@ def BenchOct(zeta=0.02457, rho=8.045, wMax=0.14896):
 
 def BenchCampbell():
     from exurotor.analysis.complexmodes import ComplexModes
-    from exurotor.model.blower import RPM, LoadBlowerModel
+    from exurotor.machines.blower import RPM, LoadBlowerModel
     from exurotor.studies.blower_matrix import BlowerCampbell
     b = LoadBlowerModel("R2")
     rpm = np.linspace(0.0, 7200.0, 145)

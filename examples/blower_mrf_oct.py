@@ -24,7 +24,7 @@ from exurotor.builders.flexible import AddControlInput
 from exurotor.builders.rigid import CreateRigidRotor
 from exurotor.builders.simulate import SimulateTime
 from exurotor.laws.linear import LinearBearingLaw
-from exurotor.model.blower import RPM, LoadBlowerModel
+from exurotor.machines.blower import RPM, LoadBlowerModel
 from exurotor.studies.blower_matrix import CompareControls
 from exurotor.studies.blower_mrf import OctSchedule, PeriodicScheduleResponse
 

@@ -15,7 +15,7 @@ import numpy as np
 
 from exurotor.analysis.centrifuge import CriticalSpeeds
 from exurotor.builders.simulate import SimulateTime
-from exurotor.model.centrifuge import LoadCentrifugeModel
+from exurotor.machines.centrifuge import LoadCentrifugeModel
 from exurotor.studies.centrifuge_mbs import CreateCentrifugeMbs
 
 SC = exu.SystemContainer()

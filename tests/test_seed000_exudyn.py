@@ -10,7 +10,7 @@ import scipy.linalg
 
 from exurotor.analysis.complexmodes import HarmonicResponse
 from exurotor.errors import InputError
-from exurotor.model.blower import RPM, LoadBlowerModel
+from exurotor.machines.blower import RPM, LoadBlowerModel
 from exurotor.model.components import LinearBearing
 from exurotor.model.rigidrotor import RigidRotorModel, StationMatrix
 from exurotor.studies.blower_matrix import BlowerCampbell

@@ -10,7 +10,7 @@ import pytest
 from exurotor.analysis.complexmodes import (ComplexModes, HarmonicResponse, ModalResponseSum, ModalSdof,
                                             StateMatrix)
 from exurotor.errors import InputError, ModelFileError
-from exurotor.model.blower import RPM, BlowerRotor, LoadBlowerModel
+from exurotor.machines.blower import RPM, BlowerRotor, LoadBlowerModel
 from exurotor.studies.blower_matrix import CalibrateBlower
 from exurotor.model.components import LinearBearing
 from exurotor.model.rigidrotor import RigidRotorModel, StationMatrix
@@ -252,7 +252,7 @@ def test_bad_inputs():
 
 def test_model_file_errors(tmp_path):
     p = tmp_path / "bad.toml"
-    from exurotor.model.blower import _MODELS
+    from exurotor.machines.blower import _MODELS
     text = (_MODELS / "blower_R2.toml").read_text()
     p.write_text(text.replace("mass = 60.13", "mass = -60.13"))
     with pytest.raises(ModelFileError, match="rotor.mass"):

@@ -6,7 +6,7 @@ import pytest
 from exurotor.errors import InputError
 from exurotor.laws.base import LateralLaw
 from exurotor.laws.mrf import MRFDamper
-from exurotor.model.blower import LoadBlowerModel
+from exurotor.machines.blower import LoadBlowerModel
 
 
 def test_force_and_saturation():

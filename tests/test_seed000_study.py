@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 
 from exurotor.control.optimal import CostateGains, PassiveEnergy
-from exurotor.model.blower import LoadBlowerModel
+from exurotor.machines.blower import LoadBlowerModel
 from exurotor.studies.blower_matrix import CompareControls, ReductionMap, ReductionVsAuthority
 
 

@@ -11,7 +11,7 @@ pytest.importorskip("exudyn")
 from exurotor.analysis.centrifuge import (CriticalSpeeds, DimensionlessParameters, PassageSummary, SimulateFull,
                                           StationaryStart)
 from exurotor.errors import InputError
-from exurotor.model.centrifuge import LoadCentrifugeModel
+from exurotor.machines.centrifuge import LoadCentrifugeModel
 from exurotor.studies.centrifuge_mbs import (CentrifugeCriticalSpeedsMbs, CentrifugeEigenvalues, EquivalentParameters,
                                              NewSystem, ScaledCentrifugeModel, CreateCentrifugeMbs,
                                              SimulateCentrifugeMbs)

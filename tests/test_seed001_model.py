@@ -7,7 +7,7 @@ import pytest
 
 from exurotor.analysis.centrifuge import CriticalSpeeds, DimensionlessParameters
 from exurotor.errors import ModelFileError
-from exurotor.model.centrifuge import LoadCentrifugeModel
+from exurotor.machines.centrifuge import LoadCentrifugeModel
 
 
 @pytest.fixture(scope="module")

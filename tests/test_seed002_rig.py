@@ -136,7 +136,7 @@ def test_bad_input(rig, tmp_path, plant):
     (tmp_path / "gas_bearing.toml").write_text((rigstudy._MODEL.parent / "gas_bearing.toml").read_text())
     with pytest.raises(ModelFileError, match="sensorNode"):
         rigstudy.LoadGasBearingRig(p, cacheDir=tmp_path)
-    from exurotor.model.gasbearingelement import FrequencyDependentBearing
+    from exurotor.machines.gasbearingelement import FrequencyDependentBearing
     fit = rig.gasBearing.fits[0]
     b = FrequencyDependentBearing(6, [fit, fit], speeds=[0.0, 100.0])
     with pytest.raises(InputError, match="speed"):
@@ -153,7 +153,7 @@ def test_bad_input(rig, tmp_path, plant):
 def test_speed_interpolated_blocks_are_linear_in_speed(rig):
     # the realised blocks are linear in (poles, k0, residues), which are interpolated linearly in
     # speed: at 30 % of the way they equal the 70/30 mix of the end blocks (round-off, 1e-12)
-    from exurotor.model.gasbearingelement import FrequencyDependentBearing
+    from exurotor.machines.gasbearingelement import FrequencyDependentBearing
     f0 = rig.gasBearing.fits[0]
     f1 = type(f0)(poles=1.5 * f0.poles, k0=0.8 * f0.k0, residues=1.3 * f0.residues, fitError=0.0,
                   coefficientErrors=np.zeros((2, 2)), frequencies=f0.frequencies)

@@ -9,7 +9,7 @@ import pytest
 from exurotor.control.optimal import PassiveEnergy, SdofOscillator
 from exurotor.errors import InputError
 from exurotor.io import ToJsonable
-from exurotor.model.blower import BlowerRotor, LoadBlowerModel
+from exurotor.machines.blower import BlowerRotor, LoadBlowerModel
 from exurotor.studies import blower_mrf
 from exurotor.studies.blower_matrix import CompareControls, ModalCase
 

@@ -9,7 +9,7 @@ pytest.importorskip("exudyn")
 
 from exurotor.analysis.averaging import IdealInstabilityThreshold, NonIdealInstabilityThreshold
 from exurotor.analysis.centrifuge import CriticalSpeeds, DimensionlessParameters
-from exurotor.model.centrifuge import LoadCentrifugeModel
+from exurotor.machines.centrifuge import LoadCentrifugeModel
 from exurotor.studies import centrifuge as study
 
 PASSAGE_KEYS = ("aMax", "OmegaAtMax", "u1AtJump")

@@ -1,6 +1,6 @@
 """Seed 001 centrifuge: dimensionless parameters, critical speeds, full equations and slow passages.
 
-Dimensional data (:class:`exurotor.model.centrifuge.CentrifugeModel`) -> dimensionless parameters with
+Dimensional data (:class:`exurotor.machines.centrifuge.CentrifugeModel`) -> dimensionless parameters with
 the time scale p (tau = p t)::
 
     J0 = JT + m L^2,  k_i = c1i l0^2 - m g L,  p^2 = k_1 / J0 (default)
@@ -29,7 +29,7 @@ import numpy as np
 from ..checks import CheckChoice, CheckFinite, CheckPositive
 from ..errors import InputError, NumericalError
 from ..laws.cubic import KappaOfForm
-from ..model.centrifuge import DEFAULT_SCALE
+from ..machines.centrifuge import DEFAULT_SCALE
 from .averaging import (AveragedCartesianRates, AveragedRotorParameters, AmplitudesAtSpeed,
                         FrequencyResponseCurve, FrequencyResponseDerivatives, Phase)
 
@@ -78,7 +78,7 @@ def _TiltStiffness(model, isotropic):
 
 
 def DimensionlessParameters(model, timeScale=None, isotropic=False, form=None):
-    """Dimensionless parameters of a :class:`~exurotor.model.centrifuge.CentrifugeModel`.
+    """Dimensionless parameters of a :class:`~exurotor.machines.centrifuge.CentrifugeModel`.
 
     Args:
         model: the dimensional model.
@@ -87,7 +87,7 @@ def DimensionlessParameters(model, timeScale=None, isotropic=False, form=None):
         form: override the support form.
 
     Example:
-        >>> from exurotor.model.centrifuge import LoadCentrifugeModel
+        >>> from exurotor.machines.centrifuge import LoadCentrifugeModel
         >>> d = DimensionlessParameters(LoadCentrifugeModel("centrifuge"))
         >>> round(d.q, 4), round(d.j, 5), round(d.timeScale, 2)
         (0.0346, 0.02143, 65.01)
@@ -115,8 +115,8 @@ def EquivalentParameters(model, scale=DEFAULT_SCALE, form=None, isotropic=True):
     I' = j / eps^2 + je (``je`` field set to I' - j).
 
     Args:
-        model: :class:`~exurotor.model.centrifuge.CentrifugeModel` (unscaled).
-        scale: eps of :func:`~exurotor.model.centrifuge.ScaledCentrifugeModel`, > 0.
+        model: :class:`~exurotor.machines.centrifuge.CentrifugeModel` (unscaled).
+        scale: eps of :func:`~exurotor.machines.centrifuge.ScaledCentrifugeModel`, > 0.
         form: support form override.
         isotropic: use c11 for both directions.
 
@@ -124,7 +124,7 @@ def EquivalentParameters(model, scale=DEFAULT_SCALE, form=None, isotropic=True):
         (AveragedRotorParameters, CentrifugeDimensionless of the *unscaled* model).
 
     Example:
-        >>> from exurotor.model.centrifuge import LoadCentrifugeModel
+        >>> from exurotor.machines.centrifuge import LoadCentrifugeModel
         >>> par, d = EquivalentParameters(LoadCentrifugeModel("centrifuge"), 0.1)
         >>> round((par.inertia - d.je) / d.j, 6)      # I' = j / eps^2 + je
         100.0
@@ -141,7 +141,7 @@ def CriticalSpeeds(model, isotropic=False):
     Roots of (k1 - J0 w^2)(k2 - J0 w^2) - JP^2 w^4 = 0, k_i = c1i l0^2 - m g L, J0 = JT + m L^2.
 
     Example:
-        >>> from exurotor.model.centrifuge import LoadCentrifugeModel
+        >>> from exurotor.machines.centrifuge import LoadCentrifugeModel
         >>> w1, w2 = CriticalSpeeds(LoadCentrifugeModel("centrifuge"))
         >>> round(w1, 2), round(w2, 2)
         (64.94, 71.34)

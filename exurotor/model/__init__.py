@@ -11,6 +11,4 @@ __getattr__, __dir__, __all__ = LazyExports(__name__, {
     ".rotor": ["RotorModel"],
     ".rigidrotor": ["RigidRotorModel", "StationMatrix"],
     ".modelio": ["LoadRotorModel", "SaveRotorModel", "RotorModelFromDict", "RotorModelToDict"],
-    ".blower": ["LoadBlowerModel"],
-    ".centrifuge": ["LoadCentrifugeModel"],
 })

@@ -24,7 +24,7 @@ from ..analysis.whirl import ForwardRatio, WhirlStations
 from ..checks import CheckNonNegative, CheckPositive
 from ..control.optimal import (NumericalOptimisationBaseline, PassiveEnergy, PeriodicOCT, ReplayControl)
 from ..errors import ConvergenceError, InputError
-from ..model.blower import RPM, BlowerRotor, LoadBlowerModel
+from ..machines.blower import RPM, BlowerRotor, LoadBlowerModel
 
 __all__ = ["CalibrateBlower", "BlowerCampbell", "CampbellWithAndWithoutMrf", "SynchronousCrossings", "ModalCase", "CompareControls", "ReductionMap",
            "ReductionVsAuthority", "PaperClaims", "MODE_NAMES"]

@@ -57,7 +57,7 @@ _CASE_B_RPM = 6600.0
 
 
 def _Model(model):
-    from ..model.blower import LoadBlowerModel
+    from ..machines.blower import LoadBlowerModel
     return LoadBlowerModel(model) if isinstance(model, (str, Path)) else model
 
 
@@ -732,7 +732,7 @@ def ValidationCases(quick=False, _precomputed=None):
         True
     """
     from ..analysis.complexmodes import ComplexModes
-    from ..model.blower import BlowerRotor
+    from ..machines.blower import BlowerRotor
     from .blower_matrix import ModalCase
     pre = _precomputed or {}
     V = ValidationCase

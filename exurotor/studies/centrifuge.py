@@ -44,7 +44,7 @@ _PAPER = {"omega1": 64.94, "omega2": 71.34, "e_over_r": 0.0346, "JP1": 0.021, "m
 
 
 def _Model():
-    from ..model.centrifuge import LoadCentrifugeModel
+    from ..machines.centrifuge import LoadCentrifugeModel
     return LoadCentrifugeModel("centrifuge")
 
 

@@ -32,7 +32,7 @@ gives the parameters of the X-equations *with* I', so the Exudyn model and the d
 equations describe the same physics; the remaining difference is the geometric nonlinearity of the
 multibody model (sin alpha vs alpha, ~alpha^2/6 = 0.3 % at alpha = 0.13 rad for eps = 0.1).
 
-The scaled rig (:func:`~exurotor.model.centrifuge.ScaledCentrifugeModel`) and its parameters
+The scaled rig (:func:`~exurotor.machines.centrifuge.ScaledCentrifugeModel`) and its parameters
 (:func:`~exurotor.analysis.centrifuge.EquivalentParameters`) live in the model and analysis layers and
 are re-exported here; this module maps the seed's data and dimensionless ramps onto the builder
 and reads the runs back in dimensionless variables.
@@ -41,7 +41,7 @@ Default eps = 0.1: the largest tilt in the study's passages is 0.128 rad (suppor
 the Exudyn passage aMax then agrees with the full equations to 0.3 %, the jump to 4e-4 in u1.
 
 Example:
-    >>> from exurotor.model.centrifuge import LoadCentrifugeModel
+    >>> from exurotor.machines.centrifuge import LoadCentrifugeModel
     >>> m = LoadCentrifugeModel("centrifuge")
     >>> run = SimulateCentrifugeMbs(m, tauEnd=50.0, source="ideal", speedStart=0.9)  # doctest: +SKIP
     >>> run.passage.amplitude.max() < 0.2                                             # doctest: +SKIP
@@ -58,7 +58,7 @@ import numpy as np
 from ..analysis.centrifuge import EquivalentParameters
 from ..checks import CheckChoice, CheckFinite, CheckPositive
 from ..errors import InputError
-from ..model.centrifuge import DEFAULT_SCALE, ScaledCentrifugeModel
+from ..machines.centrifuge import DEFAULT_SCALE, ScaledCentrifugeModel
 
 __all__ = ["DEFAULT_SCALE", "ScaledCentrifugeModel", "EquivalentParameters", "CentrifugeMbs",
            "CreateCentrifugeMbs", "MbsPassage", "SimulateCentrifugeMbs", "CentrifugeEigenvalues",
@@ -108,7 +108,7 @@ def CreateCentrifugeMbs(mbs, model, scale=DEFAULT_SCALE, source="nonIdeal", u1St
 
     Args:
         mbs: an Exudyn MainSystem.
-        model: :class:`~exurotor.model.centrifuge.CentrifugeModel` with the seed's data (unscaled).
+        model: :class:`~exurotor.machines.centrifuge.CentrifugeModel` with the seed's data (unscaled).
         scale: eps (tilt angle = eps * dimensionless amplitude), in (0, 1]; 1 builds the seed's rig.
         source: 'nonIdeal' (DC motor, voltage ramp u1(tau) = u1Start + rate tau) or 'ideal'
             (speed W(tau) = speedStart + rate tau).
@@ -290,7 +290,7 @@ def CentrifugeEigenvalues(model, speed=0.0, isotropic=False, jointStiffness=1e9)
     destiffening -m g L); the two tilt modes, sorted by Im(lambda).
 
     Example:
-        >>> from exurotor.model.centrifuge import LoadCentrifugeModel
+        >>> from exurotor.machines.centrifuge import LoadCentrifugeModel
         >>> lam = CentrifugeEigenvalues(LoadCentrifugeModel("centrifuge"))   # doctest: +SKIP
         >>> [round(float(v.imag), 2) for v in lam]                            # doctest: +SKIP
         [65.01, 71.2]

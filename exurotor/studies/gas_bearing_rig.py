@@ -3,7 +3,7 @@
 The rig of ``models/gas_bearing_rig.toml`` (17 Timoshenko elements, disc, ball bearing, hybrid gas
 bearing at node 6 = the seed's node 7) with the gas film from the Reynolds solver: the frequency
 dependence enters through a rational fit realised with extra coordinates
-(:class:`~exurotor.model.gasbearingelement.FrequencyDependentBearing`). The study gives the Campbell
+(:class:`~exurotor.machines.gasbearingelement.FrequencyDependentBearing`). The study gives the Campbell
 diagram and damping of the first four modes (seed Fig. 3), the damping maps over the PD gains on a
 pseudo-modal 4-DOF reduced model (Figs. 5-6), Table 1 recomputed, Exudyn impulse responses of the
 cases B, C, D with identified damping (Fig. 7) and the unstable case A growing to actuator
@@ -127,7 +127,7 @@ def LoadGasBearingRig(path=None, model="frequency", speedsRpm=None, cacheDir=Non
         (78, 6)
     """
     from ..checks import CheckChoice
-    from ..model.gasbearingelement import FrequencyDependentBearing, SynchronousGasBearing
+    from ..machines.gasbearingelement import FrequencyDependentBearing, SynchronousGasBearing
     from ..model.modelio import RotorModelFromDict
     from ..model.rotor import RotorModel
     from ..reynolds.grid import Grid

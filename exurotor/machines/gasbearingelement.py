@@ -26,7 +26,7 @@ import numpy as np
 
 from ..checks import CheckFinite, CheckInteger, CheckPositive
 from ..errors import InputError
-from .components import LinearBearing
+from ..model.components import LinearBearing
 
 __all__ = ["FrequencyDependentBearing", "SynchronousGasBearing"]
 

@@ -18,8 +18,8 @@ from pathlib import Path
 
 from ..checks import CheckNonNegative, CheckPositive
 from ..errors import InputError, ModelFileError
-from .components import LinearBearing
-from .rigidrotor import RigidRotorModel, StationMatrix
+from ..model.components import LinearBearing
+from ..model.rigidrotor import RigidRotorModel, StationMatrix
 
 __all__ = ["BlowerModel", "LoadBlowerModel", "BlowerRotor", "RPM"]
 
