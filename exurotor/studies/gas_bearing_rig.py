@@ -470,11 +470,16 @@ def Run(outDir, quick=False):
     figures.append((_Save(fig, outDir, "damping_map_kp_kd.png"),
                     "Damping factor of the first vertical mode over (Kp, Kd) on the 4-mode reduced model, "
                     f"N = {FILTER_N:g} rad/s, measured B (seed Fig. 5). Blank: closed loop unstable."))
-    kp1 = np.linspace(-3e6, 1.5e6, 451)
+    kpMeasured = np.linspace(-3e6, 1.5e6, 451)
     ranges = {}
     fig, axs = plt.subplots(1, 2, figsize=(12, 4))
     for src, ls in (("measured", "-"), ("reynolds", "--")):
-        A2, B2, C2 = RotorStateSpace(rig0.rotor, 0.0, rig0.InputMatrix(src), rig0.OutputMatrix())
+        Bsrc = rig0.InputMatrix(src)
+        # the loop depends on B * Kp: scan the same range of B * Kp for each B (a smaller B needs
+        # larger gains), so that neither range is cut by the scan
+        scale = float(np.abs(rig0.InputMatrix("measured")).max() / np.abs(Bsrc).max())
+        kp1 = kpMeasured * scale
+        A2, B2, C2 = RotorStateSpace(rig0.rotor, 0.0, Bsrc, rig0.OutputMatrix())
         r2 = PseudoModalReduction(A2, B2, C2, nModes=4)
         m1 = DampingMap(r2, kp1, [0.0], FILTER_N, modeStates=[[2 * mv, 2 * mv + 1], [2 * mh, 2 * mh + 1]])
         z = m1["damping"][0]
@@ -485,7 +490,10 @@ def Run(outDir, quick=False):
             zb = z[np.argmin(np.abs(kp1)), k]
             stable = StableRange(kp1, st & (z[:, k] > 0))
             better = StableRange(kp1, st & (z[:, k] >= zb - 1e-12))
-            rr[d] = {"stable_V_m": stable, "improving_V_m": better}
+            # a range that reaches the end of the scan is a bound of the scan, not of the system
+            edge = [bool(r is not None and (r[0] <= kp1[0] or r[1] >= kp1[-1])) for r in (stable, better)]
+            rr[d] = {"stable_V_m": stable, "improving_V_m": better, "scanRange_V_m": [float(kp1[0]), float(kp1[-1])],
+                     "stableReachesScanEnd": edge[0], "improvingReachesScanEnd": edge[1]}
         ranges[src] = rr
     for ax, d in zip(axs, ("vertical", "horizontal")):
         for c, g in CASES.items():
