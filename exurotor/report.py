@@ -57,7 +57,7 @@ def _MdStudy(name, res, err):
                    f"{err.strip().splitlines()[-1] if err else ''}\n```\n")
         return "\n".join(out)
     nPass = sum(c.passed for c in res.validation)
-    out.append(f"## {res.title}\n\nStudy `{name}` — folder [`{name}/`]({name}/), "
+    out.append(f"<a id=\"{name}\"></a>\n\n## {res.title}\n\nStudy `{name}` — folder [`{name}/`]({name}/), "
                f"validation {nPass}/{len(res.validation)} pass, key numbers in "
                f"[`{name}/summary.json`]({name}/summary.json).\n")
     if res.notes:
