@@ -53,7 +53,7 @@ def _Plain(v):
 def _MdStudy(name, res, err):
     out = []
     if res is None:
-        out.append(f"## {name}: FAILED\n\nThe study raised an error; see `{name}/error.txt`.\n\n```\n"
+        out.append(f"<a id=\"{name}\"></a>\n\n## {name}: FAILED\n\nThe study raised an error; see `{name}/error.txt`.\n\n```\n"
                    f"{err.strip().splitlines()[-1] if err else ''}\n```\n")
         return "\n".join(out)
     nPass = sum(c.passed for c in res.validation)
