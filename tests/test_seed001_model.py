@@ -80,5 +80,5 @@ def test_loader_errors_name_file_and_key(tmp_path, model):
         LoadCentrifugeModel(form)
     broken = tmp_path / "broken.toml"
     broken.write_text("[geometry\n")
-    with pytest.raises(ModelFileError, match="cannot read"):
+    with pytest.raises(ModelFileError, match="TOML syntax error"):
         LoadCentrifugeModel(broken)

@@ -18,6 +18,7 @@ from pathlib import Path
 
 from ..checks import CheckNonNegative, CheckPositive
 from ..errors import InputError, ModelFileError
+from ..io import ReadTomlFile
 from ..model.components import LinearBearing
 from ..model.rigidrotor import RigidRotorModel, StationMatrix
 
@@ -155,16 +156,9 @@ def LoadBlowerModel(pathOrName="R2"):
         >>> b.rotor.mass, b.span
         (60.13, 0.275)
     """
-    import tomllib
     from ..laws.mrf import MRFDamper
     path = _Resolve(pathOrName)
-    if not path.exists():
-        raise ModelFileError(path, "", "file not found")
-    try:
-        with open(path, "rb") as f:
-            d = tomllib.load(f)
-    except tomllib.TOMLDecodeError as e:
-        raise ModelFileError(path, "", f"not valid TOML: {e}") from None
+    d = ReadTomlFile(path)
     m = _Get(d, "rotor.mass", path, positive=True)
     Jp = _Get(d, "rotor.polarInertia", path, nonneg=True)
     Jd = _Get(d, "rotor.diametralInertia", path, positive=True)

@@ -10,12 +10,12 @@ speeds live in :mod:`exurotor.analysis.centrifuge`.
 """
 
 import math
-import tomllib
 from dataclasses import dataclass, field, replace
 from pathlib import Path
 
 from ..checks import CheckPositive
 from ..errors import InputError, ModelFileError
+from ..io import ReadTomlFile
 from ..laws.cubic import SUPPORT_FORMS, CubicSupport
 from ..laws.dcmotor import DCMotor
 
@@ -162,13 +162,7 @@ def LoadCentrifugeModel(pathOrName="centrifuge"):
         0.5132
     """
     path = _Resolve(pathOrName)
-    if not path.is_file():
-        raise ModelFileError(path, "", "file not found")
-    try:
-        with open(path, "rb") as f:
-            data = tomllib.load(f)
-    except (OSError, tomllib.TOMLDecodeError) as err:
-        raise ModelFileError(path, "", f"cannot read: {err}") from None
+    data = ReadTomlFile(path)
     form = _Get(data, path, "support.form", "str")
     if form not in SUPPORT_FORMS:
         raise ModelFileError(path, "support.form", f"{form!r}: must be one of {list(SUPPORT_FORMS)}")

@@ -8,13 +8,12 @@ as ``count``, discs as mass and inertias); load -> save -> load gives identical 
 """
 
 import math
-import tomllib
 from pathlib import Path
 
 import numpy as np
 
 from ..errors import InputError, ModelFileError
-from ..io import WriteTextAtomic
+from ..io import ReadTomlFile, WriteTextAtomic
 from .components import BEARING_COEFFICIENTS, Disc, LinearBearing, PointMass, Unbalance
 from .material import Material
 from .rotor import RotorModel
@@ -324,18 +323,7 @@ def LoadRotorModel(path):
         7
     """
     p = Path(path)
-    try:
-        raw = p.read_bytes()
-    except FileNotFoundError:
-        raise ModelFileError(p, "", "file not found") from None
-    except OSError as e:
-        raise ModelFileError(p, "", f"cannot be read: {e.strerror or e}") from None
-    try:
-        data = tomllib.loads(raw.decode("utf-8"))
-    except UnicodeDecodeError as e:
-        raise ModelFileError(p, "", f"not UTF-8 text: {e}") from None
-    except tomllib.TOMLDecodeError as e:
-        raise ModelFileError(p, "", f"TOML syntax error: {e}") from None
+    data = ReadTomlFile(p)
     return RotorModelFromDict(data, source=str(p))
 
 

@@ -8,10 +8,10 @@ toward +y) and optional overrides; [actuator] gapPerInput (m per unit input), in
 """
 
 import math
-import tomllib
 from pathlib import Path
 
 from ..errors import InputError, ModelFileError
+from ..io import ReadTomlFile
 from .geometry import Gas, GasBearing, Injector
 
 __all__ = ["LoadGasBearing", "ReadGasBearingFile"]
@@ -33,12 +33,7 @@ def _Num(path, data, section, key, default=None):
 def ReadGasBearingFile(path):
     """(GasBearing, raw dict) from a TOML file; raw keeps [operatingPoint] and [[provenance]]."""
     path = Path(path)
-    try:
-        raw = tomllib.loads(path.read_text(encoding="utf-8"))
-    except FileNotFoundError:
-        raise ModelFileError(path, "", "file not found") from None
-    except (OSError, tomllib.TOMLDecodeError) as exc:
-        raise ModelFileError(path, "", f"cannot read TOML ({exc})") from None
+    raw = ReadTomlFile(path)
     for sec in ("bearing", "gas"):
         if not isinstance(raw.get(sec), dict):
             raise ModelFileError(path, sec, "missing section")

@@ -16,7 +16,6 @@ actuator force on the rotor at the gas bearing ``F = B u`` (B > 0: +u pushes the
 
 import math
 import time
-import tomllib
 from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import Any
@@ -24,6 +23,7 @@ from typing import Any
 import numpy as np
 
 from ..errors import InputError, ModelFileError
+from ..io import ReadTomlFile
 from ..plots import Pyplot as _Plt, SaveFigureInto as _Save
 from .base import StudyResult, ValidationCase
 
@@ -136,12 +136,7 @@ def LoadGasBearingRig(path=None, model="frequency", speedsRpm=None, cacheDir=Non
 
     CheckChoice("model", model, ("frequency", "synchronous"), "LoadGasBearingRig")
     p = Path(path) if path is not None else _MODEL
-    try:
-        data = tomllib.loads(p.read_text(encoding="utf-8"))
-    except FileNotFoundError:
-        raise ModelFileError(p, "", "file not found") from None
-    except (OSError, tomllib.TOMLDecodeError) as exc:
-        raise ModelFileError(p, "", f"cannot read TOML ({exc})") from None
+    data = ReadTomlFile(p)
     raw = data.pop("gasBearingRig", None)
     if not isinstance(raw, dict):
         raise ModelFileError(p, "gasBearingRig", "missing section (gasBearingFile, gasBearingNode, sensorNode)")
