@@ -95,3 +95,12 @@ def test_model_file_error_reads_key_equals_value():
     e = ModelFileError("rotor.toml", "shaft[2].length", "= -1.0: allowed range (0, inf) m")
     assert str(e) == "rotor.toml: shaft[2].length = -1.0: allowed range (0, inf) m"
     assert str(ModelFileError("rotor.toml", "", "file not found")) == "rotor.toml: file not found"
+
+
+def test_shipped_model_files_are_found_through_the_package():
+    from exurotor.modelfiles import ModelsFolder
+    # in a checkout exurotor/_models links to models/; a wheel carries the files under that name
+    assert ModelsFolder().resolve() == (ROOT / "models").resolve()
+    shipped = sorted(p.name for p in ModelsFolder().glob("*.toml"))
+    assert shipped == sorted(p.name for p in (ROOT / "models").glob("*.toml")) and len(shipped) >= 7
+    assert '"_models/*.toml"' in (ROOT / "pyproject.toml").read_text()

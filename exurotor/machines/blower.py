@@ -21,13 +21,14 @@ from ..errors import InputError, ModelFileError
 from ..io import ReadTomlFile
 from ..model.components import LinearBearing
 from ..model.rigidrotor import RigidRotorModel, StationMatrix
+from ..modelfiles import ModelsFolder
 
 __all__ = ["BlowerModel", "LoadBlowerModel", "BlowerRotor", "RPM"]
 
 #: rad/s per rpm
 RPM = 2.0 * math.pi / 60.0
 
-_MODELS = Path(__file__).resolve().parents[2] / "models"
+_MODELS = ModelsFolder()
 
 
 @dataclass

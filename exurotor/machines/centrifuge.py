@@ -18,13 +18,14 @@ from ..errors import InputError, ModelFileError
 from ..io import ReadTomlFile
 from ..laws.cubic import SUPPORT_FORMS, CubicSupport
 from ..laws.dcmotor import DCMotor
+from ..modelfiles import ModelsFolder
 
 __all__ = ["CentrifugeModel", "LoadCentrifugeModel", "ScaledCentrifugeModel", "DEFAULT_SCALE"]
 
 #: default amplitude scale eps of the scaled rig (tilt = eps * dimensionless amplitude, docs/centrifuge.md §6)
 DEFAULT_SCALE = 0.1
 
-_MODELS = Path(__file__).resolve().parents[2] / "models"
+_MODELS = ModelsFolder()
 
 
 @dataclass

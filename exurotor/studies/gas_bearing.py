@@ -21,6 +21,7 @@ from ..reynolds.perturbation import DynamicCoefficients
 from ..reynolds.static import EquilibriumPosition, SolveStatic, StaticStiffness
 from ..reynolds.validation import (FiniteDifferenceActiveForce, FiniteDifferenceStiffness, GridConvergence,
                                    PlainBearing)
+from ..modelfiles import ModelFile
 from .base import StudyResult, ValidationCase
 
 NAME = "gas_bearing"
@@ -29,7 +30,7 @@ TITLE = "Controllable hybrid gas bearing: compressible Reynolds equation with in
 __all__ = ["NAME", "TITLE", "Run", "PROVENANCE", "ValidationCases"]
 
 _TWO_PI = 2.0 * math.pi
-_MODEL = Path(__file__).resolve().parents[2] / "models" / "gas_bearing.toml"
+_MODEL = ModelFile("gas_bearing.toml")
 
 #: parameters of models/gas_bearing.toml with their origin (also in docs/gas_bearing.md)
 PROVENANCE = [

@@ -25,6 +25,7 @@ import numpy as np
 from ..errors import InputError, ModelFileError
 from ..io import ReadTomlFile
 from ..plots import Pyplot as _Plt, SaveFigureInto as _Save
+from ..modelfiles import ModelFile
 from .base import StudyResult, ValidationCase
 
 NAME = "gas_bearing_rig"
@@ -34,7 +35,7 @@ __all__ = ["NAME", "TITLE", "Run", "ValidationCases", "LoadGasBearingRig", "GasB
            "SEED_TABLE2", "CASES", "SimulateImpulse"]
 
 _TWO_PI = 2.0 * math.pi
-_MODEL = Path(__file__).resolve().parents[2] / "models" / "gas_bearing_rig.toml"
+_MODEL = ModelFile("gas_bearing_rig.toml")
 
 #: seed Table 1 (theory) and Table 2 (experiment): {rpm: {case: (vertical, horizontal)}}
 SEED_TABLE1 = {0: {"B": (0.029, 0.051), "C": (0.103, 0.137), "D": (0.167, 0.219)},

@@ -24,6 +24,7 @@ from pathlib import Path
 
 import numpy as np
 
+from ..modelfiles import ModelsFolder
 from .base import StudyResult, ValidationCase
 
 __all__ = ["NAME", "TITLE", "Run", "FoundationCases", "AllValidationCases"]
@@ -31,7 +32,7 @@ __all__ = ["NAME", "TITLE", "Run", "FoundationCases", "AllValidationCases"]
 NAME = "validation"
 TITLE = "Foundation validation: FE shaft, rigid rotor, Exudyn builders vs closed forms"
 
-_MODELS = Path(__file__).resolve().parents[2] / "models"
+_MODELS = ModelsFolder()
 _FE17 = _MODELS / "fe17_benchmark.toml"
 _FE17_DISC = 6
 
