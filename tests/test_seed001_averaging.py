@@ -27,7 +27,7 @@ def P(**kw):
 
 def test_ideal_threshold_vs_paper():
     # reconstruction gives 0.03812; the paper prints 0.03788. 1 % covers the unknown convention
-    # (seed001.md §4.1: mu1, w0^2 or j within their printed rounding move it by this much)
+    # (docs/centrifuge.md: mu1, w0^2 or j within their printed rounding move it by this much)
     mu3 = IdealInstabilityThreshold(P())
     assert mu3 == pytest.approx(PAPER_IDEAL, rel=0.01)
 
@@ -57,12 +57,12 @@ def test_nonideal_threshold_hypothesis_A_vs_paper_and_closed_form():
 
 
 def test_nonideal_threshold_hypothesis_B():
-    # Hypothesis B (det condition du1/dW = 0): the paper's 0.0565 needs chi = 11.17 (seed001.md §4.1)
+    # Hypothesis B (det condition du1/dW = 0): the paper's 0.0565 needs chi = 11.17 (docs/centrifuge.md)
     assert NonIdealInstabilityThreshold(P(chi=11.17), "B") == pytest.approx(PAPER_NONIDEAL, rel=0.01)
     # stiff motor -> ideal source: Phi/chi -> G_s, so the threshold tends to the ideal one (1 % at chi = 1e4)
     ideal = IdealInstabilityThreshold(P())
     assert NonIdealInstabilityThreshold(P(chi=1e4), "B") == pytest.approx(ideal, rel=0.01)
-    # a softer motor needs more cubic damping (monotone in chi, seed001.md table)
+    # a softer motor needs more cubic damping (monotone in chi, docs/centrifuge.md)
     assert NonIdealInstabilityThreshold(P(chi=5.0), "B") > NonIdealInstabilityThreshold(P(chi=20.0), "B")
 
 
@@ -166,7 +166,7 @@ def test_routh_hurwitz_vs_eigenvalues_on_response(chi):
         (_, stable) = RouthHurwitz(J)
         disagree += stable != bool(np.all(ev.real < 0))
         assert stable == frc.stableNonIdeal[k]     # vectorised path == scalar path
-        # ideal 2x2: stable iff dG/ds > 0 (identity of seed001.md §3.3)
+        # ideal 2x2: stable iff dG/ds > 0 (identity in docs/centrifuge.md)
         J2 = AveragedJacobian(a, Phase(a, W, p), W, p, source="ideal")
         ev2 = np.linalg.eigvals(J2)
         if abs(ev2.real).min() > 1e-10:

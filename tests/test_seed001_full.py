@@ -41,7 +41,7 @@ def test_radial_stationary_attracts():
 @pytest.mark.parametrize("W", [0.9, 1.0])
 def test_per_axis_stationary_within_2_percent(W):
     # per-axis cubic terms: the averaged model neglects third harmonics and the backward whirl;
-    # seed001.md §3.1: agreement within 2 % for a <~ 0.65 (here a = 0.13 and 0.64), started 5 % off
+    # docs/centrifuge.md: agreement within 2 % for a <~ 0.65 (here a = 0.13 and 0.64), started 5 % off
     p = P(kappa=0.75)
     a = StationaryStart(p, W=W)[0]
     assert a < 0.65

@@ -32,7 +32,7 @@ def test_reduced_vs_full_two_lowest_modes(plant):
         lr = lr[lr.imag > 0]
         for d in ("vertical", "horizontal"):
             near = lr[np.argmin(np.abs(lr - ef[d]))]
-            # seed: the 4-DOF reduced model estimates the two lowest modes well; 1 % is the brief's bound
+            # seed: the 4-DOF reduced model estimates the two lowest modes well; 1 % is the required bound
             assert abs(near - ef[d]) / abs(ef[d]) < 1e-2
             # damping factor too (truncated modes spill over through the non-collocated loop)
             zf, zr = -ef[d].real / abs(ef[d]), -near.real / abs(near)
@@ -50,7 +50,7 @@ def test_python_control_vs_exudyn_log_decrement(rig, plant):
         p = poles[np.argmin(np.abs(poles - ef[d]))]
         zPc = -p.real / abs(p)
         zId, wId = rigstudy.IdentifyDamping(r["t"], sig, [(zPc, p.imag), (0.09, 2.3 * p.imag)])
-        # zero-order hold (one 1e-5 s step of delay) adds ~1-2 % damping; 5 % is the brief's bound
+        # zero-order hold (one 1e-5 s step of delay) adds ~1-2 % damping; 5 % is the required bound
         assert abs(zId - zPc) / zPc < 0.05
         assert abs(wId - p.imag) / p.imag < 1e-2
 

@@ -2,7 +2,7 @@
 
 Normalisation: W_bar = W/(p_a L D), K_bar = K C/(p_a L D), D_bar = D C Omega/(p_a L D),
 Lambda = 6 mu Omega R^2/(p_a C^2), gamma = w/Omega (whirl ratio). Fixed frame of docs/gas_bearing.md
-(rotation toward +theta). Derivations in docs/gas_bearing.md and the reference notes.
+(rotation toward +theta). Derivations in docs/gas_bearing.md.
 """
 
 import math

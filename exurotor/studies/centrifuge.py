@@ -64,7 +64,7 @@ def Provenance(model=None):
          "note": "reproduces -m g L exactly; the moment m g e of the eccentric weight (0.5 % of the forcing) "
                  "is not in the paper's equations"},
         {"quantity": "support form in the passages", "value": "radial", "source": "reconstructed",
-         "note": "per-axis whirl loses stability near the peak (seed001.md §6.3); radial keeps it exact"},
+         "note": "per-axis whirl loses stability near the peak (docs/centrifuge.md); radial keeps it exact"},
     ]
     return rows
 
@@ -446,7 +446,7 @@ def _Cases(quick, sets):
         V("e/r = m e L / J0", d.q, _PAPER["e_over_r"], 1.5e-3, "paper", "-", "printed to 3 digits"),
         V("JP1 = JP / J0", d.j, _PAPER["JP1"], 0.025, "paper", "-", "paper rounds 0.02143 to 0.021"),
         V("mu3* ideal (region vanishes)", IdealInstabilityThreshold(base), _PAPER["mu3Ideal"], 0.01, "paper", "-",
-          "+0.6 %: unknown convention (seed001.md §4.1)"),
+          "+0.6 %: unknown convention (docs/centrifuge.md)"),
         V("mu3* non-ideal, hypothesis A, W <= 1.5", NonIdealInstabilityThreshold(base, "A"), _PAPER["mu3Nonideal"],
           0.01, "paper", "-", "chi-independent Kononenko form"),
         V("mu3* non-ideal, hypothesis A, unbounded W", NonIdealInstabilityThreshold(base, "A", speedRange=(0.05, math.inf)),
