@@ -1,57 +1,67 @@
 """Sommerfeld effect: a DC motor runs a hinged centrifuge rotor up through its resonance (Exudyn).
 
-The rotor of seed 001 (rigid body on a lower spherical joint, cubic rubber support at 0.33 m,
-gravity, unbalance as a centre-of-mass offset) is driven by a DC motor whose voltage ramps up
-slowly. Near the critical speed the whirl absorbs the motor's extra power: the spin speed stays
-"captured" below the motor's no-load speed U/c_e while the voltage keeps rising, then escapes with
-a jump in speed and a drop in amplitude. The rig is the seed's with the eccentricity scaled to
-1.93 mm so that the tilts stay below 0.13 rad (docs/centrifuge.md, section 6).
-
-Run: .venv/bin/python examples/sommerfeld_passage.py   (headless, about 2 s)
+The seed-001 rig (models/centrifuge.toml: rigid rotor on a lower spherical joint, cubic rubber
+support at 0.33 m, gravity, unbalance as a centre-of-mass offset) is built with CreateHingedRotor,
+a CubicSupport and a DCMotor whose voltage ramps slowly. Near the critical speed the whirl absorbs
+the motor's extra power: the spin stays "captured" below the no-load speed U/c_e, then escapes
+with a jump. Tilts are scaled by eps = 0.1 (ScaledCentrifugeModel, docs/centrifuge.md section 6)
+so they stay below 0.13 rad. Headless, about 2 s.
 """
 
-import exudyn as exu
+from dataclasses import replace
+
 import numpy as np
 
-from exurotor.analysis.centrifuge import CriticalSpeeds
-from exurotor.builders.simulate import SimulateTime
-from exurotor.machines.centrifuge import LoadCentrifugeModel
-from exurotor.studies.centrifuge_mbs import CreateCentrifugeMbs
+from exurotor.analysis.averaging import JumpPoints
+from exurotor.analysis.centrifuge import CriticalSpeeds, EquivalentParameters, StationaryStart, WhirlState
+from exurotor.builders import CreateHingedRotor, NewSystem, SimulateTime
+from exurotor.laws.dcmotor import Schedule
+from exurotor.machines.centrifuge import LoadCentrifugeModel, ScaledCentrifugeModel
 
-SC = exu.SystemContainer()
-mbs = SC.AddSystem()
+eps = 0.1
+seed = LoadCentrifugeModel("centrifuge")
+rig = replace(ScaledCentrifugeModel(seed, eps), supportForm="radial")   # radial: exact circular whirl
+par, dim = EquivalentParameters(seed, eps, form="radial")  # dimensionless (averaged) parameters of this rig
+p, ce = dim.timeScale, rig.backEmfConstant                 # tau = p t; no-load speed U / c_e
+u1Start, nu, tauEnd = 0.9, 2.5e-4, 1600.0                  # slow ramp u1 = U / (c_e p) = 0.9 + nu tau
+endTime = tauEnd / p
+voltage = Schedule([0.0, endTime], [ce * p * u1Start, ce * p * (u1Start + nu * tauEnd)], name="voltage")
 
-model = LoadCentrifugeModel("centrifuge")
-nu, tauEnd = 2.5e-4, 1600.0          # dimensionless voltage ramp u1 = 0.9 + nu tau (the paper's rate)
-cm = CreateCentrifugeMbs(mbs, model, scale=0.1, source="nonIdeal", u1Start=0.9, rate=nu, tauEnd=tauEnd,
-                         form="radial")
-p, endTime = cm.timeScale, tauEnd / cm.timeScale
-ce = cm.model.backEmfConstant
-print(f"voltage {cm.motor.Voltage(0.0):.1f} -> {cm.motor.Voltage(endTime):.1f} V over {endTime:.1f} s; "
-      f"forward critical speed {CriticalSpeeds(cm.model, isotropic=True)[1]:.2f} rad/s")
+a, psi, W = StationaryStart(par, u1=u1Start)               # start on the stationary whirl at u1Start
+x, vx, y, vy = WhirlState(a, psi, W)
+SC, mbs = NewSystem()
+items = CreateHingedRotor(mbs, rig.mass, rig.polarInertia, rig.transverseInertia, centerOfMass=rig.diskHeight,
+                          supportPosition=rig.supportHeight, support=rig.Support(isotropic=True),
+                          speed=W * p, driveTorque=rig.Motor(voltage), unbalanceMagnitude=rig.mass * rig.eccentricity,
+                          gravity=rig.gravity, initialTilt=[eps * x, eps * y],
+                          initialTiltRate=[eps * p * vx, eps * p * vy],
+                          sensorPositions=[rig.supportHeight], symbolic=True)
+mbs.Assemble()
+res = SimulateTime(mbs, endTime, stepSize=5e-4, solver="GeneralizedAlpha", progress=False)
+wCrit = CriticalSpeeds(rig, isotropic=True)[1]
+print(f"U {voltage.Value(0):.1f} -> {voltage.Value(endTime):.1f} V in {endTime:.1f} s; forward critical speed "
+      f"{wCrit:.2f} rad/s; Exudyn {res.numberOfSteps} steps in {res.wallTime:.2f} s")
 
-result = SimulateTime(mbs, endTime, stepSize=5e-4, solver="GeneralizedAlpha", progress=False)
-print(f"Exudyn: {result.numberOfSteps} steps in {result.wallTime:.2f} s")
-
-# spin speed averaged over one revolution, and the motor's no-load speed U(t)/c_e
-t, angle, omega = cm.items.Spin()
+# spin speed averaged over one revolution (removes the whirl ripple), and the no-load speed U/c_e
+t, angle, _ = items.Spin()
 tu = np.linspace(0.0, endTime, 20001)
-speed = np.interp(tu, t, np.gradient(angle, t))
 n = int(round(2 * np.pi / p / (tu[1] - tu[0])))
-speed = np.convolve(speed, np.ones(n) / n, mode="same")
-noLoad = np.array([cm.motor.Voltage(x) for x in tu]) / ce
-ts, xs, ys = cm.items.Displacement(model.supportHeight)
-radius = np.interp(tu, ts, np.hypot(xs, ys))
-
-inner = slice(n, -n)                              # skip the filter's edges
-k = n + int(np.argmax(np.gradient(speed, tu)[inner]))   # the escape: fastest speed rise
-before = np.searchsorted(tu, tu[k] - 1.0)               # one second before the escape
-print(f"one second before the escape: U = {ce * noLoad[before]:.2f} V, no-load speed {noLoad[before]:.2f} rad/s, "
-      f"rotor {speed[before]:.2f} rad/s (captured, lag {noLoad[before] - speed[before]:.2f} rad/s), "
-      f"support deflection {1e3 * radius[before]:.1f} mm")
-print(f"escape at U = {ce * noLoad[k]:.2f} V; at the end: lag {noLoad[-n] - speed[-n]:.2f} rad/s, deflection "
-      f"{1e3 * radius[-n]:.1f} mm")
-
+speed = np.convolve(np.interp(tu, t, np.gradient(angle, t)), np.ones(n) / n, mode="same")
+noLoad = np.array([voltage.Value(s) for s in tu]) / ce
+k = n + int(np.argmax(np.gradient(speed, tu)[n:-n]))      # the escape: fastest speed rise
+before = np.searchsorted(tu, tu[k] - 1.0)                 # one second before it
 lag = noLoad[before] - speed[before]
-assert lag > 2.0, lag                                   # the whirl holds the motor back by > 2 rad/s
-assert 1.15 < noLoad[k] / p < 1.20, noLoad[k] / p       # escape at u1 = 1.173 (dimensionless full equations)
+uJump = JumpPoints(par, "nonIdeal")[0]                    # averaged equations: fold where capture ends
+assert uJump.direction == "up"
+wFold = p * uJump.speed                                   # averaged speed at that fold (rad/s)
+print(f"1 s before the escape: no-load {noLoad[before]:.2f} rad/s, rotor {speed[before]:.2f} rad/s (captured, "
+      f"lag {lag:.2f} rad/s; averaged fold speed {wFold:.2f} rad/s)")
+print(f"escape at U = {ce * noLoad[k]:.2f} V (u1 = {noLoad[k] / p:.4f}); averaged-equation jump u1 = "
+      f"{uJump.controlParameter:.4f} ({ce * p * uJump.controlParameter:.2f} V); "
+      f"end lag {noLoad[-n] - speed[-n]:.2f} rad/s")
+
+# the motor alone would be far past resonance; the whirl holds the rotor back by > 2 rad/s, near the fold
+assert noLoad[before] > wCrit and lag > 2.0, lag
+assert abs(speed[before] / wFold - 1) < 0.03, speed[before] / wFold    # hardening support: fold above wCrit
+# a slow passage leaves the fold late (the capture persists a little past it): 0 to +5 % in voltage
+assert 1.0 < noLoad[k] / p / uJump.controlParameter < 1.05

@@ -229,3 +229,16 @@ def test_sparsity_pattern_growing_with_speed(far):
     assert fast.info["solver"] == "banded"
     assert (fast.info["kl"] + fast.info["ku"] > 14) == far     # fe17 alone: kl = ku = 7
     np.testing.assert_allclose(fast.X, dense.X, rtol=1e-9, atol=1e-12 * np.abs(dense.X).max())
+
+
+def test_identify_damping_recovers_two_mode_decay():
+    from exurotor.analysis.identification import IdentifyDamping
+    t = np.linspace(0.0, 0.5, 5001)
+    w1, z1, w2, z2 = 2 * np.pi * 40.0, 0.021, 2 * np.pi * 97.0, 0.08
+    x = (np.exp(-z1 * w1 * t) * np.cos(w1 * np.sqrt(1 - z1 ** 2) * t + 0.3)
+         + 0.4 * np.exp(-z2 * w2 * t) * np.sin(w2 * np.sqrt(1 - z2 ** 2) * t))
+    zeta, wd = IdentifyDamping(t, x, [(0.05, 0.9 * w1), (0.1, w2)])
+    # exact model of the signal: the fit recovers the closed-form values to round-off
+    assert zeta == pytest.approx(z1, rel=1e-8) and wd == pytest.approx(w1 * np.sqrt(1 - z1 ** 2), rel=1e-10)
+    with pytest.raises(InputError, match="guesses\\[0\\].w"):
+        IdentifyDamping(t, x, [(0.05, -1.0)])

@@ -6,4 +6,6 @@ __getattr__, __dir__, __all__ = LazyExports(__name__, {
     ".modal": ["ModalAnalysis", "ModalResult", "Campbell", "CampbellResult", "CriticalSpeeds"],
     ".response": ["UnbalanceResponse", "UnbalanceResult", "HarmonicResponse"],
     ".complexmodes": ["ComplexModes", "ModalSdof", "ModalResponseSum"],
+    ".statespace": ["StateMatrix", "DampedEigenvalues"],
+    ".identification": ["IdentifyDamping"],
 })

@@ -25,6 +25,7 @@ import numpy as np
 from ..errors import InputError, ModelFileError
 from ..io import ReadTomlFile
 from ..plots import Pyplot as _Plt, SaveFigureInto as _Save
+from ..analysis.identification import IdentifyDamping
 from ..modelfiles import ModelFile
 from .base import StudyResult, ValidationCase
 
@@ -310,43 +311,6 @@ def SimulateImpulse(rig, Kp=None, Kd=0.0, N=1e4, speedRpm=0.0, impulse=(1e-3, 1e
     t, x, y = items.Displacement(rig.sensorNode)
     return {"t": t, "x": x, "y": y, "tu": np.array(log["t"]), "ux": np.array(log["ux"]),
             "uy": np.array(log["uy"]), "saturated": log["sat"], "wallTime": res.wallTime}
-
-
-def IdentifyDamping(t, x, guesses, tStart=0.0):
-    """Damping factor of the first mode from a free decay by a damped-sinusoid (log decrement) fit.
-
-    Fits ``x = sum_k A_k exp(-sigma_k t) cos(w_k t + phi_k)`` (one term per guess (zeta, w)) by
-    nonlinear least squares; returns (zeta_1, w_1) of the first term (log decrement delta =
-    2 pi zeta / sqrt(1 - zeta^2)).
-    """
-    from scipy.optimize import least_squares
-    t = np.asarray(t, float)
-    x = np.asarray(x, float)
-    keep = t >= tStart
-    t, x = t[keep] - t[keep][0], x[keep]
-    sc = np.max(np.abs(x))
-    if not sc > 0:
-        raise InputError("IdentifyDamping: the signal is zero")
-    xs = x / sc
-    p0 = []
-    for z, w in guesses:
-        p0 += [z * w, w]
-
-    def Basis(p):
-        cols = []
-        for k in range(len(guesses)):
-            s, w = p[2 * k], p[2 * k + 1]
-            e = np.exp(-s * t)
-            cols += [e * np.cos(w * t), e * np.sin(w * t)]
-        return np.column_stack(cols)
-
-    def Res(p):
-        Phi = Basis(p)
-        c, *_ = np.linalg.lstsq(Phi, xs, rcond=None)
-        return Phi @ c - xs
-    sol = least_squares(Res, p0, x_scale=np.abs(p0) + 1.0, xtol=1e-12, ftol=1e-12)
-    s, w = sol.x[0], sol.x[1]
-    return float(s / math.hypot(s, w)), float(w)
 
 
 # ---------------------------------------------------------------------------------------------------------
