@@ -20,8 +20,8 @@ os.environ.setdefault("EXUROTOR_NO_PROGRESS", "1")
 
 import numpy as np  # noqa: E402
 
-from exurotor.sweep import BlasThreadLimit, LimitBlasThreads, MonteCarloCases, RunSweep  # noqa: E402
-from exurotor.sweeptasks import LogDecTask  # noqa: E402
+from exurotor.sweeps import BlasThreadLimit, LimitBlasThreads, MonteCarloCases, RunSweep  # noqa: E402
+from exurotor.sweeps.tasks import LogDecTask  # noqa: E402
 
 MODEL = str(Path(__file__).resolve().parents[1] / "models" / "fe17_benchmark.toml")
 

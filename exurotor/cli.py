@@ -146,7 +146,7 @@ def _CmdReproduce(a):
 
 
 def _CmdSweep(a):
-    from .sweepspec import SweepMain
+    from .sweeps.spec import SweepMain
     return SweepMain(a.spec, a.out, executor=a.executor, workers=a.workers, address=a.scheduler,
                      cacheDir=a.cache, noCache=a.no_cache, log=_Log)
 

@@ -26,7 +26,7 @@ A spec names a task, its fixed parameters, a grid and/or Monte Carlo samples, ho
 
 Every problem in a spec, including a parameter the task's ``Check`` refuses, raises
 :class:`~exurotor.errors.ModelFileError` naming the file and the dotted key before any case runs.
-The engine is :mod:`exurotor.sweep`; the user guide is docs/sweeps.md.
+The engine is :mod:`exurotor.sweeps`; the user guide is docs/sweeps.md.
 """
 
 import concurrent.futures as cf
@@ -39,11 +39,11 @@ from pathlib import Path
 from typing import Any
 
 from .blasthreads import BlasThreadLimit, LimitBlasThreads
-from .checks import CheckChoice, CheckInteger
-from .errors import InputError, ModelFileError
-from .io import ReadTomlFile
-from .sweep import RunSweep
-from .sweepcases import CheckDistribution, GridCases, MonteCarloCases, PlainData
+from ..checks import CheckChoice, CheckInteger
+from ..errors import InputError, ModelFileError
+from ..io import ReadTomlFile
+from .engine import RunSweep
+from .cases import CheckDistribution, GridCases, MonteCarloCases, PlainData
 
 __all__ = ["SweepSpec", "LoadSweepSpec", "MakeExecutor", "SweepMain", "EXECUTOR_KINDS"]
 
@@ -144,7 +144,7 @@ def _OutputProblem(path):
 
 
 def _ResolveTask(path, name):
-    from . import sweeptasks
+    from . import tasks as sweeptasks
     allowed = f"{sorted(sweeptasks.TASKS)} or 'package.module:Function'"
     if not isinstance(name, str) or not name:
         raise ModelFileError(path, "sweep.task", f"= {name!r}: must be one of {allowed}")

@@ -7,13 +7,13 @@ import math
 
 import numpy as np
 
-from .io import WriteTextAtomic
+from ..io import WriteTextAtomic
 
 __all__ = ["SweepResult"]
 
 
 class SweepResult:
-    """Results of :func:`exurotor.sweep.RunSweep`, cases in order.
+    """Results of :func:`exurotor.sweeps.RunSweep`, cases in order.
 
     Attributes:
         taskName: ``module.qualname`` of the task.

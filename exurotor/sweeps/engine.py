@@ -5,7 +5,7 @@ A *task* is a top-level (picklable) function ``task(params) -> dict`` that takes
 user functions cannot be pickled, so nothing but plain data crosses a process boundary. It returns
 a dict of scalars and arrays. :func:`RunSweep` runs one task over a list of cases and collects a
 tidy :class:`SweepResult` (one array per parameter and per output). Built-in tasks are in
-:mod:`exurotor.sweeptasks`.
+:mod:`exurotor.sweeps.tasks`.
 
 * **Executors.** ``executor=None`` runs in-process, one case after the other. Any executor with
   ``submit`` returning ``concurrent.futures.Future`` objects works: ``ProcessPoolExecutor`` on one
@@ -20,10 +20,10 @@ tidy :class:`SweepResult` (one array per parameter and per output). Built-in tas
   called for every case before any task starts, so bad input raises
   :class:`~exurotor.errors.InputError` up front.
 
-The parts live in small modules, re-exported here: case generators in :mod:`exurotor.sweepcases`,
-the cache in :mod:`exurotor.sweepcache`, :class:`SweepResult` in :mod:`exurotor.sweepresult`, the
-BLAS thread limit for workers in :mod:`exurotor.blasthreads`. TOML spec files and the
-``exurotor sweep`` command are :mod:`exurotor.sweepspec`; the user guide is docs/sweeps.md.
+The parts live in small modules of :mod:`exurotor.sweeps`: case generators in ``cases``, the
+cache in ``cache``, :class:`SweepResult` in ``result``, the BLAS thread limit for workers in
+``blasthreads``. TOML spec files and the ``exurotor sweep`` command are ``spec``; the user guide is
+docs/sweeps.md.
 
 No exudyn import here (tasks that need Exudyn import it inside the worker).
 """
@@ -36,10 +36,10 @@ from pathlib import Path
 import numpy as np
 
 from .blasthreads import BlasThreadLimit, LimitBlasThreads
-from .errors import InputError
-from .sweepcache import CaseKey, ReadCachedCase, TaskName, WriteCachedCase
-from .sweepcases import DISTRIBUTIONS, GridCases, MonteCarloCases, PlainData
-from .sweepresult import SweepResult
+from ..errors import InputError
+from .cache import CaseKey, ReadCachedCase, TaskName, WriteCachedCase
+from .cases import DISTRIBUTIONS, GridCases, MonteCarloCases, PlainData
+from .result import SweepResult
 
 # the engine's public names with those of its parts that a RunSweep caller uses
 __all__ = ["RunSweep", "SweepResult", "GridCases", "MonteCarloCases", "CaseKey", "TaskName",
@@ -131,7 +131,7 @@ def RunSweep(task, cases, executor=None, cacheDir=None, progress=True):
             the cache, so running the same sweep again resumes.
 
     Example:
-        >>> from exurotor.sweeptasks import SquareTask
+        >>> from exurotor.sweeps.tasks import SquareTask
         >>> r = RunSweep(SquareTask, GridCases({"x": [1.0, 2.0, 3.0]}), progress=False)
         >>> r.outputs["y"].tolist()
         [1.0, 4.0, 9.0]
@@ -160,7 +160,7 @@ def RunSweep(task, cases, executor=None, cacheDir=None, progress=True):
                 continue
         todo.append(i)
 
-    from .progress import Progress
+    from ..progress import Progress
     bar = Progress(total=n, desc=f"sweep {getattr(task, '__name__', name)}", enabled=None if progress else False)
     bar.update(n - len(todo))
 

@@ -1,4 +1,4 @@
-"""Built-in sweep tasks: plain parameters in, a dict of numbers out (:mod:`exurotor.sweep`, docs/sweeps.md).
+"""Built-in sweep tasks: plain parameters in, a dict of numbers out (:mod:`exurotor.sweeps`, docs/sweeps.md).
 
 Every task builds its own rotor from plain parameters, so it can run in any worker process:
 
@@ -30,8 +30,8 @@ import re
 
 import numpy as np
 
-from .errors import InputError, NumericalError
-from .model.components import BEARING_COEFFICIENTS
+from ..errors import InputError, NumericalError
+from ..model.components import BEARING_COEFFICIENTS
 
 __all__ = ["CampbellTask", "UnbalanceTask", "LogDecTask", "SquareTask", "TASKS", "BuildSystem",
            "ParameterError", "LowestModes", "ModelToken"]
@@ -60,7 +60,7 @@ _MODEL_CACHE = {}
 
 def _LoadModelFile(path):
     """Load a rotor model file; the parsed model is kept per (path, mtime, size) in this process."""
-    from .model.modelio import LoadRotorModel
+    from ..model.modelio import LoadRotorModel
     st = os.stat(path)
     key = (os.path.abspath(path), st.st_mtime_ns, st.st_size)
     if key not in _MODEL_CACHE:
@@ -85,8 +85,8 @@ def ModelToken(params):
 
 
 def _Rigid(d):
-    from .model.components import LinearBearing
-    from .model.rigidrotor import RigidRotorModel
+    from ..model.components import LinearBearing
+    from ..model.rigidrotor import RigidRotorModel
     if not isinstance(d, dict):
         raise ParameterError("rigid", f"= {d!r}: must be a table of RigidRotorModel arguments")
     bad = sorted(set(d) - set(_RIGID_KEYS))
@@ -127,7 +127,7 @@ def _Overrides(params):
 
 
 def _ApplyOverrides(model, overrides):
-    from .model.components import LinearBearing
+    from ..model.components import LinearBearing
     for idx, name, isFactor, value in overrides:
         targets = range(len(model.bearings)) if idx is None else [idx]
         for i in targets:
@@ -228,7 +228,7 @@ def LowestModes(system, speed, nModes):
     Returns:
         (frequency_Hz, dampingRatio, logDec), each (nModes,), NaN-padded if the system has fewer.
     """
-    from .analysis.modal import ModalAnalysis
+    from ..analysis.modal import ModalAnalysis
     res = ModalAnalysis(system, speed, nModes=nModes)
     f = np.full(nModes, np.nan)
     z = np.full(nModes, np.nan)
@@ -323,7 +323,7 @@ def UnbalanceTask(params):
     system = BuildSystem(params)
     speeds, single = _Speeds(params)
     node = _CheckNode(params, system)
-    from .analysis.response import UnbalanceResponse
+    from ..analysis.response import UnbalanceResponse
     res = UnbalanceResponse(system, speeds, nodes=[node])
     amp = np.maximum(np.abs(res.X[:, 0]), np.abs(res.Y[:, 0]))
     if not np.all(np.isfinite(amp)):

@@ -8,7 +8,7 @@ worker initializer, :func:`BlasThreadLimit` a context manager for the parent pro
 import os
 from contextlib import contextmanager
 
-from .checks import CheckInteger
+from ..checks import CheckInteger
 
 __all__ = ["LimitBlasThreads", "BlasThreadLimit"]
 
@@ -46,7 +46,7 @@ def LimitBlasThreads(n=1):
     """Limit the BLAS/LAPACK thread pools of this process to ``n`` threads (worker initializer).
 
     Use it as ``ProcessPoolExecutor(workers, initializer=LimitBlasThreads)``
-    (:func:`exurotor.sweepspec.MakeExecutor` does; Dask workers already start with
+    (:func:`exurotor.sweeps.spec.MakeExecutor` does; Dask workers already start with
     ``OPENBLAS_NUM_THREADS=1``). Acts on the OpenBLAS/MKL libraries that numpy and scipy loaded
     (found in /proc/self/maps, Linux; elsewhere it does nothing) and sets the usual environment
     variables for child processes.

@@ -2,7 +2,7 @@
 
 :func:`GridCases` gives a full factorial grid, :func:`MonteCarloCases` reproducible random samples;
 both return lists of dicts of plain data (numbers, strings, bools, lists, dicts) that
-:func:`exurotor.sweep.RunSweep` hands to a task. :func:`PlainData` is the check that every
+:func:`exurotor.sweeps.RunSweep` hands to a task. :func:`PlainData` is the check that every
 parameter value is such plain data (a model object cannot cross a process boundary).
 """
 
@@ -12,8 +12,8 @@ import zlib
 
 import numpy as np
 
-from .checks import CheckChoice, CheckFinite, CheckInteger, CheckNonNegative, CheckPositive
-from .errors import InputError
+from ..checks import CheckChoice, CheckFinite, CheckInteger, CheckNonNegative, CheckPositive
+from ..errors import InputError
 
 __all__ = ["GridCases", "MonteCarloCases", "PlainData", "CheckDistribution", "DISTRIBUTIONS"]
 

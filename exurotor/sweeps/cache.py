@@ -11,8 +11,8 @@ import json
 
 import numpy as np
 
-from .io import WriteTextAtomic
-from .sweepcases import PlainData
+from ..io import WriteTextAtomic
+from .cases import PlainData
 
 __all__ = ["TaskName", "CaseKey", "ReadCachedCase", "WriteCachedCase", "CACHE_VERSION"]
 
