@@ -18,7 +18,7 @@ from exurotor.model.rigidrotor import RigidRotorModel
 from exurotor.model.rotor import RotorModel
 from exurotor.model.shaft import ShaftElement
 
-BENCH = Path(__file__).resolve().parents[1] / "models" / "fe17_benchmark.toml"
+BENCH = Path(__file__).resolve().parents[2] / "models" / "fe17_benchmark.toml"
 
 
 class _MatrixSystem:

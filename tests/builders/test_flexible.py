@@ -15,7 +15,7 @@ from exurotor.builders.flexible import CreateFlexibleRotor, SpinInertia
 from exurotor.builders.simulate import HarmonicComponent, SimulateTime
 from exurotor.model.modelio import LoadRotorModel
 
-MODEL = Path(__file__).resolve().parents[1] / "models" / "fe17_benchmark.toml"
+MODEL = Path(__file__).resolve().parents[2] / "models" / "fe17_benchmark.toml"
 SPEED = 2 * math.pi * 100.0
 DISC = 6
 

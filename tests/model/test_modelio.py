@@ -13,7 +13,7 @@ from exurotor.model.modelio import LoadRotorModel, RotorModelFromDict, RotorMode
 from exurotor.model.rotor import RotorModel
 from exurotor.model.shaft import ShaftElement
 
-MODELS = Path(__file__).resolve().parents[1] / "models"
+MODELS = Path(__file__).resolve().parents[2] / "models"
 
 BASE = """
 [materials.steel]

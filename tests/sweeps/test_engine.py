@@ -9,8 +9,8 @@ import numpy as np
 import pytest
 
 from exurotor.errors import InputError
-from exurotor.sweep import CaseKey, GridCases, MonteCarloCases, RunSweep
-from exurotor.sweeptasks import CampbellTask, LogDecTask, ModelToken
+from exurotor.sweeps import CaseKey, GridCases, MonteCarloCases, RunSweep
+from exurotor.sweeps.tasks import CampbellTask, LogDecTask, ModelToken
 
 RIGID = {"mass": 10.0, "polarInertia": 0.08, "diametralInertia": 0.04,
          "bearings": [{"axialPosition": -0.2, "kxx": 1e6, "kyy": 1.2e6, "cxx": 80.0, "cyy": 80.0},

@@ -6,11 +6,11 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from exurotor.sweep import BlasThreadLimit, GridCases, LimitBlasThreads, MonteCarloCases, RunSweep
-from exurotor.sweepspec import SweepMain
-from exurotor.sweeptasks import LogDecTask, UnbalanceTask
+from exurotor.sweeps import BlasThreadLimit, GridCases, LimitBlasThreads, MonteCarloCases, RunSweep
+from exurotor.sweeps.spec import SweepMain
+from exurotor.sweeps.tasks import LogDecTask, UnbalanceTask
 
-FE17 = str(Path(__file__).resolve().parents[1] / "models" / "fe17_benchmark.toml")
+FE17 = str(Path(__file__).resolve().parents[2] / "models" / "fe17_benchmark.toml")
 
 
 def _Cases():

@@ -9,10 +9,10 @@ from pathlib import Path
 import pytest
 
 from exurotor.errors import ModelFileError
-from exurotor.sweepspec import LoadSweepSpec, SweepMain
-from exurotor.sweeptasks import LogDecTask
+from exurotor.sweeps.spec import LoadSweepSpec, SweepMain
+from exurotor.sweeps.tasks import LogDecTask
 
-ROOT = Path(__file__).resolve().parents[1]
+ROOT = Path(__file__).resolve().parents[2]
 
 SPEC = """
 [sweep]

@@ -7,9 +7,9 @@ import numpy as np
 import pytest
 
 from exurotor.errors import InputError
-from exurotor.sweeptasks import BuildSystem, CampbellTask, LogDecTask, UnbalanceTask
+from exurotor.sweeps.tasks import BuildSystem, CampbellTask, LogDecTask, UnbalanceTask
 
-FE17 = str(Path(__file__).resolve().parents[1] / "models" / "fe17_benchmark.toml")
+FE17 = str(Path(__file__).resolve().parents[2] / "models" / "fe17_benchmark.toml")
 
 M, JD, A, K, C = 10.0, 0.04, 0.2, 1e6, 50.0
 
