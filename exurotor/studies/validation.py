@@ -14,6 +14,7 @@ Cases (each a :class:`~exurotor.studies.base.ValidationCase`):
 * Identities: M, K symmetric (isotropic bearings), G skew, undamped gyroscopic rotor has purely
   imaginary eigenvalues; Jeffcott critical speed from the Campbell crossing vs sqrt(k/m).
 
+``SuiteCases`` adds the topic suites of :mod:`exurotor.studies.suites` (one module per topic);
 ``AllValidationCases`` adds the fast validation subsets of the seed studies (each study module's
 ``ValidationCases(quick)``), which is what ``exurotor validate`` prints.
 """
@@ -27,7 +28,7 @@ import numpy as np
 from ..modelfiles import ModelsFolder
 from .base import StudyResult, ValidationCase
 
-__all__ = ["NAME", "TITLE", "Run", "FoundationCases", "AllValidationCases"]
+__all__ = ["NAME", "TITLE", "Run", "FoundationCases", "SuiteCases", "AllValidationCases"]
 
 NAME = "validation"
 TITLE = "Foundation validation: FE shaft, rigid rotor, Exudyn builders vs closed forms"
@@ -368,12 +369,27 @@ def FoundationCases(quick=False, details=None):
             + _CriticalSpeedCase())
 
 
+def SuiteCases(quick=False, log=None):
+    """The cases of every topic suite in :mod:`exurotor.studies.suites` (named ``topic: case``)."""
+    from .suites import SuiteModules
+    say = log or (lambda s: None)
+    cases = []
+    for mod in SuiteModules():
+        topic = mod.__name__.rsplit(".", 1)[-1]
+        say(f"validation: {topic} cases ...")
+        for c in mod.ValidationCases(quick=quick):
+            c.name = f"{topic}: {c.name}"
+            cases.append(c)
+    return cases
+
+
 def AllValidationCases(quick=False, log=None):
-    """Foundation cases plus each available study's ``ValidationCases(quick)`` (prefixed by study)."""
+    """Foundation and suite cases plus each available study's ``ValidationCases(quick)`` (prefixed
+    by study)."""
     from . import STUDIES, AvailableStudies
     say = log or (lambda s: None)
     say("validation: foundation cases ...")
-    cases = FoundationCases(quick)
+    cases = FoundationCases(quick) + SuiteCases(quick, log)
     for name in AvailableStudies():
         if name == NAME:
             continue
@@ -433,7 +449,7 @@ def Run(outDir, quick=False):
     """Run the foundation validation suite (study interface; see exurotor.studies.base)."""
     outDir = Path(outDir)
     details = {}
-    cases = FoundationCases(quick, details)
+    cases = FoundationCases(quick, details) + SuiteCases(quick)
     figs = _Figures(outDir, details)
     conv = details["convergence"]
     summary = {
