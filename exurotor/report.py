@@ -8,6 +8,7 @@ import re
 from pathlib import Path
 
 from .io import WriteTextAtomic
+from .model.provenance import FIELDS as PROVENANCE_COLUMNS
 
 __all__ = ["WriteReport", "ValidationTableMarkdown", "ProvenanceTableMarkdown"]
 
@@ -35,13 +36,13 @@ def ValidationTableMarkdown(cases):
 
 
 def ProvenanceTableMarkdown(rows):
-    """Markdown table of provenance rows (dicts with quantity, value, source, note)."""
+    """Markdown table of provenance rows (dicts in the schema of :mod:`exurotor.model.provenance`)."""
     if not rows:
         return "(no parameters)\n"
-    lines = ["| quantity | value | source | note |", "|---|---|---|---|"]
+    lines = ["| quantity | value | unit | source | reference | note |", "|---|---|---|---|---|---|"]
     for r in rows:
-        lines.append(f"| {_Cell(r.get('quantity', ''))} | {_Fmt(r.get('value', ''))} | {_Cell(r.get('source', ''))} | "
-                     f"{_Cell(r.get('note', ''))} |")
+        lines.append(f"| {_Cell(r.get('quantity', ''))} | {_Fmt(r.get('value', ''))} | {_Cell(r.get('unit', ''))} | "
+                     f"{_Cell(r.get('source', ''))} | {_Cell(r.get('reference', ''))} | {_Cell(r.get('note', ''))} |")
     return "\n".join(lines) + "\n"
 
 
@@ -114,11 +115,9 @@ def _HtmlStudy(outDir, name, res, err):
             for c in res.validation]
     parts.append("<h3>Validation</h3>" + _HtmlTable(
         ["case", "computed", "reference", "rel. error", "tolerance", "reference kind", "pass"], rows))
-    prow = [[html.escape(str(r.get("quantity", ""))), html.escape(_Plain(r.get("value", ""))),
-             html.escape(str(r.get("source", ""))), html.escape(str(r.get("note", "")))]
-            for r in res.provenance]
+    prow = [[html.escape(_Plain(r.get(k, ""))) for k in PROVENANCE_COLUMNS] for r in res.provenance]
     parts.append("<h3>Provenance of the parameters</h3>" +
-                 (_HtmlTable(["quantity", "value", "source", "note"], prow) if prow else "<p>(none)</p>"))
+                 (_HtmlTable(list(PROVENANCE_COLUMNS), prow) if prow else "<p>(none)</p>"))
     return "\n".join(parts)
 
 

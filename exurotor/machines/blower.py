@@ -20,6 +20,7 @@ from ..checks import CheckNonNegative, CheckPositive
 from ..errors import InputError, ModelFileError
 from ..io import ReadTomlFile
 from ..model.components import LinearBearing
+from ..model.provenance import ReadProvenance
 from ..model.rigidrotor import RigidRotorModel, StationMatrix
 from ..modelfiles import ModelsFolder
 
@@ -45,7 +46,7 @@ class BlowerModel:
         eccentricity: e (m).
         speedRangeRpm: (min, max) rpm.
         span: bearing span (m).
-        provenance: list of dicts (quantity, value, source, note).
+        provenance: provenance rows of the file (:func:`~exurotor.model.provenance.ReadProvenance`).
         data: the parsed TOML.
     """
     name: str
@@ -200,4 +201,4 @@ def LoadBlowerModel(pathOrName="R2"):
     return BlowerModel(name=rotor.name, rotor=rotor, mrf=mrf, mrfBearing=mrfB,
                        mrfPosition=bearings[mrfB].axialPosition, eccentricity=e,
                        speedRangeRpm=(float(sr[0]), float(sr[1])), span=round(zs[-1] - zs[0], 12),
-                       provenance=list(d.get("provenance", [])), data=d)
+                       provenance=ReadProvenance(d.get("provenance"), path), data=d)

@@ -18,6 +18,7 @@ from ..errors import InputError, ModelFileError
 from ..io import ReadTomlFile
 from ..laws.cubic import SUPPORT_FORMS, CubicSupport
 from ..laws.dcmotor import DCMotor
+from ..model.provenance import ReadProvenance
 from ..modelfiles import ModelsFolder
 
 __all__ = ["CentrifugeModel", "LoadCentrifugeModel", "ScaledCentrifugeModel", "DEFAULT_SCALE"]
@@ -51,7 +52,7 @@ class CentrifugeModel:
         lossTorque: h0 (N m).
         gravity: g (m/s^2).
         targets: the [dimensionless] table (dict).
-        provenance: list of dicts (key, paper, reconstructed, why).
+        provenance: provenance rows of the file (:func:`~exurotor.model.provenance.ReadProvenance`).
         path: the file read.
     """
     name: str
@@ -188,7 +189,7 @@ def LoadCentrifugeModel(pathOrName="centrifuge"):
             "motor", {}) else 0.0,
         gravity=_Get(data, path, "environment.gravity", "nonnegative"),
         targets=dict(data.get("dimensionless", {})),
-        provenance=list(data.get("provenance", [])),
+        provenance=ReadProvenance(data.get("provenance"), path),
         path=str(path),
     )
     if model.polarInertia >= model.hingeInertia:

@@ -16,6 +16,7 @@ from ..errors import InputError, ModelFileError
 from ..io import ReadTomlFile, WriteTextAtomic
 from .components import BEARING_COEFFICIENTS, Disc, LinearBearing, PointMass, Unbalance
 from .material import Material
+from .provenance import ReadProvenance
 from .rotor import RotorModel
 from .shaft import ShaftElement
 
@@ -291,9 +292,7 @@ def RotorModelFromDict(data, source="<dict>"):
     top = _Reader(path, data, "", _TOP_KEYS)
     name = top.Str("name", "rotor")
     offset = top.Float("axialOffset", 0.0, unit="m")
-    provenance = data.get("provenance", {})
-    if not isinstance(provenance, dict):
-        raise ModelFileError(path, "provenance", f"must be a table, got {type(provenance).__name__}")
+    provenance = ReadProvenance(data.get("provenance"), path)
     flags = {k: top.Bool(k, True) for k in _FLAGS}
     materials = _ReadMaterials(path, data)
     shaft = _ReadShaft(path, data, materials, flags)
@@ -345,7 +344,7 @@ def RotorModelToDict(model):
     if model.axialOffset != 0.0:
         d["axialOffset"] = model.axialOffset
     if model.provenance:
-        d["provenance"] = dict(model.provenance)
+        d["provenance"] = [dict(r) for r in model.provenance]
     d["materials"] = {k: m.AsDict() for k, m in model.materials.items()}
     shaft = []
     for e in model.shaft:

@@ -94,7 +94,8 @@ class RotorModel:
         materials: optional dict name -> Material; the materials of the elements are added. Kept for
             model files (unused materials are written too).
         axialOffset: z of node 0 (m).
-        provenance: optional dict of strings (source of the data), kept for model files.
+        provenance: optional list of provenance rows (dicts in the schema of
+            :mod:`exurotor.model.provenance`), kept for model files.
 
     The shaft, discs and point masses are read once (their matrices are assembled on first use and
     kept); the bearing list is read on every ``BearingMatrices``/``Matrices`` call, so a
@@ -131,7 +132,7 @@ class RotorModel:
         self.nNodes = self.nElements + 1
         self.name = str(name)
         self.axialOffset = CheckFinite("axialOffset", axialOffset, where=w)
-        self.provenance = dict(provenance) if provenance else {}
+        self.provenance = [dict(r) for r in provenance] if provenance else []
         self.discs = list(discs)
         self.pointMasses = list(pointMasses)
         self.bearings = list(bearings)

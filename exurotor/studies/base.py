@@ -74,8 +74,7 @@ class StudyResult:
         summary: key numbers (JSON-able dict), written to summary.json.
         figures: list of (fileName, caption) for PNGs written into the study folder.
         validation: list of ValidationCase.
-        provenance: list of dicts with keys 'quantity', 'value', 'source' ('paper' / 'reconstructed' /
-            'computed' ...), 'note'.
+        provenance: list of provenance rows (dicts in the schema of :mod:`exurotor.model.provenance`).
         notes: Markdown text for the report (what the study shows, honest remarks).
     """
     name: str

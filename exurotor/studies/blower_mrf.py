@@ -468,21 +468,22 @@ def ScheduleComparison(model="R2", convention="consistent", caseB=None, stepsPer
 
 def Provenance(model="R2"):
     """Provenance rows of the model file plus the study's own reconstructed choices."""
+    from ..model.provenance import ReadProvenance
     b = _Model(model)
-    rows = [{"quantity": p.get("quantity", ""), "value": p.get("value", ""), "source": p.get("source", ""),
-             "note": p.get("note", "")} for p in b.provenance]
-    rows += [
-        {"quantity": "impeller station (unbalance, 'consistent' convention)", "value": f"{IMPELLER_POSITION} m",
+    rows = [
+        {"quantity": "impeller station (unbalance, 'consistent' convention)", "value": IMPELLER_POSITION, "unit": "m",
          "source": "reconstructed", "note": "outboard of the mass centre; the paper puts the unbalance at the mass "
                                              "centre and gives no impeller station"},
         {"quantity": "case A excitation", "value": "10 N x-force at the damper station, at the damped 1B frequency",
-         "source": "reconstructed", "note": "paper: 'periodic frictional loads'; ratios do not depend on the amplitude"},
+         "unit": "-", "source": "reconstructed",
+         "note": "paper: 'periodic frictional loads'; ratios do not depend on the amplitude"},
         {"quantity": "control force location, 'paper' convention", "value": "mass centre (translational rows)",
-         "source": "paper", "note": "the paper's force vector F = [.. + U(t), .. + V(t), 0, 0]"},
+         "unit": "-", "source": "paper", "reference": "Szolc et al., force vector of the equation of motion",
+         "note": "the paper's force vector F = [.. + U(t), .. + V(t), 0, 0]"},
         {"quantity": "control force location, 'consistent' convention", "value": "bearing 1 housing",
-         "source": "reconstructed", "note": "where the MRF damper physically acts: T(a1)^T [U, V]"},
+         "unit": "-", "source": "reconstructed", "note": "where the MRF damper physically acts: T(a1)^T [U, V]"},
     ]
-    return rows
+    return list(b.provenance) + ReadProvenance(rows, __name__)
 
 
 def _FigCampbell(outDir, cw, ex0, ex1):

@@ -50,23 +50,20 @@ def _Model():
 
 def Provenance(model=None):
     """Provenance rows: the model file's table plus the multibody-model choices."""
+    from ..model.provenance import ReadProvenance
     m = model or _Model()
-    rows = []
-    for r in m.provenance:
-        src = "paper" if r.get("reconstructed", "") == "same" else "reconstructed"
-        rows.append({"quantity": r.get("key", ""), "value": r.get("reconstructed", ""), "source": src,
-                     "note": f"paper: {r.get('paper', '')}; {r.get('why', '')}"})
-    rows += [
-        {"quantity": "Exudyn amplitude scale eps", "value": 0.1, "source": "reconstructed",
+    rows = [
+        {"quantity": "Exudyn amplitude scale eps", "value": 0.1, "unit": "-", "source": "reconstructed",
          "note": "e*eps, c3/eps^2, b3/eps^2, R/eps^2: tilt = eps * dimensionless amplitude (<= 0.13 rad); "
                  "motor inertia of the X-equations j/eps^2 (docs/centrifuge.md §6)"},
-        {"quantity": "weight point of application", "value": "disc centre on the axis", "source": "reconstructed",
+        {"quantity": "weight point of application", "value": "disc centre on the axis", "unit": "-",
+         "source": "reconstructed",
          "note": "reproduces -m g L exactly; the moment m g e of the eccentric weight (0.5 % of the forcing) "
                  "is not in the paper's equations"},
-        {"quantity": "support form in the passages", "value": "radial", "source": "reconstructed",
+        {"quantity": "support form in the passages", "value": "radial", "unit": "-", "source": "reconstructed",
          "note": "per-axis whirl loses stability near the peak (docs/centrifuge.md); radial keeps it exact"},
     ]
-    return rows
+    return list(m.provenance) + ReadProvenance(rows, __name__)
 
 
 def _Summ(passage):

@@ -21,43 +21,18 @@ from ..reynolds.perturbation import DynamicCoefficients
 from ..reynolds.static import EquilibriumPosition, SolveStatic, StaticStiffness
 from ..reynolds.validation import (FiniteDifferenceActiveForce, FiniteDifferenceStiffness, GridConvergence,
                                    PlainBearing)
+from ..model.provenance import ReadProvenance
 from ..modelfiles import ModelFile
 from .base import StudyResult, ValidationCase
 
 NAME = "gas_bearing"
 TITLE = "Controllable hybrid gas bearing: compressible Reynolds equation with injection, K(w), D(w), B(w)"
 
-__all__ = ["NAME", "TITLE", "Run", "PROVENANCE", "ValidationCases"]
+__all__ = ["NAME", "TITLE", "Run", "ValidationCases"]
 
 _TWO_PI = 2.0 * math.pi
 _MODEL = ModelFile("gas_bearing.toml")
 
-#: parameters of models/gas_bearing.toml with their origin (also in docs/gas_bearing.md)
-PROVENANCE = [
-    {"quantity": "supply pressure", "value": "8 bar gauge (9.013 bar abs)", "source": "paper",
-     "note": "seed: 8 bar injection; gauge assumed"},
-    {"quantity": "number of injectors", "value": 4, "source": "paper", "note": "seed: 4 adjustable injectors"},
-    {"quantity": "orifice diameter d0", "value": "2 mm", "source": "paper", "note": "seed"},
-    {"quantity": "initial gap", "value": "45 um", "source": "paper",
-     "note": "seed: initial pin gap; interpreted as radial pin-bore annulus gap, d_int = d0 - 2 gap"},
-    {"quantity": "speed of the main case", "value": "0 rpm", "source": "paper", "note": "seed: 0, 2, 4 krpm"},
-    {"quantity": "measured B_xx, B_yy", "value": "9.2, 11 N/V", "source": "paper",
-     "note": "seed Sec. 4.1, 0 rpm, 8 bar; reference only, not used for calibration"},
-    {"quantity": "radius R", "value": "20 mm", "source": "reconstructed", "note": "rig geometry not in the seed text"},
-    {"quantity": "length L", "value": "40 mm (L/D = 1)", "source": "reconstructed", "note": ""},
-    {"quantity": "radial clearance C", "value": "25 um", "source": "reconstructed", "note": "typical gas bearing"},
-    {"quantity": "viscosity", "value": "1.8e-5 Pa s", "source": "reconstructed", "note": "air at 20 C"},
-    {"quantity": "injector angles", "value": "0, 90, 180, 270 deg", "source": "reconstructed",
-     "note": "aligned with x, y so that B_xy = B_yx = 0 as the seed assumes"},
-    {"quantity": "injector axial position", "value": "mid-length", "source": "reconstructed", "note": ""},
-    {"quantity": "discharge coefficient C_d", "value": 0.8, "source": "reconstructed",
-     "note": "seed takes it from CFD; value not in the text"},
-    {"quantity": "feed length l", "value": "25 mm", "source": "reconstructed",
-     "note": "chosen for maximum concentric stiffness at 8 bar, 0 rpm (orifice pressure ratio ~0.5)"},
-    {"quantity": "actuator sensitivity", "value": "0.15 um/V", "source": "reconstructed",
-     "note": "15 um stack stroke per 100 V, 1:1 to the pin gap; push-pull injector pairs"},
-    {"quantity": "static load", "value": "20 N along -y", "source": "reconstructed", "note": "rotor weight share"},
-]
 
 
 def Run(outDir, quick=False):
@@ -280,7 +255,7 @@ def Run(outDir, quick=False):
         "Injected-case damping converges more slowly with the grid than stiffness because the 2 mm orifice "
         "spans about one cell on 72 x 24 (see hybridGridStudy).")
     return StudyResult(name=NAME, title=TITLE, summary=summary, figures=figures, validation=validation,
-                       provenance=PROVENANCE, notes=notes)
+                       provenance=ReadProvenance(raw.get("provenance"), _MODEL), notes=notes)
 
 
 # --- validation rows (computed live; also for `exurotor validate`) ------------------------------------

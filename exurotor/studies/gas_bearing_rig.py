@@ -321,31 +321,18 @@ FILTER_N = 1e4
 #: actuator voltage limit (V) of the PD law in the time domain (piezo amplifier range, reconstructed)
 U_MAX = 100.0
 
-PROVENANCE = [
-    {"quantity": "17 Timoshenko elements, 72 DOF, disc, ball bearing, gas bearing", "value": "", "source": "paper",
-     "note": "seed Sec. 3"},
-    {"quantity": "gas bearing node", "value": "6 (0-based) = seed node 7", "source": "paper",
-     "note": "seed Eq. 9: 24 zero rows above B_xx"},
-    {"quantity": "sensors at the disc", "value": "node 0", "source": "paper", "note": "seed Sec. 2; nodes from the disc end"},
-    {"quantity": "B_xx, B_yy (default input matrix)", "value": "9.2, 11 N/V", "source": "paper", "note": "seed Eq. 9"},
-    {"quantity": "Kp of cases A, C, D", "value": "2e5, -1e5, -1.5e5 V/m", "source": "paper", "note": "seed Sec. 4.4"},
-    {"quantity": "supply pressure, orifices, 4 injectors", "value": "8 bar, 2 mm", "source": "paper",
-     "note": "models/gas_bearing.toml"},
-    {"quantity": "shaft: 5 x 15 mm d30, 2 x 20 mm d40 journal, 10 x 20 mm d30", "value": "0.315 m", "source": "reconstructed",
-     "note": "seed Fig. 1 not in the text"},
-    {"quantity": "disc", "value": "steel, D 120 mm, w 20 mm (1.78 kg)", "source": "reconstructed", "note": ""},
-    {"quantity": "steel", "value": "7850 kg/m3, 210 GPa, 81 GPa", "source": "reconstructed", "note": ""},
-    {"quantity": "gas-bearing clearance", "value": "18 um (overrides 25 um)", "source": "reconstructed",
-     "note": "chosen from 15/18/20/25 um so that case B is reachable with a ball-bearing support stiffness of 1e6-1e8 N/m"},
-    {"quantity": "gas-bearing static load", "value": "rotor weight share (two-support statics)", "source": "computed",
-     "note": "38.9 N along -y"},
-    {"quantity": "ball-bearing support kxx (horizontal)", "value": "2.434e7 N/m", "source": "calibrated",
-     "note": "to seed Table 1 case B horizontal 0.051"},
-    {"quantity": "ball-bearing support kyy (vertical)", "value": "3.470e6 N/m", "source": "calibrated",
-     "note": "to seed Table 1 case B vertical 0.029"},
-    {"quantity": "derivative filter N", "value": f"{FILTER_N:g} rad/s", "source": "reconstructed", "note": "not in the seed"},
-    {"quantity": "actuator limit", "value": f"+-{U_MAX:g} V", "source": "reconstructed", "note": "piezo amplifier range"},
+#: the study's own choices; the rig's parameters carry their provenance in models/gas_bearing_rig.toml
+STUDY_PROVENANCE = [
+    {"quantity": "derivative filter N", "value": FILTER_N, "unit": "rad/s", "source": "reconstructed",
+     "note": "not in the paper"},
+    {"quantity": "actuator limit", "value": U_MAX, "unit": "V", "source": "reconstructed", "note": "piezo amplifier range, +-"},
 ]
+
+
+def Provenance(rig):
+    """Provenance rows: the rig model file's (through the rotor model) and the study's own choices."""
+    from ..model.provenance import ReadProvenance
+    return list(rig.rotor.provenance) + ReadProvenance(STUDY_PROVENANCE, __name__)
 
 
 def Run(outDir, quick=False):
@@ -573,7 +560,7 @@ def Run(outDir, quick=False):
         + f"The Reynolds model's B ({rig0.reynoldsB[0, 0]:.2f}, {rig0.reynoldsB[1, 1]:.2f} N/V) is 5-6 times smaller "
         "than the measured one, and shrinks the control effect further.")
     return StudyResult(name=NAME, title=TITLE, summary=summary, figures=figures, validation=validation,
-                       provenance=PROVENANCE, notes=notes)
+                       provenance=Provenance(rig), notes=notes)
 
 
 def ValidationCases(quick=False, rig=None, table=None, ident=None, acc=None):

@@ -465,8 +465,11 @@ def Run(outDir, quick=False):
              f"Observed convergence order of the pinned-pinned shaft frequencies: Euler-Bernoulli "
              f"{conv['orderEB'][0]:.2f} (Hermite cubics, theory 4); Timoshenko {conv['orderTimoshenko'][0]:.2f} "
              "(the Nelson element's shear strain is constant per element, which limits the order to 2).")
-    prov = [{"quantity": "benchmark rotor", "value": "models/fe17_benchmark.toml", "source": "defined for "
-             "validation", "note": "steel shaft 1 m, d = 40 mm, 17 elements, disc at node 6, anisotropic bearings"},
-            {"quantity": "Jeffcott rotor", "value": "m = 10 kg, 60/75 Hz, 5 % damping, e = 100 um",
-             "source": "defined for validation", "note": ""}]
+    from ..model.modelio import LoadRotorModel
+    from ..model.provenance import ReadProvenance
+    prov = ReadProvenance([
+        {"quantity": "benchmark rotor", "value": "models/fe17_benchmark.toml", "unit": "-", "source": "defined",
+         "note": "steel shaft 1 m, d = 40 mm, 17 elements, disc at node 6, anisotropic bearings"},
+        {"quantity": "Jeffcott rotor", "value": "m = 10 kg, 60/75 Hz, 5 % damping, e = 100 um", "unit": "-",
+         "source": "defined"}], __name__) + LoadRotorModel(_FE17).provenance
     return StudyResult(NAME, TITLE, summary=summary, figures=figs, validation=cases, provenance=prov, notes=notes)

@@ -45,7 +45,8 @@ def test_fixture_data(r2, r1):
     # provenance: every reconstructed number is labelled as such, the paper's as 'paper'
     src = {p["quantity"]: p["source"] for p in r2.provenance}
     assert src["rotor.mass"] == "paper" and src["rotor.polarInertia"] == "reconstructed"
-    assert {p["source"] for p in r2.provenance} <= {"paper", "reconstructed"}
+    assert src["bearings.kxx = kyy"] == "calibrated"
+    assert {p["source"] for p in r2.provenance} <= {"paper", "reconstructed", "calibrated"}
 
 
 def test_calibration_reproduces_model_file(r2, r1):

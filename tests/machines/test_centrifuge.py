@@ -54,10 +54,11 @@ def test_reconstructed_dimensional_values_give_study_targets(model):
 
 
 def test_provenance_table_present(model):
-    keys = " ".join(p["key"] for p in model.provenance)
+    keys = " ".join(p["quantity"] for p in model.provenance)
     for k in ("support.damping", "support.cubicDamping", "support.cubicStiffness", "motor", "gravity"):
         assert k in keys
-    assert all({"key", "paper", "reconstructed", "why"} <= set(p) for p in model.provenance)
+    src = {p["quantity"]: p["source"] for p in model.provenance}
+    assert src["support.stiffnessX"] == "paper" and src["support.damping"] == "reconstructed"
 
 
 def test_loader_errors_name_file_and_key(tmp_path, model):

@@ -125,7 +125,7 @@ def test_flags_and_tabulated_bearing(tmp_path):
 
 # ---------------------------------------------------------------------------- round trip
 def test_round_trip_reproduces_identical_matrices(tmp_path):
-    text = ('name = "rt"\naxialOffset = 0.1\n[provenance]\nsource = "test"\n' + BASE
+    text = ('name = "rt"\naxialOffset = 0.1\n[[provenance]]\nquantity = "k"\nvalue = 1.0\nunit = "N/m"\nsource = "defined"\n' + BASE
             .replace("count = 2", "count = 2\nshearCoefficient = 0.9\nrotaryInertia = false")
             .replace("outerDiameter = 0.06", "outerDiameter = 0.06\ninnerDiameter = 0.02")
             .replace("kxx = 1e6\nkyy = 1e6\n[[unbalance]]",

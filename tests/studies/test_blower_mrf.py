@@ -95,7 +95,7 @@ def test_provenance_rows_from_model_file():
     b = LoadBlowerModel("R2")
     assert len(rows) == len(b.provenance) + 4
     names = [r["quantity"] for r in rows]
-    assert "rotor.mass" in names and all(r["source"] in ("paper", "reconstructed") for r in rows)
+    assert "rotor.mass" in names and all(r["source"] in ("paper", "reconstructed", "calibrated") for r in rows)
 
 
 def test_bad_input_errors():
