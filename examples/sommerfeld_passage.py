@@ -13,7 +13,7 @@ from dataclasses import replace
 import numpy as np
 
 from exurotor.analysis.averaging import JumpPoints
-from exurotor.analysis.centrifuge import CriticalSpeeds, EquivalentParameters, StationaryStart, WhirlState
+from exurotor.analysis.centrifuge import CentrifugeCriticalSpeeds, EquivalentParameters, StationaryStart, WhirlState
 from exurotor.builders import CreateHingedRotor, NewSystem, SimulateTime
 from exurotor.laws.dcmotor import Schedule
 from exurotor.machines.centrifuge import LoadCentrifugeModel, ScaledCentrifugeModel
@@ -38,7 +38,7 @@ items = CreateHingedRotor(mbs, rig.mass, rig.polarInertia, rig.transverseInertia
                           sensorPositions=[rig.supportHeight], symbolic=True)
 mbs.Assemble()
 res = SimulateTime(mbs, endTime, stepSize=5e-4, solver="GeneralizedAlpha", progress=False)
-wCrit = CriticalSpeeds(rig, isotropic=True)[1]
+wCrit = CentrifugeCriticalSpeeds(rig, isotropic=True)[1]
 print(f"U {voltage.Value(0):.1f} -> {voltage.Value(endTime):.1f} V in {endTime:.1f} s; forward critical speed "
       f"{wCrit:.2f} rad/s; Exudyn {res.numberOfSteps} steps in {res.wallTime:.2f} s")
 

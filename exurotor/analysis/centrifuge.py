@@ -33,8 +33,8 @@ from ..machines.centrifuge import DEFAULT_SCALE
 from .averaging import (AveragedCartesianRates, AveragedRotorParameters, AmplitudesAtSpeed,
                         FrequencyResponseCurve, FrequencyResponseDerivatives, Phase)
 
-__all__ = ["CentrifugeDimensionless", "DimensionlessParameters", "EquivalentParameters", "CriticalSpeeds", "FullRates",
-           "Passage", "StationaryStart", "WhirlState", "SimulateFull", "SimulateAveraged", "StationaryAmplitudeFull",
+__all__ = ["CentrifugeDimensionless", "DimensionlessParameters", "EquivalentParameters", "CentrifugeCriticalSpeeds",
+           "FullRates", "Passage", "StationaryStart", "WhirlState", "SimulateFull", "SimulateAveraged", "StationaryAmplitudeFull",
            "RevolutionEnvelope", "PassageSummary"]
 
 
@@ -135,14 +135,14 @@ def EquivalentParameters(model, scale=DEFAULT_SCALE, form=None, isotropic=True):
     return d.Averaged(je=inertia - d.j), d
 
 
-def CriticalSpeeds(model, isotropic=False):
+def CentrifugeCriticalSpeeds(model, isotropic=False):
     """Synchronous critical speeds (1/s) of the anisotropic gyroscopic rotor with gravity destiffening.
 
     Roots of (k1 - J0 w^2)(k2 - J0 w^2) - JP^2 w^4 = 0, k_i = c1i l0^2 - m g L, J0 = JT + m L^2.
 
     Example:
         >>> from exurotor.machines.centrifuge import LoadCentrifugeModel
-        >>> w1, w2 = CriticalSpeeds(LoadCentrifugeModel("centrifuge"))
+        >>> w1, w2 = CentrifugeCriticalSpeeds(LoadCentrifugeModel("centrifuge"))
         >>> round(w1, 2), round(w2, 2)
         (64.94, 71.34)
     """
@@ -151,10 +151,10 @@ def CriticalSpeeds(model, isotropic=False):
     a2, a1, a0 = J0 ** 2 - JP ** 2, -J0 * (k1 + k2), k1 * k2
     disc = a1 * a1 - 4 * a2 * a0
     if disc < 0 or a2 <= 0:
-        raise NumericalError(f"CriticalSpeeds: no real critical speeds (discriminant {disc:.6g})")
+        raise NumericalError(f"CentrifugeCriticalSpeeds: no real critical speeds (discriminant {disc:.6g})")
     X = sorted([(-a1 - math.sqrt(disc)) / (2 * a2), (-a1 + math.sqrt(disc)) / (2 * a2)])
     if X[0] <= 0:
-        raise NumericalError(f"CriticalSpeeds: non-positive w^2 = {X[0]:.6g}")
+        raise NumericalError(f"CentrifugeCriticalSpeeds: non-positive w^2 = {X[0]:.6g}")
     return math.sqrt(X[0]), math.sqrt(X[1])
 
 

@@ -31,29 +31,26 @@ from .response import _DenseSolve, _Z
 from .statespace import StateMatrix, _Dense
 from .whirl import ForwardRatio, WhirlStations, _Classify
 
-__all__ = ["StateMatrix", "ComplexModes", "ModalSdof", "ModalSdofResult", "ModalResponseSum",
-           "HarmonicResponse"]
+__all__ = ["ComplexModes", "ModalSdof", "ModalSdofResult", "ModalResponseSum"]
 
 
 def _SystemMatrices(system, speed):
-    """SystemMatrices (dense) of a LinearRotorSystem, a SystemMatrices or a tuple (M, C, K, G)."""
+    """SystemMatrices (dense) of a LinearRotorSystem or a SystemMatrices(M, K, C, G)."""
     if isinstance(system, SystemMatrices):
         return system.Dense()
-    if isinstance(system, (tuple, list)):
-        if len(system) != 4:
-            raise InputError(f"system: a tuple must be (M, C, K, G), got {len(system)} entries")
-        M, C, K, G = (_Dense(a) for a in system)
-        return SystemMatrices(M, K, C, G)
+    if isinstance(system, (tuple, list)):   # a bare tuple would hide the matrix order
+        raise InputError(f"system: a tuple of {len(system)} matrices: pass SystemMatrices(M, K, C, G) "
+                         "(exurotor.model.base) instead")
     if hasattr(system, "Matrices"):
         return system.Matrices(speed).Dense()
-    raise InputError(f"system = {system!r}: must be a LinearRotorSystem, a SystemMatrices or (M, C, K, G)")
+    raise InputError(f"system = {system!r}: must be a LinearRotorSystem or a SystemMatrices(M, K, C, G)")
 
 
 class ComplexModes:
     """Right and left eigenvectors of the first-order state matrix, biorthonormalised.
 
     Args:
-        system: a LinearRotorSystem (e.g. RigidRotorModel), a SystemMatrices, or a tuple (M, C, K, G).
+        system: a LinearRotorSystem (e.g. RigidRotorModel) or a SystemMatrices(M, K, C, G).
         speed: spin speed (rad/s).
         extraDamping: optional (n x n) damping matrix added to C (e.g. a passive damper).
         whirlStations: optional list of (2 x n) matrices giving the (x, y) displacement of stations
@@ -176,33 +173,6 @@ class ComplexModes:
         return names.index(name)
 
 
-def HarmonicResponse(system, speed, force, frequency, extraDamping=None):
-    """Full complex response Q of ``(K - nu^2 M + i nu (C + speed G)) Q = F``.
-
-    Args:
-        system: as for :class:`ComplexModes`.
-        speed: spin speed (rad/s).
-        force: complex generalised force amplitude F (n,), f(t) = Re(F e^{i nu t}).
-        frequency: excitation frequency nu (rad/s).
-        extraDamping: optional (n x n) added damping.
-
-    Example:
-        >>> float(abs(HarmonicResponse((np.eye(1), np.zeros((1, 1)), np.eye(1), np.zeros((1, 1))),
-        ...                          0.0, np.array([1.0]), 0.5)[0]))
-        1.3333333333333333
-    """
-    w = "HarmonicResponse"
-    speed = CheckFinite("speed", speed, where=w)
-    nu = CheckFinite("frequency", frequency, where=w)
-    mats = _SystemMatrices(system, speed)
-    if extraDamping is not None:
-        mats = SystemMatrices(mats.M, mats.K, mats.C + _Dense(extraDamping), mats.G)
-    F = np.asarray(force, dtype=complex).reshape(-1)
-    if F.shape != (mats.M.shape[0],):
-        raise InputError(f"{w}: force has shape {F.shape}: must be ({mats.M.shape[0]},)")
-    return _DenseSolve(_Z(mats, nu, speed), F)
-
-
 class ModalSdofResult:
     """Real SDOF oscillator of one mode pair (see :func:`ModalSdof`). All fields SI.
 
@@ -265,7 +235,7 @@ def ModalSdof(modes, mode, reference, force=None, frequency=None, damper=None, d
 
     Example:
         >>> M, K, C, G = np.eye(1) * 2.0, np.eye(1) * 8.0, np.eye(1) * 0.4, np.zeros((1, 1))
-        >>> s = ModalSdof(ComplexModes((M, C, K, G)), 0, reference=[1.0])
+        >>> s = ModalSdof(ComplexModes(SystemMatrices(M, K, C, G)), 0, reference=[1.0])
         >>> round(float(s.mass), 12), round(float(s.stiffness), 12), round(float(s.damping), 12)
         (2.0, 8.0, 0.4)
     """
@@ -348,7 +318,7 @@ def ModalResponseSum(modes, force, frequency, reference):
 
     Example:
         >>> M, K, C, G = np.diag([1.0, 2.0]), np.array([[3.0, -1.0], [-1.0, 2.0]]), 0.1 * np.eye(2), np.zeros((2, 2))
-        >>> r = ModalResponseSum(ComplexModes((M, C, K, G)), np.array([1.0, 0.0]), 0.7, [1.0, 0.0])
+        >>> r = ModalResponseSum(ComplexModes(SystemMatrices(M, K, C, G)), np.array([1.0, 0.0]), 0.7, [1.0, 0.0])
         >>> r['relativeError'] < 1e-12
         True
     """
@@ -372,7 +342,7 @@ def ModalResponseSum(modes, force, frequency, reference):
         etaM = (w @ np.conj(bHat) / 2.0) / (-1j * nu - lam)
         realPart += (c @ v[:n]) * (etaP + np.conj(etaM))
     total = X.sum() + realPart
-    full = c @ HarmonicResponse(modes.matrices, modes.speed, F, nu)
+    full = c @ _DenseSolve(_Z(modes.matrices, nu, modes.speed), F)
     err = abs(total - full) / max(abs(full), 1e-300)
     return {"modal": X, "realModes": realPart, "sum": total, "full": full, "relativeError": float(err),
             "shares": np.abs(X) / max(np.abs(X).sum(), 1e-300), "names": modes.ModeNames()}

@@ -26,6 +26,7 @@ import scipy.sparse as sps
 
 from ..checks import CheckChoice, CheckFinite, CheckInteger
 from ..errors import InputError, NumericalError
+from ..model.base import SystemMatrices
 from .speedgrid import _CheckSpeeds, _CheckSystem, _MatrixFeed
 
 __all__ = ["UnbalanceResult", "UnbalanceResponse", "HarmonicResponse"]
@@ -333,7 +334,7 @@ def UnbalanceResponse(system, speeds, nodes=None, method="fast", speedDependent=
     return UnbalanceResult(speeds, nodes, X, Y, info)
 
 
-def HarmonicResponse(system, speed, force, frequency):
+def HarmonicResponse(system, speed, force, frequency, extraDamping=None):
     """Steady response to a harmonic force ``f(t) = Re(F e^{i w t})`` at a given spin speed.
 
     Args:
@@ -341,6 +342,7 @@ def HarmonicResponse(system, speed, force, frequency):
         speed: spin speed (rad/s) (enters C + speed*G and speed-dependent bearings).
         force: complex amplitude vector F (ndof,) in N (N m on rotations).
         frequency: excitation frequency w (rad/s).
+        extraDamping: optional (ndof x ndof) damping matrix added to C (N s/m ...), e.g. a passive damper.
 
     Returns:
         complex amplitude vector Q (ndof,), ``q(t) = Re(Q e^{i w t})``.
@@ -363,6 +365,12 @@ def HarmonicResponse(system, speed, force, frequency):
     if F.shape != (n,) or not np.all(np.isfinite(F)):
         raise InputError(f"{w}: force has shape {F.shape}: must be finite with shape ({n},)")
     mats = system.Matrices(speed)
+    if extraDamping is not None:   # a dense addition: the system is solved dense
+        d, D = mats.Dense(), np.asarray(extraDamping.toarray() if sps.issparse(extraDamping) else extraDamping,
+                                        dtype=float)
+        if D.shape != (n, n):
+            raise InputError(f"{w}: extraDamping has shape {D.shape}: must be ({n}, {n})")
+        mats = SystemMatrices(d.M, d.K, d.C + D, d.G)
     if all(sps.issparse(getattr(mats, k)) for k in ("M", "K", "C", "G")) and n > 200:
         import scipy.sparse.linalg as spla
         Z = (mats.K - om * om * mats.M + 1j * om * (mats.C + speed * mats.G)).tocsc()

@@ -20,7 +20,7 @@ from dataclasses import dataclass
 import numpy as np
 import scipy.linalg
 
-from ..analysis.complexmodes import StateMatrix
+from ..analysis.statespace import StateMatrix
 from ..checks import CheckFinite, CheckInteger
 from ..errors import InputError, NumericalError
 

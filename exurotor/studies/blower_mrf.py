@@ -190,7 +190,7 @@ def PeriodicScheduleResponse(model, speed, coefficients, stations=None, force=No
         >>> 1e-6 < r["rms"][0] < 1e-4
         True
     """
-    from ..analysis.complexmodes import StateMatrix
+    from ..analysis.statespace import StateMatrix
     from ..control.oct.pieces import VanLoan
     from ..model.rigidrotor import StationMatrix
     b = _Model(model)
@@ -303,7 +303,7 @@ def ExudynCampbellCheck(model="R2", speedsRpm=(0.0, 1000.0, 3080.0, 6600.0, 7200
         >>> r["maxRelError"] < 1e-8                                                    # doctest: +SKIP
         True
     """
-    from ..analysis.complexmodes import StateMatrix
+    from ..analysis.statespace import StateMatrix
     from ..builders.eigen import ExudynEigenvalues, SetRotorSpeed
     b = _Model(model)
     c = CheckNonNegative("mrfCoefficient", mrfCoefficient, where="ExudynCampbellCheck")
@@ -422,7 +422,7 @@ def ScheduleComparison(model="R2", convention="consistent", caseB=None, stepsPer
         (PeriodicScheduleResponse); the ratios rmsOctVsPassive, rmsOctVsNone, rmsPassiveVsNone (bearing 1
         and 2, Exudyn and LTP), the schedule, and the harmonic amplitude check of the passive run.
     """
-    from ..analysis.complexmodes import HarmonicResponse
+    from ..analysis.response import HarmonicResponse
     from ..model.rigidrotor import StationMatrix
     b = ConventionModel(model, convention)
     if caseB is None:

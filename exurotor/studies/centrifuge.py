@@ -252,11 +252,11 @@ def _AnisotropicFigure(model, rate, criticalSpeeds, outDir):
 
 def _CriticalSpeedFigure(model, quick, outDir):
     """Critical speeds against c12, closed form and Exudyn: (figure, summary)."""
-    from ..analysis.centrifuge import CriticalSpeeds
+    from ..analysis.centrifuge import CentrifugeCriticalSpeeds
     from .centrifuge_mbs import CentrifugeCriticalSpeedsMbs
     plt = _Plt()
     c12s = np.linspace(1.8e4, 3.0e4, 61)
-    cs = np.array([CriticalSpeeds(replace(model, stiffnessY=c)) for c in c12s])
+    cs = np.array([CentrifugeCriticalSpeeds(replace(model, stiffnessY=c)) for c in c12s])
     exPts = [2.0e4, 2.4e4, 2.8e4] if not quick else [2.4e4]
     ex = []
     for c in exPts:
@@ -327,14 +327,14 @@ def Run(outDir, quick=False):
     Exudyn critical-speed point; under a minute. Full run: a few minutes.
     """
     from ..analysis.averaging import IdealInstabilityThreshold, NonIdealInstabilityThreshold
-    from ..analysis.centrifuge import CriticalSpeeds, DimensionlessParameters
+    from ..analysis.centrifuge import CentrifugeCriticalSpeeds, DimensionlessParameters
     from .centrifuge_mbs import DEFAULT_SCALE
     outDir = Path(outDir)
     outDir.mkdir(parents=True, exist_ok=True)
     model = _Model()
     d = DimensionlessParameters(model, isotropic=True)
     base = d.Averaged(je=0.0)          # the paper's dimensionless model (kappa 3/4, chi = 1, je = 0)
-    w1, w2 = CriticalSpeeds(model)
+    w1, w2 = CentrifugeCriticalSpeeds(model)
     summary = {"omega1_rad_s": w1, "omega2_rad_s": w2, "e_over_r": d.q, "JP1": d.j, "timeScale_1_s": d.timeScale,
                "chi": d.chi, "paper": dict(_PAPER)}
     figures = []
@@ -429,14 +429,14 @@ def ValidationCases(quick=False, _sets=None):
 
 def _Cases(quick, sets):
     from ..analysis.averaging import IdealInstabilityThreshold, KononenkoThresholdClosedForm, NonIdealInstabilityThreshold
-    from ..analysis.centrifuge import CriticalSpeeds, DimensionlessParameters, StationaryStart
+    from ..analysis.centrifuge import CentrifugeCriticalSpeeds, DimensionlessParameters, StationaryStart
     from .centrifuge_mbs import (CentrifugeCriticalSpeedsMbs, CentrifugeEigenvalues, EquivalentParameters,
                                  SimulateCentrifugeMbs)
     V = ValidationCase
     model = _Model()
     d = DimensionlessParameters(model, isotropic=True)
     base = d.Averaged(je=0.0)
-    w1, w2 = CriticalSpeeds(model)
+    w1, w2 = CentrifugeCriticalSpeeds(model)
     out = [
         V("omega1 (closed form vs paper)", w1, _PAPER["omega1"], 1e-4, "paper", "1/s", "printed to 4 digits"),
         V("omega2 (closed form vs paper)", w2, _PAPER["omega2"], 1e-4, "paper", "1/s", "printed to 4 digits"),

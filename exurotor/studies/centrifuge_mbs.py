@@ -62,13 +62,7 @@ from ..machines.centrifuge import DEFAULT_SCALE, ScaledCentrifugeModel
 
 __all__ = ["DEFAULT_SCALE", "ScaledCentrifugeModel", "EquivalentParameters", "CentrifugeMbs",
            "CreateCentrifugeMbs", "MbsPassage", "SimulateCentrifugeMbs", "CentrifugeEigenvalues",
-           "CentrifugeCriticalSpeedsMbs", "NewSystem"]
-
-
-def NewSystem():
-    """A fresh Exudyn ``(SystemContainer, MainSystem)`` (see exurotor.builders.system.NewSystem)."""
-    from ..builders.system import NewSystem as _New  # lazy: importing this module stays free of exudyn
-    return _New()
+           "CentrifugeCriticalSpeedsMbs"]
 
 
 @dataclass
@@ -140,7 +134,7 @@ def CreateCentrifugeMbs(mbs, model, scale=DEFAULT_SCALE, source="nonIdeal", u1St
             voltage ramp (rate > 0) whose no-load speed never reaches the critical speed (the forward
             one for an isotropic support, the lower one otherwise).
     """
-    from ..analysis.centrifuge import CriticalSpeeds, StationaryStart, WhirlState
+    from ..analysis.centrifuge import CentrifugeCriticalSpeeds, StationaryStart, WhirlState
     from ..builders.hinged import CreateHingedRotor
     from ..laws.dcmotor import CheckRampReachesSpeed, IdealSource, Schedule
     w = "CreateCentrifugeMbs"
@@ -169,7 +163,8 @@ def CreateCentrifugeMbs(mbs, model, scale=DEFAULT_SCALE, source="nonIdeal", u1St
                         name="voltage")
         drive = rig.Motor(volt)
         if rate > 0.0:   # a run-up is meant to pass the resonance: the ramp must get there
-            cs = CriticalSpeeds(rig, isotropic=isotropic)   # isotropic: the unbalance excites the forward one
+            # isotropic: the unbalance excites the forward one
+            cs = CentrifugeCriticalSpeeds(rig, isotropic=isotropic)
             CheckRampReachesSpeed(drive, cs[1] if isotropic else cs[0])
         if initial is None or speedStart is None:
             a, psi, W0 = StationaryStart(par, u1=u1s)
@@ -241,6 +236,7 @@ def SimulateCentrifugeMbs(model, tauEnd, source="nonIdeal", u1Start=None, speedS
     from ..analysis.centrifuge import Passage, RevolutionEnvelope
     from ..builders.simulate import SimulateTime
     tauEnd = CheckPositive("tauEnd", tauEnd, where="SimulateCentrifugeMbs")
+    from ..builders.system import NewSystem  # lazy: importing this module stays free of exudyn
     SC, mbs = NewSystem()
     cm = CreateCentrifugeMbs(mbs, model, scale=scale, source=source, u1Start=u1Start, speedStart=speedStart,
                              rate=rate, tauEnd=tauEnd, form=form, isotropic=isotropic, initial=initial,

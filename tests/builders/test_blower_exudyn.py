@@ -8,7 +8,7 @@ import pytest
 import scipy.integrate
 import scipy.linalg
 
-from exurotor.analysis.complexmodes import HarmonicResponse
+from exurotor.analysis.response import HarmonicResponse
 from exurotor.errors import InputError
 from exurotor.machines.blower import RPM, LoadBlowerModel
 from exurotor.model.components import LinearBearing

@@ -8,12 +8,13 @@ import pytest
 
 pytest.importorskip("exudyn")
 
-from exurotor.analysis.centrifuge import (CriticalSpeeds, DimensionlessParameters, PassageSummary, SimulateFull,
-                                          StationaryStart)
+from exurotor.analysis.centrifuge import (CentrifugeCriticalSpeeds, DimensionlessParameters, PassageSummary,
+                                          SimulateFull, StationaryStart)
+from exurotor.builders.system import NewSystem
 from exurotor.errors import InputError
 from exurotor.machines.centrifuge import LoadCentrifugeModel
 from exurotor.studies.centrifuge_mbs import (CentrifugeCriticalSpeedsMbs, CentrifugeEigenvalues, EquivalentParameters,
-                                             NewSystem, ScaledCentrifugeModel, CreateCentrifugeMbs,
+                                             ScaledCentrifugeModel, CreateCentrifugeMbs,
                                              SimulateCentrifugeMbs)
 
 
@@ -45,7 +46,7 @@ def test_critical_speeds_vs_closed_form(undamped, isotropic):
     # fixed point eigenfrequency(Omega) = Omega of the Exudyn linearisation (gyroscopic Rxyz body) vs
     # (k1 - J0 w^2)(k2 - J0 w^2) - JP^2 w^4 = 0; joint compliance ~2e-7 -> tolerance 1e-6
     e1, e2 = CentrifugeCriticalSpeedsMbs(undamped, isotropic=isotropic, jointStiffness=1e10)
-    w1, w2 = CriticalSpeeds(undamped, isotropic=isotropic)
+    w1, w2 = CentrifugeCriticalSpeeds(undamped, isotropic=isotropic)
     assert e1 == pytest.approx(w1, rel=1e-6)
     assert e2 == pytest.approx(w2, rel=1e-6)
     if not isotropic:   # and the paper's printed values (TEXT, 4 digits)

@@ -7,9 +7,11 @@ paper, [M] identities, [R] values of the reconstructed parameter sets recomputed
 import numpy as np
 import pytest
 
-from exurotor.analysis.complexmodes import (ComplexModes, HarmonicResponse, ModalResponseSum, ModalSdof,
-                                            StateMatrix)
+from exurotor.analysis.complexmodes import ComplexModes, ModalResponseSum, ModalSdof
+from exurotor.analysis.response import HarmonicResponse
+from exurotor.analysis.statespace import StateMatrix
 from exurotor.errors import InputError, ModelFileError
+from exurotor.model.base import SystemMatrices
 from exurotor.machines.blower import RPM, BlowerRotor, LoadBlowerModel
 from exurotor.studies.blower_matrix import CalibrateBlower
 from exurotor.model.components import LinearBearing
@@ -29,7 +31,7 @@ def r1():
 
 def _Undamped(rotor):
     m = rotor.Matrices(0.0).Dense()
-    return (m.M, np.zeros((4, 4)), m.K, m.G)
+    return SystemMatrices(m.M, m.K, np.zeros((4, 4)), m.G)
 
 
 def _Stations(rotor):
@@ -93,8 +95,9 @@ def test_bearing_block_matches_seed_formula():
 
 def test_conservative_gyroscopic_eigenvalues_are_imaginary(r2):
     # [M] item 4: C = 0 -> purely imaginary spectrum (round-off 1e-15; limit 1e-10)
+    u = _Undamped(r2.rotor)
     for rpm in (0.0, 3080.0, 7200.0):
-        lam = np.linalg.eigvals(StateMatrix(*[_Undamped(r2.rotor)[i] for i in (0, 2, 1, 3)], speed=rpm * RPM))
+        lam = np.linalg.eigvals(StateMatrix(u.M, u.K, u.C, u.G, speed=rpm * RPM))
         assert np.max(np.abs(lam.real) / np.abs(lam)) < 1e-10
 
 
@@ -188,7 +191,7 @@ def test_modal_sum_equals_full_response(r2):
     K = rng.uniform(-1, 1, (n, n)); K = K @ K.T + 3 * np.eye(n); K[0, 1] += 0.4
     C = np.diag([40.0, 0.1, 0.2])
     G = np.array([[0, 1.0, 0], [-1.0, 0, 0.5], [0, -0.5, 0]])
-    cm = ComplexModes((M, C, K, G), 2.0, whirlStations=[])
+    cm = ComplexModes(SystemMatrices(M, K, C, G), 2.0, whirlStations=[])
     F = rng.normal(size=n) + 1j * rng.normal(size=n)
     res = ModalResponseSum(cm, F, 1.3, [0.2, 1.0, -0.4])
     assert 2 * cm.nPairs < 2 * n                      # there are real (overdamped) modes
@@ -198,7 +201,7 @@ def test_modal_sum_equals_full_response(r2):
 def test_modal_sdof_of_single_dof_is_itself():
     # closed form: a 1-DOF oscillator reduces to its own m, c, k; forcing amplitude and phase kept
     m, c, k = 3.0, 1.2, 75.0
-    s = ModalSdof(ComplexModes((np.eye(1) * m, np.eye(1) * c, np.eye(1) * k, np.zeros((1, 1)))), 0, [1.0],
+    s = ModalSdof(ComplexModes(SystemMatrices(np.eye(1) * m, np.eye(1) * k, np.eye(1) * c, np.zeros((1, 1)))), 0, [1.0],
                   force=np.array([2.0 * np.exp(0.3j)]), frequency=4.0, damper=np.eye(1), damperCoefficient=0.5)
     assert (s.mass, s.damping, s.stiffness) == pytest.approx((m, c, k), rel=1e-12)
     assert s.forceAmplitude == pytest.approx(2.0, rel=1e-12)

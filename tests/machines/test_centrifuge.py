@@ -5,7 +5,7 @@ import math
 
 import pytest
 
-from exurotor.analysis.centrifuge import CriticalSpeeds, DimensionlessParameters
+from exurotor.analysis.centrifuge import CentrifugeCriticalSpeeds, DimensionlessParameters
 from exurotor.errors import ModelFileError
 from exurotor.machines.centrifuge import LoadCentrifugeModel
 
@@ -17,14 +17,14 @@ def model():
 
 def test_critical_speeds_paper(model):
     # paper: omega1 = 64.94, omega2 = 71.34 1/s (4 significant digits -> half a unit of the last digit)
-    w1, w2 = CriticalSpeeds(model)
+    w1, w2 = CentrifugeCriticalSpeeds(model)
     assert abs(w1 - 64.94) <= 0.005
     assert abs(w2 - 71.34) <= 0.005
 
 
 def test_critical_speeds_isotropic_closed_form(model):
     # c12 = c11: the quartic factorises into sqrt(k / (J0 -+ JP)) (independent closed form, rounding only)
-    w1, w2 = CriticalSpeeds(model, isotropic=True)
+    w1, w2 = CentrifugeCriticalSpeeds(model, isotropic=True)
     k = model.stiffnessX * model.supportHeight ** 2 - model.mass * model.gravity * model.diskHeight
     J0 = model.hingeInertia
     assert w1 == pytest.approx(math.sqrt(k / (J0 + model.polarInertia)), rel=1e-12)
@@ -39,7 +39,7 @@ def test_dimensionless_paper_values(model):
     assert d.omegaXSq == pytest.approx(1.0, rel=1e-14)
     # anisotropic frequencies with the paper's time scale 65 1/s: 64.94/65 and 71.34/65 are the paper's
     # critical speeds in dimensionless form (same 4-digit tolerance)
-    w1, w2 = CriticalSpeeds(model)
+    w1, w2 = CentrifugeCriticalSpeeds(model)
     assert w1 / 65.0 == pytest.approx(64.94 / 65.0, abs=0.005 / 65)
     assert w2 / 65.0 == pytest.approx(71.34 / 65.0, abs=0.005 / 65)
 

@@ -8,7 +8,7 @@ import pytest
 pytest.importorskip("exudyn")
 
 from exurotor.analysis.averaging import IdealInstabilityThreshold, NonIdealInstabilityThreshold
-from exurotor.analysis.centrifuge import CriticalSpeeds, DimensionlessParameters
+from exurotor.analysis.centrifuge import CentrifugeCriticalSpeeds, DimensionlessParameters
 from exurotor.machines.centrifuge import LoadCentrifugeModel
 from exurotor.studies import centrifuge as study
 
@@ -30,7 +30,7 @@ def test_quick_run_summary_keys_and_values(quickRun):
     s = json.loads(json.dumps(res.summary))          # JSON-able
     m = LoadCentrifugeModel("centrifuge")
     d = DimensionlessParameters(m, isotropic=True)
-    w1, w2 = CriticalSpeeds(m)
+    w1, w2 = CentrifugeCriticalSpeeds(m)
     # top-level numbers equal an independent evaluation of the analytic modules (exact) and the paper
     assert s["omega1_rad_s"] == pytest.approx(w1, rel=1e-12) and s["omega1_rad_s"] == pytest.approx(64.94, abs=0.005)
     assert s["omega2_rad_s"] == pytest.approx(w2, rel=1e-12) and s["omega2_rad_s"] == pytest.approx(71.34, abs=0.005)
