@@ -18,7 +18,8 @@ from pathlib import Path  # noqa: E402
 
 import numpy as np  # noqa: E402
 
-from exurotor.analysis.modal import Campbell, CriticalSpeeds  # noqa: E402
+from exurotor.analysis.campbell import Campbell  # noqa: E402
+from exurotor.analysis.criticalspeeds import CriticalSpeeds  # noqa: E402
 from exurotor.model.modelio import LoadRotorModel  # noqa: E402
 
 # the script's folder is on sys.path (Python adds it for `python benchmarks/<name>.py`)

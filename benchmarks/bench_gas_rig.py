@@ -9,7 +9,7 @@ import time
 
 import numpy as np
 
-from exurotor.analysis.modal import Campbell
+from exurotor.analysis.campbell import Campbell
 from exurotor.control.pd import ClosedLoopModes, DampingMap, RotorStateSpace
 from exurotor.control.reduction import PseudoModalReduction
 from exurotor.studies.gas_bearing_rig import LoadGasBearingRig

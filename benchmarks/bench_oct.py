@@ -25,7 +25,7 @@ from timing import BestOf  # noqa: E402
 
 
 def BenchOct(zeta=0.02457, rho=8.045, wMax=0.14896):
-    from exurotor.control.optimal import PeriodicEnergy, PeriodicOCT
+    from exurotor.control.oct.periodic import PeriodicEnergy, PeriodicOCT
     PeriodicOCT(zeta, rho, wMax, nPieces=32, polish=False)   # warm-up (imports)
     tDirect, res = BestOf(lambda: PeriodicOCT(zeta, rho, wMax, nPieces=256, polish=False), 3)
     tFull, resP = BestOf(lambda: PeriodicOCT(zeta, rho, wMax, nPieces=256, polish=True), 3)

@@ -20,7 +20,7 @@ import numpy as np
 import exudyn as exu
 
 from exurotor.analysis.response import HarmonicResponse
-from exurotor.builders.flexible import AddControlInput
+from exurotor.builders.controls import AddControlInput
 from exurotor.builders.rigid import CreateRigidRotor
 from exurotor.builders.simulate import SimulateTime
 from exurotor.laws.linear import LinearBearingLaw

@@ -11,7 +11,9 @@ from pathlib import Path
 import exudyn as exu
 import numpy as np
 
-from exurotor.analysis.modal import Campbell, CriticalSpeeds, ModalAnalysis
+from exurotor.analysis.campbell import Campbell
+from exurotor.analysis.criticalspeeds import CriticalSpeeds
+from exurotor.analysis.modalanalysis import ModalAnalysis
 from exurotor.builders.eigen import ExudynEigenvalues, SetRotorSpeed
 from exurotor.builders.flexible import CreateFlexibleRotor
 from exurotor.model.modelio import LoadRotorModel

@@ -11,7 +11,8 @@ from pathlib import Path
 import exudyn as exu
 import numpy as np
 
-from exurotor.analysis.modal import Campbell, CriticalSpeeds
+from exurotor.analysis.campbell import Campbell
+from exurotor.analysis.criticalspeeds import CriticalSpeeds
 from exurotor.builders.flexible import CreateFlexibleRotor
 from exurotor.builders.simulate import SimulateTime
 from exurotor.laws.dcmotor import IdealSource

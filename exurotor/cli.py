@@ -49,7 +49,7 @@ def _SpeedGrid(rpmArgs):
 
 def _CmdCampbell(a):
     from .model.modelio import LoadRotorModel
-    from .analysis.modal import Campbell
+    from .analysis.campbell import Campbell
     rpm = _SpeedGrid(a.rpm)
     if a.modes < 1:
         raise InputError(f"--modes = {a.modes}: allowed range [1, {10**6}]")

@@ -66,22 +66,23 @@ def PlotCampbell(campbellResult, path=None, harmonics=(1,), units="rpm", critica
     ``h * speed`` of ``harmonics`` are drawn and their crossings (critical speeds) marked.
 
     Args:
-        campbellResult: :class:`exurotor.analysis.modal.CampbellResult`.
+        campbellResult: :class:`exurotor.analysis.campbell.CampbellResult`.
         path: PNG file to write, or None.
         harmonics: excitation orders to draw (e.g. (1,) or (0.5, 1, 2)).
         units: "rpm" or "rad/s" on the speed axis.
-        criticalSpeeds: list from :func:`~exurotor.analysis.modal.CriticalSpeeds` for the first
+        criticalSpeeds: list from :func:`~exurotor.analysis.criticalspeeds.CriticalSpeeds` for the first
             harmonic; computed from the result if None.
         title: figure title.
 
     Example:
         >>> import numpy as np
-        >>> from exurotor.analysis.modal import CampbellResult
+        >>> from exurotor.analysis.campbell import CampbellResult
         >>> s = np.array([0.0, 100.0]); e = np.array([[10j], [10j]])
         >>> cr = CampbellResult(s, e, abs(e), e.imag, 0*s[:, None], 0*s[:, None], [["mixed"]] * 2)
         >>> fig = PlotCampbell(cr)
     """
-    from .analysis.modal import CampbellResult, CriticalSpeeds
+    from .analysis.campbell import CampbellResult
+    from .analysis.criticalspeeds import CriticalSpeeds
     if not isinstance(campbellResult, CampbellResult):
         raise InputError(f"PlotCampbell: campbellResult = {type(campbellResult).__name__}: "
                          f"must be a CampbellResult")
@@ -142,7 +143,7 @@ def PlotModeShape(rotor, modalResult, modeIndex, path=None):
     Args:
         rotor: the model; ``rotor.nodePositions`` (m) gives the axial stations if present,
             else the station index is used.
-        modalResult: :class:`exurotor.analysis.modal.ModalResult`.
+        modalResult: :class:`exurotor.analysis.modalanalysis.ModalResult`.
         modeIndex: mode number in ``modalResult``.
         path: PNG file or None.
     """

@@ -6,7 +6,9 @@ import matplotlib.pyplot as plt
 import numpy as np
 import pytest
 
-from exurotor.analysis.modal import Campbell, CriticalSpeeds, ModalAnalysis
+from exurotor.analysis.campbell import Campbell
+from exurotor.analysis.criticalspeeds import CriticalSpeeds
+from exurotor.analysis.modalanalysis import ModalAnalysis
 from exurotor.analysis.response import UnbalanceResponse
 from exurotor.errors import InputError
 from exurotor.model.components import LinearBearing

@@ -3,7 +3,10 @@
 from .._lazy import LazyExports
 
 __getattr__, __dir__, __all__ = LazyExports(__name__, {
-    ".modal": ["ModalAnalysis", "ModalResult", "Campbell", "CampbellResult", "CriticalSpeeds"],
+    ".modalanalysis": ["ModalAnalysis", "ModalResult", "ModalAssuranceCriterion"],
+    ".campbell": ["Campbell", "CampbellResult"],
+    ".criticalspeeds": ["CriticalSpeeds"],
+    ".whirl": ["WhirlDirection", "TiltDofs"],
     ".response": ["UnbalanceResponse", "UnbalanceResult", "HarmonicResponse"],
     ".complexmodes": ["ComplexModes", "ModalSdof", "ModalResponseSum"],
     ".statespace": ["StateMatrix", "DampedEigenvalues"],

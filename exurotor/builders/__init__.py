@@ -4,7 +4,8 @@ exurotor models and laws, plus time-simulation and eigenvalue helpers."""
 from .._lazy import LazyExports
 
 __getattr__, __dir__, __all__ = LazyExports(__name__, {
-    ".flexible": ["CreateFlexibleRotor", "FlexibleRotorItems", "AddControlInput"],
+    ".flexible": ["CreateFlexibleRotor", "FlexibleRotorItems"],
+    ".controls": ["AddControlInput", "ControlSymbol"],
     ".rigid": ["CreateRigidRotor", "RigidRotorItems"],
     ".hinged": ["CreateHingedRotor", "HingedRotorEigenvalues"],
     ".simulate": ["SimulateTime", "TimeResult", "SteadyStateAmplitude", "HarmonicComponent"],

@@ -45,15 +45,12 @@ from exudyn.itemInterface import (MarkerNodeCoordinate, NodeGenericODE2, ObjectG
 from ..checks import CheckChoice, CheckFinite, CheckInteger, CheckPositive
 from ..errors import InputError
 from ..laws.base import LateralLaw, TorqueLaw
-from .controls import AddControlInput, ControlSymbol
 from .linearmodel import (Container, Csr, Dense, ExtendedMatrices, IsIdealSource, NodeLayout,
                           SpinInertia)
 from .registry import RegisterRotor
 from .speedbearings import SpeedBearingCorrection
 
-# AddControlInput, ControlSymbol and SpinInertia live in .controls / .linearmodel and stay
-# importable from here, where scripts and studies have always found them
-__all__ = ["FlexibleRotorItems", "CreateFlexibleRotor", "AddControlInput", "ControlSymbol", "SpinInertia"]
+__all__ = ["FlexibleRotorItems", "CreateFlexibleRotor"]
 
 
 @dataclass
@@ -133,11 +130,11 @@ def CreateFlexibleRotor(mbs, rotorModel, speed=0.0, driveTorque=None, stationLaw
         driveTorque: None (ideal source at ``speed``) or a TorqueLaw (free spin).
         stationLaws: list of ``(node, law)`` or ``(node, law, controlName)``: nonlinear LateralLaws
             between node and ground, added in the force user function; ``controlName`` (default
-            'u') is the key in ``mbs.variables`` of the control input (:func:`AddControlInput`).
+            'u') is the key in ``mbs.variables`` of the control input (:func:`~exurotor.builders.controls.AddControlInput`).
         sensorNodes: FE nodes with a stored coordinate sensor.
         initialDisplacement, initialVelocity: initial q, q_t of the model coordinates (ndof,), m, rad.
         initialAngle: initial spin angle phi0 (rad).
-        spinInertia: J (kg m^2) of the spin coordinate; default :func:`SpinInertia` (prescribed spin:
+        spinInertia: J (kg m^2) of the spin coordinate; default :func:`~exurotor.builders.linearmodel.SpinInertia` (prescribed spin:
             only a scale, it has no effect on the results).
         sommerfeld: free spin only: exact unbalance/spin coupling through a mass-matrix user function.
         name: item name prefix.

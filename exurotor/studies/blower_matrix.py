@@ -22,7 +22,9 @@ from ..analysis.complexmodes import ComplexModes, ModalResponseSum, ModalSdof
 from ..analysis.statespace import StateMatrix
 from ..analysis.whirl import ForwardRatio, WhirlStations
 from ..checks import CheckNonNegative, CheckPositive
-from ..control.optimal import (NumericalOptimisationBaseline, PassiveEnergy, PeriodicOCT, ReplayControl)
+from ..control.oct.baseline import NumericalOptimisationBaseline
+from ..control.oct.model import PassiveEnergy
+from ..control.oct.periodic import PeriodicOCT, ReplayControl
 from ..errors import ConvergenceError, InputError
 from ..machines.blower import RPM, BlowerRotor, LoadBlowerModel
 

@@ -147,7 +147,7 @@ def OctSchedule(caseB, stepsPerPeriod=128, maxCurrent=None, mrfMax=None):
         current (A, if maxCurrent given), duty, forcePhase (rad), octW and octFraction (the 256 OCT
         pieces, w and w/wMax), mrfMax.
     """
-    from ..control.optimal import PeriodicOCT
+    from ..control.oct.periodic import PeriodicOCT
     mc = caseB["modal"]
     N = CheckInteger("stepsPerPeriod", stepsPerPeriod, low=4, where="OctSchedule")
     cmax = mc["mrfMax"] if mrfMax is None else CheckNonNegative("mrfMax", mrfMax, where="OctSchedule")
@@ -361,7 +361,7 @@ def ExudynScheduleRun(model, speed, coefficients, nPeriods, windowPeriods=None, 
         dict: t, x1, y1 (bearing-1 displacement, m), rms (radial, per bearing, over the window), rmsX, rmsY,
         stepSize, wallTime, currents (the applied current per step, A, last revolution).
     """
-    from ..builders.flexible import AddControlInput
+    from ..builders.controls import AddControlInput
     from ..builders.simulate import SimulateTime
     where = "ExudynScheduleRun"
     b = _Model(model)

@@ -263,7 +263,8 @@ def SimulateImpulse(rig, Kp=None, Kd=0.0, N=1e4, speedRpm=0.0, impulse=(1e-3, 1e
     Returns:
         dict 't', 'x', 'y' (disc, m), 'ux', 'uy' (V), 'saturated' (bool), 'wallTime' (s).
     """
-    from ..builders.flexible import AddControlInput, CreateFlexibleRotor
+    from ..builders.controls import AddControlInput
+    from ..builders.flexible import CreateFlexibleRotor
     from ..builders.simulate import SimulateTime
     from ..builders.system import NewSystem, NodeCoordinates
     from ..checks import CheckPositive
@@ -337,7 +338,7 @@ def Provenance(rig):
 
 def Run(outDir, quick=False):
     """Run the study; write PNGs into outDir and return a :class:`StudyResult`."""
-    from ..analysis.modal import Campbell
+    from ..analysis.campbell import Campbell
     from ..control.pd import DampingMap, RotorStateSpace, StableRange
     from ..control.reduction import PseudoModalReduction
     from ..progress import Progress
@@ -565,7 +566,7 @@ def Run(outDir, quick=False):
 
 def ValidationCases(quick=False, rig=None, table=None, ident=None, acc=None):
     """Validation rows of the rig study (fast subset without the Run data: ~10 s)."""
-    from ..analysis.modal import ModalAnalysis
+    from ..analysis.modalanalysis import ModalAnalysis
     from ..control.pd import ClosedLoopModes, RotorStateSpace
     from ..control.reduction import PseudoModalReduction
     V = ValidationCase

@@ -112,7 +112,7 @@ def _AnisotropicRigid():
 
 def _RigidRotorCases():
     from ..analysis.jeffcott import RigidRotorEigenvalues
-    from ..analysis.modal import ModalAnalysis
+    from ..analysis.modalanalysis import ModalAnalysis
     from ..builders.eigen import ExudynEigenvalues, SetRotorSpeed
     from ..builders.flexible import CreateFlexibleRotor
     from ..builders.rigid import CreateRigidRotor
@@ -254,7 +254,7 @@ def _StateEig(S, W):
 def _FeCases(quick):
     import scipy.sparse.linalg as spl
     from ..builders.system import NewSystem
-    from ..analysis.modal import Campbell
+    from ..analysis.campbell import Campbell
     from ..builders.eigen import ExudynEigenvalues, SetRotorSpeed
     from ..builders.flexible import CreateFlexibleRotor
     from ..builders.simulate import HarmonicComponent, SimulateTime
@@ -339,7 +339,8 @@ def _IdentityCases():
 
 def _CriticalSpeedCase():
     from ..analysis.jeffcott import JeffcottCriticalSpeed
-    from ..analysis.modal import Campbell, CriticalSpeeds
+    from ..analysis.campbell import Campbell
+    from ..analysis.criticalspeeds import CriticalSpeeds
     model, p = _LavalRotor()
     speeds = np.linspace(0.0, 2 * math.pi * 120.0, 61)
     crit = CriticalSpeeds(Campbell(model, speeds, nModes=4, method="dense"), refine=True, system=model)

@@ -223,12 +223,12 @@ def _CheckModes(params):
 # --------------------------------------------------------------------------- analyses
 def LowestModes(system, speed, nModes):
     """Lowest ``nModes`` oscillatory modes (Im > 0, by damped frequency) at ``speed`` (rad/s),
-    from :func:`exurotor.analysis.modal.ModalAnalysis` (dense state space).
+    from :func:`exurotor.analysis.modalanalysis.ModalAnalysis` (dense state space).
 
     Returns:
         (frequency_Hz, dampingRatio, logDec), each (nModes,), NaN-padded if the system has fewer.
     """
-    from ..analysis.modal import ModalAnalysis
+    from ..analysis.modalanalysis import ModalAnalysis
     res = ModalAnalysis(system, speed, nModes=nModes)
     f = np.full(nModes, np.nan)
     z = np.full(nModes, np.nan)

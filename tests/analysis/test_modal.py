@@ -8,8 +8,10 @@ import pytest
 
 from exurotor.analysis.jeffcott import (CantileverStiffness, CentredDiscFrequencies,
                                         DiscWhirlFrequencies, RigidRotorEigenvalues)
-from exurotor.analysis.modal import (Campbell, CriticalSpeeds, ModalAnalysis,
-                                     ModalAssuranceCriterion, WhirlDirection)
+from exurotor.analysis.campbell import Campbell
+from exurotor.analysis.criticalspeeds import CriticalSpeeds
+from exurotor.analysis.modalanalysis import ModalAnalysis, ModalAssuranceCriterion
+from exurotor.analysis.whirl import WhirlDirection
 from exurotor.errors import InputError
 from exurotor.model.base import SystemMatrices
 from exurotor.model.components import Disc, LinearBearing

@@ -7,7 +7,7 @@ import pytest
 
 from exurotor.analysis.complexmodes import ComplexModes
 from exurotor.analysis.jeffcott import CentredDiscFrequencies
-from exurotor.analysis.modal import ModalAnalysis
+from exurotor.analysis.modalanalysis import ModalAnalysis
 from exurotor.analysis.statespace import DampedEigenvalues, StateMatrix
 from exurotor.analysis.whirl import ForwardRatio, WhirlLabels, WhirlStations
 from exurotor.errors import InputError, NumericalError

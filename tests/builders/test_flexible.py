@@ -11,7 +11,8 @@ import scipy.sparse.linalg as spl
 import exudyn as exu
 
 from exurotor.builders.eigen import ExudynEigenvalues, SetRotorSpeed
-from exurotor.builders.flexible import CreateFlexibleRotor, SpinInertia
+from exurotor.builders.flexible import CreateFlexibleRotor
+from exurotor.builders.linearmodel import SpinInertia
 from exurotor.builders.simulate import HarmonicComponent, SimulateTime
 from exurotor.model.modelio import LoadRotorModel
 

@@ -8,7 +8,8 @@ import pytest
 
 import exudyn as exu
 
-from exurotor.builders.flexible import AddControlInput, CreateFlexibleRotor
+from exurotor.builders.controls import AddControlInput
+from exurotor.builders.flexible import CreateFlexibleRotor
 from exurotor.builders.rigid import CreateRigidRotor
 from exurotor.builders.simulate import HarmonicComponent, SimulateTime, SteadyStateAmplitude
 from exurotor.errors import InputError, NumericalError

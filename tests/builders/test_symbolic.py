@@ -8,7 +8,7 @@ import pytest
 import exudyn as exu
 from exudyn.rigidBodyUtilities import InertiaCuboid
 
-from exurotor.builders.flexible import AddControlInput, ControlSymbol
+from exurotor.builders.controls import AddControlInput, ControlSymbol
 from exurotor.builders.rigid import CreateRigidRotor
 from exurotor.builders.simulate import SimulateTime
 from exurotor.builders.symbolic import SymbolicLateralForceUF, SymbolicTorqueUF

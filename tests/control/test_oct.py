@@ -12,10 +12,11 @@ import pytest
 import scipy.integrate
 import scipy.linalg
 
-from exurotor.control.optimal import (CostateGains, FiniteHorizonBVP, FiniteHorizonOCT,
-                                      NumericalOptimisationBaseline, OptimalControlLaw, PassiveEnergy,
-                                      PeriodicEnergy, PeriodicOCT, PeriodicPMPShooting, ReplayControl,
-                                      SdofOscillator, SingleShootingOCT, StateCostateRhs)
+from exurotor.control.oct.baseline import NumericalOptimisationBaseline
+from exurotor.control.oct.dimensional import SdofOscillator
+from exurotor.control.oct.finite import FiniteHorizonBVP, FiniteHorizonOCT, SingleShootingOCT
+from exurotor.control.oct.model import CostateGains, OptimalControlLaw, PassiveEnergy, StateCostateRhs
+from exurotor.control.oct.periodic import PeriodicEnergy, PeriodicOCT, PeriodicPMPShooting, ReplayControl
 from exurotor.control.oct.pieces import EvaluateSchedule, PieceCache
 from exurotor.errors import ConvergenceError, InputError
 

@@ -78,7 +78,7 @@ def test_rational_fit_vs_reynolds_coefficients(rig):
 
 def test_exudyn_eigenvalues_of_augmented_model(rig):
     import exudyn as exu
-    from exurotor.analysis.modal import ModalAnalysis
+    from exurotor.analysis.modalanalysis import ModalAnalysis
     from exurotor.builders.eigen import ExudynEigenvalues
     from exurotor.builders.flexible import CreateFlexibleRotor
     assert rig.rotor.ndof == 72 + 6

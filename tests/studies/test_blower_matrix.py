@@ -3,7 +3,7 @@
 import numpy as np
 import pytest
 
-from exurotor.control.optimal import CostateGains, PassiveEnergy
+from exurotor.control.oct.model import CostateGains, PassiveEnergy
 from exurotor.machines.blower import LoadBlowerModel
 from exurotor.studies.blower_matrix import CompareControls, ReductionMap, ReductionVsAuthority
 

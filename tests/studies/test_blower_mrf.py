@@ -6,7 +6,8 @@ import math
 import numpy as np
 import pytest
 
-from exurotor.control.optimal import PassiveEnergy, SdofOscillator
+from exurotor.control.oct.dimensional import SdofOscillator
+from exurotor.control.oct.model import PassiveEnergy
 from exurotor.errors import InputError
 from exurotor.io import ToJsonable
 from exurotor.machines.blower import BlowerRotor, LoadBlowerModel

@@ -2,6 +2,6 @@
 
 ``model`` (problem, closed forms, control law), ``pieces`` (exact piecewise-constant evaluation and
 the direct method's optimiser step), ``flow`` (exact bang-bang flow and the damped Newton of the
-shooting methods), ``periodic``, ``finite``, ``baseline``, ``dimensional``. The public names are
-collected in :mod:`exurotor.control.optimal`.
+shooting methods), ``periodic``, ``finite``, ``baseline``, ``dimensional``. Import each name from the module that
+defines it (e.g. ``from exurotor.control.oct.periodic import PeriodicOCT``).
 """
