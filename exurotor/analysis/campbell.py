@@ -15,10 +15,10 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from ..checks import CheckChoice, CheckInteger, CheckPositive
-from .modalanalysis import ModalAssuranceCriterion, _FrequenciesInHz, _ModalQuantities, _NormaliseShapes
-from .reducedbasis import _NotReducible, _ReducedSolver
-from .speedgrid import _CheckShapes, _CheckSpeeds, _CheckSystem, _MatrixFeed
-from .statespace import DampedEigenvalues, _SelectOscillatory, _ZeroLevel
+from .modalanalysis import ModalAssuranceCriterion, FrequenciesInHz, ModalQuantities, NormaliseShapes
+from .reducedbasis import NotReducible, ReducedSolver
+from .speedgrid import CheckShapes, CheckSpeeds, CheckSystem, MatrixFeed
+from .statespace import DampedEigenvalues, SelectOscillatory, ZeroLevel
 from .whirl import TiltDofs, WhirlLabels
 
 __all__ = ["CampbellResult", "Campbell"]
@@ -27,7 +27,7 @@ _TWO_PI = 2.0 * math.pi
 
 
 @dataclass
-class CampbellResult(_FrequenciesInHz):
+class CampbellResult(FrequenciesInHz):
     """Modal quantities over a speed grid.
 
     Columns are mode *branches*: with tracking, column j follows one physical mode across the
@@ -180,8 +180,8 @@ def Campbell(system, speeds, nModes=12, method="reduced", track=True, tolerance=
         (2, 4)
     """
     w = "Campbell"
-    n = _CheckSystem(system, w)
-    speeds = _CheckSpeeds(speeds, w)
+    n = CheckSystem(system, w)
+    speeds = CheckSpeeds(speeds, w)
     nModes = CheckInteger("nModes", nModes, low=1, where=w)
     method = CheckChoice("method", method, ("reduced", "dense"), where=w)
     tolerance = CheckPositive("tolerance", tolerance, where=w)
@@ -194,35 +194,35 @@ def Campbell(system, speeds, nModes=12, method="reduced", track=True, tolerance=
     t0 = time.perf_counter()
     lams, shapes = [], []
     info = {"method": method, "tolerance": tolerance}
-    feed = _MatrixFeed(system, speedDependent, speeds[0])
-    _CheckShapes(feed.first, speeds[0], n, w)
+    feed = MatrixFeed(system, speedDependent, speeds[0])
+    CheckShapes(feed.first, speeds[0], n, w)
     solver = None
     if method == "reduced":
         try:
-            solver = _ReducedSolver(system, speeds, nModes, tolerance, basisSize, maxEnrichments,
+            solver = ReducedSolver(system, speeds, nModes, tolerance, basisSize, maxEnrichments,
                                     feed.first)
-        except _NotReducible as e:
+        except NotReducible as e:
             warnings.warn(f"Campbell: reduced method not applicable ({e}); using dense", stacklevel=2)
             method = "dense"
     zero = None
     for i, s in enumerate(speeds):
-        mats = feed.first if i == 0 else _CheckShapes(feed.At(s), s, n, w)
+        mats = feed.first if i == 0 else CheckShapes(feed.At(s), s, n, w)
         if zero is None:
-            zero = _ZeroLevel(mats)
+            zero = ZeroLevel(mats)
         if solver is not None:
             try:
                 lam, Phi = solver.Solve(s, mats)
-            except _NotReducible as e:
+            except NotReducible as e:
                 warnings.warn(f"Campbell: reduced method failed at {s:g} rad/s ({e}); dense",
                               stacklevel=2)
                 solver = None
         if solver is None:
             d = mats.Dense()
             lamAll, PhiAll = DampedEigenvalues(d.M, d.K, d.C + s * d.G)
-            idx = _SelectOscillatory(lamAll, zero)[:nModes]
+            idx = SelectOscillatory(lamAll, zero)[:nModes]
             lam, Phi = lamAll[idx], PhiAll[:, idx]
         lams.append(lam)
-        shapes.append(_NormaliseShapes(Phi))
+        shapes.append(NormaliseShapes(Phi))
     if solver is not None:
         info.update(solver.stats)
     if track and len(speeds) > 1:
@@ -249,6 +249,6 @@ def Campbell(system, speeds, nModes=12, method="reduced", track=True, tolerance=
             TM[i, col] = macs[i][col]
             if keepShapes:
                 S[i, :, col] = shapes[i][:, j]
-    wn, wd, zeta, logdec = _ModalQuantities(E)
+    wn, wd, zeta, logdec = ModalQuantities(E)
     info["time_s"] = time.perf_counter() - t0
     return CampbellResult(speeds, E, wn, wd, zeta, logdec, W, S, TM, method, info)

@@ -27,9 +27,9 @@ import scipy.linalg
 from ..checks import CheckFinite, CheckInteger, CheckNonNegative
 from ..errors import InputError, NumericalError
 from ..model.base import SystemMatrices
-from .response import _DenseSolve, _Z
-from .statespace import StateMatrix, _Dense
-from .whirl import ForwardRatio, WhirlStations, _Classify
+from .response import DynamicStiffness, SolveDense
+from .statespace import DenseArray, StateMatrix
+from .whirl import ClassifyWhirl, ForwardRatio, WhirlStations
 
 __all__ = ["ComplexModes", "ModalSdof", "ModalSdofResult", "ModalResponseSum"]
 
@@ -86,7 +86,7 @@ class ComplexModes:
         self.speed = CheckFinite("speed", speed, where="ComplexModes")
         mats = _SystemMatrices(system, self.speed)
         n = mats.M.shape[0]
-        C = mats.C if extraDamping is None else mats.C + _Dense(extraDamping)
+        C = mats.C if extraDamping is None else mats.C + DenseArray(extraDamping)
         self.matrices = SystemMatrices(mats.M, mats.K, C, mats.G)
         self.ndof = n
         self.S = StateMatrix(mats.M, mats.K, C, mats.G, self.speed)
@@ -142,7 +142,7 @@ class ComplexModes:
         v = np.where(self.eigenvalues[osc].imag > 0, v, np.conj(v))
         XY = np.einsum("sin,nm->sim", stations, v)           # (nStations, 2, nOsc)
         self.forwardRatio[osc] = ForwardRatio(XY[:, 0], XY[:, 1])
-        self.whirl[osc] = _Classify(XY[:, 0], XY[:, 1])
+        self.whirl[osc] = ClassifyWhirl(XY[:, 0], XY[:, 1])
 
     def ModeNames(self):
         """Names '1B', '1F', '2B', ... of the oscillatory pairs (list of length nPairs).
@@ -342,7 +342,7 @@ def ModalResponseSum(modes, force, frequency, reference):
         etaM = (w @ np.conj(bHat) / 2.0) / (-1j * nu - lam)
         realPart += (c @ v[:n]) * (etaP + np.conj(etaM))
     total = X.sum() + realPart
-    full = c @ _DenseSolve(_Z(modes.matrices, nu, modes.speed), F)
+    full = c @ SolveDense(DynamicStiffness(modes.matrices, nu, modes.speed), F)
     err = abs(total - full) / max(abs(full), 1e-300)
     return {"modal": X, "realModes": realPart, "sum": total, "full": full, "relativeError": float(err),
             "shares": np.abs(X) / max(np.abs(X).sum(), 1e-300), "names": modes.ModeNames()}

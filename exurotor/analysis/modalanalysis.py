@@ -21,8 +21,8 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..checks import CheckFinite, CheckInteger
-from .speedgrid import _CheckShapes, _CheckSystem
-from .statespace import DampedEigenvalues, _SelectOscillatory, _ZeroLevel
+from .speedgrid import CheckShapes, CheckSystem
+from .statespace import DampedEigenvalues, SelectOscillatory, ZeroLevel
 from .whirl import TiltDofs, WhirlLabels
 
 __all__ = ["ModalResult", "ModalAnalysis", "ModalAssuranceCriterion"]
@@ -31,7 +31,7 @@ _TWO_PI = 2.0 * math.pi
 
 
 def _GetMatrices(system, speed, n, where):
-    return _CheckShapes(system.Matrices(speed), speed, n, where)
+    return CheckShapes(system.Matrices(speed), speed, n, where)
 
 
 def ModalAssuranceCriterion(shapesA, shapesB):
@@ -55,7 +55,7 @@ def ModalAssuranceCriterion(shapesA, shapesB):
     return np.nan_to_num(mac.real, nan=0.0)
 
 
-def _NormaliseShapes(Phi):
+def NormaliseShapes(Phi):
     """Scale each column so that its largest-magnitude entry is exactly 1 (unit max amplitude)."""
     if Phi.shape[1] == 0:
         return Phi
@@ -65,7 +65,7 @@ def _NormaliseShapes(Phi):
     return Phi / piv
 
 
-def _ModalQuantities(lam):
+def ModalQuantities(lam):
     wn = np.abs(lam)
     wd = lam.imag
     with np.errstate(invalid="ignore", divide="ignore"):
@@ -74,7 +74,7 @@ def _ModalQuantities(lam):
     return wn, wd, zeta, logdec
 
 
-class _FrequenciesInHz:
+class FrequenciesInHz:
     """The frequency attributes (rad/s) of a modal result in Hz."""
 
     @property
@@ -89,7 +89,7 @@ class _FrequenciesInHz:
 
 
 @dataclass
-class ModalResult(_FrequenciesInHz):
+class ModalResult(FrequenciesInHz):
     """Damped complex modes at one speed.
 
     Attributes:
@@ -125,13 +125,13 @@ class ModalResult(_FrequenciesInHz):
 
 
 def _BuildModal(speed, lam, Phi, lateralDofs, nModes, tiltDofs=None, zero=0.0):
-    idx = _SelectOscillatory(lam, zero)
+    idx = SelectOscillatory(lam, zero)
     nReal = len(lam) - 2 * len(idx)
     if nModes is not None:
         idx = idx[:nModes]
     lam = lam[idx]
-    Phi = _NormaliseShapes(Phi[:, idx])
-    wn, wd, zeta, logdec = _ModalQuantities(lam)
+    Phi = NormaliseShapes(Phi[:, idx])
+    wn, wd, zeta, logdec = ModalQuantities(lam)
     whirl = WhirlLabels(Phi, lateralDofs, tiltDofs=tiltDofs)
     return ModalResult(float(speed), lam, wn, wd, zeta, logdec, whirl, Phi, max(nReal, 0))
 
@@ -159,11 +159,11 @@ def ModalAnalysis(system, speed, nModes=None):
         447.214
     """
     w = "ModalAnalysis"
-    n = _CheckSystem(system, w)
+    n = CheckSystem(system, w)
     speed = CheckFinite("speed", speed, where=w)
     if nModes is not None:
         nModes = CheckInteger("nModes", nModes, low=1, where=w)
     mats = _GetMatrices(system, speed, n, w).Dense()
     lam, Phi = DampedEigenvalues(mats.M, mats.K, mats.C + speed * mats.G)
     return _BuildModal(speed, lam, Phi, system.lateralDofs, nModes, TiltDofs(system),
-                       _ZeroLevel(mats))
+                       ZeroLevel(mats))

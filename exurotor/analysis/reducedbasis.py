@@ -26,16 +26,16 @@ import scipy.linalg as sla
 import scipy.sparse as sps
 
 from ..errors import NumericalError
-from .statespace import DampedEigenvalues, _Dense, _SelectOscillatory, _ZeroLevel
+from .statespace import DampedEigenvalues, DenseArray, SelectOscillatory, ZeroLevel
 
 __all__ = []
 
 
-class _NotReducible(Exception):
+class NotReducible(Exception):
     """The reduced method does not apply (mass matrix not positive definite); use dense."""
 
 
-class _ReducedSolver:
+class ReducedSolver:
     """Modal (Galerkin) reduction with per-mode a-posteriori error control (see module docstring)."""
 
     def __init__(self, system, speeds, nModes, tolerance, basisSize, maxEnrichments, mats):
@@ -51,14 +51,14 @@ class _ReducedSolver:
                       "maxErrorEstimate": 0.0, "basisRebuilds": 0}
         self._prev = {}
         self._fact = None
-        self.zero = _ZeroLevel(mats)
-        M = _Dense(mats.M)
-        Ks = _Dense(mats.K)
+        self.zero = ZeroLevel(mats)
+        M = DenseArray(mats.M)
+        Ks = DenseArray(mats.K)
         Ks = 0.5 * (Ks + Ks.T)
         try:
             w2, Phi = sla.eigh(Ks, M, check_finite=False)
         except np.linalg.LinAlgError:
-            raise _NotReducible("M is not positive definite") from None
+            raise NotReducible("M is not positive definite") from None
         self.allW2 = w2
         self.allPhi = Phi
         nb = basisSize if basisSize is not None else nModes + 4
@@ -82,8 +82,8 @@ class _ReducedSolver:
         if not np.any(D):
             return 0
         sigma = 0.1 * self._TopFrequency2() if self._TopFrequency2() > 0 else 1.0
-        Ks = _Dense(mats.K)
-        Ks = 0.5 * (Ks + Ks.T) + sigma * _Dense(M)
+        Ks = DenseArray(mats.K)
+        Ks = 0.5 * (Ks + Ks.T) + sigma * DenseArray(M)
         R = sla.solve(Ks, D, assume_a="sym", check_finite=False)
         V = self.V
         for _ in range(2):
@@ -178,7 +178,7 @@ class _ReducedSolver:
         self.stats["denseFallbacks"] += 1
         d = mats.Dense()
         lam, Phi = DampedEigenvalues(d.M, d.K, d.C + speed * d.G)
-        idx = _SelectOscillatory(lam, self.zero)[:self.nModes]
+        idx = SelectOscillatory(lam, self.zero)[:self.nModes]
         return lam[idx], Phi[:, idx]
 
     def _Project(self, key, A, B):
@@ -204,7 +204,7 @@ class _ReducedSolver:
             lu = spla.splu(sps.csc_matrix(Ks))
             solve = (lambda b, lu=lu: lu.solve(b), lambda b, lu=lu: lu.solve(b, trans="T"))
         else:
-            f = sla.lu_factor(_Dense(Ks), check_finite=False)
+            f = sla.lu_factor(DenseArray(Ks), check_finite=False)
             solve = (lambda b, f=f: sla.lu_solve(f, b, check_finite=False),
                      lambda b, f=f: sla.lu_solve(f, b, trans=1, check_finite=False))
         self._prev["Kf"] = K.copy()
@@ -222,7 +222,7 @@ class _ReducedSolver:
         try:
             cf = sla.cho_factor(Mr, check_finite=False)
         except np.linalg.LinAlgError:
-            raise _NotReducible("projected mass matrix is not positive definite") from None
+            raise NotReducible("projected mass matrix is not positive definite") from None
         A = np.zeros((2 * N, 2 * N))
         A[:N, N:] = np.eye(N)
         A[N:, :] = -sla.cho_solve(cf, np.hstack([Kr, Dr]), check_finite=False)
@@ -230,7 +230,7 @@ class _ReducedSolver:
         if not np.all(np.isfinite(lam)):
             raise NumericalError(f"Campbell: reduced eigen-problem at speed {speed:g} rad/s "
                                  f"returned non-finite eigenvalues")
-        idx = _SelectOscillatory(lam, self.zero)[:self.nModes]
+        idx = SelectOscillatory(lam, self.zero)[:self.nModes]
         lam = lam[idx]
         m = len(idx)
         # the basis must reach well above the highest requested mode (the left-out modes are

@@ -27,7 +27,7 @@ import scipy.sparse as sps
 from ..checks import CheckChoice, CheckFinite, CheckInteger
 from ..errors import InputError, NumericalError
 from ..model.base import SystemMatrices
-from .speedgrid import _CheckSpeeds, _CheckSystem, _MatrixFeed
+from .speedgrid import CheckSpeeds, CheckSystem, MatrixFeed
 
 __all__ = ["UnbalanceResult", "UnbalanceResponse", "HarmonicResponse"]
 
@@ -226,13 +226,14 @@ def _PatternValues(solver, base, feed, speed):
     return vm, vk, vc, vg
 
 
-def _Z(mats, w, speed):
+def DynamicStiffness(mats, w, speed):
     """Dense dynamic stiffness K - w^2 M + i w (C + speed G)."""
     d = mats.Dense()
     return d.K - w * w * d.M + 1j * w * (d.C + speed * d.G)
 
 
-def _DenseSolve(Z, F):
+def SolveDense(Z, F):
+    """Q = Z^-1 F (dense LU); NumericalError for a singular or non-finite result."""
     try:
         x = sla.solve(Z, F, check_finite=False)
     except sla.LinAlgError:
@@ -272,8 +273,8 @@ def UnbalanceResponse(system, speeds, nodes=None, method="fast", speedDependent=
         1.05
     """
     w = "UnbalanceResponse"
-    n = _CheckSystem(system, w, needForce=True)
-    speeds = _CheckSpeeds(speeds, w)
+    n = CheckSystem(system, w, needForce=True)
+    speeds = CheckSpeeds(speeds, w)
     method = CheckChoice("method", method, ("fast", "dense"), where=w)
     ld = np.asarray(system.lateralDofs, dtype=int).reshape(-1, 2)
     if nodes is None:
@@ -288,7 +289,7 @@ def UnbalanceResponse(system, speeds, nodes=None, method="fast", speedDependent=
     X = np.empty((nS, len(nodes)), dtype=complex)
     Y = np.empty((nS, len(nodes)), dtype=complex)
     info = {"method": method}
-    feed = _MatrixFeed(system, speedDependent, speeds[0])
+    feed = MatrixFeed(system, speedDependent, speeds[0])
 
     solver = None
     if method == "fast" and feed.sparse:
@@ -326,7 +327,7 @@ def UnbalanceResponse(system, speeds, nodes=None, method="fast", speedDependent=
                 z = vk - s * s * vm + 1j * s * (vc + s * vg)
                 q = solver.Solve(z, F)
         if q is None:
-            q = _DenseSolve(_Z(feed.Full(s), s, s), F)
+            q = SolveDense(DynamicStiffness(feed.Full(s), s, s), F)
         X[i] = q[dofs[:, 0]]
         Y[i] = q[dofs[:, 1]]
     if not (np.all(np.isfinite(X)) and np.all(np.isfinite(Y))):
@@ -358,7 +359,7 @@ def HarmonicResponse(system, speed, force, frequency, extraDamping=None):
         (4,)
     """
     w = "HarmonicResponse"
-    n = _CheckSystem(system, w)
+    n = CheckSystem(system, w)
     speed = CheckFinite("speed", speed, where=w)
     om = CheckFinite("frequency", frequency, where=w)
     F = np.asarray(force, dtype=complex)
@@ -378,4 +379,4 @@ def HarmonicResponse(system, speed, force, frequency, extraDamping=None):
         if not np.all(np.isfinite(q)):
             raise NumericalError(f"{w}: response is not finite (singular dynamic stiffness)")
         return q
-    return _DenseSolve(_Z(mats, om, speed), F)
+    return SolveDense(DynamicStiffness(mats, om, speed), F)

@@ -11,10 +11,10 @@ from ..checks import CheckFinite, CheckInteger
 from ..errors import InputError
 from ..model.base import SystemMatrices
 
-__all__ = []
+__all__ = ["CheckSystem", "CheckSpeeds", "CheckShapes", "MatrixFeed"]
 
 
-def _CheckSystem(system, where, needForce=False):
+def CheckSystem(system, where, needForce=False):
     """system.ndof after checking that the system has the LinearRotorSystem attributes."""
     names = ("ndof", "lateralDofs", "Matrices") + (("UnbalanceForce",) if needForce else ())
     for name in names:
@@ -24,7 +24,7 @@ def _CheckSystem(system, where, needForce=False):
     return CheckInteger("system.ndof", system.ndof, low=1, where=where)
 
 
-def _CheckSpeeds(speeds, where):
+def CheckSpeeds(speeds, where):
     """The speeds (rad/s) as a float array, after checking: a non-empty 1-D sequence, finite."""
     try:
         arr = np.atleast_1d(np.asarray(speeds, dtype=object))
@@ -35,7 +35,7 @@ def _CheckSpeeds(speeds, where):
     return np.array([CheckFinite(f"speeds[{i}]", s, where=where) for i, s in enumerate(arr)], dtype=float)
 
 
-def _CheckShapes(mats, speed, n, where):
+def CheckShapes(mats, speed, n, where):
     """The SystemMatrices ``mats`` (at ``speed``), after checking that all are (n, n)."""
     for name in ("M", "K", "C", "G"):
         A = getattr(mats, name)
@@ -45,7 +45,7 @@ def _CheckShapes(mats, speed, n, where):
     return mats
 
 
-class _MatrixFeed:
+class MatrixFeed:
     """The system matrices at each speed, asking the model as little as needed.
 
     * not speed dependent: ``Matrices`` is called once;

@@ -31,7 +31,8 @@ _REAL_TOLERANCE = 1e-9
 _ZERO_FRACTION = 1e-6
 
 
-def _Dense(A):
+def DenseArray(A):
+    """``A`` (ndarray or scipy.sparse matrix) as a dense float ndarray."""
     return np.asarray(A.toarray() if hasattr(A, "toarray") else A, dtype=float)
 
 
@@ -84,8 +85,8 @@ def StateMatrix(M, K, C, G=None, speed=0.0):
         >>> sorted(np.linalg.eigvals(S).imag.round(6).tolist())
         [-2.0, 2.0]
     """
-    M, K, C = _Dense(M), _Dense(K), _Dense(C)
-    D = C if G is None else C + speed * _Dense(G)
+    M, K, C = DenseArray(M), DenseArray(K), DenseArray(C)
+    D = C if G is None else C + speed * DenseArray(G)
     _CheckSquare(M, K, D)
     S = _CholeskyState(M, K, D)
     if S is None:
@@ -119,7 +120,7 @@ def DampedEigenvalues(M, K, D, vectors=True):
         >>> sorted(lam.imag.round(6).tolist())
         [-2.0, 2.0]
     """
-    M, K, D = _Dense(M), _Dense(K), _Dense(D)
+    M, K, D = DenseArray(M), DenseArray(K), DenseArray(D)
     n = _CheckSquare(M, K, D)
     A = _CholeskyState(M, K, D)
     if A is not None:
@@ -141,7 +142,7 @@ def DampedEigenvalues(M, K, D, vectors=True):
     return (lam, Z[:n]) if vectors else lam
 
 
-def _ZeroLevel(mats):
+def ZeroLevel(mats):
     """|lambda| below which an eigenvalue is a rigid-body zero (1e-6 of sqrt(||K|| / ||M||)).
 
     Free rotors have defective zero eigenvalues that the eigen-solver returns as small complex
@@ -154,7 +155,7 @@ def _ZeroLevel(mats):
     return _ZERO_FRACTION * math.sqrt(k / m) if m > 0 and k > 0 else 0.0
 
 
-def _SelectOscillatory(lam, zero=0.0):
+def SelectOscillatory(lam, zero=0.0):
     """Indices of eigenvalues with Im > 0 (not real, not a rigid-body zero), sorted by Im."""
     mag = np.abs(lam)
     osc = (lam.imag > _REAL_TOLERANCE * np.maximum(mag, 1e-300)) & (mag > zero)

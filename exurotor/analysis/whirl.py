@@ -21,7 +21,7 @@ import numpy as np
 
 from ..errors import InputError
 
-__all__ = ["WhirlDirection", "WhirlLabels", "TiltDofs", "WhirlStations", "ForwardRatio"]
+__all__ = ["WhirlDirection", "WhirlLabels", "TiltDofs", "WhirlStations", "ForwardRatio", "ClassifyWhirl"]
 
 #: stations whose amplitude is below this fraction of the largest are ignored for whirl
 _WHIRL_THRESHOLD = 1e-3
@@ -29,7 +29,7 @@ _WHIRL_THRESHOLD = 1e-3
 _NO_TRANSLATION = 1e-8
 
 
-def _Classify(X, Y, threshold=_WHIRL_THRESHOLD):
+def ClassifyWhirl(X, Y, threshold=_WHIRL_THRESHOLD):
     """Labels of the columns of X, Y (nStations x nModes complex station amplitudes)."""
     fw = np.abs(X + 1j * Y)
     bw = np.abs(X - 1j * Y)
@@ -85,7 +85,7 @@ def WhirlLabels(Phi, lateralDofs, threshold=_WHIRL_THRESHOLD, tiltDofs=None):
         if np.any(still):
             X = np.where(still, Phi[tiltDofs[:, 0]], X)
             Y = np.where(still, -Phi[tiltDofs[:, 1]], Y)
-    return _Classify(X, Y, threshold)
+    return ClassifyWhirl(X, Y, threshold)
 
 
 def TiltDofs(system):

@@ -22,7 +22,7 @@ import scipy.sparse.linalg as spla
 
 from ..checks import CheckChoice
 from ..errors import InputError, NumericalError
-from .static import StaticSolution, _IntegrateCoefficients, _PERMC
+from .static import StaticSolution, IntegrateCoefficients, SUPERLU_ORDERING
 
 __all__ = ["DynamicCoefficients", "DynamicCoefficientsResult", "ActiveForceCoefficients"]
 
@@ -59,16 +59,16 @@ class DynamicCoefficientsResult:
 def _Factor(J, sigmaD, method):
     """Factor J - i sigma D (D diagonal): complex SuperLU or the real 2x2 block form."""
     if sigmaD is None:
-        lu = spla.splu(J, permc_spec=_PERMC)
+        lu = spla.splu(J, permc_spec=SUPERLU_ORDERING)
         return lambda b: lu.solve(np.ascontiguousarray(b.real)) + 1j * lu.solve(np.ascontiguousarray(b.imag)) \
             if np.iscomplexobj(b) else lu.solve(b)
     if method == "complex":
-        lu = spla.splu((J - 1j * sp.diags(sigmaD)).tocsc(), permc_spec=_PERMC)
+        lu = spla.splu((J - 1j * sp.diags(sigmaD)).tocsc(), permc_spec=SUPERLU_ORDERING)
         return lambda b: lu.solve(np.asarray(b, dtype=complex))
     n = J.shape[0]
     Dg = sp.diags(sigmaD)
     big = sp.bmat([[J, Dg], [-Dg, J]], format="csc")
-    lu = spla.splu(big, permc_spec=_PERMC)
+    lu = spla.splu(big, permc_spec=SUPERLU_ORDERING)
 
     def Solve(b):
         b = np.asarray(b, dtype=complex)
@@ -150,13 +150,13 @@ def DynamicCoefficients(solution, frequencies, includeInputs=True, method="auto"
             x = solve0(rhs0)
             # exact zero-frequency damping: d/dw of the solution
             dx = solve0(sigma1 * (area * h0)[:, None] * x[:, :2] + sigma1 * (area * p0i)[:, None] * hj)
-            D[k] = _IntegrateCoefficients(b, fg, dx)
+            D[k] = IntegrateCoefficients(b, fg, dx)
         else:
             solve = _Factor(J, sig * area * h0, method)
             rhs = rhs0.astype(complex)
             rhs[:, :2] += 1j * sig * (area * p0i)[:, None] * hj
             x = solve(rhs)
-        Z[k] = _IntegrateCoefficients(b, fg, x[:, :2])
+        Z[k] = IntegrateCoefficients(b, fg, x[:, :2])
         if om > 0:
             D[k] = Z[k].imag / om
         if nIn:

@@ -27,7 +27,7 @@ __all__ = ["StaticSolution", "SolveStatic", "EquilibriumPosition", "EquilibriumR
            "FilmGridFor"]
 
 _FILMGRID_CACHE = {}
-_PERMC = "MMD_AT_PLUS_A"  # fastest SuperLU ordering on these periodic 5-point matrices (measured)
+SUPERLU_ORDERING = "MMD_AT_PLUS_A"  # fastest SuperLU ordering on these periodic 5-point matrices (measured)
 
 
 def FilmGridFor(bearing, grid):
@@ -157,7 +157,7 @@ class FilmOperator:
         phi = self.A * (q[fg.faceB] - q[fg.faceA])
         n = fg.nZ * fg.nT
         r0 = (np.bincount(fg.faceA, phi, n) - np.bincount(fg.faceB, phi, n))[fg.interior] + 0.5 * g * self.ps ** 2
-        Q = spla.splu(L, permc_spec=_PERMC).solve(-r0)
+        Q = spla.splu(L, permc_spec=SUPERLU_ORDERING).solve(-r0)
         return np.sqrt(np.maximum(Q, 1.0))
 
     def PositionDerivatives(self, pInt):
@@ -377,7 +377,7 @@ def _Newton(op, pInt, tol, maxIt):
         chord = lu is not None and lastStep < 1e-2
         if not chord:
             try:
-                lu = spla.splu(op.Jacobian(pInt), permc_spec=_PERMC)
+                lu = spla.splu(op.Jacobian(pInt), permc_spec=SUPERLU_ORDERING)
             except RuntimeError as exc:
                 raise ConvergenceError(f"Reynolds Newton: singular Jacobian ({exc})", hist) from None
         dp = lu.solve(-r)
@@ -428,11 +428,11 @@ def StaticStiffness(solution):
     op = solution.operator
     pInt = solution.pressure.ravel()[op.fg.interior]
     rhs = -op.PositionDerivatives(pInt)
-    pj = spla.splu(solution.jacobian, permc_spec=_PERMC).solve(rhs)
-    return _IntegrateCoefficients(solution.bearing, op.fg, pj).real
+    pj = spla.splu(solution.jacobian, permc_spec=SUPERLU_ORDERING).solve(rhs)
+    return IntegrateCoefficients(solution.bearing, op.fg, pj).real
 
 
-def _IntegrateCoefficients(bearing, fg, pj):
+def IntegrateCoefficients(bearing, fg, pj):
     """Z_ij = (p_a R^2 / C) sum area * P_j * n_i over interior nodes (N/m)."""
     a = fg.areaFlat[fg.interior]
     c = fg.nodeCos[fg.interior] * a

@@ -7,10 +7,10 @@ import numpy as np
 
 from ...checks import CheckChoice
 from ...errors import InputError
-from ._numerics import _Brentq
-from .parameters import _Par
+from ._numerics import Brentq
+from .parameters import CheckAveragedParameters
 from .response import FrequencyResponseCurve
-from .stationary import AmplitudesAtSpeed, ControlParameter, FrequencyResponseDerivatives, _HalfSpeeds
+from .stationary import AmplitudesAtSpeed, ControlParameter, FrequencyResponseDerivatives, HalfSpeeds
 from .thresholds import NonIdealStabilityFunction
 
 __all__ = ["JumpPoint", "JumpPoints"]
@@ -48,7 +48,7 @@ def JumpPoints(par, source="ideal", speedRange=(0.5, 1.5), nPoints=2000):
         list of :class:`JumpPoint` (empty if the response has no fold in ``speedRange``).
     """
     w = "JumpPoints"
-    par = _Par(par, w)
+    par = CheckAveragedParameters(par, w)
     CheckChoice("source", source, ("ideal", "nonIdeal"), where=w)
     if source == "nonIdeal" and par.ideal:
         raise InputError(f"{w}: source = 'nonIdeal' needs a finite chi")
@@ -66,17 +66,17 @@ def JumpPoints(par, source="ideal", speedRange=(0.5, 1.5), nPoints=2000):
         half = h[k]
 
         def Fa(aa, half=half):
-            W0, W1, _ = _HalfSpeeds(np.array([aa]), par)
+            W0, W1, _ = HalfSpeeds(np.array([aa]), par)
             ww = W0[0] if half == 0 else W1[0]
             if source == "ideal":
                 return FrequencyResponseDerivatives(aa * aa, ww, par)[1]
             return NonIdealStabilityFunction(aa * aa, ww, par)
 
         try:
-            af = _Brentq(Fa, min(a[k], a[k + 1]), max(a[k], a[k + 1]), xtol=1e-13)
+            af = Brentq(Fa, min(a[k], a[k + 1]), max(a[k], a[k + 1]), xtol=1e-13)
         except ValueError:
             af = 0.5 * (a[k] + a[k + 1])
-        W0, W1, _ = _HalfSpeeds(np.array([af]), par)
+        W0, W1, _ = HalfSpeeds(np.array([af]), par)
         Wf = float(W0[0] if half == 0 else W1[0])
         u1f = float(ControlParameter(af, Wf, par))
         out.append((af, Wf, u1f))

@@ -92,7 +92,7 @@ class AveragedRotorParameters:
         return replace(self, **kw)
 
 
-def _Par(par, where):
+def CheckAveragedParameters(par, where):
     """``par`` if it is an :class:`AveragedRotorParameters`, else InputError naming ``where``."""
     if not isinstance(par, AveragedRotorParameters):
         raise InputError(f"{where}: par = {par!r}: must be an AveragedRotorParameters")

@@ -2,7 +2,7 @@
 
 import math
 
-from .parameters import _Par
+from .parameters import CheckAveragedParameters
 
 __all__ = ["AveragedRates", "AveragedCartesianRates"]
 
@@ -25,7 +25,7 @@ def AveragedRates(a, psi, W, par, u1=None):
         >>> [round(v, 6) for v in AveragedRates(0.5, -1.0, 1.0, p)]
         [0.011589, 0.001181, 0.0]
     """
-    par = _Par(par, "AveragedRates")
+    par = CheckAveragedParameters(par, "AveragedRates")
     D = par.Detuning(W)
     da = -0.5 * a * (par.mu1 + par.M3 * W ** 2 * a ** 2) - 0.5 * par.q * W * math.sin(psi)
     dpsi = (D * a + par.K * a ** 3 - par.q * W ** 2 * math.cos(psi)) / (2.0 * W * a)
@@ -43,7 +43,7 @@ def AveragedCartesianRates(u, v, W, par, u1=None):
 
     Returns (u', v', W'); W' = 0 for an ideal source or u1 = None.
     """
-    par = _Par(par, "AveragedCartesianRates")
+    par = CheckAveragedParameters(par, "AveragedCartesianRates")
     s = u * u + v * v
     me = par.mu1 + par.M3 * W * W * s
     ke = par.omega0Sq - (1.0 - par.j) * W * W + par.K * s

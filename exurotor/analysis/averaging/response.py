@@ -6,10 +6,10 @@ import numpy as np
 
 from ...checks import CheckInteger, CheckNonNegative, CheckPositive
 from ...errors import InputError
-from .parameters import AveragedRotorParameters, _Par
-from .stability import _RouthHurwitzBatch
+from .parameters import AveragedRotorParameters, CheckAveragedParameters
+from .stability import RouthHurwitzBatch
 from .stationary import (ControlParameter, FrequencyResponseDerivatives, LoadTorque, PeakAmplitude, Phase,
-                         _HalfSpeeds)
+                         HalfSpeeds)
 from .validity import CheckValidity
 
 __all__ = ["FrequencyResponse", "FrequencyResponseCurve"]
@@ -81,7 +81,7 @@ def FrequencyResponseCurve(par, nPoints=500, speedRange=(0.5, 1.5), criterion=No
         (200, 1.389)
     """
     w = "FrequencyResponseCurve"
-    par = _Par(par, w)
+    par = CheckAveragedParameters(par, w)
     n = CheckInteger("nPoints", nPoints, low=20, where=w)
     Wmin = CheckNonNegative("speedRange[0]", speedRange[0], where=w)
     Wmax = CheckPositive("speedRange[1]", speedRange[1], where=w)
@@ -93,7 +93,7 @@ def FrequencyResponseCurve(par, nPoints=500, speedRange=(0.5, 1.5), criterion=No
     th = np.linspace(0.0, 0.5 * np.pi, m)[1:-1]
     grid = np.unique(np.concatenate([aM * np.sin(th), aM * np.geomspace(1e-5, 1.0, m // 2)[:-1]]))
     grid = grid[grid < aM * (1.0 - 1e-12)]
-    W0, W1, extra = _HalfSpeeds(grid, par)
+    W0, W1, extra = HalfSpeeds(grid, par)
     # ordered curve: half 0 ascending in a, the peak, half 1 descending in a
     A = np.concatenate([grid, [aM], grid[::-1]])
     Wc = np.concatenate([W0, [WM], W1[::-1]])
@@ -117,7 +117,7 @@ def FrequencyResponseCurve(par, nPoints=500, speedRange=(0.5, 1.5), criterion=No
     aN = np.where(tt <= aM, tt, 2.0 * aM - tt)
     hN = (tt > aM).astype(float)
     aN = np.clip(aN, 1e-300, aM)
-    W0n, W1n, _ = _HalfSpeeds(aN, par)
+    W0n, W1n, _ = HalfSpeeds(aN, par)
     Wn = np.where(hN == 0, W0n, W1n)
     inside = (Wn >= Wmin) & (Wn <= Wmax)
     if not np.all(inside[np.isfinite(Wn)]):  # a target fell into a cut: snap it to the coarse point
@@ -142,7 +142,7 @@ def _Decorate(a, W, half, par, peak, extra, criterion):
     if par.ideal:
         stN = np.zeros(len(a), bool)
     else:
-        stN = _RouthHurwitzBatch(a, W, par)[3]
+        stN = RouthHurwitzBatch(a, W, par)[3]
     ok, nl, det, zeta = CheckValidity(a, W, par, criterion)
     return FrequencyResponse(speed=W, amplitude=a, phase=psi, controlParameter=ControlParameter(a, W, par),
                              loadTorque=T, dampingPower=W * T, half=half.astype(int), stableIdeal=Gs > 0,

@@ -4,7 +4,7 @@ import numpy as np
 
 from ...checks import CheckChoice
 from ...errors import InputError
-from .parameters import _Par
+from .parameters import CheckAveragedParameters
 from .stationary import Phase
 
 __all__ = ["AveragedJacobian", "RouthHurwitz"]
@@ -51,7 +51,7 @@ def AveragedJacobian(a, psi, W, par, source="nonIdeal"):
         ((3, 3), (2, 2))
     """
     CheckChoice("source", source, ("ideal", "nonIdeal"), where="AveragedJacobian")
-    par = _Par(par, "AveragedJacobian")
+    par = CheckAveragedParameters(par, "AveragedJacobian")
     if source == "ideal":
         return np.array(_JacobianEntries(a, psi, W, par, False), float).reshape(2, 3)[:, :2].copy()
     if par.ideal:
@@ -87,7 +87,7 @@ def RouthHurwitz(J):
     raise InputError(f"RouthHurwitz: J has shape {J.shape}: must be 2x2 or 3x3")
 
 
-def _RouthHurwitzBatch(a, W, par):
+def RouthHurwitzBatch(a, W, par):
     """Vectorised 3x3 Routh-Hurwitz at stationary points; returns (c1, c2, c3, stable)."""
     j00, j01, j02, j10, j11, j12, j20, j21, j22 = _JacobianEntries(a, Phase(a, W, par), W, par, True)
     c1 = -(j00 + j11 + j22)

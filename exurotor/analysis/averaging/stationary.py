@@ -10,8 +10,8 @@ import numpy as np
 
 from ...checks import CheckPositive
 from ...errors import ConvergenceError, NumericalError
-from ._numerics import _BatchRoots, _Brentq, _PositiveRealRoots
-from .parameters import AveragedRotorParameters, _Par  # noqa: F401  (AveragedRotorParameters: doctests)
+from ._numerics import BatchRoots, Brentq, PositiveRealRoots
+from .parameters import AveragedRotorParameters, CheckAveragedParameters  # noqa: F401  (AveragedRotorParameters: doctests)
 
 __all__ = ["FrequencyResponseFunction", "FrequencyResponseDerivatives", "SpeedsAtAmplitude", "AmplitudesAtSpeed",
            "PeakAmplitude", "BackbonePeak", "Backbone", "Phase", "LoadTorque", "ControlParameter", "DampingPower"]
@@ -30,14 +30,14 @@ def FrequencyResponseFunction(s, W, par):
         >>> round(float(FrequencyResponseFunction(0.25, 1.0, p)), 6)
         0.00043
     """
-    par = _Par(par, "FrequencyResponseFunction")
+    par = CheckAveragedParameters(par, "FrequencyResponseFunction")
     D = par.Detuning(W)
     return s * ((D + par.K * s) ** 2 + W ** 2 * (par.mu1 + par.M3 * W ** 2 * s) ** 2)
 
 
 def FrequencyResponseDerivatives(s, W, par):
     """Return (G, dG/ds, dG/dW) at (s = a^2, W) (arrays broadcast); see :func:`FrequencyResponseFunction`."""
-    par = _Par(par, "FrequencyResponseDerivatives")
+    par = CheckAveragedParameters(par, "FrequencyResponseDerivatives")
     b = 1.0 - par.j
     K, M3, mu1 = par.K, par.M3, par.mu1
     D = par.Detuning(W)
@@ -50,7 +50,7 @@ def FrequencyResponseDerivatives(s, W, par):
     return G, Gs, GW
 
 
-def _CubicInS(D, W, par):
+def CubicInS(D, W, par):
     """Coefficients (g3, g2, g1) of G = g3 s^3 + g2 s^2 + g1 s at speed W with detuning D."""
     g3 = par.K ** 2 + par.M3 ** 2 * W ** 6
     g2 = 2.0 * D * par.K + 2.0 * par.mu1 * par.M3 * W ** 4
@@ -75,14 +75,14 @@ def _SpeedsSquared(a, par):
     a = np.atleast_1d(np.asarray(a, float))
     c3, c2, c1, c0 = _CubicInX(a, par)
     if par.M3 > 0.0:
-        roots = _BatchRoots(np.stack([c3, c2, c1, c0], axis=1))
+        roots = BatchRoots(np.stack([c3, c2, c1, c0], axis=1))
     else:
         # mu3 = 0: c3 = 0 and the companion matrix would be singular, so solve the quadratic in X
         lead = np.where(c2 == 0.0, 1e-300, c2)
         disc = (c1 ** 2 - 4.0 * lead * c0).astype(complex)
         sq = np.sqrt(disc)
         roots = np.stack([(-c1 + sq) / (2.0 * lead), (-c1 - sq) / (2.0 * lead)], axis=1)
-    return _PositiveRealRoots(roots)
+    return PositiveRealRoots(roots)
 
 
 def SpeedsAtAmplitude(a, par):
@@ -96,7 +96,7 @@ def SpeedsAtAmplitude(a, par):
         >>> len(W), bool(np.allclose(FrequencyResponseFunction(0.25, W, p), p.q**2 * W**4))
         (2, True)
     """
-    par = _Par(par, "SpeedsAtAmplitude")
+    par = CheckAveragedParameters(par, "SpeedsAtAmplitude")
     a = CheckPositive("a", a, where="SpeedsAtAmplitude")
     X, n = _SpeedsSquared([a], par)
     return np.sqrt(X[0, :n[0]])
@@ -110,12 +110,12 @@ def AmplitudesAtSpeed(W, par):
         >>> [round(float(a), 3) for a in AmplitudesAtSpeed(1.06, p)]
         [0.455, 0.899, 1.257]
     """
-    par = _Par(par, "AmplitudesAtSpeed")
+    par = CheckAveragedParameters(par, "AmplitudesAtSpeed")
     W = CheckPositive("W", W, where="AmplitudesAtSpeed")
-    c = [*_CubicInS(par.Detuning(W), W, par), -par.q ** 2 * W ** 4]
+    c = [*CubicInS(par.Detuning(W), W, par), -par.q ** 2 * W ** 4]
     while c and c[0] == 0.0:
         c = c[1:]
-    s, n = _PositiveRealRoots(np.roots(c)[None, :])
+    s, n = PositiveRealRoots(np.roots(c)[None, :])
     return np.sqrt(s[0, :n[0]])
 
 
@@ -142,7 +142,7 @@ def PeakAmplitude(par, tol=1e-12):
         >>> [round(v, 3) for v in PeakAmplitude(p)]
         [1.389, 1.081]
     """
-    par = _Par(par, "PeakAmplitude")
+    par = CheckAveragedParameters(par, "PeakAmplitude")
     lo = 1e-6 * par.q
     hi = max(2.0 * par.q / max(par.mu1, 1e-12), 1.0)
     hi = min(hi, 1e3)
@@ -190,7 +190,7 @@ def BackbonePeak(par):
         NumericalError: if the backbone ends (soft support, w0^2 + K a^2 <= 0) or no peak is found up to
             a = 1e6.
     """
-    par = _Par(par, "BackbonePeak")
+    par = CheckAveragedParameters(par, "BackbonePeak")
 
     def Res(a):
         W = Backbone(a, par)
@@ -203,7 +203,7 @@ def BackbonePeak(par):
             raise NumericalError("BackbonePeak: no backbone peak found")
     if math.isnan(Res(hi)):
         raise NumericalError(f"BackbonePeak: the backbone ends before the peak (w0^2 + K a^2 <= 0 at a = {hi:.4g})")
-    a = _Brentq(Res, 1e-12, hi, xtol=1e-14)
+    a = Brentq(Res, 1e-12, hi, xtol=1e-14)
     return a, Backbone(a, par)
 
 
@@ -215,7 +215,7 @@ def Backbone(a, par):
         >>> round(Backbone(1.0, p), 4)
         1.0479
     """
-    par = _Par(par, "Backbone")
+    par = CheckAveragedParameters(par, "Backbone")
     a = np.asarray(a, float)
     v = (par.omega0Sq + par.K * a ** 2) / (1.0 - par.j)
     with np.errstate(invalid="ignore"):
@@ -228,7 +228,7 @@ def Phase(a, W, par):
 
     sin psi = -a (mu1 + M3 W^2 a^2) / (q W),  cos psi = (D + K a^2) a / (q W^2).
     """
-    par = _Par(par, "Phase")
+    par = CheckAveragedParameters(par, "Phase")
     a = np.asarray(a, float)
     W = np.asarray(W, float)
     D = par.Detuning(W)
@@ -239,14 +239,14 @@ def Phase(a, W, par):
 
 def LoadTorque(a, W, par):
     """Averaged load torque of the whirl on the drive, T = a^2 W (mu1 + M3 W^2 a^2) = -q a W^2 sin psi (-)."""
-    par = _Par(par, "LoadTorque")
+    par = CheckAveragedParameters(par, "LoadTorque")
     a = np.asarray(a, float)
     return a ** 2 * W * (par.mu1 + par.M3 * W ** 2 * a ** 2)
 
 
 def ControlParameter(a, W, par):
     """u1 = W + T / chi from the torque balance chi (u1 - W) = T (25); inf chi gives W."""
-    par = _Par(par, "ControlParameter")
+    par = CheckAveragedParameters(par, "ControlParameter")
     if par.ideal:
         return np.asarray(W, float) + 0.0 * np.asarray(a, float)
     return np.asarray(W, float) + LoadTorque(a, W, par) / par.chi
@@ -257,7 +257,7 @@ def DampingPower(a, W, par):
     return np.asarray(W, float) * LoadTorque(a, W, par)
 
 
-def _HalfSpeeds(aArr, par):
+def HalfSpeeds(aArr, par):
     """W on half 0 (smallest root) and half 1 (largest root) for each amplitude; extras (isola points)."""
     X, cnt = _SpeedsSquared(aArr, par)
     W0 = np.sqrt(X[:, 0])

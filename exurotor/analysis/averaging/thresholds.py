@@ -15,10 +15,10 @@ import numpy as np
 
 from ...checks import CheckChoice, CheckFinite, CheckPositive
 from ...errors import ConvergenceError, InputError
-from ._numerics import _Brentq, _MinimizeScalar
-from .parameters import AveragedRotorParameters, _Par  # noqa: F401  (AveragedRotorParameters: doctests)
+from ._numerics import Brentq, MinimizeScalar
+from .parameters import AveragedRotorParameters, CheckAveragedParameters  # noqa: F401  (AveragedRotorParameters: doctests)
 from .response import FrequencyResponseCurve
-from .stationary import FrequencyResponseDerivatives, _CubicInS
+from .stationary import FrequencyResponseDerivatives, CubicInS
 
 __all__ = ["IdealStabilityBoundary", "NonIdealStabilityFunction", "IdealInstabilityThreshold",
            "NonIdealInstabilityThreshold", "KononenkoThresholdClosedForm", "BistabilityThreshold"]
@@ -34,9 +34,9 @@ def IdealStabilityBoundary(W, par):
         >>> len(IdealStabilityBoundary(1.2, p)), len(IdealStabilityBoundary(0.8, p))
         (2, 0)
     """
-    par = _Par(par, "IdealStabilityBoundary")
+    par = CheckAveragedParameters(par, "IdealStabilityBoundary")
     W = CheckPositive("W", W, where="IdealStabilityBoundary")
-    g3, g2, g1 = _CubicInS(par.Detuning(W), W, par)
+    g3, g2, g1 = CubicInS(par.Detuning(W), W, par)
     # dG/ds = A s^2 + B s + C
     A, B, C = 3.0 * g3, 2.0 * g2, g1
     if A == 0.0:
@@ -62,7 +62,7 @@ def _IdealMargin(W, par, lam=None, amplitudeMax=None):
     else:
         D = 2.0 * lam * (lam - W)
         Wd = lam + 0.0 * W
-    g3, g2, g1 = _CubicInS(D, Wd, par)
+    g3, g2, g1 = CubicInS(D, Wd, par)
     sMax = math.inf if amplitudeMax is None else amplitudeMax ** 2
     sv = np.clip(-g2 / (3.0 * g3), 0.0, sMax)
     return -(3.0 * g3 * sv ** 2 + 2.0 * g2 * sv + g1) / g1
@@ -75,7 +75,7 @@ def _MaxOver(fun, lo, hi, n=4000):
     k = int(np.argmax(y))
     a, b = x[max(k - 1, 0)], x[min(k + 1, n - 1)]
     if b > a:
-        res = _MinimizeScalar(lambda t: -float(fun(np.array([t]))[0]), bounds=(a, b), method="bounded",
+        res = MinimizeScalar(lambda t: -float(fun(np.array([t]))[0]), bounds=(a, b), method="bounded",
                               options={"xatol": 1e-12})
         if -res.fun > y[k]:
             return -res.fun, res.x
@@ -96,7 +96,7 @@ def _Threshold(margin, par, lo=1e-6, hi=None):
         k += 1
         if k > 30:
             raise ConvergenceError("instability threshold: region does not vanish up to mu3 = 1e9")
-    return _Brentq(f, lo, hi, xtol=1e-10, rtol=1e-12)
+    return Brentq(f, lo, hi, xtol=1e-10, rtol=1e-12)
 
 
 def IdealInstabilityThreshold(par, speedRange=(0.05, 3.0), amplitudeMax=None):
@@ -117,7 +117,7 @@ def IdealInstabilityThreshold(par, speedRange=(0.05, 3.0), amplitudeMax=None):
         >>> round(IdealInstabilityThreshold(p), 5)
         0.03812
     """
-    par = _Par(par, "IdealInstabilityThreshold")
+    par = CheckAveragedParameters(par, "IdealInstabilityThreshold")
     if par.C3 == 0.0:
         return 0.0
     lo = CheckPositive("speedRange[0]", speedRange[0], where="IdealInstabilityThreshold")
@@ -138,7 +138,7 @@ def NonIdealStabilityFunction(s, W, par):
         W: spin speed (-), array broadcasting with ``s``.
         par: :class:`AveragedRotorParameters` with a finite chi.
     """
-    par = _Par(par, "NonIdealStabilityFunction")
+    par = CheckAveragedParameters(par, "NonIdealStabilityFunction")
     G, Gs, GW = FrequencyResponseDerivatives(s, W, par)
     Ts = W * (par.mu1 + 2.0 * par.M3 * W ** 2 * s)
     TW = s * (par.mu1 + 3.0 * par.M3 * W ** 2 * s)
@@ -152,7 +152,7 @@ def _PhiPoly(W, par):
     K, M3, mu1 = par.K, par.M3, par.mu1
     D = par.Detuning(W)
     DW = -2.0 * b * W
-    g3, g2, g1 = _CubicInS(D, W, par)
+    g3, g2, g1 = CubicInS(D, W, par)
     g3W, g2W, g1W = 6 * M3 ** 2 * W ** 5, 2 * K * DW + 8 * mu1 * M3 * W ** 3, 2 * D * DW + 2 * mu1 ** 2 * W
     Gs = [g1, 2 * g2, 3 * g3]
     Gq = [0.0, g1W - 4 * g1 / W, g2W - 4 * g2 / W, g3W - 4 * g3 / W]
@@ -212,7 +212,7 @@ def NonIdealInstabilityThreshold(par, hypothesis="A", speedRange=(0.05, 1.5), na
         (0.0564, 0.0565)
     """
     w = "NonIdealInstabilityThreshold"
-    par = _Par(par, w)
+    par = CheckAveragedParameters(par, w)
     CheckChoice("hypothesis", hypothesis, ("A", "B"), where=w)
     lo = CheckPositive("speedRange[0]", speedRange[0], where=w)
     hi = float(speedRange[1])
@@ -239,7 +239,7 @@ def BistabilityThreshold(par, speedRange=(0.5, 1.5), nPoints=1500):
     region {dG/ds < 0}. Found as the zero of min over the curve of dG/ds / (D^2 + mu1^2 W^2).
     Reconstruction: 0.0363 (C3 = 0.1) and 0.0457 (C3 = -0.1) for q = 0.0346, kappa = 3/4.
     """
-    par = _Par(par, "BistabilityThreshold")
+    par = CheckAveragedParameters(par, "BistabilityThreshold")
     if par.C3 == 0.0:
         return 0.0
 
@@ -260,4 +260,4 @@ def BistabilityThreshold(par, speedRange=(0.5, 1.5), nPoints=1500):
         k += 1
         if k > 20:
             raise ConvergenceError("BistabilityThreshold: folds persist up to mu3 = 2e5")
-    return _Brentq(f, lo, hi, xtol=1e-7)
+    return Brentq(f, lo, hi, xtol=1e-7)

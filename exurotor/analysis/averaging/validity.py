@@ -4,7 +4,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .parameters import _Par
+from .parameters import CheckAveragedParameters
 
 __all__ = ["ValidityCriterion", "CheckValidity"]
 
@@ -53,7 +53,7 @@ def CheckValidity(a, W, par, criterion=None):
         >>> CheckValidity([0.1, 0.9], [1.0, 1.0], p)[0].tolist()
         [True, False]
     """
-    par = _Par(par, "CheckValidity")
+    par = CheckAveragedParameters(par, "CheckValidity")
     c = criterion or ValidityCriterion()
     a = np.asarray(a, float)
     W = np.asarray(W, float)
