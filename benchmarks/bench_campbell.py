@@ -52,7 +52,7 @@ def main():
     print(f"reduced solver: basis {info['basisSize']}, enrichments {info['enrichments']}, "
           f"dense fallbacks {info['denseFallbacks']}, max error estimate {info['maxErrorEstimate']:.2e}")
     crit = CriticalSpeeds(red)
-    print("critical speeds (1X): " + ", ".join(f"{c['rpm']:.0f} rpm ({c['whirl']})" for c in crit))
+    print("critical speeds (1X): " + ", ".join(f"{c.rpm:.0f} rpm ({c.whirl})" for c in crit))
     ok = errD < 1e-4 and errN < 1e-4
     print("accuracy target 1e-4:", "met" if ok else "MISSED")
     return 0 if ok else 1

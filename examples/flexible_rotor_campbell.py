@@ -24,7 +24,7 @@ rotor = LoadRotorModel(Path(__file__).resolve().parents[1] / "models" / "fe17_be
 rpm = np.linspace(0.0, 9000.0, 61)
 campbell = Campbell(rotor, rpm * math.pi / 30, nModes=8)
 for c in CriticalSpeeds(campbell, refine=True, system=rotor):
-    print(f"critical speed {c['rpm']:7.0f} rpm  ({c['frequencyHz']:6.2f} Hz, {c['whirl']})")
+    print(f"critical speed {c.rpm:7.0f} rpm  ({c.frequencyHz:6.2f} Hz, {c.whirl})")
 PlotCampbell(campbell, path="fe17_campbell.png")
 
 # the same rotor in Exudyn: one GenericODE2 (FE coordinates + spin angle)

@@ -34,7 +34,7 @@ t, x, y = items.Displacement(disc)
 r = np.hypot(x, y)
 speedAtPeak = ramp.Speed(t[np.argmax(r)])
 crit = CriticalSpeeds(Campbell(rotor, np.linspace(0.0, topSpeed, 41), nModes=4), refine=True, system=rotor)
-forward = min(c["speed"] for c in crit if c["whirl"] == "forward")
+forward = min(c.speed for c in crit if c.whirl == "forward")
 print(f"peak radius {r.max() * 1e6:.1f} um at {speedAtPeak * 30 / math.pi:.0f} rpm; "
       f"first forward critical speed {forward * 30 / math.pi:.0f} rpm")
 PlotTimeHistory(t, {"x disc (m)": x, "y disc (m)": y}, path="runup.png")

@@ -120,8 +120,8 @@ def PlotCampbell(campbellResult, path=None, harmonics=(1,), units="rpm", critica
     if criticalSpeeds is None:
         criticalSpeeds = CriticalSpeeds(cr, harmonic=float(harmonics[0])) if harmonics else []
     if criticalSpeeds:
-        ax.plot([c["speed"] * scale for c in criticalSpeeds],
-                [c["frequencyHz"] for c in criticalSpeeds], "rx", ms=9, mew=2,
+        ax.plot([c.speed * scale for c in criticalSpeeds],
+                [c.frequencyHz for c in criticalSpeeds], "rx", ms=9, mew=2,
                 label="critical speeds", zorder=3)
     for kind, (marker, ls) in _MARKERS.items():
         ax.plot([], [], marker=marker, ls=ls, color="0.3", label=kind)

@@ -48,7 +48,7 @@ def test_campbell_plot(tmp_path):
     np.testing.assert_allclose(oneX.get_ydata(), np.asarray(oneX.get_xdata()) / 60.0, rtol=1e-12)
     crit = [l for l in ax.get_lines() if l.get_label() == "critical speeds"][0]
     ref = CriticalSpeeds(cr)
-    np.testing.assert_allclose(crit.get_xdata(), [c["rpm"] for c in ref], rtol=1e-12)
+    np.testing.assert_allclose(crit.get_xdata(), [c.rpm for c in ref], rtol=1e-12)
     assert len(fig.axes) == 2                                # the damping colour bar
     with pytest.raises(InputError, match="units"):
         PlotCampbell(cr, units="Hz")

@@ -21,6 +21,9 @@ is a convention only: the energy scales with m and the control enters as u/m, so
 and relative reductions do not depend on it.
 """
 
+from dataclasses import dataclass, fields
+from typing import Any, Optional
+
 import numpy as np
 import scipy.linalg
 
@@ -31,7 +34,7 @@ from .response import DynamicStiffness, SolveDense
 from .statespace import DenseArray, StateMatrix
 from .whirl import ClassifyWhirl, ForwardRatio, WhirlStations
 
-__all__ = ["ComplexModes", "ModalSdof", "ModalSdofResult", "ModalResponseSum"]
+__all__ = ["ComplexModes", "ModalSdof", "ModalSdofResult", "ModalResponseSum", "ModalResponseSumResult"]
 
 
 def _SystemMatrices(system, speed):
@@ -173,6 +176,7 @@ class ComplexModes:
         return names.index(name)
 
 
+@dataclass
 class ModalSdofResult:
     """Real SDOF oscillator of one mode pair (see :func:`ModalSdof`). All fields SI.
 
@@ -192,16 +196,59 @@ class ModalSdofResult:
             from the exact eigenvalue of the damped system (1/s).
     """
 
-    def __init__(self, **kw):
-        self.__dict__.update(kw)
+    index: int
+    name: str
+    eigenvalue: complex
+    delta: float
+    omega: float
+    frequencyHz: float
+    zeta: float
+    right: Any
+    left: Any
+    massComplex: complex
+    mass: float
+    massPhase: float
+    damping: float
+    stiffness: float
+    forceAmplitude: Optional[float] = None
+    forcePhase: Optional[float] = None
+    forceCoefficient: Optional[complex] = None
+    frequency: Optional[float] = None
+    dLambdaDc: Optional[complex] = None
+    controlFactor: Optional[float] = None
+    controlCoefficient: Optional[float] = None
+    deltaFirstOrder: Optional[float] = None
+    deltaExact: Optional[float] = None
 
     def AsDict(self):
+        """The real-valued attributes as a dict (vectors and complex numbers left out), same names."""
         out = {}
-        for k, v in self.__dict__.items():
+        for f in fields(self):
+            v = getattr(self, f.name)
             if isinstance(v, np.ndarray) or isinstance(v, complex):
                 continue
-            out[k] = v
+            out[f.name] = v
         return out
+
+
+@dataclass
+class ModalResponseSumResult:
+    """Modal sum of the harmonic response at the reference displacement (see :func:`ModalResponseSum`).
+
+    Attributes:
+        modal: (nPairs,) complex amplitudes X_j of the mode pairs (m).
+        realModes: complex sum of the real-eigenvalue contributions (m).
+        sum: complex total of the modal contributions (m); full: c^T Q from the direct solve (m).
+        relativeError: |sum - full| / |full|.
+        shares: (nPairs,) |X_j| / sum |X_j|; names: the pairs' names ('1B', ...).
+    """
+    modal: Any
+    realModes: complex
+    sum: complex
+    full: complex
+    relativeError: float
+    shares: Any
+    names: list
 
 
 def _ReferenceVector(reference, n):
@@ -312,14 +359,12 @@ def ModalResponseSum(modes, force, frequency, reference):
         reference: (n,) vector c of the reference displacement.
 
     Returns:
-        dict with 'modal' ((nPairs,) complex amplitudes X_j), 'realModes' (complex, sum of the real
-        eigenvalue contributions), 'sum' (complex), 'full' (complex c^T Q from the direct solve),
-        'relativeError' (float), 'shares' ((nPairs,) |X_j| / sum |X_j|), 'names'.
+        :class:`ModalResponseSumResult`.
 
     Example:
         >>> M, K, C, G = np.diag([1.0, 2.0]), np.array([[3.0, -1.0], [-1.0, 2.0]]), 0.1 * np.eye(2), np.zeros((2, 2))
         >>> r = ModalResponseSum(ComplexModes(SystemMatrices(M, K, C, G)), np.array([1.0, 0.0]), 0.7, [1.0, 0.0])
-        >>> r['relativeError'] < 1e-12
+        >>> r.relativeError < 1e-12
         True
     """
     n = modes.ndof
@@ -344,5 +389,5 @@ def ModalResponseSum(modes, force, frequency, reference):
     total = X.sum() + realPart
     full = c @ SolveDense(DynamicStiffness(modes.matrices, nu, modes.speed), F)
     err = abs(total - full) / max(abs(full), 1e-300)
-    return {"modal": X, "realModes": realPart, "sum": total, "full": full, "relativeError": float(err),
-            "shares": np.abs(X) / max(np.abs(X).sum(), 1e-300), "names": modes.ModeNames()}
+    return ModalResponseSumResult(modal=X, realModes=realPart, sum=total, full=full, relativeError=float(err),
+                                  shares=np.abs(X) / max(np.abs(X).sum(), 1e-300), names=modes.ModeNames())

@@ -5,6 +5,7 @@ dense single-speed modal analysis.
 """
 
 import math
+from dataclasses import asdict, dataclass
 
 import numpy as np
 
@@ -13,7 +14,28 @@ from ..errors import InputError, NumericalError
 from .campbell import CampbellResult
 from .modalanalysis import ModalAnalysis, ModalAssuranceCriterion
 
-__all__ = ["CriticalSpeeds"]
+__all__ = ["CriticalSpeed", "CriticalSpeeds"]
+
+
+@dataclass(frozen=True)
+class CriticalSpeed:
+    """One critical speed: a damped-frequency branch crossing ``harmonic * speed``.
+
+    Attributes:
+        speed: spin speed (rad/s); rpm: the same in rpm.
+        frequencyHz: the excitation (= damped) frequency there (Hz).
+        mode: column index of the branch in the Campbell result.
+        whirl: 'forward', 'backward' or 'mixed'.
+    """
+    speed: float
+    rpm: float
+    frequencyHz: float
+    mode: int
+    whirl: str
+
+    def AsDict(self):
+        """Plain dict with the attribute names (for JSON)."""
+        return asdict(self)
 
 _TWO_PI = 2.0 * math.pi
 
@@ -34,8 +56,7 @@ def CriticalSpeeds(campbellResult, harmonic=1.0, system=None, refine=False, tole
         refine: refine each crossing (secant iteration, relative ``tolerance``).
 
     Returns:
-        list of dicts ``{"speed" (rad/s), "rpm", "frequencyHz", "mode" (column index),
-        "whirl"}``, sorted by speed.
+        list of :class:`CriticalSpeed`, sorted by speed.
 
     Example:
         >>> from exurotor.analysis.campbell import Campbell
@@ -45,7 +66,7 @@ def CriticalSpeeds(campbellResult, harmonic=1.0, system=None, refine=False, tole
         ...      LinearBearing(axialPosition=0.2, kxx=1e6, kyy=1e6)]
         >>> r = RigidRotorModel(mass=10.0, polarInertia=0.0, diametralInertia=0.025, bearings=b)
         >>> cr = Campbell(r, np.linspace(0, 1000, 11), nModes=4)
-        >>> round(CriticalSpeeds(cr)[0]["speed"], 3)  # sqrt(2e6/10)
+        >>> round(CriticalSpeeds(cr)[0].speed, 3)  # sqrt(2e6/10)
         447.214
     """
     w = "CriticalSpeeds"
@@ -77,10 +98,9 @@ def CriticalSpeeds(campbellResult, harmonic=1.0, system=None, refine=False, tole
                              if campbellResult.modeShapes is not None else None)
                     sc, whirl = _RefineCrossing(system, harmonic, s[i], s[i + 1], sc, shape,
                                                 wd[near, j], tolerance, maxIterations)
-                out.append({"speed": float(sc), "rpm": float(sc * 60.0 / _TWO_PI),
-                            "frequencyHz": float(harmonic * sc / _TWO_PI), "mode": int(j),
-                            "whirl": whirl})
-    out.sort(key=lambda d: d["speed"])
+                out.append(CriticalSpeed(speed=float(sc), rpm=float(sc * 60.0 / _TWO_PI),
+                                         frequencyHz=float(harmonic * sc / _TWO_PI), mode=int(j), whirl=whirl))
+    out.sort(key=lambda c: c.speed)
     return out
 
 

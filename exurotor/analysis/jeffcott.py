@@ -10,6 +10,7 @@ Signs and coordinates follow docs/conventions.md.
 """
 
 import math
+from dataclasses import dataclass
 
 import numpy as np
 from numpy.polynomial import polynomial as P
@@ -17,7 +18,7 @@ from numpy.polynomial import polynomial as P
 from ..checks import CheckFinite, CheckNonNegative, CheckPositive
 from ..errors import InputError
 
-__all__ = ["JeffcottResponse", "JeffcottCriticalSpeed", "CentredDiscFrequencies",
+__all__ = ["JeffcottResponse", "JeffcottCriticalSpeed", "CentredDiscFrequencies", "CentredDiscResult",
            "DiscWhirlFrequencies", "CantileverStiffness", "RigidRotorCharacteristicPolynomial",
            "RigidRotorEigenvalues"]
 
@@ -73,6 +74,19 @@ def JeffcottCriticalSpeed(mass, stiffness):
     return math.sqrt(k / m)
 
 
+@dataclass(frozen=True)
+class CentredDiscResult:
+    """Whirl frequencies (rad/s) of a centred disc (see :func:`CentredDiscFrequencies`).
+
+    Attributes:
+        translation: sqrt(k/m), forward and backward alike.
+        tiltForward, tiltBackward: the forward (stiffened) and backward tilt frequencies.
+    """
+    translation: float
+    tiltForward: float
+    tiltBackward: float
+
+
 def CentredDiscFrequencies(mass, polarInertia, diametralInertia, stiffness, tiltStiffness, speed):
     """Whirl frequencies of a disc at mid-span of a simply supported massless shaft.
 
@@ -86,11 +100,11 @@ def CentredDiscFrequencies(mass, polarInertia, diametralInertia, stiffness, tilt
         speed: Omega (rad/s).
 
     Returns:
-        dict with "translation", "tiltForward", "tiltBackward" in rad/s.
+        :class:`CentredDiscResult` (rad/s).
 
     Example:
         >>> f = CentredDiscFrequencies(10.0, 0.1, 0.05, 1e6, 1e4, 0.0)
-        >>> round(f["tiltForward"], 6) == round(math.sqrt(1e4 / 0.05), 6)
+        >>> round(f.tiltForward, 6) == round(math.sqrt(1e4 / 0.05), 6)
         True
     """
     w = "CentredDiscFrequencies"
@@ -101,9 +115,8 @@ def CentredDiscFrequencies(mass, polarInertia, diametralInertia, stiffness, tilt
     kt = CheckPositive("tiltStiffness", tiltStiffness, where=w)
     Om = CheckFinite("speed", speed, where=w)
     root = math.sqrt((Jp * Om) ** 2 + 4.0 * Jd * kt)
-    return {"translation": math.sqrt(k / m),
-            "tiltForward": (Jp * Om + root) / (2.0 * Jd),
-            "tiltBackward": (-Jp * Om + root) / (2.0 * Jd)}
+    return CentredDiscResult(translation=math.sqrt(k / m), tiltForward=(Jp * Om + root) / (2.0 * Jd),
+                             tiltBackward=(-Jp * Om + root) / (2.0 * Jd))
 
 
 def CantileverStiffness(youngsModulus, areaMoment, length):

@@ -236,9 +236,9 @@ def ModalCase(model="R2", case="A", forceAmplitude=10.0, mrfMax=None):
            if not isinstance(v, (np.ndarray, complex))}
     out.update(case=case, mode=mode, speedRpm=rpm, frequency=nu, uMax=s.controlCoefficient, mrfMax=cmax,
                omegaN=omegaN, zeta=s.damping / (2 * math.sqrt(s.stiffness * s.mass)), rho=nu / omegaN,
-               wMax=s.controlCoefficient / (2 * s.mass * omegaN), shares=ms["shares"].tolist(),
-               names=ms["names"], modalSumError=ms["relativeError"],
-               bearing1Amplitude=float(abs(ms["full"])))
+               wMax=s.controlCoefficient / (2 * s.mass * omegaN), shares=ms.shares.tolist(),
+               names=ms.names, modalSumError=ms.relativeError,
+               bearing1Amplitude=float(abs(ms.full)))
     return out
 
 

@@ -21,14 +21,17 @@ Cases (each a :class:`~exurotor.studies.base.ValidationCase`):
 
 import importlib
 import math
+from dataclasses import dataclass
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 
 from ..modelfiles import ModelsFolder
 from .base import StudyResult, ValidationCase
 
-__all__ = ["NAME", "TITLE", "Run", "FoundationCases", "SuiteCases", "AllValidationCases"]
+__all__ = ["NAME", "TITLE", "Run", "FoundationCases", "SuiteCases", "AllValidationCases", "ShaftConvergence",
+           "ShaftConvergenceResult"]
 
 NAME = "validation"
 TITLE = "Foundation validation: FE shaft, rigid rotor, Exudyn builders vs closed forms"
@@ -174,37 +177,52 @@ def _ShaftReferences(nModes=3, length=1.0, diameter=0.1):
     return eb, ti
 
 
+@dataclass
+class ShaftConvergenceResult:
+    """Mesh convergence of the pinned-pinned shaft frequencies (see :func:`ShaftConvergence`).
+
+    Attributes:
+        meshes: element counts.
+        errorEB, errorTimoshenko: (len(meshes) x 3) relative errors of the first 3 frequencies.
+        orderEB, orderTimoshenko: (3,) observed order between the two finest meshes, per mode.
+    """
+    meshes: list
+    errorEB: Any
+    errorTimoshenko: Any
+    orderEB: Any
+    orderTimoshenko: Any
+
+
 def ShaftConvergence(meshes=(2, 4, 8, 16, 32)):
     """Relative errors of the first 3 pinned-pinned frequencies vs the closed forms per mesh.
 
     Returns:
-        dict with 'meshes', 'errorEB', 'errorTimoshenko' (len(meshes) x 3), 'orderEB',
-        'orderTimoshenko' (observed order between the two finest meshes, per mode).
+        :class:`ShaftConvergenceResult`.
     """
     eb, ti = _ShaftReferences()
     errEB = np.array([np.abs(_PinnedShaftFrequencies(n, False) - eb) / eb for n in meshes])
     errTi = np.array([np.abs(_PinnedShaftFrequencies(n, True) - ti) / ti for n in meshes])
     r = meshes[-1] / meshes[-2]
-    return dict(meshes=list(meshes), errorEB=errEB, errorTimoshenko=errTi,
-                orderEB=np.log(errEB[-2] / errEB[-1]) / np.log(r),
-                orderTimoshenko=np.log(errTi[-2] / errTi[-1]) / np.log(r))
+    return ShaftConvergenceResult(meshes=list(meshes), errorEB=errEB, errorTimoshenko=errTi,
+                                  orderEB=np.log(errEB[-2] / errEB[-1]) / np.log(r),
+                                  orderTimoshenko=np.log(errTi[-2] / errTi[-1]) / np.log(r))
 
 
 def _ShaftCases(conv):
-    i16 = conv["meshes"].index(16)
+    i16 = conv.meshes.index(16)
     return [
-        ValidationCase("SS shaft Euler-Bernoulli mode 1, 16 elements (rel. error)", conv["errorEB"][i16, 0], 0.0,
+        ValidationCase("SS shaft Euler-Bernoulli mode 1, 16 elements (rel. error)", conv.errorEB[i16, 0], 0.0,
                        1e-5, "closed form", "", "Hermite cubic element, error O(h^4)"),
-        ValidationCase("SS shaft Euler-Bernoulli mode 3, 16 elements (rel. error)", conv["errorEB"][i16, 2], 0.0,
+        ValidationCase("SS shaft Euler-Bernoulli mode 3, 16 elements (rel. error)", conv.errorEB[i16, 2], 0.0,
                        2e-4, "closed form", ""),
-        ValidationCase("SS shaft Euler-Bernoulli observed convergence order (mode 1)", conv["orderEB"][0], 4.0,
+        ValidationCase("SS shaft Euler-Bernoulli observed convergence order (mode 1)", conv.orderEB[0], 4.0,
                        0.05, "theory (Hermite cubics)", ""),
-        ValidationCase("SS shaft Timoshenko mode 1, 16 elements (rel. error)", conv["errorTimoshenko"][i16, 0],
+        ValidationCase("SS shaft Timoshenko mode 1, 16 elements (rel. error)", conv.errorTimoshenko[i16, 0],
                        0.0, 1e-4, "closed form", "",
                        "L/D = 10: shear lowers mode 3 by 9 %, so the test separates the theories"),
-        ValidationCase("SS shaft Timoshenko mode 3, 16 elements (rel. error)", conv["errorTimoshenko"][i16, 2],
+        ValidationCase("SS shaft Timoshenko mode 3, 16 elements (rel. error)", conv.errorTimoshenko[i16, 2],
                        0.0, 3e-3, "closed form", ""),
-        ValidationCase("SS shaft Timoshenko observed convergence order (mode 1)", conv["orderTimoshenko"][0],
+        ValidationCase("SS shaft Timoshenko observed convergence order (mode 1)", conv.orderTimoshenko[0],
                        2.0, 0.1, "theory (constant shear strain per element)", "",
                        "Nelson element: shear strain constant per element limits the order to 2"),
     ]
@@ -348,7 +366,7 @@ def _CriticalSpeedCase():
     # same at every speed, so the 1X crossing is exactly there
     zeta = p["cx"] / (2.0 * math.sqrt(p["kx"] * p["mass"]))
     ref = JeffcottCriticalSpeed(p["mass"], p["kx"]) * math.sqrt(1.0 - zeta ** 2)
-    best = min((c["speed"] for c in crit), key=lambda s: abs(s - ref))
+    best = min((c.speed for c in crit), key=lambda s: abs(s - ref))
     return [ValidationCase("Jeffcott first critical speed from the Campbell 1X crossing (refined)", best, ref,
                            1e-8, "closed form sqrt(k/m) sqrt(1 - zeta^2)", "rad/s")]
 
@@ -417,10 +435,10 @@ def _Figures(outDir, d):
     figs = []
     conv = d["convergence"]
     fig, ax = plt.subplots(figsize=(6, 4))
-    h = 1.0 / np.array(conv["meshes"])
+    h = 1.0 / np.array(conv.meshes)
     for k in range(3):
-        ax.loglog(h, conv["errorEB"][:, k], "o-", label=f"Euler-Bernoulli mode {k + 1}")
-        ax.loglog(h, conv["errorTimoshenko"][:, k], "s--", label=f"Timoshenko mode {k + 1}")
+        ax.loglog(h, conv.errorEB[:, k], "o-", label=f"Euler-Bernoulli mode {k + 1}")
+        ax.loglog(h, conv.errorTimoshenko[:, k], "s--", label=f"Timoshenko mode {k + 1}")
     ax.set_xlabel("element length / shaft length")
     ax.set_ylabel("relative frequency error")
     ax.set_title("Simply supported shaft: FE vs closed form")
@@ -428,7 +446,7 @@ def _Figures(outDir, d):
     ax.legend(fontsize=7)
     fig.tight_layout()
     figs.append((SaveFigureInto(fig, outDir, "shaft_convergence.png", dpi=120), "FE frequency error of a pinned-pinned shaft vs element size "
-                 f"(observed order {conv['orderEB'][0]:.2f} Euler-Bernoulli, {conv['orderTimoshenko'][0]:.2f} "
+                 f"(observed order {conv.orderEB[0]:.2f} Euler-Bernoulli, {conv.orderTimoshenko[0]:.2f} "
                  "Timoshenko)"))
     PlotCampbell(d["fe"]["campbell"], path=outDir / "fe17_campbell.png")
     figs.append(("fe17_campbell.png", "Campbell diagram of the 17-element benchmark rotor (reduced basis, tracked)"))
@@ -455,16 +473,16 @@ def Run(outDir, quick=False):
     conv = details["convergence"]
     summary = {
         "nCases": len(cases), "nPassed": sum(c.passed for c in cases),
-        "shaftConvergenceOrderEB": conv["orderEB"].tolist(),
-        "shaftConvergenceOrderTimoshenko": conv["orderTimoshenko"].tolist(),
-        "shaftMeshes": conv["meshes"],
-        "shaftErrorEB": conv["errorEB"].tolist(), "shaftErrorTimoshenko": conv["errorTimoshenko"].tolist(),
+        "shaftConvergenceOrderEB": conv.orderEB.tolist(),
+        "shaftConvergenceOrderTimoshenko": conv.orderTimoshenko.tolist(),
+        "shaftMeshes": conv.meshes,
+        "shaftErrorEB": conv.errorEB.tolist(), "shaftErrorTimoshenko": conv.errorTimoshenko.tolist(),
     }
     notes = ("Every core path against an independent reference: closed forms (Jeffcott, characteristic "
              "polynomial of the rigid rotor, pinned-pinned beam theories, disc on a massless shaft) and "
              "second methods (Exudyn eigenvalues and time integration vs the matrix path).\n\n"
              f"Observed convergence order of the pinned-pinned shaft frequencies: Euler-Bernoulli "
-             f"{conv['orderEB'][0]:.2f} (Hermite cubics, theory 4); Timoshenko {conv['orderTimoshenko'][0]:.2f} "
+             f"{conv.orderEB[0]:.2f} (Hermite cubics, theory 4); Timoshenko {conv.orderTimoshenko[0]:.2f} "
              "(the Nelson element's shear strain is constant per element, which limits the order to 2).")
     from ..model.modelio import LoadRotorModel
     from ..model.provenance import ReadProvenance

@@ -91,12 +91,12 @@ def test_centred_disc_forward_backward_tilt_frequencies(speed):
     res = ModalAnalysis(r, speed)
     wd = res.dampedFrequencies
     # undamped: damped = natural frequency; state-space eig relative accuracy ~1e-13
-    expected = sorted([ref["translation"], ref["translation"], ref["tiltForward"], ref["tiltBackward"]])
+    expected = sorted([ref.translation, ref.translation, ref.tiltForward, ref.tiltBackward])
     np.testing.assert_allclose(wd, expected, rtol=1e-10)
     if speed > 0:
         # tilt modes are circular: forward for the upper (stiffened) branch, backward for the lower
-        jF = int(np.argmin(abs(wd - ref["tiltForward"])))
-        jB = int(np.argmin(abs(wd - ref["tiltBackward"])))
+        jF = int(np.argmin(abs(wd - ref.tiltForward)))
+        jB = int(np.argmin(abs(wd - ref.tiltBackward)))
         assert res.whirl[jF] == "forward" and res.whirl[jB] == "backward"
 
 
@@ -244,8 +244,8 @@ def test_campbell_tracking_follows_closed_form_branches():
     r = _CentredDisc()
     speeds = np.linspace(0.0, 4000.0, 41)
     cr = Campbell(r, speeds, nModes=4, method="dense", track=True)
-    fwd = np.array([CentredDiscFrequencies(10.0, 0.12, 0.07, 2e6, 3e4, s)["tiltForward"] for s in speeds])
-    bwd = np.array([CentredDiscFrequencies(10.0, 0.12, 0.07, 2e6, 3e4, s)["tiltBackward"] for s in speeds])
+    fwd = np.array([CentredDiscFrequencies(10.0, 0.12, 0.07, 2e6, 3e4, s).tiltForward for s in speeds])
+    bwd = np.array([CentredDiscFrequencies(10.0, 0.12, 0.07, 2e6, 3e4, s).tiltBackward for s in speeds])
     cols = {}
     for j in range(4):
         wd = cr.dampedFrequencies[1:, j]       # from the first non-zero speed
@@ -265,10 +265,10 @@ def test_critical_speed_equals_jeffcott_closed_form():
     crit = CriticalSpeeds(cr)
     wc = math.sqrt(k / m)
     # flat translation branches: linear interpolation of a straight line is exact (1e-12)
-    got = [c["speed"] for c in crit if abs(c["speed"] - wc) < 0.01 * wc]
+    got = [c.speed for c in crit if abs(c.speed - wc) < 0.01 * wc]
     assert len(got) == 2
     np.testing.assert_allclose(got, wc, rtol=1e-12)
-    assert all(abs(c["rpm"] - c["speed"] * 30 / math.pi) < 1e-9 for c in crit)
+    assert all(abs(c.rpm - c.speed * 30 / math.pi) < 1e-9 for c in crit)
 
 
 def test_critical_speeds_of_gyroscopic_tilt_modes_refined():
@@ -278,12 +278,12 @@ def test_critical_speeds_of_gyroscopic_tilt_modes_refined():
     cr = Campbell(r, np.linspace(0.0, 2000.0, 11), nModes=4)
     crit = CriticalSpeeds(cr, system=r, refine=True)
     wF, wB = math.sqrt(kT / (Jd - Jp)), math.sqrt(kT / (Jd + Jp))
-    byWhirl = {c["whirl"]: c["speed"] for c in crit if abs(c["speed"] - math.sqrt(2e5)) > 1.0}
+    byWhirl = {c.whirl: c.speed for c in crit if abs(c.speed - math.sqrt(2e5)) > 1.0}
     # secant refinement to 1e-10 relative on the dense solver
     np.testing.assert_allclose(byWhirl["forward"], wF, rtol=1e-8)
     np.testing.assert_allclose(byWhirl["backward"], wB, rtol=1e-8)
     # without refinement, linear interpolation on a 200 rad/s grid of a curved branch: ~1 %
-    rough = {c["whirl"]: c["speed"] for c in CriticalSpeeds(cr) if abs(c["speed"] - math.sqrt(2e5)) > 1.0}
+    rough = {c.whirl: c.speed for c in CriticalSpeeds(cr) if abs(c.speed - math.sqrt(2e5)) > 1.0}
     assert abs(rough["forward"] - wF) < 0.02 * wF
 
 

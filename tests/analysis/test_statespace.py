@@ -34,7 +34,7 @@ def test_gyroscopic_term_enters_with_the_speed():
     f = CentredDiscFrequencies(1.0, Jp, Jd, 1.0, kt, W)
     lam = np.linalg.eigvals(StateMatrix(M, K, np.zeros((2, 2)), G, speed=W))
     # undamped 4x4 problem: eigenvalues on the imaginary axis to round-off
-    np.testing.assert_allclose(np.sort(lam.imag[lam.imag > 0]), sorted([f["tiltBackward"], f["tiltForward"]]),
+    np.testing.assert_allclose(np.sort(lam.imag[lam.imag > 0]), sorted([f.tiltBackward, f.tiltForward]),
                                rtol=1e-12)
 
 
@@ -90,15 +90,15 @@ def test_complex_modes_whirl_of_tilt_modes_at_the_bearings():
     f = CentredDiscFrequencies(10.0, 0.12, 0.07, 2e6, 3e4, W)
     cm = ComplexModes(r, W)
     w = 2 * math.pi * cm.frequencyHz[:cm.nPairs]
-    jF, jB = int(np.argmin(abs(w - f["tiltForward"]))), int(np.argmin(abs(w - f["tiltBackward"])))
+    jF, jB = int(np.argmin(abs(w - f.tiltForward))), int(np.argmin(abs(w - f.tiltBackward)))
     assert cm.whirl[jF] == "forward" and cm.whirl[jB] == "backward"
     # a circular whirl is all forward / all backward: ratio 1 / 0 to round-off
     assert cm.forwardRatio[jF] == pytest.approx(1.0, abs=1e-9)
     assert cm.forwardRatio[jB] == pytest.approx(0.0, abs=1e-9)
     # second method: ModalAnalysis classifies the same modes from the centre-of-mass tilt
     res = ModalAnalysis(r, W)
-    kF = int(np.argmin(abs(res.dampedFrequencies - f["tiltForward"])))
-    kB = int(np.argmin(abs(res.dampedFrequencies - f["tiltBackward"])))
+    kF = int(np.argmin(abs(res.dampedFrequencies - f.tiltForward)))
+    kB = int(np.argmin(abs(res.dampedFrequencies - f.tiltBackward)))
     assert (res.whirl[kF], res.whirl[kB]) == ("forward", "backward")
 
 

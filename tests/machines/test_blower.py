@@ -181,9 +181,9 @@ def test_modal_sum_equals_full_response(r2):
     W = 6600 * RPM
     cm = ComplexModes(r2.rotor, W)
     res = ModalResponseSum(cm, r2.rotor.UnbalanceForce(W), W, T1[0])
-    assert res["relativeError"] < 1e-10
+    assert res.relativeError < 1e-10
     # shares of case B (seed 000: 1F 54 %, 1B 24 %, 2B 19 %, 2F 3 %; 1 % abs)
-    assert res["shares"] == pytest.approx([0.24, 0.54, 0.19, 0.03], abs=0.01)
+    assert res.shares == pytest.approx([0.24, 0.54, 0.19, 0.03], abs=0.01)
     # general non-symmetric, gyroscopic, overdamped-mode system: still exact
     rng = np.random.default_rng(3)
     n = 3
@@ -195,7 +195,7 @@ def test_modal_sum_equals_full_response(r2):
     F = rng.normal(size=n) + 1j * rng.normal(size=n)
     res = ModalResponseSum(cm, F, 1.3, [0.2, 1.0, -0.4])
     assert 2 * cm.nPairs < 2 * n                      # there are real (overdamped) modes
-    assert res["relativeError"] < 1e-10
+    assert res.relativeError < 1e-10
 
 
 def test_modal_sdof_of_single_dof_is_itself():

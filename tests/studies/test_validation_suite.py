@@ -15,5 +15,5 @@ def test_foundation_cases_all_pass():
 def test_shaft_convergence_orders():
     conv = ShaftConvergence(meshes=(8, 16, 32))
     # Hermite cubics: O(h^4) for Euler-Bernoulli; Nelson Timoshenko element: O(h^2) (constant shear strain)
-    assert conv["orderEB"][0] == pytest.approx(4.0, abs=0.05)
-    assert conv["orderTimoshenko"][0] == pytest.approx(2.0, abs=0.1)
+    assert conv.orderEB[0] == pytest.approx(4.0, abs=0.05)
+    assert conv.orderTimoshenko[0] == pytest.approx(2.0, abs=0.1)
