@@ -46,10 +46,11 @@ from ..checks import CheckChoice, CheckFinite, CheckInteger, CheckPositive
 from ..errors import InputError
 from ..laws.base import LateralLaw, TorqueLaw
 from .controls import AddControlInput, ControlSymbol
-from .linearmodel import (Container, Csr, Dense, ExtendedMatrices, IsIdealSource, NodeLayout,
-                          SpinInertia)
+from .linearmodel import (AxialPositions, Container, Csr, Dense, ExtendedMatrices, IsIdealSource,
+                          NodeLayout, SpinInertia)
 from .registry import RegisterRotor
 from .speedbearings import SpeedBearingCorrection
+from .stations import AddStationNodes, StationNodes
 
 # AddControlInput, ControlSymbol and SpinInertia live in .controls / .linearmodel and stay
 # importable from here, where scripts and studies have always found them
@@ -61,13 +62,18 @@ class FlexibleRotorItems:
     """Item indices created by :func:`CreateFlexibleRotor`.
 
     Attributes:
-        nodes: NodeGenericODE2 per FE node (4 coordinates each), or one node for all coordinates.
+        nodes: the Exudyn nodes of the model coordinates in object order: per FE node a 4-coordinate
+            NodeGenericODE2, or for a station its NodePoint2D (x, y) and slope node (thetaX, thetaY);
+            or one node for all coordinates (models without the per-node layout).
         extraNode: node of the model's extra coordinates (or None).
         spinNode: 1-coordinate NodeGenericODE2 of the spin angle phi.
         object: the ObjectGenericODE2.
         spinCoordinate: index of phi among the object's coordinates (= rotorModel.ndof).
         markers: dict: 'spin' -> MarkerNodeCoordinate of phi; (node, 'x'/'y') -> coordinate markers
-            of the sensor and station-law nodes.
+            of the station nodes.
+        stations: dict FE node -> :class:`~exurotor.builders.stations.StationItems` (position node,
+            coordinate markers, multi-coordinate marker, position marker).
+        coordinateLocations: per model coordinate i, (nodeIndex, local coordinate).
         sensors: dict node -> SensorNode (node coordinates, stored internally).
         spinSensors: (angle sensor, speed sensor).
         speed: reference (prescribed) speed (rad/s).
@@ -92,13 +98,23 @@ class FlexibleRotorItems:
     useSparse: bool = True
     state: dict = field(default_factory=dict, repr=False)
     unbalanceLoads: list = field(default_factory=list)
+    stations: dict = field(default_factory=dict)
+    coordinateLocations: list = field(default_factory=list, repr=False)
+    connectors: list = field(default_factory=list)
+    supports: dict = field(default_factory=dict)
 
     def NodeCoordinates(self, node):
         """(nodeIndex, [ix, iy]) locating the lateral coordinates of FE ``node`` in the Exudyn nodes."""
         ix, iy = (int(i) for i in np.asarray(self.rotorModel.lateralDofs)[node])
-        if len(self.nodes) == 1:
-            return self.nodes[0], [ix, iy]
-        return self.nodes[ix // 4], [ix % 4, iy % 4]
+        (nx, lx), (_, ly) = self.coordinateLocations[ix], self.coordinateLocations[iy]
+        return nx, [lx, ly]
+
+    def Station(self, node):
+        """The :class:`~exurotor.builders.stations.StationItems` of FE ``node``."""
+        if node not in self.stations:
+            raise InputError(f"FlexibleRotorItems.Station: node = {node!r}: not a station; stations are "
+                             f"{sorted(self.stations)} (ask for more with CreateFlexibleRotor(stations=...))")
+        return self.stations[node]
 
     def Displacement(self, node):
         """Stored (t, x, y) arrays (s, m, m) of a sensor node after a run."""
@@ -119,7 +135,7 @@ class FlexibleRotorItems:
 def CreateFlexibleRotor(mbs, rotorModel, speed=0.0, driveTorque=None, stationLaws=(),
                         sensorNodes=(), initialDisplacement=None, initialVelocity=None,
                         initialAngle=0.0, spinInertia=None, sommerfeld=True, name="rotor",
-                        useSparse=True, unbalanceForm="auto"):
+                        useSparse=True, unbalanceForm="auto", stations=None):
     """Create the Exudyn items of a linear rotor model (one ObjectGenericODE2, see module docstring).
 
     Args:
@@ -147,6 +163,9 @@ def CreateFlexibleRotor(mbs, rotorModel, speed=0.0, driveTorque=None, stationLaw
             symbolic load U*Omega^2*cos(Omega t + ...), evaluated in C++; identical forcing since
             phi = phi0 + Omega t exactly). 'auto': 'symbolic' for a prescribed spin. Without station
             laws the symbolic form leaves no Python user function in the loop (about 3x faster).
+        stations: FE nodes that get station nodes and markers (``FlexibleRotorItems.stations``,
+            see :mod:`exurotor.builders.stations`) besides those made anyway (nodes with a disc,
+            point mass, bearing, unbalance, sensor or station law); 'all' for every node.
 
     Returns:
         FlexibleRotorItems.
@@ -358,7 +377,11 @@ def CreateFlexibleRotor(mbs, rotorModel, speed=0.0, driveTorque=None, stationLaw
             Jm[i, j] += v
         return Container(Jm, False)
 
-    nodes, extraNode, spinNode = _AddNodes(mbs, rotorModel, name, q0, v0, phi0, speed)
+    blocks, _ = NodeLayout(rotorModel)
+    stationNodes = [] if blocks is None and stations is None else StationNodes(
+        rotorModel, stations, set(sensorNodes) | {nd for nd, _, _ in laws}, nStations, w)
+    nodes, extraNode, spinNode, stationItems, locations = _AddNodes(mbs, rotorModel, name, q0, v0, phi0,
+                                                                    speed, stationNodes)
     massUF = 0
     if not prescribed and sommerfeld and unb:
         massUF = _SommerfeldMassUF(Mx, unb, iS, nTot, useSparse)
@@ -377,10 +400,11 @@ def CreateFlexibleRotor(mbs, rotorModel, speed=0.0, driveTorque=None, stationLaw
     items = FlexibleRotorItems(mbs=mbs, rotorModel=rotorModel, nodes=nodes, extraNode=extraNode,
                                spinNode=spinNode, object=obj, spinCoordinate=iS, markers={},
                                sensors={}, spinSensors=(), speed=speed, prescribedSpin=prescribed,
-                               useSparse=useSparse, state=state)
+                               useSparse=useSparse, state=state, stations=stationItems,
+                               coordinateLocations=locations)
     items.state["spinInertia"] = J
     items.state["source"] = source
-    _AddMarkersAndSensors(mbs, items, sensorNodes, sorted({nd for nd, _, _ in laws}), name)
+    _AddMarkersAndSensors(mbs, items, sensorNodes, name)
     if symbolicUnbalance:
         _AddSymbolicUnbalance(mbs, items, unbAll, speed, phi0, name)
     RegisterRotor(mbs, items, [(spinNode, 0)])
@@ -412,19 +436,33 @@ def _Vector(v, n, name, where):
     return a
 
 
-def _AddNodes(mbs, rotorModel, name, q0, v0, phi0, speed):
-    """(nodes, extraNode, spinNode): one 4-coordinate node per FE node when the model uses the
-    standard layout (else one node for all coordinates), the extra coordinates, the spin angle."""
+def _AddNodes(mbs, rotorModel, name, q0, v0, phi0, speed, stationNodes):
+    """(nodes, extraNode, spinNode, stations, locations): per FE node one 4-coordinate node, or a
+    station (NodePoint2D + slope node, see .stations) for the nodes in ``stationNodes``, when the
+    model uses the standard layout (else one node for all coordinates); the extra coordinates; the
+    spin angle; dict node -> StationItems; per model coordinate (nodeIndex, local coordinate)."""
     n = q0.size
     blocks, nNodes = NodeLayout(rotorModel)
     nodes = []
+    stations = {}
+    locations = []
     extraNode = None
     if blocks is not None:
+        z = AxialPositions(rotorModel, nNodes)
+        stationSet = set(stationNodes)
         for k, d in enumerate(blocks):
-            nodes.append(mbs.AddNode(NodeGenericODE2(
+            if k in stationSet:
+                st = AddStationNodes(mbs, name, k, q0[d], v0[d], None if z is None else z[k])
+                stations[k] = st
+                nodes += [st.positionNode, st.slopeNode]
+                locations += [(st.positionNode, 0), (st.positionNode, 1), (st.slopeNode, 0), (st.slopeNode, 1)]
+                continue
+            nd = mbs.AddNode(NodeGenericODE2(
                 name=f"{name}:node{k}", referenceCoordinates=[0.0] * 4,
                 initialCoordinates=q0[d].tolist(), initialCoordinates_t=v0[d].tolist(),
-                numberOfODE2Coordinates=4)))
+                numberOfODE2Coordinates=4))
+            nodes.append(nd)
+            locations += [(nd, j) for j in range(4)]
         nExtra = n - 4 * nNodes
         if nExtra > 0:
             sl = slice(4 * nNodes, n)
@@ -432,15 +470,20 @@ def _AddNodes(mbs, rotorModel, name, q0, v0, phi0, speed):
                 name=f"{name}:extra", referenceCoordinates=[0.0] * nExtra,
                 initialCoordinates=q0[sl].tolist(), initialCoordinates_t=v0[sl].tolist(),
                 numberOfODE2Coordinates=nExtra))
+            locations += [(extraNode, j) for j in range(nExtra)]
     else:
+        if stationNodes:
+            raise InputError(f"CreateFlexibleRotor: stations = {list(stationNodes)!r}: the model has no "
+                             "per-node layout (nNodes, NodeDofs), so it has no stations")
         nodes.append(mbs.AddNode(NodeGenericODE2(
             name=f"{name}:coordinates", referenceCoordinates=[0.0] * n,
             initialCoordinates=q0.tolist(), initialCoordinates_t=v0.tolist(),
             numberOfODE2Coordinates=n)))
+        locations = [(nodes[0], j) for j in range(n)]
     spinNode = mbs.AddNode(NodeGenericODE2(
         name=f"{name}:spin", referenceCoordinates=[0.0], initialCoordinates=[phi0],
         initialCoordinates_t=[speed], numberOfODE2Coordinates=1))
-    return nodes, extraNode, spinNode
+    return nodes, extraNode, spinNode, stations, locations
 
 
 def _SommerfeldMassUF(Mx, unb, iS, nTot, useSparse):
@@ -478,14 +521,13 @@ def _SommerfeldMassUF(Mx, unb, iS, nTot, useSparse):
     return UFmass
 
 
-def _AddMarkersAndSensors(mbs, items, sensorNodes, lawNodes, name):
-    """Coordinate markers of phi and of the sensor and law nodes; stored sensors of the sensor
-    nodes and of the spin angle and speed."""
+def _AddMarkersAndSensors(mbs, items, sensorNodes, name):
+    """Coordinate marker of phi (the station markers are made with the stations); stored sensors of
+    the sensor nodes and of the spin angle and speed."""
     items.markers["spin"] = mbs.AddMarker(MarkerNodeCoordinate(nodeNumber=items.spinNode, coordinate=0))
-    for node in sorted(set(sensorNodes) | set(lawNodes)):
-        nd, (i, j) = items.NodeCoordinates(node)
-        items.markers[(node, "x")] = mbs.AddMarker(MarkerNodeCoordinate(nodeNumber=nd, coordinate=i))
-        items.markers[(node, "y")] = mbs.AddMarker(MarkerNodeCoordinate(nodeNumber=nd, coordinate=j))
+    for node, st in items.stations.items():
+        items.markers[(node, "x")] = st.markerX
+        items.markers[(node, "y")] = st.markerY
     for node in sensorNodes:
         nd, _ = items.NodeCoordinates(node)
         items.sensors[node] = mbs.AddSensor(SensorNode(
@@ -512,7 +554,7 @@ def _AddSymbolicUnbalance(mbs, items, unb, speed, phi0, name):
             return wVar * wVar * (re * esym.cos(ph) - im * esym.sin(ph))
         return UFunbalance
     for i, re, im in unb:
-        nd, loc = (items.nodes[0], i) if len(items.nodes) == 1 else (items.nodes[i // 4], i % 4)
+        nd, loc = items.coordinateLocations[i]
         mk = mbs.AddMarker(MarkerNodeCoordinate(nodeNumber=nd, coordinate=loc))
         ld = mbs.AddLoad(LoadCoordinate(name=f"{name}:unbalance{i}", markerNumber=mk, load=0.0))
         mbs.SetLoadParameter(ld, "loadUserFunction", RecordUserFunction(mbs, Make(re, im), "loadUserFunction", ld))

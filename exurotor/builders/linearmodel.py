@@ -85,7 +85,8 @@ def SpinInertia(rotorModel):
 
 
 def BearingStations(model):
-    """(bearing, T) pairs: T (2 x ndof, dense) maps the coordinates to the bearing's (x, y) (m)."""
+    """(bearing, T) pairs: T (2 x ndof, dense) maps the coordinates to the bearing's (x, y) (m),
+    relative to its support if it has one."""
     out = []
     n = model.ndof
     lateral = np.asarray(model.lateralDofs)
@@ -98,6 +99,11 @@ def BearingStations(model):
             ix, iy = lateral[b.node]
             T[0, ix] = 1.0
             T[1, iy] = 1.0
+        if getattr(b, "support", None) is not None:
+            # a bearing on a pedestal acts on the displacement relative to the pedestal
+            px, py = model.SupportDofs(b.support)
+            T[0, px] = -1.0
+            T[1, py] = -1.0
         out.append((b, T))
     return out
 

@@ -11,7 +11,7 @@ import numpy as np
 from ..checks import CheckFinite, CheckInteger, CheckNonNegative, CheckPositive, CheckIncreasing
 from ..errors import InputError
 
-__all__ = ["Disc", "PointMass", "LinearBearing", "Unbalance", "BEARING_COEFFICIENTS"]
+__all__ = ["Disc", "PointMass", "LinearBearing", "Unbalance", "Support", "BEARING_COEFFICIENTS"]
 
 #: names of the eight linear bearing coefficients, row = force direction, column = displacement
 BEARING_COEFFICIENTS = ("kxx", "kxy", "kyx", "kyy", "cxx", "cxy", "cyx", "cyy")
@@ -121,8 +121,62 @@ class Unbalance:
         return a, -1j * a
 
 
+class Support:
+    """A pedestal: a point mass on its own linear stiffness and damping to ground.
+
+    A :class:`LinearBearing` with ``support = name`` ties its shaft node to this mass instead of to
+    ground (as ROSS's ``n_link`` and point mass do). The support adds two coordinates (x, y) to the
+    rotor model; its force from ground is ``-K [xs, ys] - C [xs', ys']`` with K, C as for a bearing.
+
+    Args:
+        name: identifier the bearings refer to (non-empty str, unique in a model).
+        mass: mass (kg), > 0.
+        **coefficients: any of BEARING_COEFFICIENTS (constant; N/m and N s/m); missing ones are 0.
+
+    Example:
+        >>> s = Support("pedA", mass=2.0, kxx=5e6, kyy=3e6, cxx=400.0, cyy=300.0)
+        >>> s.Coefficients()[0].tolist()
+        [[5000000.0, 0.0], [0.0, 3000000.0]]
+    """
+
+    def __init__(self, name, mass, **coefficients):
+        w = "Support"
+        if not isinstance(name, str) or not name:
+            raise InputError(f"{w}: name = {name!r}: must be a non-empty str")
+        unknown = set(coefficients) - set(BEARING_COEFFICIENTS)
+        if unknown:
+            raise InputError(f"{w}: unknown coefficient(s) {sorted(unknown)}; allowed {list(BEARING_COEFFICIENTS)}")
+        self.name = name
+        self.mass = CheckPositive("mass", mass, where=w)
+        self._values = {c: CheckFinite(c, coefficients.get(c, 0.0), where=w) for c in BEARING_COEFFICIENTS}
+        for d in ("cxx", "cyy"):
+            if self._values[d] < 0.0:
+                raise InputError(f"{w}: {d} = {self._values[d]!r}: direct damping must be >= 0")
+
+    def Value(self, name):
+        """One coefficient (N/m or N s/m)."""
+        return self._values[name]
+
+    def Coefficients(self):
+        """Return (K, C), each a 2x2 ndarray (row = force, column = displacement)."""
+        v = [self._values[n] for n in BEARING_COEFFICIENTS]
+        return np.array([[v[0], v[1]], [v[2], v[3]]]), np.array([[v[4], v[5]], [v[6], v[7]]])
+
+    def AsDict(self):
+        """Plain-data form (for TOML output)."""
+        d = {"name": self.name, "mass": self.mass}
+        d.update({k: v for k, v in self._values.items() if v != 0.0})
+        return d
+
+    def __repr__(self):
+        return f"Support({', '.join(f'{k}={v!r}' for k, v in self.AsDict().items())})"
+
+
 class LinearBearing:
     """Linear bearing between a shaft node and ground: F = -K [x, y] - C [x', y'] on the rotor.
+
+    With ``support`` set, the bearing ties the node to that :class:`Support` instead of to ground:
+    x, y are then the displacements relative to the support, which receives the opposite force.
 
     Each of the eight coefficients (``kxx, kxy, kyx, kyy`` in N/m, ``cxx, cxy, cyx, cyy`` in N s/m)
     is either a constant or, when ``speeds`` (rad/s, strictly increasing) is given, an array of
@@ -133,6 +187,7 @@ class LinearBearing:
         node: shaft node index (0-based); for a rigid rotor use ``axialPosition`` instead.
         speeds: table speeds in rad/s, or None for constant coefficients.
         axialPosition: z of the bearing (m), used by rigid-rotor models; optional for FE models.
+        support: name of the :class:`Support` the bearing sits on, or None (ground).
         **coefficients: any of BEARING_COEFFICIENTS; missing ones are 0.
 
     Example:
@@ -142,8 +197,11 @@ class LinearBearing:
         ([[1000000.0, 0.0], [0.0, 2000000.0]], 100.0)
     """
 
-    def __init__(self, node=0, speeds=None, axialPosition=None, **coefficients):
+    def __init__(self, node=0, speeds=None, axialPosition=None, support=None, **coefficients):
         w = "LinearBearing"
+        if support is not None and (not isinstance(support, str) or not support):
+            raise InputError(f"{w}: support = {support!r}: must be None or a support name (non-empty str)")
+        self.support = support
         unknown = set(coefficients) - set(BEARING_COEFFICIENTS)
         if unknown:
             raise InputError(f"{w}: unknown coefficient(s) {sorted(unknown)}; allowed {list(BEARING_COEFFICIENTS)}")
@@ -203,6 +261,8 @@ class LinearBearing:
         d = {"node": self.node}
         if self.axialPosition is not None:
             d["axialPosition"] = self.axialPosition
+        if self.support is not None:
+            d["support"] = self.support
         if self.speeds is not None:
             d["speeds"] = self.speeds.tolist()
         for n, v in self._values.items():

@@ -14,7 +14,7 @@ import numpy as np
 
 from ..errors import InputError, ModelFileError
 from ..io import ReadTomlFile, WriteTextAtomic
-from .components import BEARING_COEFFICIENTS, Disc, LinearBearing, PointMass, Unbalance
+from .components import BEARING_COEFFICIENTS, Disc, LinearBearing, PointMass, Support, Unbalance
 from .material import Material
 from .rotor import RotorModel
 from .shaft import ShaftElement
@@ -22,14 +22,15 @@ from .shaft import ShaftElement
 __all__ = ["LoadRotorModel", "RotorModelFromDict", "SaveRotorModel", "RotorModelToDict"]
 
 _TOP_KEYS = ("name", "axialOffset", "provenance", "shearDeformation", "rotaryInertia", "gyroscopic",
-             "materials", "shaft", "disc", "pointMass", "bearing", "unbalance")
+             "materials", "shaft", "disc", "pointMass", "bearing", "unbalance", "support")
 _MATERIAL_KEYS = ("density", "youngsModulus", "shearModulus", "poissonRatio")
 _SHAFT_KEYS = ("length", "outerDiameter", "innerDiameter", "material", "count", "shearDeformation",
                "rotaryInertia", "gyroscopic", "shearCoefficient")
 _DISC_MASS_KEYS = ("mass", "polarInertia", "diametralInertia")
 _DISC_GEOMETRY_KEYS = ("outerDiameter", "innerDiameter", "width", "material")
 _DISC_KEYS = ("node",) + _DISC_MASS_KEYS + _DISC_GEOMETRY_KEYS
-_BEARING_KEYS = ("node", "speeds", "axialPosition") + BEARING_COEFFICIENTS
+_BEARING_KEYS = ("node", "speeds", "axialPosition", "support") + BEARING_COEFFICIENTS
+_SUPPORT_KEYS = ("name", "mass") + BEARING_COEFFICIENTS
 _UNBALANCE_KEYS = ("node", "magnitude", "phase")
 _POINTMASS_KEYS = ("node", "mass")
 _FLAGS = ("shearDeformation", "rotaryInertia", "gyroscopic")
@@ -220,7 +221,22 @@ def _ReadPointMasses(path, data, nNodes):
     return out
 
 
-def _ReadBearings(path, data, nNodes):
+def _ReadSupports(path, data):
+    out = []
+    for i, tab in enumerate(_Tables(path, data, "support")):
+        key = f"support[{i}]"
+        r = _Reader(path, tab, key, _SUPPORT_KEYS)
+        name = r.Str("name")
+        if any(s.name == name for s in out):
+            raise r.Error("name", f"= {name!r}: support names must be unique")
+        m = r.Float("mass", low=0.0, lowOpen=True, unit="kg")
+        kw = {c: r.Float(c, 0.0, low=0.0 if c in ("cxx", "cyy") else -_INF,
+                         unit="N/m" if c[0] == "k" else "N s/m") for c in BEARING_COEFFICIENTS}
+        out.append(_Build(path, key, lambda: Support(name, m, **kw)))
+    return out
+
+
+def _ReadBearings(path, data, nNodes, supportNames=()):
     out = []
     for i, tab in enumerate(_Tables(path, data, "bearing")):
         key = f"bearing[{i}]"
@@ -240,6 +256,12 @@ def _ReadBearings(path, data, nNodes):
                                                   f"(allowed range ({speeds[j - 1]:g}, inf) rad/s)")
         if r.Has("axialPosition"):
             kw["axialPosition"] = r.Float("axialPosition", unit="m")
+        if r.Has("support"):
+            name = r.Str("support")
+            if name not in supportNames:
+                raise r.Error("support", f"= {name!r}: unknown support; defined in [[support]]: "
+                                         f"{', '.join(sorted(supportNames)) or 'none'}")
+            kw["support"] = name
         for c in BEARING_COEFFICIENTS:
             if not r.Has(c):
                 continue
@@ -300,12 +322,13 @@ def RotorModelFromDict(data, source="<dict>"):
     nNodes = len(shaft) + 1
     discs = _ReadDiscs(path, data, materials, nNodes)
     pointMasses = _ReadPointMasses(path, data, nNodes)
-    bearings = _ReadBearings(path, data, nNodes)
+    supports = _ReadSupports(path, data)
+    bearings = _ReadBearings(path, data, nNodes, {s.name for s in supports})
     unbalances = _ReadUnbalances(path, data, nNodes)
     return _Build(path, "", lambda: RotorModel(shaft, discs=discs, bearings=bearings,
                                                unbalances=unbalances, pointMasses=pointMasses,
                                                name=name, materials=materials, axialOffset=offset,
-                                               provenance=provenance))
+                                               provenance=provenance, supports=supports))
 
 
 def LoadRotorModel(path):
@@ -369,6 +392,8 @@ def RotorModelToDict(model):
         d["pointMass"] = [{"node": c.node, "mass": c.mass} for c in model.pointMasses]
     if model.bearings:
         d["bearing"] = [_Plain(b.AsDict()) for b in model.bearings]
+    if model.supports:
+        d["support"] = [s.AsDict() for s in model.supports]
     if model.unbalances:
         d["unbalance"] = [{"node": u.node, "magnitude": u.magnitude, "phase": u.phase}
                           for u in model.unbalances]

@@ -7,6 +7,8 @@ rotor axis at axial position z (a = z - zCOM from the centre of mass) moves by
     T(a) = [[1, 0, 0, a], [0, 1, -a, 0]].
 
 A bearing at z adds T^T K_b T to K and T^T C_b T to C; the gyroscopic matrix is Jp on the tilt pair.
+A bearing on a :class:`~exurotor.model.components.Support` (pedestal) acts on the displacement
+relative to the support's (x, y), which follow the 4 rotor coordinates (2 per support, in order).
 """
 
 import numpy as np
@@ -14,7 +16,7 @@ import numpy as np
 from ..checks import CheckFinite, CheckNonNegative, CheckPositive
 from ..errors import InputError
 from .base import SystemMatrices
-from .components import LinearBearing
+from .components import LinearBearing, Support
 
 __all__ = ["RigidRotorModel", "StationMatrix"]
 
@@ -37,6 +39,8 @@ class RigidRotorModel:
         unbalancePhase: its angle at t = 0 (rad).
         unbalancePosition: z (m) at which the unbalance force acts; default: the centre of mass.
         name: label.
+        supports: :class:`~exurotor.model.components.Support` objects; a bearing with
+            ``support = name`` ties the rotor to that pedestal instead of to ground.
 
     Example:
         >>> b = [LinearBearing(axialPosition=-0.2, kxx=1e6, kyy=1e6),
@@ -47,7 +51,8 @@ class RigidRotorModel:
     """
 
     def __init__(self, mass, polarInertia, diametralInertia, bearings, centerOfMass=0.0,
-                 unbalanceMagnitude=0.0, unbalancePhase=0.0, unbalancePosition=None, name="rigid rotor"):
+                 unbalanceMagnitude=0.0, unbalancePhase=0.0, unbalancePosition=None, name="rigid rotor",
+                 supports=()):
         w = "RigidRotorModel"
         self.mass = CheckPositive("mass", mass, where=w)
         self.polarInertia = CheckNonNegative("polarInertia", polarInertia, where=w)
@@ -66,26 +71,56 @@ class RigidRotorModel:
             if b.axialPosition is None:
                 raise InputError(f"{w}: bearings[{i}].axialPosition is None: give the bearing's z (m)")
         self.name = name
-        self.ndof = 4
-        self.lateralDofs = np.array([[0, 1]])
+        self.supports = list(supports)
         self.dofMap = [("com", "x"), ("com", "y"), ("com", "thetaX"), ("com", "thetaY")]
+        self._supportDofs = {}
+        for i, sup in enumerate(self.supports):
+            if not isinstance(sup, Support):
+                raise InputError(f"{w}: supports[{i}] = {sup!r}: must be a Support")
+            if sup.name in self._supportDofs:
+                raise InputError(f"{w}: supports[{i}].name = {sup.name!r}: names must be unique")
+            self._supportDofs[sup.name] = [len(self.dofMap), len(self.dofMap) + 1]
+            self.dofMap += [(sup.name, "x"), (sup.name, "y")]
+        for i, b in enumerate(self.bearings):
+            if b.support is not None and b.support not in self._supportDofs:
+                raise InputError(f"{w}: bearings[{i}].support = {b.support!r}: unknown support; defined: "
+                                 f"{sorted(self._supportDofs) or 'none'}")
+        self.ndof = len(self.dofMap)
+        self.lateralDofs = np.array([[0, 1]])
+
+    def SupportDofs(self, name):
+        """Indices of (x, y) of the support ``name``."""
+        if name not in self._supportDofs:
+            raise InputError(f"RigidRotorModel.SupportDofs: name = {name!r}: unknown support")
+        return np.array(self._supportDofs[name])
 
     def Arm(self, z):
         """a = z - zCOM (m)."""
         return float(z) - self.centerOfMass
 
     def Matrices(self, speed=0.0):
-        """M, K(speed), C(speed), G as dense 4x4 arrays (see module docstring)."""
+        """M, K(speed), C(speed), G as dense ndof x ndof arrays (see module docstring)."""
         m, Jp, Jd = self.mass, self.polarInertia, self.diametralInertia
-        M = np.diag([m, m, Jd, Jd])
-        K = np.zeros((4, 4))
-        C = np.zeros((4, 4))
+        n = self.ndof
+        M = np.zeros((n, n))
+        M[:4, :4] = np.diag([m, m, Jd, Jd])
+        K = np.zeros((n, n))
+        C = np.zeros((n, n))
         for b in self.bearings:
-            T = StationMatrix(self.Arm(b.axialPosition))
+            T = np.zeros((2, n))
+            T[:, :4] = StationMatrix(self.Arm(b.axialPosition))
+            if b.support is not None:
+                T[:, self._supportDofs[b.support]] = -np.eye(2)
             Kb, Cb = b.Coefficients(speed)
             K += T.T @ Kb @ T
             C += T.T @ Cb @ T
-        G = np.zeros((4, 4))
+        for sup in self.supports:
+            d = self._supportDofs[sup.name]
+            Ks, Cs = sup.Coefficients()
+            M[d, d] = sup.mass
+            K[np.ix_(d, d)] += Ks
+            C[np.ix_(d, d)] += Cs
+        G = np.zeros((n, n))
         G[2, 3] = Jp
         G[3, 2] = -Jp
         return SystemMatrices(M, K, C, G)
@@ -94,4 +129,6 @@ class RigidRotorModel:
         """Generalised force amplitude (4,) complex of the unbalance at ``unbalancePosition``."""
         a = self.unbalanceMagnitude * speed ** 2 * np.exp(1j * self.unbalancePhase)
         T = StationMatrix(self.Arm(self.unbalancePosition))
-        return T.T @ np.array([a, -1j * a])
+        f = np.zeros(self.ndof, dtype=complex)
+        f[:4] = T.T @ np.array([a, -1j * a])
+        return f

@@ -2,7 +2,8 @@
 
 Global coordinates follow docs/conventions.md: node n owns ``4n + [0, 1, 2, 3]`` =
 ``[x, y, thetaX, thetaY]``; coordinates that components add (see below) follow after all shaft
-coordinates, in the order discs, point masses, bearings, each list in its given order. The model
+coordinates, in the order discs, point masses, bearings, each list in its given order, and then
+the (x, y) of each :class:`~exurotor.model.components.Support` (pedestal), in its order. The model
 gives ``M q'' + (C + Omega G) q' + K q = f`` as ``scipy.sparse`` CSR matrices and satisfies
 :class:`exurotor.model.base.LinearRotorSystem`.
 
@@ -36,7 +37,7 @@ import numpy as np
 from ..checks import CheckFinite
 from ..errors import InputError
 from .base import SystemMatrices
-from .components import Disc, LinearBearing, PointMass, Unbalance
+from .components import Disc, LinearBearing, PointMass, Support, Unbalance
 from .material import Material
 from .shaft import ShaftElement
 
@@ -95,6 +96,8 @@ class RotorModel:
             model files (unused materials are written too).
         axialOffset: z of node 0 (m).
         provenance: optional dict of strings (source of the data), kept for model files.
+        supports: :class:`~exurotor.model.components.Support` objects (pedestals); a LinearBearing
+            with ``support = name`` ties its node to that support instead of to ground.
 
     The shaft, discs and point masses are read once (their matrices are assembled on first use and
     kept); the bearing list is read on every ``BearingMatrices``/``Matrices`` call, so a
@@ -118,7 +121,7 @@ class RotorModel:
     """
 
     def __init__(self, shaft, discs=(), bearings=(), unbalances=(), pointMasses=(), name="rotor",
-                 materials=None, axialOffset=0.0, provenance=None):
+                 materials=None, axialOffset=0.0, provenance=None, supports=()):
         w = "RotorModel"
         shaft = list(shaft)
         if not shaft:
@@ -166,6 +169,21 @@ class RotorModel:
                 self._extra[id(c)] = np.arange(nextDof, nextDof + len(names))
                 self.dofMap += [(int(c.node), str(s)) for s in names]
                 nextDof += len(names)
+        self.supports = list(supports)
+        self._supportDofs = {}
+        for i, sup in enumerate(self.supports):
+            if not isinstance(sup, Support):
+                raise InputError(f"{w}: supports[{i}] = {sup!r}: must be a Support")
+            if sup.name in self._supportDofs:
+                raise InputError(f"{w}: supports[{i}].name = {sup.name!r}: names must be unique")
+            self._supportDofs[sup.name] = np.array([nextDof, nextDof + 1])
+            self.dofMap += [(sup.name, "x"), (sup.name, "y")]
+            nextDof += 2
+        for i, b in enumerate(self.bearings):
+            name = getattr(b, "support", None)
+            if name is not None and name not in self._supportDofs:
+                raise InputError(f"{w}: bearings[{i}].support = {name!r}: unknown support; defined: "
+                                 f"{sorted(self._supportDofs) or 'none'}")
         self.ndof = nextDof
         self.nShaftDofs = nShaft
         self.lateralDofs = np.arange(nShaft).reshape(self.nNodes, 4)[:, :2].copy()
@@ -198,6 +216,14 @@ class RotorModel:
         if isinstance(node, bool) or not isinstance(node, (int, np.integer)) or not 0 <= node < self.nNodes:
             raise InputError(f"RotorModel.NodeDofs: node = {node!r}: allowed range [0, {self.nNodes - 1}]")
         return np.arange(4 * node, 4 * node + 4)
+
+    def SupportDofs(self, name):
+        """Global indices of (x, y) of the support ``name`` (int array of 2)."""
+        try:
+            return self._supportDofs[name].copy()
+        except KeyError:
+            raise InputError(f"RotorModel.SupportDofs: name = {name!r}: unknown support; defined: "
+                             f"{sorted(self._supportDofs) or 'none'}") from None
 
     def ExtraDofs(self, component):
         """Global indices of the extra coordinates of a component of this model (may be empty)."""
@@ -255,6 +281,9 @@ class RotorModel:
                 acc("M", [k, k + 1], [k, k + 1], np.diag([p.mass, p.mass]))
             else:
                 self._Hook(p, acc, 0.0)
+        for sup in self.supports:
+            d = self._supportDofs[sup.name]
+            acc("M", d, d, np.diag([sup.mass, sup.mass]))
         mg = _Triplets("MG")
         for b in self.bearings:
             if not isinstance(b, LinearBearing):
@@ -279,18 +308,38 @@ class RotorModel:
         c = self._constant
         return SystemMatrices(c.M.copy(), c.K.copy(), c.C.copy(), c.G.copy())
 
-    def BearingMatrices(self, speed=0.0):
-        """(K_b, C_b): sparse CSR stiffness and damping of the bearings only, at ``speed`` (rad/s)."""
+    def BearingMatrices(self, speed=0.0, bearings=None, supports=True):
+        """(K_b, C_b): sparse CSR stiffness and damping of the bearings only, at ``speed`` (rad/s).
+
+        Args:
+            speed: spin speed (rad/s).
+            bearings: the bearings to assemble (a subset of ``self.bearings``); None: all.
+            supports: include the supports' own stiffness and damping to ground.
+
+        A bearing on a support acts on the relative displacement: K_b enters as
+        [[K_b, -K_b], [-K_b, K_b]] on (node x, y; support x, y).
+        """
         speed = CheckFinite("speed", speed, where="RotorModel.BearingMatrices")
         acc = _Triplets("KC")
-        for b in self.bearings:
+        for b in (self.bearings if bearings is None else bearings):
             if isinstance(b, LinearBearing):
                 Kb, Cb = b.Coefficients(speed)
                 k = 4 * b.node
-                acc("K", [k, k + 1], [k, k + 1], Kb)
-                acc("C", [k, k + 1], [k, k + 1], Cb)
+                if b.support is None:
+                    acc("K", [k, k + 1], [k, k + 1], Kb)
+                    acc("C", [k, k + 1], [k, k + 1], Cb)
+                else:
+                    d = [k, k + 1] + self._supportDofs[b.support].tolist()
+                    acc("K", d, d, np.block([[Kb, -Kb], [-Kb, Kb]]))
+                    acc("C", d, d, np.block([[Cb, -Cb], [-Cb, Cb]]))
             else:
                 self._Hook(b, acc, speed)
+        if supports:
+            for sup in self.supports:
+                Ks, Cs = sup.Coefficients()
+                d = self._supportDofs[sup.name]
+                acc("K", d, d, Ks)
+                acc("C", d, d, Cs)
         return acc.Matrix("K", self.ndof), acc.Matrix("C", self.ndof)
 
     def Matrices(self, speed=0.0):
@@ -326,4 +375,5 @@ class RotorModel:
 
     def __repr__(self):
         return (f"RotorModel({self.name!r}: {self.nElements} elements, {len(self.discs)} discs, "
-                f"{len(self.bearings)} bearings, {len(self.unbalances)} unbalances, ndof={self.ndof})")
+                f"{len(self.bearings)} bearings, {len(self.supports)} supports, "
+                f"{len(self.unbalances)} unbalances, ndof={self.ndof})")
