@@ -115,6 +115,8 @@ def SetRotorSpeed(mbs, items, speed):
         mbs.SetNodeParameter(items.spinNode, "initialCoordinates_t", [speed])
         if "unbalanceSpeed" in items.state:
             items.state["unbalanceSpeed"].SetValue(speed)
+        for update in items.state.get("speedUpdates", []):  # connectors that follow the speed
+            update(speed)
         items.speed = speed
     elif hasattr(items, "SetSpeed"):
         items.SetSpeed(speed)

@@ -49,7 +49,9 @@ from .controls import AddControlInput, ControlSymbol
 from .linearmodel import (AxialPositions, Container, Csr, Dense, ExtendedMatrices, IsIdealSource,
                           NodeLayout, SpinInertia)
 from .registry import RegisterRotor
+from .rotorview import BEARING_FORMS, RotorWithoutConnectors
 from .speedbearings import SpeedBearingCorrection
+from .stationconnectors import AddStationConnectors
 from .stations import AddStationNodes, StationNodes
 
 # AddControlInput, ControlSymbol and SpinInertia live in .controls / .linearmodel and stay
@@ -135,7 +137,8 @@ class FlexibleRotorItems:
 def CreateFlexibleRotor(mbs, rotorModel, speed=0.0, driveTorque=None, stationLaws=(),
                         sensorNodes=(), initialDisplacement=None, initialVelocity=None,
                         initialAngle=0.0, spinInertia=None, sommerfeld=True, name="rotor",
-                        useSparse=True, unbalanceForm="auto", stations=None):
+                        useSparse=True, unbalanceForm="auto", stations=None, bearingForm="auto",
+                        stationLawForm="connector", symbolic=False):
     """Create the Exudyn items of a linear rotor model (one ObjectGenericODE2, see module docstring).
 
     Args:
@@ -166,6 +169,17 @@ def CreateFlexibleRotor(mbs, rotorModel, speed=0.0, driveTorque=None, stationLaw
         stations: FE nodes that get station nodes and markers (``FlexibleRotorItems.stations``,
             see :mod:`exurotor.builders.stations`) besides those made anyway (nodes with a disc,
             point mass, bearing, unbalance, sensor or station law); 'all' for every node.
+        bearingForm: where the model's bearings go. 'matrix': into the constant K, C of the rotor
+            object (fastest; supports become extra coordinates of the object); 'connector': every
+            LinearBearing a CartesianSpringDamper on its station, every FrequencyDependentBearing
+            a gas-bearing connector (its states in a node of its own), every support a mass point
+            on its own connector to ground (:mod:`exurotor.builders.connectors`); 'auto' (default):
+            connectors for the bearings on supports (and the supports), K for the others.
+        stationLawForm: 'connector' (default): each station law is a CartesianSpringDamper
+            between its station and ground (``FlexibleRotorItems.connectors``); 'object': inside
+            the rotor's force user function.
+        symbolic: record the connector laws (station laws, cross-coupled bearings) as
+            exudyn.symbolic user functions instead of Python ones.
 
     Returns:
         FlexibleRotorItems.
@@ -187,7 +201,15 @@ def CreateFlexibleRotor(mbs, rotorModel, speed=0.0, driveTorque=None, stationLaw
         True
     """
     w = "CreateFlexibleRotor"
-    n = CheckInteger("rotorModel.ndof", getattr(rotorModel, "ndof", None), low=1, where=w)
+    CheckInteger("rotorModel.ndof", getattr(rotorModel, "ndof", None), low=1, where=w)
+    bearingForm = CheckChoice("bearingForm", bearingForm, BEARING_FORMS, where=w)
+    stationLawForm = CheckChoice("stationLawForm", stationLawForm, ("connector", "object"), where=w)
+    fullModel = rotorModel
+    connectorBearings = _ConnectorBearings(rotorModel, bearingForm, w)
+    if connectorBearings or (bearingForm != "matrix" and getattr(rotorModel, "supports", None)
+                             and hasattr(rotorModel, "ConstantMatrices")):
+        rotorModel = RotorWithoutConnectors(rotorModel, connectorBearings)
+    n = rotorModel.ndof
     source = speed if IsIdealSource(speed) else None
     if source is not None:
         if driveTorque is not None:
@@ -202,6 +224,10 @@ def CreateFlexibleRotor(mbs, rotorModel, speed=0.0, driveTorque=None, stationLaw
     lateral = np.asarray(rotorModel.lateralDofs, dtype=int)
     nStations = lateral.shape[0]
     laws = _StationLaws(stationLaws, nStations, w)
+    # models without the per-node layout have no stations: their laws stay in the object
+    connectorLaws = laws if stationLawForm == "connector" and NodeLayout(rotorModel)[0] is not None else []
+    if connectorLaws:
+        laws = []
     sensorNodes = [CheckInteger(f"sensorNodes[{i}]", s, low=0, high=nStations - 1, where=w)
                    for i, s in enumerate(sensorNodes)]
     q0 = _Vector(initialDisplacement, n, "initialDisplacement", w)
@@ -378,8 +404,10 @@ def CreateFlexibleRotor(mbs, rotorModel, speed=0.0, driveTorque=None, stationLaw
         return Container(Jm, False)
 
     blocks, _ = NodeLayout(rotorModel)
+    needStations = (set(sensorNodes) | {nd for nd, _, _ in laws + connectorLaws}
+                    | {int(b.node) for b in connectorBearings})
     stationNodes = [] if blocks is None and stations is None else StationNodes(
-        rotorModel, stations, set(sensorNodes) | {nd for nd, _, _ in laws}, nStations, w)
+        fullModel, stations, needStations, nStations, w)
     nodes, extraNode, spinNode, stationItems, locations = _AddNodes(mbs, rotorModel, name, q0, v0, phi0,
                                                                     speed, stationNodes)
     massUF = 0
@@ -407,8 +435,28 @@ def CreateFlexibleRotor(mbs, rotorModel, speed=0.0, driveTorque=None, stationLaw
     _AddMarkersAndSensors(mbs, items, sensorNodes, name)
     if symbolicUnbalance:
         _AddSymbolicUnbalance(mbs, items, unbAll, speed, phi0, name)
+    if rotorModel is not fullModel or connectorLaws:
+        AddStationConnectors(mbs, items, fullModel, connectorBearings, connectorLaws, symbolic, name)
     RegisterRotor(mbs, items, [(spinNode, 0)])
     return items
+
+
+def _ConnectorBearings(model, bearingForm, where):
+    """The bearings of ``model`` realised as connectors for ``bearingForm``."""
+    from ..model.components import LinearBearing
+    if bearingForm == "matrix":
+        return []
+    bearings = list(getattr(model, "bearings", []))
+    if bearingForm == "auto":
+        chosen = [b for b in bearings if getattr(b, "support", None) is not None]
+    else:
+        chosen = [b for b in bearings if isinstance(b, LinearBearing) or callable(getattr(b, "Blocks", None))]
+    if chosen and not (hasattr(model, "ConstantMatrices") and hasattr(model, "nNodes")):
+        raise InputError(f"{where}: bearingForm = {bearingForm!r}: bearing connectors need an FE RotorModel "
+                         f"(stations); this model is a {type(model).__name__}: use bearingForm='matrix'")
+    if chosen and any(getattr(b, "node", None) is None for b in chosen):
+        raise InputError(f"{where}: bearingForm = {bearingForm!r}: every connector bearing needs a node")
+    return chosen
 
 
 def _StationLaws(stationLaws, nStations, where):

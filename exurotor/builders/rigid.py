@@ -46,8 +46,9 @@ from ..errors import InputError
 from ..laws.base import LateralLaw, TorqueLaw
 from ..laws.linear import LinearBearingLaw
 from .controls import ControlSymbol, PreStepTasks
-from .linearmodel import BearingTable, IsIdealSource
+from .linearmodel import IsIdealSource
 from .registry import RegisterRotor
+from .speedbearings import TabulatedBearingLaw
 
 __all__ = ["RigidRotorItems", "CreateRigidRotor", "UnbalancedInertia"]
 
@@ -108,7 +109,7 @@ def _BearingEntries(bearings, rotorModel, varSpeed, symbolic, omega0, where):
                 if symbolic:
                     raise InputError(f"{w}: bearing at z = {b.axialPosition!r} has speed tables and the "
                                      "spin speed varies: only the Python form follows it; use symbolic=False")
-                bearings.append((b.axialPosition, _TableBearingLaw(b)))
+                bearings.append((b.axialPosition, TabulatedBearingLaw(b)))
             else:
                 bearings.append((b.axialPosition, LinearBearingLaw.FromBearing(b, omega0), None, b))
     entries = []
@@ -185,26 +186,6 @@ def _AddDrive(mbs, items, prescribedSpin, driveTorque, Jspin, wc, speedSymbol, n
                 tf = SymbolicTorqueUF(mbs, driveTorque, items.drive)
             items.symbolicFunctions.append(tf)
             mbs.SetObjectParameter(items.drive, "springTorqueUserFunction", tf)
-
-
-class _TableBearingLaw(LateralLaw):
-    """A speed-tabulated LinearBearing as a law of the current spin speed (Python form only)."""
-    symbolic = False
-    usesControl = False
-    isSpeedDependent = True
-
-    def __init__(self, bearing):
-        self._pp = BearingTable(bearing)
-        self._lo, self._hi = float(bearing.speeds[0]), float(bearing.speeds[-1])
-        self.bearing = bearing
-
-    def Force(self, x, y, vx, vy, speed=0.0, u=0.0, ops=None):
-        v = self._pp(min(max(float(speed), self._lo), self._hi))
-        return (-(v[0] * x + v[1] * y + v[4] * vx + v[5] * vy),
-                -(v[2] * x + v[3] * y + v[6] * vx + v[7] * vy))
-
-    def Linearization(self, speed=0.0, u=0.0, x0=0.0, y0=0.0):
-        return self.bearing.Coefficients(min(max(float(speed), self._lo), self._hi))
 
 
 @dataclass

@@ -13,9 +13,10 @@ from bisect import bisect_right
 import numpy as np
 
 from ..errors import InputError
+from ..laws.base import FLOAT_OPS, LateralLaw
 from .linearmodel import BearingStations, BearingTable, Dense
 
-__all__ = ["SpeedBearingCorrection"]
+__all__ = ["SpeedBearingCorrection", "TabulatedBearingLaw"]
 
 
 class SpeedBearingCorrection:
@@ -111,3 +112,35 @@ class SpeedBearingCorrection:
         dK, dC = Ks - cache["K0"], Cs - cache["C0"]
         cache.update(speed=s, dK=dK, dC=dC)
         return dK, dC
+
+
+class TabulatedBearingLaw(LateralLaw):
+    """A speed-tabulated LinearBearing as a law of the current spin speed (Python form only).
+
+    The coefficients are the bearing's PCHIP at the speed, clamped to the table (as LinearBearing).
+
+    Example:
+        >>> from exurotor.model.components import LinearBearing
+        >>> b = LinearBearing(0, speeds=[0.0, 100.0], kxx=[1e6, 2e6], kyy=[1e6, 1e6])
+        >>> TabulatedBearingLaw(b).Force(1e-3, 0.0, 0.0, 0.0, speed=100.0)[0]
+        -2000.0
+    """
+    symbolic = False
+    usesControl = False
+    isSpeedDependent = True
+
+    def __init__(self, bearing):
+        self._x = [float(s) for s in bearing.speeds]
+        self._c = BearingTable(bearing).c
+        self.bearing = bearing
+
+    def Force(self, x, y, vx, vy, speed=0.0, u=0.0, ops=FLOAT_OPS):
+        """(fx, fy) (N) on the rotor at the tabulated coefficients of ``speed`` (rad/s)."""
+        v = SpeedBearingCorrection.Coefficients8(self._x, self._c, float(speed))
+        return (-(v[0] * x + v[1] * y + v[4] * vx + v[5] * vy),
+                -(v[2] * x + v[3] * y + v[6] * vx + v[7] * vy))
+
+    def Linearization(self, speed=0.0, u=0.0, x0=0.0, y0=0.0):
+        """Exact (K, C) (2x2) at ``speed`` (rad/s), clamped to the table."""
+        s = min(max(float(speed), self._x[0]), self._x[-1])
+        return self.bearing.Coefficients(s)
