@@ -42,7 +42,7 @@ from .speedbearings import TabulatedBearingLaw
 from .stations import StationItems
 
 __all__ = ["SupportItems", "CreateStationConnector", "CreateSupport", "CreateGasBearingConnector",
-           "GasBearingMatrices", "GroundMarker", "LawOf"]
+           "GasBearingMatrices", "GroundMarker", "SupportMarker", "LawOf", "HousingItems", "CreateHousingBody"]
 
 _GROUND_KEY = "exurotor.ground"
 
@@ -65,13 +65,17 @@ class SupportItems:
     connector: Any
 
 
-def GroundMarker(mbs, position=(0.0, 0.0, 0.0)):
-    """A MarkerBodyPosition on a ground object (one ground object per mbs, made on first use)."""
+def _Ground(mbs):
     ground = mbs.variables.get(_GROUND_KEY)
     if ground is None:
         ground = mbs.AddObject(ObjectGround(name="exurotor:ground", referencePosition=[0.0, 0.0, 0.0]))
         mbs.variables[_GROUND_KEY] = ground
-    return mbs.AddMarker(MarkerBodyPosition(bodyNumber=ground, localPosition=[float(p) for p in position]))
+    return ground
+
+
+def GroundMarker(mbs, position=(0.0, 0.0, 0.0)):
+    """A MarkerBodyPosition on a ground object (one ground object per mbs, made on first use)."""
+    return mbs.AddMarker(MarkerBodyPosition(bodyNumber=_Ground(mbs), localPosition=[float(p) for p in position]))
 
 
 def LawOf(component, speed=0.0):
@@ -101,7 +105,7 @@ def _StationMarker(mbs, station, where):
                      "or a position MarkerIndex")
 
 
-def _SupportMarker(mbs, support, localPosition, where):
+def SupportMarker(mbs, support, localPosition, where):
     """Position marker of the support side: ground, a SupportItems, a position marker, a body or a node."""
     if support is None:
         return GroundMarker(mbs, localPosition or (0.0, 0.0, 0.0))
@@ -163,7 +167,7 @@ def CreateStationConnector(mbs, station, component, support=None, localPosition=
     w = "CreateStationConnector"
     law = LawOf(component, speed if isinstance(speed, (int, float)) else 0.0)
     m1 = _StationMarker(mbs, station, w)
-    m0 = _SupportMarker(mbs, support, localPosition, w)
+    m0 = SupportMarker(mbs, support, localPosition, w)
     if _IsDiagonalLinear(law):
         return mbs.AddObject(ObjectConnectorCartesianSpringDamper(
             name=name, markerNumbers=[m0, m1], stiffness=[law.kxx, law.kyy, 0.0],
@@ -224,6 +228,75 @@ def CreateSupport(mbs, support, symbolic=False, name=None):
     marker = mbs.AddMarker(MarkerNodePosition(name=f"{nm}:position", nodeNumber=node))
     con = CreateStationConnector(mbs, marker, support, symbolic=symbolic, name=f"{nm}:ground")
     return SupportItems(name=support.name, node=node, body=body, markerPosition=marker, connector=con)
+
+
+@dataclass
+class HousingItems:
+    """Items of a rigid bearing housing made by :func:`CreateHousingBody`.
+
+    Attributes:
+        body: the ObjectRigidBody (pass it as ``support`` to CreateStationConnector / bearingSupports).
+        node: its NodeRigidBodyRxyz.
+        markerPosition: MarkerBodyPosition at the body's centre of mass.
+        connector: the RigidBodySpringDamper ground -> body.
+    """
+    body: Any
+    node: Any
+    markerPosition: Any
+    connector: Any
+
+
+def CreateHousingBody(mbs, support, position=(0.0, 0.0, 0.0), inertia=None, axialStiffness=None,
+                      rotationalStiffness=None, initialDisplacement=(0.0, 0.0), initialVelocity=(0.0, 0.0),
+                      name="housing"):
+    """A rigid bearing housing: a rigid body on a 6-DOF spring-damper to ground.
+
+    Its lateral stiffness and damping (and mass) are those of a :class:`~exurotor.model.components.Support`;
+    the axial and rotational springs hold the other directions (they are uncoupled from the lateral
+    motion when the bearings act at the centre of mass, as a support of the matrix path assumes).
+
+    Args:
+        mbs: the MainSystem.
+        support: a Support (mass, kxx ... cyy).
+        position: centre of mass (m), e.g. (0, 0, z of the bearing station).
+        inertia: principal inertias (Jx, Jy, Jz) (kg m^2); default those of a 0.1 m cube of that mass.
+        axialStiffness: N/m; default the mean of kxx and kyy.
+        rotationalStiffness: N m/rad about x, y, z; default axial stiffness * (0.1 m)^2.
+        initialDisplacement, initialVelocity: lateral (x, y) of the centre of mass (m, m/s).
+        name: item name prefix.
+
+    Returns:
+        HousingItems.
+    """
+    from exudyn.rigidBodyUtilities import RigidBodyInertia
+    from ..model.components import Support
+    w = "CreateHousingBody"
+    if not isinstance(support, Support):
+        raise InputError(f"{w}: support = {support!r}: must be a Support")
+    m = support.mass
+    J = [m * 0.1 ** 2 / 6.0] * 3 if inertia is None else [float(v) for v in inertia]
+    K, C = support.Coefficients()
+    kz = 0.5 * (K[0, 0] + K[1, 1]) if axialStiffness is None else float(axialStiffness)
+    kr = kz * 0.1 ** 2 if rotationalStiffness is None else float(rotationalStiffness)
+    S = np.zeros((6, 6))
+    D = np.zeros((6, 6))
+    S[:2, :2], D[:2, :2] = K, C
+    S[2, 2] = kz
+    S[3, 3] = S[4, 4] = S[5, 5] = kr
+    D[2, 2] = 2 * 0.02 * np.sqrt(kz * m)
+    D[3, 3] = D[4, 4] = D[5, 5] = 2 * 0.02 * np.sqrt(kr * min(J))
+    pos = [float(p) for p in position]
+    d = mbs.CreateRigidBody(name=name, referencePosition=pos, inertia=RigidBodyInertia(m, np.diag(J)),
+                            nodeType=exu.NodeType.RotationRxyz, initialVelocity=[float(initialVelocity[0]),
+                                                                                 float(initialVelocity[1]), 0.0],
+                            returnDict=True, show=False)
+    body, node = d["bodyNumber"], d["nodeNumber"]
+    mbs.SetNodeParameter(node, "initialCoordinates", [float(initialDisplacement[0]), float(initialDisplacement[1]),
+                                                      0.0, 0.0, 0.0, 0.0])
+    con = mbs.CreateRigidBodySpringDamper(name=f"{name}:springs", itemNumbers=[_Ground(mbs), body],
+                                          localPosition0=pos, stiffness=S, damping=D, show=False)
+    marker = mbs.AddMarker(MarkerBodyPosition(name=f"{name}:position", bodyNumber=body, localPosition=[0.0] * 3))
+    return HousingItems(body=body, node=node, markerPosition=marker, connector=con)
 
 
 def CreateGasBearingConnector(mbs, station, bearing, support=None, speed=0.0, name="gasBearing"):

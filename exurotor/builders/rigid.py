@@ -38,13 +38,15 @@ from typing import Any
 import numpy as np
 
 import exudyn as exu
-from exudyn.itemInterface import ObjectGround, SensorBody, SensorNode
+from exudyn.itemInterface import (MarkerBodyPosition, ObjectConnectorCartesianSpringDamper, ObjectGround,
+                                  SensorBody, SensorNode)
 from exudyn.rigidBodyUtilities import RigidBodyInertia
 
 from ..checks import CheckChoice, CheckFinite, CheckNonNegative, CheckPositive
 from ..errors import InputError
 from ..laws.base import LateralLaw, TorqueLaw
 from ..laws.linear import LinearBearingLaw
+from .connectors import CreateSupport, SupportMarker
 from .controls import ControlSymbol, PreStepTasks
 from .linearmodel import IsIdealSource
 from .registry import RegisterRotor
@@ -109,7 +111,7 @@ def _BearingEntries(bearings, rotorModel, varSpeed, symbolic, omega0, where):
                 if symbolic:
                     raise InputError(f"{w}: bearing at z = {b.axialPosition!r} has speed tables and the "
                                      "spin speed varies: only the Python form follows it; use symbolic=False")
-                bearings.append((b.axialPosition, TabulatedBearingLaw(b)))
+                bearings.append((b.axialPosition, TabulatedBearingLaw(b), None, b))
             else:
                 bearings.append((b.axialPosition, LinearBearingLaw.FromBearing(b, omega0), None, b))
     entries = []
@@ -205,6 +207,10 @@ class RigidRotorItems:
         speed: prescribed (or initial) spin speed (rad/s).
         prescribedSpin: True for an ideal source.
         symbolicFunctions: recorded symbolic user functions (kept alive here and in mbs.variables).
+        supports: dict support name -> :class:`~exurotor.builders.connectors.SupportItems` (the
+            pedestals of the model, mass points on their connectors to ground).
+        axialSpring: the axial spring to ground when the first bearing sits on a support, else None.
+        spinCoordinate: (node, local index) of the spin angle (the third Rxyz angle).
     """
     mbs: Any = field(repr=False)
     node: Any
@@ -220,6 +226,9 @@ class RigidRotorItems:
     prescribedSpin: bool
     symbolicFunctions: list = field(default_factory=list, repr=False)
     state: dict = field(default_factory=dict, repr=False)
+    supports: dict = field(default_factory=dict)
+    axialSpring: Any = None
+    spinCoordinate: tuple = ()
 
     def Displacement(self, z):
         """Stored (t, x, y) arrays (s, m, m) of the axis point at axial position ``z`` after a run."""
@@ -263,7 +272,7 @@ def CreateRigidRotor(mbs, rotorModel=None, mass=None, polarInertia=None, diametr
                      axialDamping=None, sphericalJoint=None, sphericalJointStiffness=None,
                      gravity=None, sensorPositions=(), initialDisplacement=None,
                      initialVelocity=None, prescribedSpin="pd", driveBandwidth=1e4,
-                     symbolic=False, name="rotor"):
+                     symbolic=False, name="rotor", bearingSupports=None):
     """Create a rigid rotor (see module docstring) and return its item indices.
 
     Args:
@@ -295,6 +304,10 @@ def CreateRigidRotor(mbs, rotorModel=None, mass=None, polarInertia=None, diametr
         driveBandwidth: wc (rad/s) of the PD drive.
         symbolic: record the bearing and drive laws as exudyn.symbolic user functions.
         name: item name prefix.
+        bearingSupports: dict bearing index -> support side of that bearing instead of ground:
+            SupportItems, a position MarkerIndex, a body ObjectIndex (its origin) or a NodeIndex
+            (e.g. a housing body of the user's). Bearings of the model with ``support = name`` sit
+            on the mass point made for that support of the model.
 
     Returns:
         RigidRotorItems.
@@ -390,8 +403,19 @@ def CreateRigidRotor(mbs, rotorModel=None, mass=None, polarInertia=None, diametr
                 speedSymbol.SetValue(SpinSpeed() if source is None else source.Speed(t))
             PreStepTasks(mbs).append(UpdateSpeed)
 
+    # pedestals of the model: a mass point each, on its connector to ground
+    for sup in getattr(rotorModel, "supports", []) if rotorModel is not None else []:
+        items.supports[sup.name] = CreateSupport(mbs, sup, symbolic=symbolic, name=f"{name}:{sup.name}")
+    bearingSupports = dict(bearingSupports or {})
+    for k in bearingSupports:
+        if not isinstance(k, int) or not 0 <= k < len(entries):
+            raise InputError(f"{w}: bearingSupports key {k!r}: must be a bearing index in [0, {len(entries) - 1}]")
+
     # bearings
     for k, (z, law, control, table) in enumerate(entries):
+        supportSide = bearingSupports.get(k)
+        if supportSide is None and getattr(table, "support", None) is not None:
+            supportSide = items.supports[table.support]
         if k == 0 and zj is None:
             try:
                 Kl = law.Linearization(speed=omega0)[0]
@@ -414,17 +438,31 @@ def CreateRigidRotor(mbs, rotorModel=None, mass=None, polarInertia=None, diametr
                 return [-fx, -fy, stiffness[2] * displacement[2] + damping[2] * velocity[2]]
             return UFbearing
 
-        con = mbs.CreateCartesianSpringDamper(
-            name=f"{name}:bearing{k}", itemNumbers=[ground, body], localPosition0=[0.0, 0.0, z],
-            localPosition1=[0.0, 0.0, z - zc], stiffness=[0.0, 0.0, kz], damping=[0.0, 0.0, dz],
-            springForceUserFunction=0 if symbolic else MakeUF(), show=False)
+        if supportSide is None:
+            con = mbs.CreateCartesianSpringDamper(
+                name=f"{name}:bearing{k}", itemNumbers=[ground, body], localPosition0=[0.0, 0.0, z],
+                localPosition1=[0.0, 0.0, z - zc], stiffness=[0.0, 0.0, kz], damping=[0.0, 0.0, dz],
+                springForceUserFunction=0 if symbolic else MakeUF(), show=False)
+        else:
+            if kz or dz:
+                # the axial spring stays on ground (the support side has no axial coordinate)
+                items.axialSpring = mbs.CreateCartesianSpringDamper(
+                    name=f"{name}:axial", itemNumbers=[ground, body], localPosition0=[0.0, 0.0, z],
+                    localPosition1=[0.0, 0.0, z - zc], stiffness=[0.0, 0.0, kz], damping=[0.0, 0.0, dz], show=False)
+            m0 = SupportMarker(mbs, supportSide, None, w)
+            m1 = mbs.AddMarker(MarkerBodyPosition(bodyNumber=body, localPosition=[0.0, 0.0, z - zc]))
+            con = mbs.AddObject(ObjectConnectorCartesianSpringDamper(
+                name=f"{name}:bearing{k}", markerNumbers=[m0, m1], stiffness=[0.0] * 3, damping=[0.0] * 3,
+                springForceUserFunction=0 if symbolic else MakeUF(),
+                visualization={"show": False, "drawSize": -1.0, "color": [-1.0] * 4}))
         if symbolic:
             uCtl = ControlSymbol(mbs, control) if law.usesControl else 0.0
             sf = SymbolicLateralForceUF(mbs, law, con, speed=speedSymbol, control=uCtl)
             items.symbolicFunctions.append(sf)
             mbs.SetObjectParameter(con, "springForceUserFunction", sf)
         items.bearings.append(con)
-        if table is not None and getattr(table, "isSpeedDependent", False):
+        if (table is not None and getattr(table, "isSpeedDependent", False)
+                and not isinstance(law, TabulatedBearingLaw)):
             def Update(s, law=law, table=table, con=con):
                 new = LinearBearingLaw.FromBearing(table, s)
                 law.__dict__.update(new.__dict__)
@@ -455,5 +493,6 @@ def CreateRigidRotor(mbs, rotorModel=None, mass=None, polarInertia=None, diametr
                                  writeToFile=False, outputVariableType=exu.OutputVariableType.Coordinates)),
         mbs.AddSensor(SensorNode(name=f"{name}:spinSpeed", nodeNumber=node, storeInternal=True,
                                  writeToFile=False, outputVariableType=exu.OutputVariableType.AngularVelocity)))
+    items.spinCoordinate = (node, 5)
     RegisterRotor(mbs, items, [(node, 2), (node, 5)])
     return items

@@ -314,8 +314,10 @@ def RotorModelFromDict(data, source="<dict>"):
     name = top.Str("name", "rotor")
     offset = top.Float("axialOffset", 0.0, unit="m")
     provenance = data.get("provenance", {})
-    if not isinstance(provenance, dict):
-        raise ModelFileError(path, "provenance", f"must be a table, got {type(provenance).__name__}")
+    # a table, or the [[provenance]] rows of the project's provenance schema (kept as they are)
+    if not (isinstance(provenance, dict) or (isinstance(provenance, list)
+                                             and all(isinstance(r, dict) for r in provenance))):
+        raise ModelFileError(path, "provenance", f"must be a table or [[provenance]] rows, got {type(provenance).__name__}")
     flags = {k: top.Bool(k, True) for k in _FLAGS}
     materials = _ReadMaterials(path, data)
     shaft = _ReadShaft(path, data, materials, flags)
@@ -368,7 +370,8 @@ def RotorModelToDict(model):
     if model.axialOffset != 0.0:
         d["axialOffset"] = model.axialOffset
     if model.provenance:
-        d["provenance"] = dict(model.provenance)
+        d["provenance"] = (dict(model.provenance) if isinstance(model.provenance, dict)
+                           else [dict(r) for r in model.provenance])
     d["materials"] = {k: m.AsDict() for k, m in model.materials.items()}
     shaft = []
     for e in model.shaft:

@@ -134,7 +134,8 @@ class RotorModel:
         self.nNodes = self.nElements + 1
         self.name = str(name)
         self.axialOffset = CheckFinite("axialOffset", axialOffset, where=w)
-        self.provenance = dict(provenance) if provenance else {}
+        self.provenance = ((list(provenance) if isinstance(provenance, list) else dict(provenance))
+                           if provenance else {})
         self.discs = list(discs)
         self.pointMasses = list(pointMasses)
         self.bearings = list(bearings)

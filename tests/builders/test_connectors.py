@@ -147,3 +147,29 @@ def test_mrf_and_cubic_connectors_equal_the_in_object_law(rotor, name):
             # same force law, same explicit integrator: agreement to round-off
             assert np.max(np.abs(x - xr)) < 1e-10 * scale
             assert np.max(np.abs(y - yr)) < 1e-10 * scale
+
+
+def _RigidOnPedestals():
+    from exurotor.model.rigidrotor import RigidRotorModel
+    b = [LinearBearing(axialPosition=-0.2, kxx=1e6, kyy=1.5e6, cxx=200.0, cyy=200.0, support="pA"),
+         LinearBearing(axialPosition=0.25, kxx=1.2e6, kyy=1.4e6, kxy=1e5, kyx=-1e5, cxx=150.0, cyy=250.0, support="pB")]
+    sups = [Support("pA", 3.0, kxx=4e6, kyy=3e6, cxx=300.0, cyy=300.0),
+            Support("pB", 2.0, kxx=5e6, kyy=5e6, cxx=200.0, cyy=400.0)]
+    return RigidRotorModel(10.0, 0.05, 0.025, b, supports=sups)
+
+
+@pytest.mark.parametrize("symbolic", [False, True])
+def test_rigid_rotor_on_pedestals_eigenvalues_vs_matrix_path(symbolic):
+    from exurotor.builders.rigid import CreateRigidRotor
+    model = _RigidOnPedestals()
+    mbs = exu.SystemContainer().AddSystem()
+    items = CreateRigidRotor(mbs, model, speed=SPEED, symbolic=symbolic)
+    assert sorted(items.supports) == ["pA", "pB"] and items.axialSpring is not None
+    assert items.spinCoordinate == (items.node, 5)
+    mbs.Assemble()
+    lam = ExudynEigenvalues(mbs)
+    ref = _Reference(model, SPEED)
+    assert lam.shape == ref.shape == (8,)
+    # Rxyz body about z linearises exactly; the prescribed-speed PD drive and the axial spring are
+    # dropped as registered non-lateral coordinates; numerical Jacobians of the linear UF forces
+    assert np.max(np.abs(lam - ref) / np.abs(ref)) < 1e-8
