@@ -206,7 +206,8 @@ def _PythonLateralForceUF(mbs, law, speed, controlName):
     return UFlateralForce
 
 
-def CreateSupport(mbs, support, symbolic=False, name=None):
+def CreateSupport(mbs, support, symbolic=False, name=None, initialDisplacement=(0.0, 0.0),
+                  initialVelocity=(0.0, 0.0)):
     """A pedestal: NodePoint2D + MassPoint2D on a connector (its stiffness and damping) to ground.
 
     Args:
@@ -214,6 +215,7 @@ def CreateSupport(mbs, support, symbolic=False, name=None):
         support: a :class:`~exurotor.model.components.Support`.
         symbolic: cross-coupled support coefficients as a symbolic (else Python) user function.
         name: item name prefix (default the support's name).
+        initialDisplacement, initialVelocity: initial (x, y) (m) and (x', y') (m/s) of the pedestal.
 
     Returns:
         SupportItems.
@@ -222,7 +224,9 @@ def CreateSupport(mbs, support, symbolic=False, name=None):
     if not isinstance(support, Support):
         raise InputError(f"CreateSupport: support = {support!r}: must be a Support")
     nm = support.name if name is None else str(name)
-    node = mbs.AddNode(NodePoint2D(name=f"{nm}:node", referenceCoordinates=[0.0, 0.0]))
+    node = mbs.AddNode(NodePoint2D(name=f"{nm}:node", referenceCoordinates=[0.0, 0.0],
+                                   initialCoordinates=[float(v) for v in initialDisplacement],
+                                   initialVelocities=[float(v) for v in initialVelocity]))
     body = mbs.AddObject(ObjectMassPoint2D(name=f"{nm}:mass", nodeNumber=node, mass=support.mass,
                                            visualization={"show": False, "graphicsData": []}))
     marker = mbs.AddMarker(MarkerNodePosition(name=f"{nm}:position", nodeNumber=node))

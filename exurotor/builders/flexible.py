@@ -154,7 +154,8 @@ def CreateFlexibleRotor(mbs, rotorModel, speed=0.0, driveTorque=None, stationLaw
             between node and ground, added in the force user function; ``controlName`` (default
             'u') is the key in ``mbs.variables`` of the control input (:func:`AddControlInput`).
         sensorNodes: FE nodes with a stored coordinate sensor.
-        initialDisplacement, initialVelocity: initial q, q_t of the model coordinates (ndof,), m, rad.
+        initialDisplacement, initialVelocity: initial q, q_t of the model coordinates (ndof,), m, rad
+            (with supports as mass points the pedestal coordinates of the vector set those nodes).
         initialAngle: initial spin angle phi0 (rad).
         spinInertia: J (kg m^2) of the spin coordinate; default :func:`SpinInertia` (prescribed spin:
             only a scale, it has no effect on the results).
@@ -230,8 +231,10 @@ def CreateFlexibleRotor(mbs, rotorModel, speed=0.0, driveTorque=None, stationLaw
         laws = []
     sensorNodes = [CheckInteger(f"sensorNodes[{i}]", s, low=0, high=nStations - 1, where=w)
                    for i, s in enumerate(sensorNodes)]
-    q0 = _Vector(initialDisplacement, n, "initialDisplacement", w)
-    v0 = _Vector(initialVelocity, n, "initialVelocity", w)
+    q0Full = _Vector(initialDisplacement, fullModel.ndof, "initialDisplacement", w)
+    v0Full = _Vector(initialVelocity, fullModel.ndof, "initialVelocity", w)
+    keep = getattr(rotorModel, "keep", None)
+    q0, v0 = (q0Full, v0Full) if keep is None else (q0Full[keep], v0Full[keep])
     phi0 = CheckFinite("initialAngle", initialAngle, where=w)
     if source is not None:
         phi0 = float(source.Angle(0.0))
@@ -436,7 +439,8 @@ def CreateFlexibleRotor(mbs, rotorModel, speed=0.0, driveTorque=None, stationLaw
     if symbolicUnbalance:
         _AddSymbolicUnbalance(mbs, items, unbAll, speed, phi0, name)
     if rotorModel is not fullModel or connectorLaws:
-        AddStationConnectors(mbs, items, fullModel, connectorBearings, connectorLaws, symbolic, name)
+        AddStationConnectors(mbs, items, fullModel, connectorBearings, connectorLaws, symbolic, name,
+                             q0Full, v0Full)
     RegisterRotor(mbs, items, [(spinNode, 0)])
     return items
 

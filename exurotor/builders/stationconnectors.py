@@ -54,7 +54,7 @@ def _Speed(mbs, items, law, symbolic, name):
     return SpinSpeedFunction(items)
 
 
-def AddStationConnectors(mbs, items, model, bearings, laws, symbolic, name):
+def AddStationConnectors(mbs, items, model, bearings, laws, symbolic, name, q0=None, v0=None):
     """Supports as mass points, ``bearings`` and station ``laws`` as connectors on their stations.
 
     Args:
@@ -65,9 +65,13 @@ def AddStationConnectors(mbs, items, model, bearings, laws, symbolic, name):
         laws: [(node, law, controlName)] of the station laws realised as connectors.
         symbolic: symbolic user functions where the law allows it.
         name: item name prefix.
+        q0, v0: initial values of the full model's coordinates (the supports' are used), or None.
     """
     for sup in getattr(model, "supports", []) if items.rotorModel is not model else []:
-        items.supports[sup.name] = CreateSupport(mbs, sup, symbolic=symbolic, name=f"{name}:{sup.name}")
+        d = model.SupportDofs(sup.name)
+        items.supports[sup.name] = CreateSupport(
+            mbs, sup, symbolic=symbolic, name=f"{name}:{sup.name}",
+            initialDisplacement=(0.0, 0.0) if q0 is None else q0[d], initialVelocity=(0.0, 0.0) if v0 is None else v0[d])
     for k, b in enumerate(bearings):
         station = items.Station(int(b.node))
         support = items.supports.get(getattr(b, "support", None))
