@@ -124,7 +124,9 @@ def _BearingEntries(bearings, rotorModel, varSpeed, symbolic, omega0, where):
         if symbolic and not getattr(law, "symbolic", False):
             raise InputError(f"{w}: bearings[{i}] law {type(law).__name__} has symbolic = False; "
                              "use symbolic=False")
-        entries.append((z, law, str(control), table))
+        # a tuple of names gives a law with several control inputs (one value per name)
+        control = tuple(str(c) for c in control) if isinstance(control, (tuple, list)) else str(control)
+        entries.append((z, law, control, table))
     return entries
 
 
@@ -294,7 +296,9 @@ def CreateRigidRotor(mbs, rotorModel=None, mass=None, polarInertia=None, diametr
         centerOfMass: axial position of the centre of mass z_c (m); default 0.
         bearings: list of ``(axialPosition, law)`` or ``(axialPosition, law, controlName)`` with a
             LateralLaw (e.g. :class:`~exurotor.laws.linear.LinearBearingLaw`); default the model's
-            LinearBearings (coefficients at ``speed``).
+            LinearBearings (coefficients at ``speed``). ``controlName`` may be a tuple of names for a
+            law with several inputs (e.g. :class:`~exurotor.laws.mrf.DirectionalMRFDamper`, one
+            current per direction): the law then receives ``u`` as the tuple of their values.
         speed: prescribed speed (rad/s; a float or an IdealSource) or, with ``driveTorque``, the
             initial speed.
         driveTorque: None (prescribed spin) or a TorqueLaw (free spin).
@@ -428,7 +432,12 @@ def CreateRigidRotor(mbs, rotorModel=None, mass=None, polarInertia=None, diametr
                     s = SpinSpeed() if not prescribed else (st["speed"] if source is None else source.Speed(t))
                 else:
                     s = st["speed"]
-                u = variables.get(control, 0.0) if law.usesControl else 0.0
+                if not law.usesControl:
+                    u = 0.0
+                elif isinstance(control, tuple):
+                    u = tuple(variables.get(c, 0.0) for c in control)
+                else:
+                    u = variables.get(control, 0.0)
                 fx, fy = law.Force(displacement[0], displacement[1], velocity[0], velocity[1], speed=s, u=u)
                 return [-fx, -fy, stiffness[2] * displacement[2] + damping[2] * velocity[2]]
             return UFbearing
@@ -438,7 +447,12 @@ def CreateRigidRotor(mbs, rotorModel=None, mass=None, polarInertia=None, diametr
             localPosition1=[0.0, 0.0, z - zc], stiffness=[0.0, 0.0, kz], damping=[0.0, 0.0, dz],
             springForceUserFunction=0 if symbolic else MakeUF(), show=False)
         if symbolic:
-            uCtl = ControlSymbol(mbs, control) if law.usesControl else 0.0
+            if not law.usesControl:
+                uCtl = 0.0
+            elif isinstance(control, tuple):
+                uCtl = tuple(ControlSymbol(mbs, c) for c in control)
+            else:
+                uCtl = ControlSymbol(mbs, control)
             sf = SymbolicLateralForceUF(mbs, law, con, speed=speedSymbol, control=uCtl)
             items.symbolicFunctions.append(sf)
             mbs.SetObjectParameter(con, "springForceUserFunction", sf)

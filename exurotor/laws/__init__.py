@@ -7,7 +7,7 @@ __getattr__, __dir__, __all__ = LazyExports(__name__, {
     ".base": ["LateralLaw", "TorqueLaw", "FLOAT_OPS", "FloatOps"],
     ".linear": ["LinearBearingLaw"],
     ".cubic": ["CubicSupport"],
-    ".mrf": ["MRFDamper"],
+    ".mrf": ["MRFDamper", "DirectionalMRFDamper"],
     ".dcmotor": ["DCMotor", "IdealSource", "Schedule"],
     ".sfd": ["SqueezeFilmDamper"],
 })

@@ -19,7 +19,7 @@ from ..checks import CheckFinite, CheckNonNegative, CheckPositive
 from ..errors import InputError
 from .base import FLOAT_OPS, LateralLaw
 
-__all__ = ["MRFDamper"]
+__all__ = ["MRFDamper", "DirectionalMRFDamper"]
 
 
 class MRFDamper(LateralLaw):
@@ -94,3 +94,37 @@ class MRFDamper(LateralLaw):
         """(K, C) = (0, c_MR(u) I) (closed form)."""
         c = float(self.Coefficient(float(u)))
         return np.zeros((2, 2)), np.array([[c, 0.0], [0.0, c]])
+
+
+class DirectionalMRFDamper(MRFDamper):
+    """MRF damper with one coil current per direction: fx = -c_MR(ux) vx, fy = -c_MR(uy) vy.
+
+    The paper's force vector carries separate control forces U(t) (vertical) and V(t) (horizontal);
+    this law gives each direction its own current ``u = (ux, uy)`` (A), both on the current-to-
+    coefficient map of :class:`MRFDamper`. A scalar ``u`` drives both directions (the one-current
+    damper). In a rigid-rotor builder it takes a pair of control names, ``(z, law, (nameX, nameY))``.
+
+    Example:
+        >>> d = DirectionalMRFDamper(maxCurrent=2.0, coefficientSlope=1000.0)
+        >>> d.Force(0.0, 0.0, 0.01, -0.02, u=(1.5, 0.5))
+        (-15.0, 10.0)
+        >>> d.Force(0.0, 0.0, 0.01, -0.02, u=1.5)
+        (-15.0, 30.0)
+    """
+    controlInputs = 2
+
+    @classmethod
+    def FromDamper(cls, damper):
+        """The directional form of an :class:`MRFDamper` (same current-to-coefficient map)."""
+        return cls(damper.maxCurrent, damper.coefficientSlope, damper.zeroCurrentCoefficient,
+                   damper.saturationCurrent)
+
+    def Force(self, x, y, vx, vy, speed=0.0, u=0.0, ops=FLOAT_OPS):
+        """(fx, fy) = (-c_MR(ux) vx, -c_MR(uy) vy) in N on the rotor; ``u`` = (ux, uy) or one current."""
+        ux, uy = u if isinstance(u, (tuple, list)) else (u, u)
+        return -self.Coefficient(ux, ops) * vx, -self.Coefficient(uy, ops) * vy
+
+    def Linearization(self, speed=0.0, u=0.0, x0=0.0, y0=0.0):
+        """(K, C) = (0, diag(c_MR(ux), c_MR(uy))) (closed form)."""
+        ux, uy = u if isinstance(u, (tuple, list)) else (u, u)
+        return np.zeros((2, 2)), np.diag([float(self.Coefficient(float(ux))), float(self.Coefficient(float(uy)))])
