@@ -3,9 +3,13 @@
 Pure numpy/scipy functions returning plain dicts and arrays; the Exudyn time simulations are added
 elsewhere. The two cases of the paper:
 
-* case A: the 1B (backward) mode near resonance at 3080 rpm, excited by a harmonic x-force at
-  bearing 1 at the damped 1B frequency (the paper's "periodic frictional loads"; amplitude
-  reconstructed, 10 N; the control problem is homogeneous in the force, so ratios do not depend on it);
+* case A: the 1B (backward) mode at 3080 rpm, excited by a harmonic x-force at the damper station
+  (the paper's "periodic frictional loads in the bearings"; amplitude reconstructed, 10 N; the control
+  problem is homogeneous in the force, so ratios do not depend on it) at the shaft speed: the paper's
+  modal force f cos(Omega t - phi), eq. (3), has the same frequency symbol as the unbalance
+  M e Omega^2 cos(Omega t) of its force vector (1X forcing, rho = Omega / omega_1B ~ 8.4);
+* case A_resonance: the same force at the damped 1B frequency (rho ~ 1, a second reading kept for
+  comparison: there OCT equals the full damper by the resonance theorem);
 * case B: the 1F (forward) mode under the unbalance at 6600 rpm (forcing at the spin frequency).
 
 Each case is reduced to the real SDOF oscillator of that mode (complex modal reduction, reference =
@@ -26,8 +30,14 @@ from ..control.optimal import (NumericalOptimisationBaseline, PassiveEnergy, Per
 from ..errors import ConvergenceError, InputError
 from ..machines.blower import RPM, BlowerRotor, LoadBlowerModel
 
-__all__ = ["CalibrateBlower", "BlowerCampbell", "CampbellWithAndWithoutMrf", "SynchronousCrossings", "ModalCase", "CompareControls", "ReductionMap",
-           "ReductionVsAuthority", "PaperClaims", "MODE_NAMES"]
+__all__ = ["CalibrateBlower", "BlowerCampbell", "CampbellWithAndWithoutMrf", "SynchronousCrossings", "ModalCase",
+           "CompareControls", "ReductionMap", "ReductionVsAuthority", "AuthorityForReduction", "PaperClaims",
+           "MODE_NAMES", "CASES"]
+
+#: the paper's cases: (mode, speed in rpm, forcing). 'x-force 1X': harmonic x-force at the damper
+#: station at the shaft speed; 'x-force at resonance': the same at the damped mode frequency.
+CASES = {"A": ("1B", 3080.0, "x-force 1X"), "A_resonance": ("1B", 3080.0, "x-force at resonance"),
+         "B": ("1F", 6600.0, "unbalance")}
 
 
 def _UndampedFrequencies(m, Jp, Jd, k, l1, span, speed):
@@ -192,11 +202,14 @@ def SynchronousCrossings(campbell):
 
 
 def ModalCase(model="R2", case="A", forceAmplitude=10.0, mrfMax=None):
-    """SDOF reduction of case A (1B at 3080 rpm, x-force at bearing 1) or B (1F at 6600 rpm, unbalance).
+    """SDOF reduction of one of the paper's cases (:data:`CASES`).
+
+    Case A: 1B at 3080 rpm, x-force at the damper station at the shaft speed (1X); A_resonance: the
+    same force at the damped 1B frequency; B: 1F at 6600 rpm under the unbalance.
 
     Args:
         model: BlowerModel or name.
-        case: 'A' or 'B'.
+        case: 'A', 'A_resonance' or 'B'.
         forceAmplitude: case A force amplitude (N) (reconstructed; ratios do not depend on it).
         mrfMax: maximum MRF coefficient (N s/m); default the damper's maxCoefficient.
 
@@ -212,27 +225,25 @@ def ModalCase(model="R2", case="A", forceAmplitude=10.0, mrfMax=None):
         (156.31, 8.045)
     """
     b = _Model(model)
-    if case not in ("A", "B"):
-        raise InputError(f"ModalCase: case = {case!r}: must be one of ['A', 'B']")
+    if case not in CASES:
+        raise InputError(f"ModalCase: case = {case!r}: must be one of {sorted(CASES)}")
     cmax = b.mrf.maxCoefficient if mrfMax is None else CheckNonNegative("mrfMax", mrfMax, where="ModalCase")
     T1 = b.mrfStation
     ref = T1[0]
-    if case == "A":
-        rpm, mode = 3080.0, "1B"
-        cm = ComplexModes(b.rotor, rpm * RPM)
-        nu = float(cm.eigenvalues[cm.Index(mode)].imag)
-        F = CheckPositive("forceAmplitude", forceAmplitude, where="ModalCase") * ref.astype(complex)
-    else:
-        rpm, mode = 6600.0, "1F"
-        cm = ComplexModes(b.rotor, rpm * RPM)
+    mode, rpm, forcing = CASES[case]
+    cm = ComplexModes(b.rotor, rpm * RPM)
+    if forcing == "unbalance":
         nu = rpm * RPM
         F = b.rotor.UnbalanceForce(nu)
+    else:
+        nu = rpm * RPM if forcing == "x-force 1X" else float(cm.eigenvalues[cm.Index(mode)].imag)
+        F = CheckPositive("forceAmplitude", forceAmplitude, where="ModalCase") * ref.astype(complex)
     s = ModalSdof(cm, mode, ref, force=F, frequency=nu, damper=T1, damperCoefficient=cmax)
     ms = ModalResponseSum(cm, F, nu, ref)
     omegaN = math.sqrt(s.stiffness / s.mass)
     out = {k: (float(v) if isinstance(v, (float, np.floating)) else v) for k, v in s.AsDict().items()
            if not isinstance(v, (np.ndarray, complex))}
-    out.update(case=case, mode=mode, speedRpm=rpm, frequency=nu, uMax=s.controlCoefficient, mrfMax=cmax,
+    out.update(case=case, mode=mode, speedRpm=rpm, frequency=nu, forcing=forcing, forceVector=F, uMax=s.controlCoefficient, mrfMax=cmax,
                omegaN=omegaN, zeta=s.damping / (2 * math.sqrt(s.stiffness * s.mass)), rho=nu / omegaN,
                wMax=s.controlCoefficient / (2 * s.mass * omegaN), shares=ms["shares"].tolist(),
                names=ms["names"], modalSumError=ms["relativeError"],
@@ -320,27 +331,99 @@ def ReductionVsAuthority(model="R2", case="B", factors=(0.25, 0.5, 1.0, 2.0, 4.0
     return out
 
 
+def _EnergyRatio(model, case, cMax, nPieces):
+    """E_OCT / E_passive of the SDOF case at authority cMax (N s/m)."""
+    mc = ModalCase(model, case, mrfMax=cMax)
+    z, r, wm = mc["zeta"], mc["rho"], mc["wMax"]
+    return PeriodicOCT(z, r, wm, nPieces=nPieces, polish=False).energy / PassiveEnergy(z, r, wm)
+
+
+def _ReductionPercent(ratio, measure):
+    return 100.0 * (1.0 - (ratio if measure == "energy" else math.sqrt(ratio)))
+
+
+def AuthorityForReduction(model="R2", case="B", targets=(8.0,), bounds=(100.0, 1e6), nGrid=13, nPieces=128):
+    """Smallest c_MR,max (N s/m) at which the SDOF OCT beats the best passive damper by each target.
+
+    The energy ratio E_OCT / E_passive is scanned on a log grid of c_MR,max over ``bounds`` and the
+    first crossing of each target is refined by Brent's method, for two measures: 'energy' (the mean
+    modal energy the paper plots) and 'amplitude' (its square root: the paper's text speaks of
+    "fluctuation amplitudes"). This inverts a reported reduction into the damper authority that would
+    give it (the paper does not state c_MR,max); it is a reading, not a calibration (the model's
+    default authority stays).
+
+    Args:
+        model: BlowerModel or name. case: a key of :data:`CASES`.
+        targets: reductions against passive (percent), each in (0, 100).
+        bounds: (low, high) c_MR,max searched (N s/m).
+        nGrid: grid points; nPieces: OCT pieces per period.
+
+    Returns:
+        dict: grid (N s/m), energyRatio (on the grid), reductionPercent {'energy': [...], 'amplitude':
+        [...]}, maxReductionPercent {measure: value}, cMax_Ns_per_m {measure: {target: value or None
+        (not reached within the bounds)}}.
+    """
+    import scipy.optimize
+    w = "AuthorityForReduction"
+    tg = [CheckPositive("targets[]", t, where=w) for t in targets]
+    lo, hi = (CheckPositive("bounds[0]", bounds[0], where=w), CheckPositive("bounds[1]", bounds[1], where=w))
+    if not lo < hi:
+        raise InputError(f"{w}: bounds = {bounds!r}: need low < high (N s/m)")
+    b = _Model(model)
+    grid = np.geomspace(lo, hi, int(nGrid))
+    ratio = np.array([_EnergyRatio(b, case, c, nPieces) for c in grid])
+    out = {"case": case, "grid": grid.tolist(), "energyRatio": ratio.tolist(), "reductionPercent": {},
+           "maxReductionPercent": {}, "cMax_Ns_per_m": {}}
+    for measure in ("energy", "amplitude"):
+        red = np.array([_ReductionPercent(r, measure) for r in ratio])
+        out["reductionPercent"][measure] = red.tolist()
+        out["maxReductionPercent"][measure] = float(red.max())
+        found = {}
+        for t in tg:
+            above = np.nonzero(red >= t)[0]
+            if above.size == 0:
+                found[f"{t:g}"] = None
+                continue
+            k = int(above[0])
+            if k == 0:
+                found[f"{t:g}"] = float(grid[0])
+                continue
+            fun = lambda lc, t=t, m=measure: _ReductionPercent(_EnergyRatio(b, case, math.exp(lc), nPieces), m) - t
+            found[f"{t:g}"] = float(math.exp(scipy.optimize.brentq(fun, math.log(grid[k - 1]), math.log(grid[k]),
+                                                                   xtol=1e-5)))
+        out["cMax_Ns_per_m"][measure] = found
+    return out
+
+
 def PaperClaims(model="R2", nPieces=256):
     """What this model gives for the paper's two reduction claims, and why.
 
     Returns:
-        dict per case with the paper's claim text, the OCT reduction against the best passive damping
-        and against no extra damping (percent), and an explanation.
+        dict per case ('A' = 1X reading, 'A_resonance', 'B') with the paper's claim text, the OCT
+        reduction against the best passive damping and against no extra damping (percent), and why.
     """
     b = _Model(model)
     A = CompareControls(b, "A", nPieces=nPieces)
+    Ar = CompareControls(b, "A_resonance", nPieces=nPieces)
     B = CompareControls(b, "B", nPieces=nPieces)
+    claimA = "1B backward, 6.1 Hz at 3080 rpm: the semi-active control reduces fluctuation amplitudes by ca. 8 %"
     return {
-        "A": {"claim": "1B backward, 6.1 Hz at 3080 rpm: OCT reduces energy by ca. 8 %",
+        "A": {"claim": claimA, "reading": "x-force at the damper station at the shaft speed (1X, eq. (3))",
               "reductionVsPassivePercent": A["reductionVsPassivePercent"],
               "reductionVsNonePercent": A["reductionVsNonePercent"], "rho": A["rho"], "wMax": A["wMax"],
-              "why": "at (near) resonance the periodic costate gain a ~ 0, lam2 x2 >= 0, so the Pontryagin "
-                     "law is u = u_max all the time: OCT equals the best passive damper; any gain over "
-                     "passive must come from rho != 1"},
-        "B": {"claim": "1F forward, 13.67 Hz at 6600 rpm (unbalance): reduction 'by ?0 %' (digit lost)",
+              "why": "far above the 1B resonance the switching can beat the constant damper; the gain depends on "
+                     "the authority wMax, which the paper does not give"},
+        "A_resonance": {"claim": claimA, "reading": "the same force at the damped 1B frequency (rho ~ 1)",
+                        "reductionVsPassivePercent": Ar["reductionVsPassivePercent"],
+                        "reductionVsNonePercent": Ar["reductionVsNonePercent"], "rho": Ar["rho"],
+                        "wMax": Ar["wMax"],
+                        "why": "at resonance the periodic costate gain a ~ 0, lam2 x2 >= 0, so the Pontryagin law "
+                               "is u = u_max all the time: OCT equals the best passive damper (a theorem of the "
+                               "formulation, so this reading cannot give the 8 %)"},
+        "B": {"claim": "1F forward, 13.67 Hz at 6600 rpm (unbalance): reduction 'even by ?0 %' (digit lost)",
               "reductionVsPassivePercent": B["reductionVsPassivePercent"],
               "reductionVsNonePercent": B["reductionVsNonePercent"], "rho": B["rho"], "wMax": B["wMax"],
               "why": "far above resonance (rho ~ 8) with the reconstructed authority (wMax ~ 0.15) the "
-                     "switching gains only a few percent over passive; larger gains need wMax >= 0.5, "
-                     "see ReductionVsAuthority. The 1F SDOF also carries only part of the bearing response."},
+                     "switching gains only a few percent over passive; larger gains need a larger authority, "
+                     "see AuthorityForReduction. The 1F SDOF also carries only part of the bearing response."},
     }

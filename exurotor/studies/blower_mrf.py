@@ -1,18 +1,19 @@
-"""Study: semi-active optimal control (Pontryagin) of the blower rotor with an MRF damper (seed 000).
+"""Study: semi-active optimal control (Pontryagin) of the blower rotor with an MRF damper (Szolc et al. 2016).
 
-Matrix path (pure numpy/scipy, :mod:`exurotor.studies.blower_matrix`): Campbell diagram with and
-without the passive MRF damper, the two cases of the paper reduced to real SDOF oscillators
-(A: 1B near resonance at 3080 rpm; B: 1F under the unbalance at 6600 rpm), no damping vs best passive
-vs OCT vs numerical optimisation, the map E_OCT/E_passive and the reduction as the authority grows.
+The paper (Vibrations in Physical Systems 27, 2016) is mapped onto library calls:
 
-Exudyn part: the rigid rotor (``CreateRigidRotor``, 4 lateral DOF on an Rxyz node, PD-prescribed spin)
-with the two rubber bearings and the MRF damper law as a third connector. Its linearisation is checked
-against the matrix Campbell diagram; then the periodic OCT switching schedule of case B is applied in a
-time simulation, locked to the rotor angle: a pre-step user function (``AddControlInput``) reads the spin
-angle, looks up the schedule and sets the coil current that the MRF connector reads (zero-order hold).
-The bearing vibration RMS is compared with the passive damper (c_MR = c_max) and with no damper
-(c_MR = 0), and each Exudyn run is checked against a second method, the exact periodic steady state of
-the same linear time-periodic 4-DOF system (:func:`PeriodicScheduleResponse`, matrix exponentials).
+* matrix path (:mod:`exurotor.studies.blower_matrix`): Campbell diagram with and without the passive
+  MRF damper; the paper's cases reduced to real SDOF oscillators: A, the 1B mode at 3080 rpm under a
+  bearing x-force at the shaft speed (the paper's eq. (3) forcing f cos(Omega t - phi)); A_resonance,
+  the same force at the damped 1B frequency (a second reading); B, the 1F mode under the unbalance at
+  6600 rpm; no damping vs best passive vs OCT vs a numerical optimisation; the authority c_MR,max at
+  which the OCT would reach the paper's reductions (:func:`~exurotor.studies.blower_matrix.AuthorityForReduction`);
+* 4-DOF optimal schedules (:func:`~exurotor.control.oct.rotor.PeriodicRotorOCT`) with one current
+  for both directions and with one current per direction (the paper's force vector has U(t) and V(t));
+* Exudyn (:func:`~exurotor.builders.schedulerun.ExudynScheduleRun`): the rigid rotor with the rubber
+  bearings and the MRF connector reading one or two currents set per step from the rotor angle; each
+  run is checked against the exact periodic steady state of the same schedule
+  (:func:`~exurotor.analysis.periodicresponse.PeriodicScheduleResponse`).
 
 Two explicit conventions for where the forces act (:func:`ConventionModel`):
 
@@ -22,12 +23,10 @@ Two explicit conventions for where the forces act (:func:`ConventionModel`):
   (:data:`IMPELLER_POSITION`, reconstructed).
 
 The model file itself (``models/blower_R2.toml``) has the damper at bearing 1 and the unbalance at the
-mass centre (``'modelFile'``, the numbers of docs/blower.md section 4).
+mass centre (``'modelFile'``).
 """
 
 import dataclasses
-import math
-import time
 from pathlib import Path
 
 import numpy as np
@@ -36,14 +35,16 @@ from ..checks import CheckChoice, CheckFinite, CheckInteger, CheckNonNegative, C
 from ..errors import InputError, NumericalError
 from ..plots import Pyplot as _Plt, SaveFigureInto as _Save
 from ..progress import Progress
+from ..units import TWO_PI, RadPerSToHz, RadPerSToRpm, RpmToRadPerS
 from .base import StudyResult, ValidationCase
 
 NAME = "blower_mrf"
 TITLE = "Blower rotor with an MRF damper: semi-active optimal control (Pontryagin), matrix path and Exudyn"
 
-__all__ = ["NAME", "TITLE", "Run", "ValidationCases", "IMPELLER_POSITION", "CONVENTIONS", "ConventionModel",
-           "ConventionCases", "OctSchedule", "PeriodicScheduleResponse", "ExudynCampbellCheck",
-           "ExudynScheduleRun", "ScheduleComparison", "Provenance"]
+__all__ = ["NAME", "TITLE", "Run", "ValidationCases", "IMPELLER_POSITION", "CONVENTIONS", "CASE_NAMES",
+           "ConventionModel", "ConventionCases", "AngleSchedule", "OctSchedule", "DamperInputs", "RotorSchedules",
+           "RotorOctSchedules", "CampbellCheck", "ExudynCampbellCheck", "LawRun", "ScheduleComparisonResult",
+           "ScheduleComparison", "Provenance"]
 
 #: axial position (m) of the impeller (unbalance station of the 'consistent' convention), from the mass
 #: centre, outboard (z > 0). Reconstructed: an impeller of about 2/3 of the mass with the shaft centred
@@ -51,9 +52,9 @@ __all__ = ["NAME", "TITLE", "Run", "ValidationCases", "IMPELLER_POSITION", "CONV
 IMPELLER_POSITION = 0.075
 
 CONVENTIONS = ("paper", "consistent", "modelFile")
+CASE_NAMES = ("A", "A_resonance", "B")
 
-_RPM = 2.0 * math.pi / 60.0
-_CASE_B_RPM = 6600.0
+_CASE_B_SPEED = RpmToRadPerS(6600.0)
 
 
 def _Model(model):
@@ -98,15 +99,17 @@ def ConventionModel(model="R2", convention="consistent", impellerPosition=IMPELL
 
 
 def ConventionCases(model="R2", convention="consistent", nPieces=256, nPeriodsHistory=40):
-    """Cases A and B (:func:`~exurotor.studies.blower_matrix.CompareControls`) in one convention.
+    """Cases A (1X), A_resonance and B (:func:`~exurotor.studies.blower_matrix.CompareControls`) in one convention.
 
     Returns:
-        dict 'A', 'B' (CompareControls results), 'model' (the convention's BlowerModel).
+        dict 'A', 'A_resonance', 'B' (CompareControls results), 'model' (the convention's BlowerModel).
     """
     from .blower_matrix import CompareControls
     b = ConventionModel(model, convention)
-    return {"model": b, "A": CompareControls(b, "A", nPieces=nPieces, nPeriodsHistory=nPeriodsHistory),
-            "B": CompareControls(b, "B", nPieces=nPieces, nPeriodsHistory=nPeriodsHistory)}
+    out = {"model": b}
+    for case in CASE_NAMES:
+        out[case] = CompareControls(b, case, nPieces=nPieces, nPeriodsHistory=nPeriodsHistory)
+    return out
 
 
 def _CaseSummary(cc):
@@ -125,27 +128,44 @@ def _CaseSummary(cc):
 
 
 # ------------------------------------------------------------------------------------------------
-# the OCT schedule locked to the rotor angle
+# schedules locked to the rotor angle
+
+@dataclasses.dataclass
+class AngleSchedule:
+    """The SDOF OCT solution of case B sampled on the rotor angle (:func:`OctSchedule`).
+
+    Attributes:
+        phase: step midpoints (rad); fraction: w / wMax per step in [0, 1]; coefficient: c_MR per step
+        (N s/m); current: coil current per step (A) or None; duty: mean fraction; forcePhase: phi of
+        the modal force (rad); octW, octFraction: the 256 OCT pieces (w and w / wMax); mrfMax (N s/m).
+    """
+    phase: np.ndarray
+    fraction: np.ndarray
+    coefficient: np.ndarray
+    current: object
+    duty: float
+    forcePhase: float
+    octW: np.ndarray
+    octFraction: np.ndarray
+    mrfMax: float
+
 
 def OctSchedule(caseB, stepsPerPeriod=128, maxCurrent=None, mrfMax=None):
-    """Periodic OCT switching schedule of case B sampled on the rotor angle.
+    """Periodic OCT switching schedule of case B sampled on the rotor angle (one current).
 
     The SDOF modal force is F cos(nu t - phi) and the dimensionless OCT solution w(tau) is computed for
-    the forcing cos(rho tau), so the piece of the schedule active at rotor angle theta = Omega t (unbalance
-    phase 0, nu = Omega) is k = floor(((theta - phi) mod 2 pi) / (2 pi) * N). The value on each of the
-    ``stepsPerPeriod`` equal angle steps is taken at the step midpoint; the SDOF control u = w / wMax * u_max
-    maps to c_MR = w / wMax * c_MR,max and to the coil current through the MRF law.
+    the forcing cos(rho tau), so the piece active at rotor angle theta = Omega t (unbalance phase 0,
+    nu = Omega) is k = floor(((theta - phi) mod 2 pi) / (2 pi) * N), taken at each step midpoint; the
+    SDOF control u = w / wMax * u_max maps to c_MR = w / wMax * c_MR,max.
 
     Args:
         caseB: a CompareControls result of case B (its 'modal' entry holds phi, wMax, mrfMax).
         stepsPerPeriod: number of equal angle steps per revolution (the time step of the Exudyn run).
-        maxCurrent: I_max (A) for the current column (default: from the coefficient ratio only).
+        maxCurrent: I_max (A) for the current column (default: none).
         mrfMax: c_MR,max (N s/m); default the case's.
 
     Returns:
-        dict: phase (rad, step midpoints), fraction (w/wMax per step in [0, 1]), coefficient (N s/m),
-        current (A, if maxCurrent given), duty, forcePhase (rad), octW and octFraction (the 256 OCT
-        pieces, w and w/wMax), mrfMax.
+        AngleSchedule.
     """
     from ..control.optimal import PeriodicOCT
     mc = caseB["modal"]
@@ -155,131 +175,60 @@ def OctSchedule(caseB, stepsPerPeriod=128, maxCurrent=None, mrfMax=None):
     w = np.asarray(oct_.w, dtype=float)
     frac = np.clip(w / caseB["wMax"], 0.0, 1.0) if caseB["wMax"] > 0 else np.zeros_like(w)
     phi = float(mc["forcePhase"])
-    theta = (np.arange(N) + 0.5) * 2 * math.pi / N
-    k = np.floor(np.mod(theta - phi, 2 * math.pi) / (2 * math.pi) * w.size).astype(int) % w.size
+    theta = (np.arange(N) + 0.5) * TWO_PI / N
+    k = np.floor(np.mod(theta - phi, TWO_PI) / TWO_PI * w.size).astype(int) % w.size
     f = frac[k]
-    out = {"phase": theta, "fraction": f, "coefficient": f * cmax, "duty": float(f.mean()), "forcePhase": phi,
-           "octW": w, "octFraction": frac, "mrfMax": cmax}
-    if maxCurrent is not None:
-        out["current"] = f * CheckPositive("maxCurrent", maxCurrent, where="OctSchedule")
-    return out
+    cur = None if maxCurrent is None else f * CheckPositive("maxCurrent", maxCurrent, where="OctSchedule")
+    return AngleSchedule(phase=theta, fraction=f, coefficient=f * cmax, current=cur, duty=float(f.mean()),
+                         forcePhase=phi, octW=w, octFraction=frac, mrfMax=cmax)
 
 
-def PeriodicScheduleResponse(model, speed, coefficients, stations=None, force=None):
-    """Exact periodic steady state of the 4-DOF rotor with a piecewise-constant MRF coefficient.
-
-    The coefficient c_MR takes ``coefficients[k]`` on the k-th of N equal steps of one revolution
-    (time step h = 2 pi / (N speed)); the unbalance force Re(F e^{i speed t}) is carried as two extra
-    states (cos, sin), so each step is one exact matrix exponential of the 10-state system; the periodic
-    state solves (I - Phi_T) s0 = forced part; mean squares are exact Van Loan integrals. This is the
-    linear time-periodic (LTP) reference for the Exudyn run with the same schedule.
-
-    Args:
-        model: BlowerModel (its mrfPosition is the damper station; rotor.UnbalanceForce the forcing).
-        speed: spin speed (rad/s), > 0.
-        coefficients: (N,) c_MR (N s/m) per step, >= 0; a scalar means constant.
-        stations: axial positions z (m) for the RMS (default: the bearings).
-        force: optional complex generalised force amplitude (4,) at frequency ``speed`` (default the unbalance).
-
-    Returns:
-        dict: s0 (8,) periodic state [q, q'] at t = 0, rms (per station, radial sqrt(<x^2 + y^2>), m),
-        rmsX, rmsY (m), stations, stepSize (s), period (s).
-
-    Example:
-        >>> r = PeriodicScheduleResponse("R2", 691.15, 2000.0)
-        >>> 1e-6 < r["rms"][0] < 1e-4
-        True
-    """
-    from ..analysis.complexmodes import StateMatrix
-    from ..control.oct.pieces import VanLoan
-    from ..model.rigidrotor import StationMatrix
+def DamperInputs(model, currents=1):
+    """Station rows of the MRF damper inputs: one current (both rows) or one current per direction."""
     b = _Model(model)
-    where = "PeriodicScheduleResponse"
-    Om = CheckPositive("speed", speed, where=where)
-    c = np.atleast_1d(np.asarray(coefficients, dtype=float)).reshape(-1)
-    if c.size == 0 or not np.all(np.isfinite(c)) or np.any(c < 0):
-        raise InputError(f"{where}: coefficients = {coefficients!r}: must be finite values in [0, inf) (N s/m)")
-    N = c.size
-    T = 2 * math.pi / Om
-    h = T / N
-    mats = b.rotor.Matrices(Om).Dense()
-    F = b.rotor.UnbalanceForce(Om) if force is None else np.asarray(force, dtype=complex).reshape(4)
-    Minv = np.linalg.inv(mats.M)
-    B = b.mrfStation
-    zs = [be.axialPosition for be in b.rotor.bearings] if stations is None else [float(z) for z in stations]
-    Ts = [StationMatrix(b.rotor.Arm(z)) for z in zs]
-    nq = 10
+    T = b.mrfStation
+    if currents not in (1, 2):
+        raise InputError(f"DamperInputs: currents = {currents!r}: must be 1 or 2")
+    return [T] if currents == 1 else [T[0:1], T[1:2]]
 
-    def Aug(cv):
-        A = np.zeros((nq, nq))
-        A[:8, :8] = StateMatrix(mats.M, mats.K, mats.C + cv * B.T @ B, mats.G, Om)
-        A[4:8, 8] = Minv @ F.real
-        A[4:8, 9] = -Minv @ F.imag
-        A[8, 9] = -Om
-        A[9, 8] = Om
-        return A
 
-    # one Van Loan per distinct value and per station direction (x and y separately)
-    Qs = []
-    for Tm in Ts:
-        for row in range(2):
-            Q = np.zeros((nq, nq))
-            Q[:4, :4] = np.outer(Tm[row], Tm[row])
-            Qs.append(Q)
-    cache = {}
-    for cv in np.unique(c):
-        A = Aug(cv)[None]                  # VanLoan works on a stack of matrices: a stack of one
-        pieces = [VanLoan(A, Q, h) for Q in Qs]
-        cache[float(cv)] = (pieces[0][0][0], [W[0] for _, W in pieces])
-    P = np.eye(nq)
-    for k in range(N):
-        P = cache[float(c[k])][0] @ P
-    f0 = np.array([1.0, 0.0])
-    s0 = np.linalg.solve(np.eye(8) - P[:8, :8], P[:8, 8:] @ f0)
-    z = np.concatenate([s0, f0])
-    acc = np.zeros(len(Qs))
-    for k in range(N):
-        Phi, Ws = cache[float(c[k])]
-        acc += np.array([z @ W @ z for W in Ws])
-        z = Phi @ z
-    closure = float(np.linalg.norm(z[:8] - s0) / max(np.linalg.norm(s0), 1e-300))
-    if not np.all(np.isfinite(acc)) or closure > 1e-6:
-        raise NumericalError(f"{where}: periodic orbit not closed (relative mismatch {closure:.2e})")
-    ms = acc / T
-    rmsX = np.sqrt(ms[0::2])
-    rmsY = np.sqrt(ms[1::2])
-    return {"s0": s0, "rms": np.sqrt(ms[0::2] + ms[1::2]).tolist(), "rmsX": rmsX.tolist(), "rmsY": rmsY.tolist(),
-            "stations": zs, "stepSize": h, "period": T, "closure": closure}
+@dataclasses.dataclass
+class RotorSchedules:
+    """4-DOF optimal schedules of case B (:func:`RotorOctSchedules`): one current and two currents.
+
+    Attributes:
+        oneCurrent, twoCurrents: RotorOctResult of :func:`~exurotor.control.oct.rotor.PeriodicRotorOCT`.
+        phaseShiftDeg: rotor angle by which the y schedule lags the x schedule (deg).
+    """
+    oneCurrent: object
+    twoCurrents: object
+    phaseShiftDeg: float
+
+
+def RotorOctSchedules(model, speed=_CASE_B_SPEED, nPieces=64, force=None):
+    """Periodic optimal schedules on the 4-DOF rotor (energy functional) with one and with two currents."""
+    from ..control.oct.rotor import PeriodicRotorOCT, SchedulePhaseShift
+    b = _Model(model)
+    cm = b.mrf.maxCoefficient
+    one = PeriodicRotorOCT(b.rotor, speed, DamperInputs(b, 1), cm, nPieces=nPieces, force=force)
+    two = PeriodicRotorOCT(b.rotor, speed, DamperInputs(b, 2), cm, nPieces=nPieces, force=force)
+    return RotorSchedules(oneCurrent=one, twoCurrents=two,
+                          phaseShiftDeg=SchedulePhaseShift(two.coefficients[0], two.coefficients[1]))
 
 
 # ------------------------------------------------------------------------------------------------
-# Exudyn models
+# Exudyn: eigenvalues and scheduled runs
 
-def _NewSystem():
-    """A fresh Exudyn MainSystem (exudyn is loaded only when an Exudyn run is asked for)."""
-    from ..builders.system import NewSystem
-    return NewSystem()[1]
-
-
-def _BuildRotor(mbs, b, speed, controlName="mrfCurrent", initialState=None, sensorPositions=(), unbalance=True,
-                symbolic=False):
-    """CreateRigidRotor with the rubber bearings and the MRF connector; the unbalance at its station
-    (``rotor.unbalancePosition``) as part of the body's mass distribution (centre-of-mass offset and,
-    off the mass centre, products of inertia); none for ``unbalance=False`` (eigen-analyses: a
-    centre-of-mass offset makes the initial state a non-equilibrium)."""
-    from ..builders.rigid import CreateRigidRotor
-    from ..laws.linear import LinearBearingLaw
-    r = b.rotor
-    bear = [(be.axialPosition, LinearBearingLaw.FromBearing(be, speed)) for be in r.bearings]
-    bear.append((b.mrfPosition, b.mrf, controlName))
-    q0 = v0 = None
-    if initialState is not None:
-        s = np.asarray(initialState, dtype=float).reshape(8)
-        q0, v0 = s[:4].tolist(), s[4:].tolist()
-    return CreateRigidRotor(mbs, rotorModel=r, bearings=bear, speed=speed,
-                            unbalanceMagnitude=r.unbalanceMagnitude if unbalance else 0.0,
-                            initialDisplacement=q0, initialVelocity=v0, sensorPositions=list(sensorPositions),
-                            symbolic=symbolic)
+@dataclasses.dataclass
+class CampbellCheck:
+    """Exudyn eigenvalues against the matrix path (:func:`ExudynCampbellCheck`): speedsRpm, exudyn and
+    matrix ((4,) complex per speed, 1/s), maxRelError (-), mrfCoefficient (N s/m), wallTime (s)."""
+    speedsRpm: list
+    exudyn: list
+    matrix: list
+    maxRelError: float
+    mrfCoefficient: float
+    wallTime: float
 
 
 def ExudynCampbellCheck(model="R2", speedsRpm=(0.0, 1000.0, 3080.0, 6600.0, 7200.0), mrfCoefficient=0.0):
@@ -295,33 +244,30 @@ def ExudynCampbellCheck(model="R2", speedsRpm=(0.0, 1000.0, 3080.0, 6600.0, 7200
         mrfCoefficient: passive c_MR (N s/m) in [minCoefficient, maxCoefficient] of the model's MRF law.
 
     Returns:
-        dict: speedsRpm, exudyn (list of (4,) complex), matrix (same), maxRelError (max |d lambda| / |lambda|),
-        wallTime (s).
-
-    Example:
-        >>> r = ExudynCampbellCheck("R2", speedsRpm=[3080.0], mrfCoefficient=2000.0)   # doctest: +SKIP
-        >>> r["maxRelError"] < 1e-8                                                    # doctest: +SKIP
-        True
+        CampbellCheck.
     """
-    from ..analysis.complexmodes import StateMatrix
+    import time
+    from ..analysis.statespace import StateMatrix
     from ..builders.eigen import ExudynEigenvalues, SetRotorSpeed
+    from ..builders.schedulerun import CONTROL_NAMES, BuildScheduledRotor
+    from ..builders.system import NewSystem
     b = _Model(model)
     c = CheckNonNegative("mrfCoefficient", mrfCoefficient, where="ExudynCampbellCheck")
     current = b.mrf.CurrentForCoefficient(c)
     rpm = [CheckFinite("speedsRpm[]", v, where="ExudynCampbellCheck") for v in np.atleast_1d(speedsRpm)]
     t0 = time.perf_counter()
-    mbs = _NewSystem()
-    items = _BuildRotor(mbs, b, 0.0, unbalance=False)
-    mbs.variables["mrfCurrent"] = current
+    SC, mbs = NewSystem()
+    items = BuildScheduledRotor(mbs, b.rotor, b.mrf, b.mrfPosition, 0.0, nInputs=1, unbalance=False)
+    mbs.variables[CONTROL_NAMES[1][0]] = current
     mbs.Assemble()
     ex, mx, err = [], [], 0.0
     for r in rpm:
-        Om = r * _RPM
+        Om = RpmToRadPerS(r)
         SetRotorSpeed(mbs, items, Om)
         le = np.asarray(ExudynEigenvalues(mbs))
         m = b.rotor.Matrices(Om).Dense()
         lm = np.linalg.eigvals(StateMatrix(m.M, m.K, m.C + b.MrfDampingMatrix(c), m.G, Om))
-        lm = np.sort_complex(lm[lm.imag > 0])
+        lm = lm[lm.imag > 0]
         lm = lm[np.argsort(lm.imag)]
         if le.size != lm.size:
             raise NumericalError(f"ExudynCampbellCheck: {le.size} Exudyn eigenvalues against {lm.size} "
@@ -330,160 +276,155 @@ def ExudynCampbellCheck(model="R2", speedsRpm=(0.0, 1000.0, 3080.0, 6600.0, 7200
         err = max(err, float(np.max(np.abs(match - lm) / np.abs(lm))))
         ex.append(match)
         mx.append(lm)
-    return {"speedsRpm": rpm, "exudyn": ex, "matrix": mx, "maxRelError": err, "mrfCoefficient": c,
-            "wallTime": time.perf_counter() - t0}
+    del SC
+    return CampbellCheck(speedsRpm=rpm, exudyn=ex, matrix=mx, maxRelError=err, mrfCoefficient=c,
+                         wallTime=time.perf_counter() - t0)
 
 
-def ExudynScheduleRun(model, speed, coefficients, nPeriods, windowPeriods=None, initialState=None,
-                      solver="RK44", symbolic=False):
-    """Exudyn time run of the rigid rotor with the MRF coefficient scheduled on the rotor angle.
+@dataclasses.dataclass
+class LawRun:
+    """One damper law in :func:`ScheduleComparison`: its schedule (nInputs, N) in N s/m, the Exudyn run
+    (ScheduleRunResult) and the exact periodic steady state (PeriodicResponse)."""
+    coefficients: np.ndarray
+    exudyn: object
+    ltp: object
 
-    The coil current is set in a pre-step user function (``AddControlInput``, zero-order hold over one
-    step): it reads the spin angle of the rotor node at the step start, adds half a step (the value
-    holds over the step, as in the LTP reference), picks the step k = floor(N theta / 2 pi) of the
-    schedule and sets the current whose c_MR is ``coefficients[k]``; the MRF connector at the damper
-    station reads it. The time step is one schedule step (T / N).
 
-    Args:
-        model: BlowerModel (convention via :func:`ConventionModel`).
-        speed: prescribed spin speed (rad/s), > 0.
-        coefficients: (N,) c_MR (N s/m) per angle step of one revolution, or a scalar (constant).
-            A scalar uses 128 steps per revolution.
-        nPeriods: simulated revolutions (>= 1).
-        windowPeriods: revolutions at the end used for the RMS (default half of nPeriods, >= 1).
-        initialState: [q, q'] (8,) at t = 0 (e.g. the periodic state of :func:`PeriodicScheduleResponse`),
-            default rest.
-        solver: SimulateTime solver (explicit RK44 default: the PD spin drive has bandwidth 1e4 rad/s).
-        symbolic: record the bearing, MRF and drive laws as exudyn.symbolic user functions (the current
-            then reaches the MRF connector through a named symbolic variable set in the same pre-step).
+@dataclasses.dataclass
+class ScheduleComparisonResult:
+    """Result of :func:`ScheduleComparison` (case B in one convention).
 
-    Returns:
-        dict: t, x1, y1 (bearing-1 displacement, m), rms (radial, per bearing, over the window), rmsX, rmsY,
-        stepSize, wallTime, currents (the applied current per step, A, last revolution).
+    Attributes:
+        convention, speedRpm; schedule: the SDOF AngleSchedule (one current); rotorOct: RotorSchedules;
+        runs: law name -> LawRun ('none', 'passive', 'oneCurrent', 'twoCurrents'); bestPassive: the
+        constant c_MR in [0, c_max] minimising bearing-1 RMS and energy (N s/m); harmonicRms1 (m) and
+        passiveStateError (-): the passive run against the harmonic solution; fromRest: law name ->
+        ScheduleRunResult from rest, or None.
     """
-    from ..builders.flexible import AddControlInput
-    from ..builders.simulate import SimulateTime
-    where = "ExudynScheduleRun"
-    b = _Model(model)
-    Om = CheckPositive("speed", speed, where=where)
-    c = np.atleast_1d(np.asarray(coefficients, dtype=float)).reshape(-1)
-    if c.size == 1:
-        c = np.full(128, float(c[0]))
-    if not np.all(np.isfinite(c)) or np.any(c < 0):
-        raise InputError(f"{where}: coefficients: must be finite values in [0, inf) (N s/m)")
-    N = c.size
-    P = CheckInteger("nPeriods", nPeriods, low=1, where=where)
-    W = max(1, P // 2) if windowPeriods is None else CheckInteger("windowPeriods", windowPeriods, low=1, high=P,
-                                                                  where=where)
-    currents = np.array([b.mrf.CurrentForCoefficient(v) for v in c])
-    T = 2 * math.pi / Om
-    h = T / N
-    zs = [be.axialPosition for be in b.rotor.bearings]
-    mbs = _NewSystem()
-    items = _BuildRotor(mbs, b, Om, initialState=initialState, sensorPositions=zs, symbolic=bool(symbolic))
-    mbs.Assemble()
-    iSpin = int(mbs.GetNodeODE2Index(items.node)) + 5
-    applied = []
+    convention: str
+    speedRpm: float
+    schedule: AngleSchedule
+    rotorOct: RotorSchedules
+    runs: dict
+    bestPassive: dict
+    harmonicRms1: float
+    passiveStateError: float
+    fromRest: object
 
-    def Current(mbs, t):
-        theta = mbs.systemData.GetODE2Coordinates()[iSpin] + 0.5 * Om * h
-        k = int(math.floor(N * (theta % (2 * math.pi)) / (2 * math.pi))) % N
-        applied.append(k)
-        return float(currents[k])
+    def Ratio(self, law, reference, quantity="rms", source="exudyn", bearing=0):
+        """``law`` over ``reference``: bearing RMS ('rms') or mean energy ('energy'), Exudyn or 'ltp'."""
+        def Value(name):
+            r = getattr(self.runs[name], source)
+            return r.rms[bearing] if quantity == "rms" else r.meanEnergy
+        return Value(law) / Value(reference)
 
-    AddControlInput(mbs, "mrfCurrent", Current, samplePeriod=0.0, initialValue=float(currents[0]))
-    res = SimulateTime(mbs, P * T, stepSize=h, solver=solver, progress=None)
-    out = {"stepSize": h, "wallTime": res.wallTime, "period": T}
-    rms, rx, ry = [], [], []
-    for z in zs:
-        t, x, y = items.Displacement(z)
-        sel = t > (P - W) * T + 0.5 * h          # step-end samples of the last W revolutions
-        rx.append(float(np.sqrt(np.mean(x[sel] ** 2))))
-        ry.append(float(np.sqrt(np.mean(y[sel] ** 2))))
-        rms.append(float(np.sqrt(np.mean(x[sel] ** 2 + y[sel] ** 2))))
-        if z == zs[0]:
-            out.update(t=t, x1=x, y1=y)
-    ks = np.array(applied[-N:]) if applied else np.zeros(0, dtype=int)
-    out.update(rms=rms, rmsX=rx, rmsY=ry, currents=currents[ks] if ks.size else ks,
-               scheduleIndexError=int(np.count_nonzero(ks != np.arange(ks.size) % N)) if ks.size == N else -1)
+
+def _BestPassive(b, speed, inputs):
+    """Constant c_MR in [0, c_max] minimising bearing-1 RMS and the mean energy (bounded Brent)."""
+    import scipy.optimize
+    from ..analysis.periodicresponse import PeriodicScheduleResponse
+    cm = b.mrf.maxCoefficient
+    out = {}
+    for key, get in (("rms", lambda r: r.rms[0]), ("energy", lambda r: r.meanEnergy)):
+        f = lambda c: get(PeriodicScheduleResponse(b.rotor, speed, inputs, [max(c, 0.0)]))
+        res = scipy.optimize.minimize_scalar(f, bounds=(0.0, cm), method="bounded", options={"xatol": 1e-3 * cm})
+        c = cm if f(cm) <= res.fun else float(res.x)
+        out[f"{key}Coefficient_Ns_per_m"] = c
     return out
 
 
 def ScheduleComparison(model="R2", convention="consistent", caseB=None, stepsPerPeriod=128, nPeriods=20,
-                       windowPeriods=10, fromRestPeriods=0, log=None):
-    """None / passive / OCT schedule in the Exudyn time simulation and in the LTP reference (case B).
+                       windowPeriods=10, fromRestPeriods=0, octPieces=64):
+    """None / passive / one-current OCT / two-current OCT in Exudyn and in the LTP reference (case B).
 
-    Each Exudyn run starts on the periodic orbit of the matrix path (so the window is after the transient
-    by construction); with ``fromRestPeriods`` > 0 the OCT and passive runs are repeated from rest for
-    the time histories.
+    'oneCurrent' is the SDOF OCT schedule of the paper's method (one current for both directions);
+    'twoCurrents' is the 4-DOF optimum with a current per direction (:func:`RotorOctSchedules`,
+    ``octPieces`` per revolution, each held over stepsPerPeriod / octPieces steps). Each Exudyn run
+    starts on the periodic orbit of the LTP reference; with ``fromRestPeriods`` > 0 the runs are
+    repeated from rest for the time histories.
 
     Returns:
-        dict with per law ('none', 'passive', 'oct'): exudyn (ExudynScheduleRun result), ltp
-        (PeriodicScheduleResponse); the ratios rmsOctVsPassive, rmsOctVsNone, rmsPassiveVsNone (bearing 1
-        and 2, Exudyn and LTP), the schedule, and the harmonic amplitude check of the passive run.
+        ScheduleComparisonResult.
     """
     from ..analysis.complexmodes import HarmonicResponse
+    from ..analysis.periodicresponse import PeriodicScheduleResponse
+    from ..builders.schedulerun import ExudynScheduleRun
     from ..model.rigidrotor import StationMatrix
     b = ConventionModel(model, convention)
+    N = CheckInteger("stepsPerPeriod", stepsPerPeriod, low=4, where="ScheduleComparison")
+    nP = CheckInteger("octPieces", octPieces, low=2, where="ScheduleComparison")
+    if N % nP:
+        raise InputError(f"ScheduleComparison: octPieces = {octPieces!r}: must divide stepsPerPeriod = {N}")
     if caseB is None:
         from .blower_matrix import CompareControls
         caseB = CompareControls(b, "B", nPieces=256, nPeriodsHistory=4)
     Om = caseB["modal"]["frequency"]
     cmax = b.mrf.maxCoefficient
-    sch = OctSchedule(caseB, stepsPerPeriod, maxCurrent=b.mrf.maxCurrent, mrfMax=cmax)
-    laws = {"none": np.zeros(stepsPerPeriod), "passive": np.full(stepsPerPeriod, cmax), "oct": sch["coefficient"]}
-    out = {"convention": convention, "speedRpm": Om / _RPM, "schedule": sch, "runs": {}}
+    sch = OctSchedule(caseB, N, maxCurrent=b.mrf.maxCurrent, mrfMax=cmax)
+    rot = RotorOctSchedules(b, Om, nPieces=nP)
+    laws = {"none": np.zeros((1, N)), "passive": np.full((1, N), cmax), "oneCurrent": sch.coefficient[None, :],
+            "twoCurrents": np.repeat(rot.twoCurrents.coefficients, N // nP, axis=1)}
+    runs = {}
     for name in Progress(list(laws), desc="Exudyn runs"):
-        ltp = PeriodicScheduleResponse(b, Om, laws[name])
-        ex = ExudynScheduleRun(b, Om, laws[name], nPeriods, windowPeriods, initialState=ltp["s0"])
-        out["runs"][name] = {"exudyn": ex, "ltp": ltp}
-        if log:
-            log(f"  {name}: Exudyn rms {ex['rms'][0]:.6e} m, LTP {ltp['rms'][0]:.6e} m, {ex['wallTime']:.2f} s")
-    R = out["runs"]
-    for src in ("exudyn", "ltp"):
-        for a, bb in (("oct", "passive"), ("oct", "none"), ("passive", "none")):
-            key = f"rms{a.capitalize()}Vs{bb.capitalize()}"
-            out.setdefault(key, {})[src] = [R[a][src]["rms"][i] / R[bb][src]["rms"][i] for i in range(2)]
+        c = laws[name]
+        ltp = PeriodicScheduleResponse(b.rotor, Om, DamperInputs(b, c.shape[0]), c)
+        ex = ExudynScheduleRun(b.rotor, b.mrf, b.mrfPosition, Om, c if c.shape[0] == 2 else c[0], nPeriods,
+                               windowPeriods, initialState=ltp.initialState)
+        runs[name] = LawRun(coefficients=c, exudyn=ex, ltp=ltp)
     # passive Exudyn run against the harmonic solution (constant c: the LTP must equal it too)
     Q = HarmonicResponse(b.rotor, Om, b.rotor.UnbalanceForce(Om), Om, extraDamping=b.MrfDampingMatrix(cmax))
     X = StationMatrix(b.rotor.Arm(b.rotor.bearings[0].axialPosition)) @ Q
-    out["harmonicRms1"] = float(np.sqrt(0.5 * (abs(X[0]) ** 2 + abs(X[1]) ** 2)))
-    ex = R["passive"]["exudyn"]
-    P = nPeriods
-    sel = ex["t"] > (P - windowPeriods) * ex["period"] + 0.5 * ex["stepSize"]
-    tt = ex["t"][sel]
-    dev = np.max(np.hypot(ex["x1"][sel] - (X[0] * np.exp(1j * Om * tt)).real,
-                          ex["y1"][sel] - (X[1] * np.exp(1j * Om * tt)).real)) / abs(X[0])
-    out["passiveStateError"] = float(dev)
+    ex = runs["passive"].exudyn
+    sel = ex.time > (nPeriods - windowPeriods) * ex.period + 0.5 * ex.stepSize
+    tt = ex.time[sel]
+    dev = np.max(np.hypot(ex.x1[sel] - (X[0] * np.exp(1j * Om * tt)).real,
+                          ex.y1[sel] - (X[1] * np.exp(1j * Om * tt)).real)) / abs(X[0])
+    fromRest = None
     if fromRestPeriods:
-        out["fromRest"] = {}
-        for name in Progress(["none", "passive", "oct"], desc="Exudyn runs from rest"):
-            ex = ExudynScheduleRun(b, Om, laws[name], fromRestPeriods, windowPeriods)
-            out["fromRest"][name] = ex
-    return out
+        fromRest = {name: ExudynScheduleRun(b.rotor, b.mrf, b.mrfPosition, Om,
+                                            laws[name] if laws[name].shape[0] == 2 else laws[name][0],
+                                            fromRestPeriods, windowPeriods)
+                    for name in Progress(list(laws), desc="Exudyn runs from rest")}
+    return ScheduleComparisonResult(
+        convention=convention, speedRpm=RadPerSToRpm(Om), schedule=sch, rotorOct=rot, runs=runs,
+        bestPassive=_BestPassive(b, Om, DamperInputs(b, 1)),
+        harmonicRms1=float(np.sqrt(0.5 * (abs(X[0]) ** 2 + abs(X[1]) ** 2))), passiveStateError=float(dev),
+        fromRest=fromRest)
 
 
 # ------------------------------------------------------------------------------------------------
-# provenance, figures, the study
+# provenance
 
 def Provenance(model="R2"):
-    """Provenance rows of the model file plus the study's own reconstructed choices."""
+    """Provenance rows of the model file plus the study's own reconstructed choices (TEAM schema)."""
     b = _Model(model)
-    rows = [{"quantity": p.get("quantity", ""), "value": p.get("value", ""), "source": p.get("source", ""),
-             "note": p.get("note", "")} for p in b.provenance]
+    rows = [dict(p) for p in b.provenance]
+    ref = "Szolc et al. 2016, Sec. 2-3"
     rows += [
-        {"quantity": "impeller station (unbalance, 'consistent' convention)", "value": f"{IMPELLER_POSITION} m",
-         "source": "reconstructed", "note": "outboard of the mass centre; the paper puts the unbalance at the mass "
-                                             "centre and gives no impeller station"},
-        {"quantity": "case A excitation", "value": "10 N x-force at the damper station, at the damped 1B frequency",
-         "source": "reconstructed", "note": "paper: 'periodic frictional loads'; ratios do not depend on the amplitude"},
-        {"quantity": "control force location, 'paper' convention", "value": "mass centre (translational rows)",
-         "source": "paper", "note": "the paper's force vector F = [.. + U(t), .. + V(t), 0, 0]"},
-        {"quantity": "control force location, 'consistent' convention", "value": "bearing 1 housing",
-         "source": "reconstructed", "note": "where the MRF damper physically acts: T(a1)^T [U, V]"},
+        {"quantity": "impellerPosition", "value": IMPELLER_POSITION, "unit": "m", "source": "reconstructed",
+         "reference": ref, "note": "unbalance station of the 'consistent' convention, outboard of the mass centre; "
+                                   "the paper puts the unbalance at the mass centre and gives no impeller station"},
+        {"quantity": "caseA.force", "value": "10 N x-force at the damper station at the shaft speed (1X)",
+         "unit": "-", "source": "reconstructed", "reference": "Szolc et al. 2016, eq. (3) and Sec. 3",
+         "note": "'periodic frictional loads in the bearings'; eq. (3) forces at the shaft speed Omega; ratios "
+                 "do not depend on the amplitude"},
+        {"quantity": "caseA_resonance.force", "value": "10 N x-force at the damper station at the damped 1B "
+                                                       "frequency", "unit": "-", "source": "reconstructed",
+         "reference": ref, "note": "second reading of case A, kept for comparison (resonance theorem)"},
+        {"quantity": "controlForceLocation.paper", "value": "mass centre (translational rows)", "unit": "-",
+         "source": "paper", "reference": "Szolc et al. 2016, eq. (2)",
+         "note": "the force vector F = [.. + U(t), .. + V(t), 0, 0]"},
+        {"quantity": "controlForceLocation.consistent", "value": "bearing 1 housing", "unit": "-",
+         "source": "reconstructed", "reference": ref, "note": "where the MRF damper acts: T(a1)^T [U, V]"},
+        {"quantity": "controlInputs", "value": "one current per direction (U vertical, V horizontal)", "unit": "-",
+         "source": "paper", "reference": "Szolc et al. 2016, eq. (2)",
+         "note": "separate control forces U(t), V(t); the one-current damper is run beside it"},
     ]
     return rows
 
+
+# ------------------------------------------------------------------------------------------------
+# figures
 
 def _FigCampbell(outDir, cw, ex0, ex1):
     plt = _Plt()
@@ -497,8 +438,8 @@ def _FigCampbell(outDir, cw, ex0, ex1):
         axs[1].plot(rpm, off["delta"][i], "-", color=col, label=f"{nm}, MRF off")
         axs[1].plot(rpm, on["delta"][i], "--", color=col, label=f"{nm}, MRF on")
     for ex, mk in ((ex0, "o"), (ex1, "s")):
-        for r, lam in zip(ex["speedsRpm"], ex["exudyn"]):
-            axs[0].plot([r] * lam.size, lam.imag / (2 * math.pi), mk, mfc="none", color="k", ms=5)
+        for r, lam in zip(ex.speedsRpm, ex.exudyn):
+            axs[0].plot([r] * lam.size, RadPerSToHz(lam.imag), mk, mfc="none", color="k", ms=5)
             axs[1].plot([r] * lam.size, -lam.real, mk, mfc="none", color="k", ms=5)
     axs[0].plot(rpm, rpm / 60.0, "k:", lw=0.8, label="1x rev")
     axs[0].set_ylabel("damped frequency (Hz)")
@@ -542,44 +483,53 @@ def _FigMap(outDir, mp):
     return _Save(fig, outDir, "reduction_map.png")
 
 
-def _FigAuthority(outDir, auth):
+def _FigAuthority(outDir, auth, defaultCMax):
     plt = _Plt()
-    fig, ax = plt.subplots(figsize=(7, 4))
-    for conv, mk in (("consistent", "o-"), ("paper", "s--")):
-        a = auth[conv]
-        ax.semilogx(a["mrfMax"], a["reductionVsPassivePercent"], mk, label=f"case B, {conv}")
+    fig, ax = plt.subplots(figsize=(7, 4.2))
+    for conv, ls in (("consistent", "-"), ("paper", "--")):
+        for case, col in (("A", "C0"), ("B", "C3")):
+            a = auth[conv][case]
+            ax.semilogx(a["grid"], a["reductionPercent"]["energy"], ls, color=col, marker="o", ms=3,
+                        label=f"case {case}, {conv}")
+            c8 = a["cMax_Ns_per_m"]["energy"].get("8")
+            if c8:
+                ax.plot([c8], [8.0], "x", color=col, ms=8)
+    ax.axhline(8.0, color="k", lw=0.7, ls=":", label="8 % (the paper's figure for 1B)")
+    ax.axvline(defaultCMax, color="grey", lw=0.7, label=f"model default {defaultCMax:g} N s/m")
     ax.set_xlabel("c_MR,max (N s/m)")
     ax.set_ylabel("OCT energy reduction vs best passive (%)")
     ax.grid(alpha=0.3, which="both")
     ax.legend(fontsize=7)
-    ax.set_title("Case B (1F, 6600 rpm): OCT gain as the damper authority grows", fontsize=9)
+    ax.set_title("SDOF OCT gain over the full passive damper as the damper authority grows "
+                 "(A: 1B at 3080 rpm, 1X force; B: 1F at 6600 rpm)", fontsize=8)
     return _Save(fig, outDir, "reduction_vs_authority.png")
 
 
 def _FigExudyn(outDir, cmp):
     plt = _Plt()
-    fig, axs = plt.subplots(3, 1, figsize=(9, 8))
-    sch = cmp["schedule"]
-    axs[0].step(np.degrees(sch["phase"]), sch["coefficient"], where="mid", label="applied (per step)")
-    tau = np.linspace(0, 360, sch["octW"].size, endpoint=False)
-    axs[0].plot(np.degrees(np.mod(np.radians(tau) + sch["forcePhase"], 2 * math.pi)),
-                sch["octFraction"] * sch["mrfMax"], ".", ms=2, label="SDOF OCT pieces")
+    fig, axs = plt.subplots(3, 1, figsize=(9, 8.5))
+    sch = cmp.schedule
+    two = cmp.runs["twoCurrents"].coefficients
+    deg = np.degrees(sch.phase)
+    axs[0].step(deg, sch.coefficient, where="mid", label="one current (SDOF OCT)")
+    axs[0].step(deg, two[0], where="mid", label="two currents: x (vertical)")
+    axs[0].step(deg, two[1], where="mid", ls="--", label="two currents: y (horizontal)")
     axs[0].set_xlabel("rotor angle (deg)")
     axs[0].set_ylabel("c_MR (N s/m)")
     axs[0].legend(fontsize=7)
-    axs[0].set_title(f"OCT schedule of case B locked to the rotor angle (duty {sch['duty']:.3f})", fontsize=9)
-    for law, col in (("none", "C0"), ("passive", "C1"), ("oct", "C2")):
-        ex = cmp["runs"][law]["exudyn"]
-        n = int(round(3 * ex["period"] / ex["stepSize"]))
-        axs[1].plot(ex["t"][-n:] * 1e3, ex["x1"][-n:] * 1e6, color=col, label=f"{law} (steady state)")
+    axs[0].set_title(f"Case-B schedules locked to the rotor angle (one current: duty {sch.duty:.3f}; two "
+                     f"currents: y lags x by {cmp.rotorOct.phaseShiftDeg:.0f} deg)", fontsize=9)
+    for law, col in (("none", "C0"), ("passive", "C1"), ("oneCurrent", "C2"), ("twoCurrents", "C3")):
+        ex = cmp.runs[law].exudyn
+        n = int(round(3 * ex.period / ex.stepSize))
+        axs[1].plot(ex.time[-n:] * 1e3, ex.x1[-n:] * 1e6, color=col, label=f"{law} (steady state)")
     axs[1].set_xlabel("time (ms)")
     axs[1].set_ylabel("bearing-1 x (um)")
     axs[1].legend(fontsize=7)
-    fr = cmp.get("fromRest")
-    if fr:
-        for law, col in (("none", "C0"), ("passive", "C1"), ("oct", "C2")):
-            ex = fr[law]
-            axs[2].plot(ex["t"], np.hypot(ex["x1"], ex["y1"]) * 1e6, color=col, lw=0.6, label=f"{law}, from rest")
+    if cmp.fromRest:
+        for law, col in (("none", "C0"), ("passive", "C1"), ("oneCurrent", "C2"), ("twoCurrents", "C3")):
+            ex = cmp.fromRest[law]
+            axs[2].plot(ex.time, np.hypot(ex.x1, ex.y1) * 1e6, color=col, lw=0.6, label=f"{law}, from rest")
         axs[2].set_xlabel("time (s)")
         axs[2].set_ylabel("bearing-1 radial (um)")
         axs[2].legend(fontsize=7)
@@ -591,16 +541,12 @@ def _FigExudyn(outDir, cmp):
     return _Save(fig, outDir, "exudyn_schedule.png")
 
 
-def Run(outDir, quick=False):
-    """Run the study; write PNGs into outDir and return a :class:`StudyResult`."""
-    from .blower_matrix import CampbellWithAndWithoutMrf, ModalCase, PaperClaims, ReductionMap, ReductionVsAuthority
-    outDir = Path(outDir)
-    outDir.mkdir(parents=True, exist_ok=True)
-    base = _Model("R2")
-    nP = 128 if quick else 256
-    figures, summary = [], {"model": base.name}
+# ------------------------------------------------------------------------------------------------
+# the study, step by step
 
-    # --- Campbell, matrix path and Exudyn ---------------------------------------------------------------
+def _StepCampbell(base, quick, outDir, figures, summary):
+    """Campbell diagram, matrix path and Exudyn eigenvalues (the paper's Fig. 4)."""
+    from .blower_matrix import CampbellWithAndWithoutMrf, ModalCase
     rpm = np.linspace(0.0, 7200.0, 49 if quick else 145)
     cw = CampbellWithAndWithoutMrf(base, rpm)
     exRpm = [0.0, 1000.0, 3080.0, 6600.0, 7200.0] if quick else [0.0, 600.0, 1800.0, 3080.0, 4800.0, 6600.0, 7200.0]
@@ -610,121 +556,188 @@ def Run(outDir, quick=False):
                     "Campbell diagram of the blower (R2): damped frequencies and modal damping of 1B, 1F, 2B, 2F "
                     "with the MRF damper off and acting passively at c_MR,max (the paper's Fig. 4). Lines: matrix "
                     "path; markers: eigenvalues of the Exudyn rigid-rotor model (CreateRigidRotor + MRF connector)."))
-    c3080 = ModalCase(base, "A")
-    cB = ModalCase(base, "B")
-    summary["f1B_3080rpm_Hz"] = float(c3080["frequencyHz"])
-    summary["f1F_6600rpm_Hz"] = float(cB["frequencyHz"])
+    summary["f1B_3080rpm_Hz"] = float(ModalCase(base, "A")["frequencyHz"])
+    summary["f1F_6600rpm_Hz"] = float(ModalCase(base, "B")["frequencyHz"])
     summary["campbell"] = {
         "speedsRpm": rpm.tolist(), "names": cw["off"]["names"], "mrfCoefficient_Ns_m": cw["mrfCoefficient"],
         "frequencyHz_off": cw["off"]["frequencyHz"].tolist(), "delta_off": cw["off"]["delta"].tolist(),
         "frequencyHz_on": cw["on"]["frequencyHz"].tolist(), "delta_on": cw["on"]["delta"].tolist(),
         "crossingsRpm": cw["crossings"],
-        "exudynCheck": {"speedsRpm": exRpm, "maxRelError_MRFoff": ex0["maxRelError"],
-                        "maxRelError_MRFon": ex1["maxRelError"]}}
+        "exudynCheck": {"speedsRpm": exRpm, "maxRelError_MRFoff": ex0.maxRelError,
+                        "maxRelError_MRFon": ex1.maxRelError}}
+    return ex0, ex1
 
-    # --- cases A and B in both conventions -------------------------------------------------------------
-    cases = {}
-    for conv in Progress(["consistent", "paper", "modelFile"], desc="OCT cases"):
-        cases[conv] = ConventionCases(base, conv, nPieces=nP, nPeriodsHistory=40 if quick else 60)
-    summary["caseA"] = _CaseSummary(cases["consistent"]["A"])
-    summary["caseB"] = _CaseSummary(cases["consistent"]["B"])
-    summary["conventions"] = {conv: {"caseA": _CaseSummary(cases[conv]["A"]), "caseB": _CaseSummary(cases[conv]["B"]),
+
+def _StepCases(base, quick, outDir, figures, summary):
+    """Cases A (1X), A_resonance and B in the three conventions (the paper's Figs. 5 and 6)."""
+    nP = 128 if quick else 256
+    cases = {conv: ConventionCases(base, conv, nPieces=nP, nPeriodsHistory=40 if quick else 60)
+             for conv in Progress(["consistent", "paper", "modelFile"], desc="OCT cases")}
+    for case in CASE_NAMES:
+        summary[f"case{case}"] = _CaseSummary(cases["consistent"][case])
+    summary["conventions"] = {conv: {**{f"case{case}": _CaseSummary(cases[conv][case]) for case in CASE_NAMES},
                                      "damperPosition_m": cases[conv]["model"].mrfPosition,
                                      "unbalancePosition_m": cases[conv]["model"].rotor.unbalancePosition}
                               for conv in cases}
-    figures.append((_FigEnergy(outDir, cases, "A", "caseA_energy.png",
-                               "Case A: 1B (backward) at 3080 rpm, near resonance: per-period modal energy from rest"),
-                    "Case A (like the paper's Fig. 5): 1B mode at 3080 rpm driven at its damped frequency. Mean modal "
-                    "energy per period from rest with no MRF damping, the best passive damping (c_MR,max) and the "
-                    "open-loop replay of the periodic OCT law. At resonance OCT and passive coincide (u = u_max is "
-                    "the Pontryagin solution)."))
-    figures.append((_FigEnergy(outDir, cases, "B", "caseB_energy.png",
+    out = outDir
+    figures.append((_FigEnergy(out, cases, "A", "caseA_energy.png",
+                               "Case A: 1B (backward) at 3080 rpm, x-force at the shaft speed (1X): modal energy"),
+                    "Case A as the paper's eq. (3) reads (like its Fig. 5): the 1B mode at 3080 rpm under a bearing "
+                    "x-force at the shaft speed (rho ~ 8.4). Mean modal energy per period from rest with no MRF "
+                    "damping, the best passive damping (c_MR,max) and the open-loop replay of the periodic OCT law."))
+    figures.append((_FigEnergy(out, cases, "A_resonance", "caseA_resonance_energy.png",
+                               "Case A at resonance (second reading): 1B driven at its damped frequency"),
+                    "Case A at resonance (a second reading kept for comparison): the same force at the damped 1B "
+                    "frequency. OCT and passive coincide (u = u_max is the Pontryagin solution at resonance)."))
+    figures.append((_FigEnergy(out, cases, "B", "caseB_energy.png",
                                "Case B: 1F (forward) at 6600 rpm under unbalance: per-period modal energy from rest"),
-                    "Case B: 1F mode at 6600 rpm under the unbalance (rho ~ 8). Same three laws; the OCT gain over "
-                    "passive is a few percent with the reconstructed authority."))
+                    "Case B (like the paper's Fig. 6): 1F mode at 6600 rpm under the unbalance (rho ~ 8). Same "
+                    "three laws; the OCT gain over passive is a few percent with the reconstructed authority."))
+    summary["paperClaims"] = _PaperClaims(cases)
+    return cases
 
-    # --- map and authority -----------------------------------------------------------------------------
+
+def _PaperClaims(cases):
+    A, Ar, B = (cases["consistent"][k] for k in CASE_NAMES)
+    return {"A": {"paper": "ca. 8 % (1B, 3080 rpm)", "reading": "1X x-force", "reductionVsPassivePercent":
+                  A["reductionVsPassivePercent"], "rho": A["rho"], "wMax": A["wMax"]},
+            "A_resonance": {"paper": "ca. 8 % (1B, 3080 rpm)", "reading": "x-force at the 1B frequency",
+                            "reductionVsPassivePercent": Ar["reductionVsPassivePercent"], "rho": Ar["rho"]},
+            "B": {"paper": "'?0 %' (1F, 6600 rpm; digit lost)", "reading": "unbalance",
+                  "reductionVsPassivePercent": B["reductionVsPassivePercent"], "rho": B["rho"], "wMax": B["wMax"]}}
+
+
+def _StepAuthority(cases, quick, outDir, figures, summary):
+    """Map of the SDOF gain and the damper authority that would give the paper's reductions."""
+    from .blower_matrix import AuthorityForReduction, ReductionMap
     if quick:
         mp = ReductionMap(0.02, rhos=(0.5, 1.0, 2.0, 8.0), wMaxs=(0.15, 2.0), nPieces=32)
-        factors = (0.5, 1.0, 4.0, 16.0)
+        kw = {"nGrid": 9, "nPieces": 32}
     else:
         mp = ReductionMap(0.02, nPieces=128)
-        factors = (0.25, 0.5, 1.0, 2.0, 4.0, 8.0, 16.0)
-    auth = {conv: ReductionVsAuthority(cases[conv]["model"], "B", factors=factors, nPieces=64 if quick else 128)
-            for conv in ("consistent", "paper")}
-    figures.append((_FigMap(outDir, mp), "E_OCT / E_passive(wMax) of the periodic OCT over the frequency ratio and "
-                                         "the authority (zeta = 0.02); exactly 1 at resonance."))
-    figures.append((_FigAuthority(outDir, auth), "Case B: OCT energy reduction against the best passive damper as "
-                                                 "c_MR,max grows (both conventions)."))
+        kw = {"nGrid": 17, "nPieces": 128}
+    auth = {conv: {case: AuthorityForReduction(cases[conv]["model"], case, targets=(8.0, 10.0, 20.0, 30.0), **kw)
+                   for case in ("A", "B")} for conv in Progress(["consistent", "paper"], desc="authority")}
+    out = outDir
+    figures.append((_FigMap(out, mp), "E_OCT / E_passive(wMax) of the periodic OCT over the frequency ratio and "
+                                      "the authority (zeta = 0.02); exactly 1 at resonance."))
+    defaultC = cases["consistent"]["model"].mrf.maxCoefficient
+    figures.append((_FigAuthority(out, auth, defaultC),
+                    "SDOF OCT energy reduction against the full passive damper as c_MR,max grows, cases A (1X) and "
+                    "B in both conventions; crosses: the authority at which the reduction reaches 8 %. The paper "
+                    "does not state c_MR,max; the model keeps its reconstructed 2000 N s/m."))
     summary["reductionMap"] = mp
-    summary["reductionVsAuthority"] = auth
-    summary["paperClaims"] = {k: {kk: vv for kk, vv in v.items()} for k, v in PaperClaims(base, nPieces=nP).items()}
+    summary["authority"] = {"defaultCMax_Ns_per_m": defaultC}
+    for conv in auth:
+        a = auth[conv]
+        summary["authority"][conv] = {
+            "cMaxFor8pct_Ns_per_m": a["B"]["cMax_Ns_per_m"]["energy"]["8"],
+            "caseB": a["B"], "caseA": a["A"],
+            "caseA_cMaxFor8pct_Ns_per_m": a["A"]["cMax_Ns_per_m"]["energy"]["8"],
+            "caseA_cMaxFor8pctAmplitude_Ns_per_m": a["A"]["cMax_Ns_per_m"]["amplitude"]["8"]}
 
-    # --- Exudyn: the OCT schedule in the time simulation -----------------------------------------------
-    cmp = ScheduleComparison(base, "consistent", caseB=cases["consistent"]["B"], stepsPerPeriod=128,
-                             nPeriods=16 if quick else 40, windowPeriods=8 if quick else 20,
-                             fromRestPeriods=0 if quick else 330)
+
+def _ExudynSummary(cmp):
+    """Exudyn and LTP ratios of one ScheduleComparisonResult (bearing-1 RMS and 4-DOF energy)."""
+    R = cmp.runs
+    out = {"speedRpm": cmp.speedRpm, "bestPassive": cmp.bestPassive,
+           "rmsBearing1_m": {k: R[k].exudyn.rms[0] for k in R}, "rmsBearing2_m": {k: R[k].exudyn.rms[1] for k in R},
+           "meanEnergy_J": {k: R[k].exudyn.meanEnergy for k in R},
+           "rmsBearing1_LTP_m": {k: R[k].ltp.rms[0] for k in R}, "meanEnergy_LTP_J": {k: R[k].ltp.meanEnergy for k in R},
+           "rmsPassiveVsNone": cmp.Ratio("passive", "none")}
+    for law in ("oneCurrent", "twoCurrents"):
+        out[law] = {
+            "rmsRatioOctVsPassive": cmp.Ratio(law, "passive"), "rmsRatioOctVsNone": cmp.Ratio(law, "none"),
+            "energyRatioOctVsPassive": cmp.Ratio(law, "passive", "energy"),
+            "energyRatioOctVsNone": cmp.Ratio(law, "none", "energy"),
+            "rmsRatioOctVsPassive_bearing2": cmp.Ratio(law, "passive", bearing=1),
+            "ltp": {"rmsRatioOctVsPassive": cmp.Ratio(law, "passive", source="ltp"),
+                    "energyRatioOctVsPassive": cmp.Ratio(law, "passive", "energy", source="ltp")},
+            "scheduleDuty": (R[law].coefficients.mean(axis=1) / cmp.schedule.mrfMax).tolist()}
+    rot = cmp.rotorOct
+    out["oneCurrent"]["schedule"] = "SDOF OCT of case B (the paper's method), one current for both directions"
+    out["twoCurrents"].update(schedule="4-DOF OCT, one current per direction", phaseShiftDeg=rot.phaseShiftDeg,
+                              pmpAgreement=rot.twoCurrents.pmpAgreement, octPieces=rot.twoCurrents.coefficients.shape[1])
+    out["fourDofOptimum"] = {k: {"energyRatioVsPassive": getattr(rot, k).ratioVsPassive,
+                                 "energyRatioVsNone": getattr(rot, k).ratioVsNone, "duty": getattr(rot, k).duty,
+                                 "pmpAgreement": getattr(rot, k).pmpAgreement} for k in ("oneCurrent", "twoCurrents")}
+    return out
+
+
+def _StepExudyn(base, cases, quick, outDir, figures, summary, ex0, ex1):
+    """The case-B schedules in the Exudyn time simulation, one current and a current per direction."""
+    kw = {"stepsPerPeriod": 128, "nPeriods": 16 if quick else 40, "windowPeriods": 8 if quick else 20,
+          "octPieces": 32 if quick else 64}
+    cmp = ScheduleComparison(base, "consistent", caseB=cases["consistent"]["B"], fromRestPeriods=0 if quick else 330,
+                             **kw)
+    cmpP = ScheduleComparison(base, "paper", caseB=cases["paper"]["B"], **kw)
     figures.append((_FigExudyn(outDir, cmp),
-                    "Exudyn rigid-rotor time simulation at 6600 rpm (consistent convention): the case-B OCT "
-                    "schedule mapped to c_MR(rotor angle) and set each step by a pre-step user function; bearing-1 "
-                    "response in steady state for no damper, passive c_MR,max and the OCT schedule"
+                    "Exudyn rigid-rotor time simulation at 6600 rpm (consistent convention): the SDOF OCT schedule "
+                    "(one current for both directions) and the 4-DOF optimum with one current per direction, set "
+                    "each step from the rotor angle by a pre-step user function; bearing-1 response in steady state "
+                    "for no damper, passive c_MR,max and both schedules"
                     + ("; bottom: the same runs from rest (3 s)." if not quick else ".")))
-    R = cmp["runs"]
-    summary["exudyn"] = {
-        "convention": "consistent", "speedRpm": cmp["speedRpm"], "stepsPerPeriod": 128,
-        "scheduleDuty": cmp["schedule"]["duty"],
-        "rmsBearing1_m": {k: R[k]["exudyn"]["rms"][0] for k in R},
-        "rmsBearing2_m": {k: R[k]["exudyn"]["rms"][1] for k in R},
-        "rmsBearing1_LTP_m": {k: R[k]["ltp"]["rms"][0] for k in R},
-        "rmsOctVsPassive": cmp["rmsOctVsPassive"]["exudyn"][0], "rmsOctVsNone": cmp["rmsOctVsNone"]["exudyn"][0],
-        "rmsPassiveVsNone": cmp["rmsPassiveVsNone"]["exudyn"][0],
-        "rmsOctVsPassive_bearing2": cmp["rmsOctVsPassive"]["exudyn"][1],
-        "rmsOctVsPassive_LTP": cmp["rmsOctVsPassive"]["ltp"][0], "rmsOctVsNone_LTP": cmp["rmsOctVsNone"]["ltp"][0],
-        "passiveHarmonicRms1_m": cmp["harmonicRms1"], "passiveStateErrorVsHarmonic": cmp["passiveStateError"],
-        "wallTime_s": {k: R[k]["exudyn"]["wallTime"] for k in R},
-        "campbellMaxRelError": max(ex0["maxRelError"], ex1["maxRelError"])}
-    cmpP = ScheduleComparison(base, "paper", caseB=cases["paper"]["B"], stepsPerPeriod=128,
-                              nPeriods=16 if quick else 40, windowPeriods=8 if quick else 20)
-    summary["exudyn"]["paperConvention"] = {
-        "scheduleDuty": cmpP["schedule"]["duty"],
-        "rmsBearing1_m": {k: v["exudyn"]["rms"][0] for k, v in cmpP["runs"].items()},
-        "rmsOctVsPassive": cmpP["rmsOctVsPassive"]["exudyn"][0], "rmsOctVsNone": cmpP["rmsOctVsNone"]["exudyn"][0],
-        "rmsPassiveVsNone": cmpP["rmsPassiveVsNone"]["exudyn"][0],
-        "rmsOctVsPassive_LTP": cmpP["rmsOctVsPassive"]["ltp"][0], "rmsOctVsNone_LTP": cmpP["rmsOctVsNone"]["ltp"][0]}
-    if cmp.get("fromRest"):
-        summary["exudyn"]["fromRestRmsBearing1_last20rev_m"] = {k: v["rms"][0] for k, v in cmp["fromRest"].items()}
+    ex = {"convention": "consistent", "stepsPerPeriod": kw["stepsPerPeriod"], **_ExudynSummary(cmp),
+          "passiveHarmonicRms1_m": cmp.harmonicRms1, "passiveStateErrorVsHarmonic": cmp.passiveStateError,
+          "wallTime_s": {k: v.exudyn.wallTime for k, v in cmp.runs.items()},
+          "campbellMaxRelError": max(ex0.maxRelError, ex1.maxRelError),
+          "paperConvention": _ExudynSummary(cmpP)}
+    if cmp.fromRest:
+        ex["fromRestRmsBearing1_m"] = {k: v.rms[0] for k, v in cmp.fromRest.items()}
+    summary["exudyn"] = ex
+    return cmp
 
-    # --- validation ---------------------------------------------------------------------------------------
+
+def _Notes(summary):
+    A, Ar, B = summary["caseA"], summary["caseA_resonance"], summary["caseB"]
+    ex, au = summary["exudyn"], summary["authority"]
+    one, two = ex["oneCurrent"], ex["twoCurrents"]
+
+    def C(v):
+        return "not reached" if v is None else f"{v / 1e3:.1f} kN s/m"
+    return (
+        "Parameters are the reconstructed set R2 (models/blower_R2.toml; the paper's Jp/Jd are read /10). "
+        f"Consistent convention (damper at bearing 1, unbalance at the impeller station z = {IMPELLER_POSITION} m). "
+        f"Case A as eq. (3) reads (1B at 3080 rpm, bearing x-force at the shaft speed, rho = {A['rho']:.2f}): OCT vs "
+        f"passive {100 * A['octVsPassive']:+.2f} %, passive vs none {100 * A['passiveVsNone']:+.2f} % (the paper: "
+        f"passive damping has almost no influence on 1B). At resonance (second reading, rho = {Ar['rho']:.4f}) OCT "
+        f"equals the full damper by theorem ({100 * Ar['octVsPassive']:+.1g} %). Case B (1F, 6600 rpm, rho = "
+        f"{B['rho']:.2f}): OCT vs passive {100 * B['octVsPassive']:+.2f} %. The paper: ca. 8 % (1B) and '?0 %' "
+        f"(1F). With c_MR,max = {au['defaultCMax_Ns_per_m']:g} N s/m (reconstructed; the paper gives none) neither "
+        f"is reproduced; the authority at which case B reaches 8 % is {C(au['consistent']['cMaxFor8pct_Ns_per_m'])} "
+        f"(consistent) / {C(au['paper']['cMaxFor8pct_Ns_per_m'])} (paper convention), case A (1X) "
+        f"{C(au['consistent']['caseA_cMaxFor8pct_Ns_per_m'])} / {C(au['paper']['caseA_cMaxFor8pct_Ns_per_m'])}; "
+        "the default was not re-tuned. In the Exudyn 4-DOF run at 6600 rpm the one-current SDOF schedule gives "
+        f"bearing-1 RMS {one['rmsRatioOctVsPassive']:.4f} x passive and energy {one['energyRatioOctVsPassive']:.4f} "
+        f"x passive; the 4-DOF optimum with a current per direction (schedules phase-shifted by "
+        f"{two['phaseShiftDeg']:.0f} deg) gives energy {two['energyRatioOctVsPassive']:.4f} x passive and "
+        f"bearing-1 RMS {two['rmsRatioOctVsPassive']:.4f} x passive (Exudyn and the exact periodic solution agree "
+        "to 1e-6). With one current the 4-DOF optimum is the full damper "
+        f"(energy ratio {ex['fourDofOptimum']['oneCurrent']['energyRatioVsPassive']:.6f}). No parameter was tuned "
+        "toward the paper's numbers.")
+
+
+def Run(outDir, quick=False):
+    """Run the study; write PNGs into outDir and return a :class:`StudyResult`."""
+    outDir = Path(outDir)
+    outDir.mkdir(parents=True, exist_ok=True)
+    base = _Model("R2")
+    figures, summary = [], {"model": base.name}
+    ex0, ex1 = _StepCampbell(base, quick, outDir, figures, summary)
+    cases = _StepCases(base, quick, outDir, figures, summary)
+    _StepAuthority(cases, quick, outDir, figures, summary)
+    cmp = _StepExudyn(base, cases, quick, outDir, figures, summary, ex0, ex1)
     validation = ValidationCases(quick=quick, _precomputed={"ex": (ex0, ex1), "cases": cases, "cmp": cmp})
     summary["validation"] = {"passed": int(sum(c.passed for c in validation)), "total": len(validation)}
-    A, B = summary["caseA"], summary["caseB"]
-    ex = summary["exudyn"]
-    notes = (
-        "Parameters are the reconstructed set R2 (models/blower_R2.toml; the paper's Jp/Jd are read /10). "
-        f"Consistent convention (damper at bearing 1, unbalance at the impeller station z = {IMPELLER_POSITION} m): "
-        f"case A (1B, 3080 rpm, rho = {A['rho']:.4f}) OCT vs passive {100 * A['octVsPassive']:+.2g} %, "
-        f"passive vs none {100 * A['passiveVsNone']:+.1f} %; case B (1F, 6600 rpm, rho = {B['rho']:.2f}, "
-        f"wMax = {B['wMax']:.3f}) OCT vs passive {100 * B['octVsPassive']:+.2f} %, OCT vs none "
-        f"{100 * B['octVsNone']:+.2f} %. The paper claims about 8 % (1B) and some tens of % (1F). Case A sits at "
-        "resonance, where the Pontryagin law is u = u_max all the time (OCT = best passive, a theorem of this "
-        "formulation), and case B's gain is limited by the reconstructed authority (it grows with c_MR,max, see "
-        "reduction_vs_authority.png). No parameter was tuned toward the claims. "
-        f"In the Exudyn 4-DOF time simulation the SDOF-derived OCT schedule gives bearing-1 RMS "
-        f"{ex['rmsOctVsPassive']:.4f} x passive and {ex['rmsOctVsNone']:.4f} x none (LTP reference "
-        f"{ex['rmsOctVsPassive_LTP']:.4f} / {ex['rmsOctVsNone_LTP']:.4f}): the SDOF gain does not carry over to "
-        "the rotor, because the one current switches the damper in both lateral directions at once while the "
-        "whirl at the bearing is nearly circular (the dissipation c(t)|v|^2 hardly depends on the switching "
-        "phase, so a duty below 1 just lowers the mean damping), and the 1F SDOF carries only part of the "
-        "bearing response at 6600 rpm.")
     return StudyResult(name=NAME, title=TITLE, summary=summary, figures=figures, validation=validation,
-                       provenance=Provenance(base), notes=notes)
+                       provenance=Provenance(base), notes=_Notes(summary))
 
 
 # ------------------------------------------------------------------------------------------------
 # validation rows (computed live)
 
 def ValidationCases(quick=False, _precomputed=None):
-    """Validation rows of the blower study, computed live (the fast subset takes a few seconds).
+    """Validation rows of the blower study, computed live (the fast subset takes some seconds).
 
     Example:
         >>> rows = ValidationCases(quick=True)      # doctest: +SKIP
@@ -742,16 +755,16 @@ def ValidationCases(quick=False, _precomputed=None):
     k = r.bearings[0].Value("kxx", 0.0)
     und = BlowerRotor(r.mass, r.polarInertia, r.diametralInertia, k, -r.bearings[0].axialPosition, b.span)
     for mode, rpm, fRef in (("1B", 3080.0, 6.1), ("1F", 6600.0, 13.67)):
-        cm = ComplexModes(und, rpm * _RPM)
+        cm = ComplexModes(und, RpmToRadPerS(rpm))
         out.append(V(f"R2 undamped f_{mode}({rpm:g} rpm) (calibration)", cm.frequencyHz[cm.Index(mode)], fRef, 1e-4,
                      "paper", "Hz", "k and l1 fitted to the two printed frequencies; file values to 9 digits"))
     ex0, ex1 = pre.get("ex") or (ExudynCampbellCheck(b, (0.0, 3080.0, 6600.0), 0.0),
                                  ExudynCampbellCheck(b, (0.0, 3080.0, 6600.0), b.mrf.maxCoefficient))
-    out.append(V("Exudyn vs matrix Campbell, MRF off (max rel. eigenvalue error)", ex0["maxRelError"], 0.0, 1e-8,
+    out.append(V("Exudyn vs matrix Campbell, MRF off (max rel. eigenvalue error)", ex0.maxRelError, 0.0, 1e-8,
                  "second method", "-", "same linear model; Exudyn's numerical linearisation of the user functions"))
-    out.append(V("Exudyn vs matrix Campbell, MRF at c_max (max rel. eigenvalue error)", ex1["maxRelError"], 0.0, 1e-8,
+    out.append(V("Exudyn vs matrix Campbell, MRF at c_max (max rel. eigenvalue error)", ex1.maxRelError, 0.0, 1e-8,
                  "second method", "-", "MRF law in a CartesianSpringDamper user function, current from mbs.variables"))
-    for case in ("A", "B"):
+    for case in CASE_NAMES:
         mc = ModalCase(b, case)
         out.append(V(f"case {case}: sum of modal SDOF responses vs 4-DOF harmonic response", mc["modalSumError"], 0.0,
                      1e-10, "closed form", "-", "exact decomposition with biorthonormal left/right vectors"))
@@ -761,30 +774,40 @@ def ValidationCases(quick=False, _precomputed=None):
     for conv, cc in cases.items():
         if conv == "modelFile":
             continue
-        A, B = cc["A"], cc["B"]
-        out.append(V(f"case A ({conv}): E_OCT / E_passive at resonance", A["octVsPassive"], 1.0, 1e-6, "closed form",
-                     "-", "resonance theorem: a = 0, lam2 x2 >= 0, u = u_max (rho = 0.9998: a/b ~ 2e-3)"))
-        out.append(V(f"case B ({conv}): excess of E_OCT over E_passive (max(0, ratio - 1))",
-                     max(0.0, B["octVsPassive"] - 1.0), 0.0, 1e-9, "closed form", "-", "optimality ordering"))
-        out.append(V(f"case B ({conv}): excess of E_passive over E_none", max(0.0, B["passiveVsNone"] - 1.0), 0.0, 1e-12,
-                     "closed form", "-", "passive energy decreases with the damping"))
+        out.append(V(f"case A_resonance ({conv}): E_OCT / E_passive", cc["A_resonance"]["octVsPassive"], 1.0, 1e-6,
+                     "closed form", "-", "resonance theorem: a = 0, lam2 x2 >= 0, u = u_max (rho = 0.9998: a/b ~ 2e-3)"))
+        for case in ("A", "B"):
+            out.append(V(f"case {case} ({conv}): excess of E_OCT over E_passive (max(0, ratio - 1))",
+                         max(0.0, cc[case]["octVsPassive"] - 1.0), 0.0, 1e-9, "closed form", "-", "optimality ordering"))
+            out.append(V(f"case {case} ({conv}): excess of E_passive over E_none",
+                         max(0.0, cc[case]["passiveVsNone"] - 1.0), 0.0, 1e-12, "closed form", "-",
+                         "passive energy decreases with the damping"))
     cmp = pre.get("cmp")
     if cmp is None:
         cmp = ScheduleComparison(b, "consistent", caseB=cases["consistent"]["B"], stepsPerPeriod=128,
-                                 nPeriods=8 if quick else 16, windowPeriods=4 if quick else 8)
-    R = cmp["runs"]
-    ltpPassive = R["passive"]["ltp"]["rms"][0]
-    out.append(V("LTP reference with constant c_max vs harmonic solution (bearing-1 RMS)", ltpPassive,
-                 cmp["harmonicRms1"], 1e-9, "closed form", "m", "piecewise exact exponentials vs direct solve"))
-    out.append(V("Exudyn passive run vs harmonic solution (bearing-1 RMS)", R["passive"]["exudyn"]["rms"][0],
-                 cmp["harmonicRms1"], 1e-5, "closed form", "m",
+                                 nPeriods=8 if quick else 16, windowPeriods=4 if quick else 8, octPieces=32)
+    R = cmp.runs
+    out.append(V("LTP reference with constant c_max vs harmonic solution (bearing-1 RMS)", R["passive"].ltp.rms[0],
+                 cmp.harmonicRms1, 1e-9, "closed form", "m", "piecewise exact exponentials vs direct solve"))
+    out.append(V("Exudyn passive run vs harmonic solution (bearing-1 RMS)", R["passive"].exudyn.rms[0],
+                 cmp.harmonicRms1, 1e-5, "closed form", "m",
                  "RK44, 128 steps per revolution (omega h = 0.05): O(h^4) error ~1e-7; started on the orbit"))
-    out.append(V("Exudyn passive run: max state deviation from the harmonic orbit / |X|", cmp["passiveStateError"], 0.0,
+    out.append(V("Exudyn passive run: max state deviation from the harmonic orbit / |X|", cmp.passiveStateError, 0.0,
                  1e-4, "closed form", "-", "bearing-1 displacement history against Re(X e^{i Omega t})"))
-    for law in ("none", "oct"):
-        out.append(V(f"Exudyn {law} run vs LTP periodic steady state (bearing-1 RMS)", R[law]["exudyn"]["rms"][0],
-                     R[law]["ltp"]["rms"][0], 1e-5, "second method", "m",
-                     "same schedule per step (ZOH current from the rotor angle); RK44 O(h^4)"))
-    out.append(V("OCT schedule: RMS ratio oct/passive, Exudyn vs LTP", cmp["rmsOctVsPassive"]["exudyn"][0],
-                 cmp["rmsOctVsPassive"]["ltp"][0], 1e-5, "second method", "-", "ordering measured, not assumed"))
+    for law in ("none", "oneCurrent", "twoCurrents"):
+        out.append(V(f"Exudyn {law} run vs LTP periodic steady state (bearing-1 RMS)", R[law].exudyn.rms[0],
+                     R[law].ltp.rms[0], 1e-5, "second method", "m",
+                     "same schedule per step (ZOH currents from the rotor angle); RK44 O(h^4)"))
+        out.append(V(f"Exudyn {law} run vs LTP periodic steady state (mean 4-DOF energy)", R[law].exudyn.meanEnergy,
+                     R[law].ltp.meanEnergy, 1e-5, "second method", "J",
+                     "node coordinates and velocities of the Exudyn run vs exact Van Loan integral"))
+    rot = cmp.rotorOct
+    out.append(V("two-current 4-DOF OCT: its energy vs the LTP evaluation of the same schedule",
+                 rot.twoCurrents.meanEnergy, R["twoCurrents"].ltp.meanEnergy, 1e-9, "second method", "J",
+                 "Hamiltonian Van Loan second moments vs piecewise exponentials of the state only"))
+    out.append(V("two-current 4-DOF OCT: excess over the one-current optimum (max(0, E2 / E1 - 1))",
+                 max(0.0, rot.twoCurrents.meanEnergy / rot.oneCurrent.meanEnergy - 1.0), 0.0, 1e-9, "closed form", "-",
+                 "a one-current schedule is a feasible two-current schedule"))
+    out.append(V("two-current 4-DOF OCT: fraction of pieces on the Pontryagin sign rule", rot.twoCurrents.pmpAgreement,
+                 1.0, 1e-12, "closed form", "-", "each direction from its own switching function lam^T dS/dc_j x"))
     return out
