@@ -799,8 +799,9 @@ def ValidationCases(quick=False, _precomputed=None):
                      R[law].ltp.rms[0], 1e-5, "second method", "m",
                      "same schedule per step (ZOH currents from the rotor angle); RK44 O(h^4)"))
         out.append(V(f"Exudyn {law} run vs LTP periodic steady state (mean 4-DOF energy)", R[law].exudyn.meanEnergy,
-                     R[law].ltp.meanEnergy, 1e-5, "second method", "J",
-                     "node coordinates and velocities of the Exudyn run vs exact Van Loan integral"))
+                     R[law].ltp.meanEnergy, 1e-4, "second method", "J",
+                     "step-end samples of the node state (the velocity has a kink at each switch: O(h^2) ~1e-5) "
+                     "vs the exact Van Loan integral"))
     rot = cmp.rotorOct
     out.append(V("two-current 4-DOF OCT: its energy vs the LTP evaluation of the same schedule",
                  rot.twoCurrents.meanEnergy, R["twoCurrents"].ltp.meanEnergy, 1e-9, "second method", "J",

@@ -72,3 +72,16 @@ def test_loader_mrf_and_passive_rotor():
     _, Cl = b.mrf.Linearization(u=0.75)
     T = b.mrfStation
     assert np.max(np.abs(T.T @ Cl @ T - b.MrfDampingMatrix(750.0))) < 1e-12
+
+
+def test_directional_damper_one_current_per_direction():
+    # each direction on its own current, both on the same current-to-coefficient map; one current
+    # (a scalar) is the isotropic damper; the linearisation is the exact diagonal
+    from exurotor.laws.mrf import DirectionalMRFDamper, MRFDamper
+    base = MRFDamper(maxCurrent=2.0, coefficientSlope=1000.0, zeroCurrentCoefficient=50.0, saturationCurrent=1.5)
+    d = DirectionalMRFDamper.FromDamper(base)
+    fx, fy = d.Force(0.0, 0.0, 0.01, -0.02, u=(1.5, 0.3))
+    assert fx == -base.Coefficient(1.5) * 0.01 and fy == base.Coefficient(0.3) * 0.02
+    assert d.Force(0.0, 0.0, 0.01, -0.02, u=0.7) == base.Force(0.0, 0.0, 0.01, -0.02, u=0.7)
+    K, C = d.Linearization(u=(2.5, 0.0))                # 2.5 A saturates at I_max
+    assert not K.any() and C[0, 0] == base.maxCoefficient and C[1, 1] == 50.0 and C[0, 1] == C[1, 0] == 0.0

@@ -5,7 +5,9 @@ import pytest
 
 from exurotor.control.optimal import CostateGains, PassiveEnergy
 from exurotor.machines.blower import LoadBlowerModel
-from exurotor.studies.blower_matrix import CompareControls, ReductionMap, ReductionVsAuthority
+from exurotor.studies.blower_matrix import (AuthorityForReduction, CompareControls, ModalCase, ReductionMap,
+                                           ReductionVsAuthority)
+from exurotor.units import RpmToRadPerS
 
 
 @pytest.fixture(scope="module")
@@ -14,9 +16,9 @@ def r2():
 
 
 def test_case_a_oct_equals_passive_near_resonance(r2):
-    # case A sits at rho = omega_d / omega_n ~ 0.9998: the costate gain a ~ 2e-3 b, so the PMP law is
-    # u = u_max almost everywhere and E_OCT = E_passive (resonance theorem; 1e-6 rel)
-    A = CompareControls(r2, "A", nPieces=128, nPeriodsHistory=10)
+    # case A at resonance sits at rho = omega_d / omega_n ~ 0.9998: the costate gain a ~ 2e-3 b, so the
+    # PMP law is u = u_max almost everywhere and E_OCT = E_passive (resonance theorem; 1e-6 rel)
+    A = CompareControls(r2, "A_resonance", nPieces=128, nPeriodsHistory=10)
     a, b = CostateGains(A["zeta"], A["rho"], A["wMax"])
     assert abs(a) < 1e-2 * b                          # a / b = (1 - rho^2) / (2 (zeta + w)) ~ 2e-3
     assert A["octVsPassive"] == pytest.approx(1.0, abs=1e-6)
@@ -51,3 +53,30 @@ def test_reduction_map_resonance_column():
     m = ReductionMap(0.02, rhos=(1.0, 2.0), wMaxs=(0.05, 0.5), nPieces=64)
     assert np.allclose(np.array(m["ratio"])[:, 0], 1.0, atol=1e-9)
     assert np.all(np.array(m["ratio"])[:, 1] < 1.0)
+
+
+def test_case_a_is_forced_at_the_shaft_speed(r2):
+    # the paper's eq. (3): modal force f cos(Omega t - phi) at the shaft speed; 1B at 3080 rpm is 6.1 Hz,
+    # so rho = Omega / omega_n = (3080 / 60) / 6.1 within the damping shift (1e-3)
+    A = ModalCase(r2, "A")
+    assert A["frequency"] == pytest.approx(RpmToRadPerS(3080.0), rel=1e-15)
+    assert A["rho"] == pytest.approx((3080.0 / 60.0) / 6.1, rel=1e-3)
+    Ar = ModalCase(r2, "A_resonance")
+    assert Ar["rho"] == pytest.approx(1.0, abs=1e-3)
+    # same mode, same station, same force: the two readings differ only in the forcing frequency
+    assert A["mass"] == pytest.approx(Ar["mass"], rel=1e-12) and A["wMax"] == pytest.approx(Ar["wMax"], rel=1e-12)
+
+
+def test_authority_for_reduction_inverts_the_curve(r2):
+    # the returned authority, fed back as c_MR,max, gives the target reduction (Brent xtol 1e-5 in
+    # log c: ~1e-4 of the target); a target above the curve's maximum is reported as not reached
+    a = AuthorityForReduction(r2, "B", targets=(5.0, 99.0), bounds=(500.0, 5e4), nGrid=5, nPieces=32)
+    c5 = a["cMax_Ns_per_m"]["energy"]["5"]
+    assert 500.0 < c5 < 5e4
+    from exurotor.control.optimal import PeriodicOCT
+    m = ModalCase(r2, "B", mrfMax=c5)                    # the same direct method, 32 pieces, no polish
+    e = PeriodicOCT(m["zeta"], m["rho"], m["wMax"], nPieces=32, polish=False).energy
+    assert 100 * (1 - e / PassiveEnergy(m["zeta"], m["rho"], m["wMax"])) == pytest.approx(5.0, rel=1e-3)
+    assert a["cMax_Ns_per_m"]["energy"]["99"] is None
+    # amplitude reduction = 1 - sqrt(energy ratio): always smaller, so a larger authority is needed
+    assert a["maxReductionPercent"]["amplitude"] < a["maxReductionPercent"]["energy"]

@@ -23,14 +23,20 @@ def quickRun(tmp_path_factory):
 def test_quick_run_has_every_key_and_figure(quickRun):
     out, res = quickRun
     s = res.summary
-    for key in ("f1B_3080rpm_Hz", "f1F_6600rpm_Hz", "caseA", "caseB", "exudyn", "campbell", "conventions",
-                "reductionMap", "reductionVsAuthority"):
+    for key in ("f1B_3080rpm_Hz", "f1F_6600rpm_Hz", "caseA", "caseA_resonance", "caseB", "exudyn", "campbell",
+                "conventions", "reductionMap", "authority"):
         assert key in s
-    for case in ("caseA", "caseB"):
+    for case in ("caseA", "caseA_resonance", "caseB"):
         for key in ("passiveVsNone", "octVsPassive", "octVsNone"):
             assert math.isfinite(s[case][key])
-    for key in ("rmsOctVsPassive", "rmsOctVsNone", "rmsPassiveVsNone"):
-        assert math.isfinite(s["exudyn"][key])
+        for conv in ("paper", "consistent"):
+            assert math.isfinite(s["conventions"][conv][case]["octVsPassive"])
+    for law in ("oneCurrent", "twoCurrents"):
+        for key in ("rmsRatioOctVsPassive", "energyRatioOctVsPassive"):
+            assert math.isfinite(s["exudyn"][law][key])
+    for conv in ("paper", "consistent"):
+        c8 = s["authority"][conv]["cMaxFor8pct_Ns_per_m"]
+        assert c8 is None or c8 > 0
     json.dumps(ToJsonable(s))                                 # summary.json must be writable
     for name, caption in res.figures:
         assert (out / name).stat().st_size > 5000 and caption
@@ -51,21 +57,25 @@ def test_quick_run_validation_rows_pass(quickRun):
 def test_summary_energies_against_closed_form(quickRun):
     # passive and none energies of the SDOF have a closed form; the summary's relative changes must match
     _, res = quickRun
-    for case in ("caseA", "caseB"):
+    for case in ("caseA", "caseA_resonance", "caseB"):
         c = res.summary[case]
         ref = PassiveEnergy(c["zeta"], c["rho"], c["wMax"]) / PassiveEnergy(c["zeta"], c["rho"], 0.0) - 1.0
         assert c["passiveVsNone"] == pytest.approx(ref, rel=1e-12)
-        # OCT never above passive, and at resonance (case A) equal to it (resonance theorem, 1e-6)
+        # OCT never above passive, and at resonance equal to it (resonance theorem, 1e-6)
         assert c["octVsPassive"] <= 1e-9
-    assert abs(res.summary["caseA"]["octVsPassive"]) < 1e-6
+    assert abs(res.summary["caseA_resonance"]["octVsPassive"]) < 1e-6
+    # forced at the shaft speed, far above the 1B resonance, the passive damper hardly changes 1B
+    # (the paper's Fig. 4 statement), unlike at resonance
+    assert abs(res.summary["caseA"]["passiveVsNone"]) < 0.05 < abs(res.summary["caseA_resonance"]["passiveVsNone"])
 
 
 def test_exudyn_ratios_agree_with_ltp(quickRun):
     # the Exudyn ordering is measured and must match the LTP second method (1e-5 on the ratios)
     _, res = quickRun
     e = res.summary["exudyn"]
-    assert e["rmsOctVsPassive"] == pytest.approx(e["rmsOctVsPassive_LTP"], rel=1e-5)
-    assert e["rmsOctVsNone"] == pytest.approx(e["rmsOctVsNone_LTP"], rel=1e-5)
+    for law in ("oneCurrent", "twoCurrents"):
+        assert e[law]["rmsRatioOctVsPassive"] == pytest.approx(e[law]["ltp"]["rmsRatioOctVsPassive"], rel=1e-5)
+        assert e[law]["energyRatioOctVsPassive"] == pytest.approx(e[law]["ltp"]["energyRatioOctVsPassive"], rel=1e-5)
     assert e["campbellMaxRelError"] < 1e-10
 
 
@@ -93,9 +103,11 @@ def test_conventions():
 def test_provenance_rows_from_model_file():
     rows = blower_mrf.Provenance("R2")
     b = LoadBlowerModel("R2")
-    assert len(rows) == len(b.provenance) + 4
+    assert len(rows) == len(b.provenance) + 6
     names = [r["quantity"] for r in rows]
     assert "rotor.mass" in names and all(r["source"] in ("paper", "reconstructed") for r in rows)
+    for r in rows[len(b.provenance):]:                        # the TEAM provenance schema
+        assert set(r) == {"quantity", "value", "unit", "source", "reference", "note"}
 
 
 def test_bad_input_errors():
