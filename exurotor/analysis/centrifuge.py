@@ -35,7 +35,7 @@ from .averaging import (AveragedCartesianRates, AveragedRotorParameters, Amplitu
 
 __all__ = ["CentrifugeDimensionless", "DimensionlessParameters", "EquivalentParameters", "CriticalSpeeds", "FullRates",
            "Passage", "StationaryStart", "WhirlState", "SimulateFull", "SimulateAveraged", "StationaryAmplitudeFull",
-           "RevolutionEnvelope", "PassageSummary"]
+           "RevolutionEnvelope", "PassageSummary", "ThresholdConvention", "IdealThresholdConventions"]
 
 
 @dataclass(frozen=True)
@@ -460,3 +460,56 @@ def PassageSummary(passage):
     kj = int(np.argmax(np.abs(d)))
     return {"aMax": float(env[k]), "OmegaAtMax": float(passage.speed[k]), "u1AtMax": float(passage.controlParameter[k]),
             "u1AtJump": float(passage.controlParameter[kj]), "OmegaAtJump": float(passage.speed[kj])}
+
+
+@dataclass
+class ThresholdConvention:
+    """The ideal-source threshold under one reading of the paper's dimensionless form.
+
+    Attributes:
+        reading: what the time scale p and the equations contain.
+        timeScale: p (1/s). gravityInEquations: the tilt equations keep -m g L.
+        omega0Sq: the resulting w0^2 = k_eq / (J0 p^2) (-). mu3Star: mu3 at which the region vanishes (-).
+    """
+    reading: str
+    timeScale: float
+    gravityInEquations: bool
+    omega0Sq: float
+    mu3Star: float
+
+
+def IdealThresholdConventions(model, par, fixedTimeScale=65.0):
+    """mu3* of the ideal source for the readings of the paper's Appendix A and its time scale.
+
+    The paper's dimensionless mu1, mu3, C3 are printed numbers, so a convention enters only through
+    w0^2 = k_eq / (J0 p^2): the critical speeds 64.94 / 71.34 1/s need gravity in the natural frequency
+    (eq. (34)), while Appendix A neglects the gravity moments in the equations; the anisotropic example
+    scales time by 65 1/s.
+
+    Args:
+        model: CentrifugeModel (dimensional). par: AveragedRotorParameters (the study's model; its
+            omega0Sq is replaced). fixedTimeScale: the paper's rounded time scale (1/s).
+
+    Returns:
+        list of ThresholdConvention.
+    """
+    from .averaging import IdealInstabilityThreshold
+    m = model
+    J0 = m.hingeInertia
+    kc = m.stiffnessX * m.supportHeight ** 2
+    g = m.mass * m.gravity * m.diskHeight
+    pg, p0 = math.sqrt((kc - g) / J0), math.sqrt(kc / J0)
+    readings = [
+        ("p with gravity, gravity in the equations (this model)", pg, True),
+        ("p with gravity (eq. (34), omega1 = 64.94 1/s), gravity moments neglected in the equations (Appendix A)",
+         pg, False),
+        ("p without gravity, gravity in the equations", p0, True),
+        (f"p = {fixedTimeScale:g} 1/s (the anisotropic example), gravity in the equations", fixedTimeScale, True),
+        (f"p = {fixedTimeScale:g} 1/s, gravity moments neglected in the equations", fixedTimeScale, False),
+    ]
+    out = []
+    for text, p, grav in readings:
+        w0 = ((kc - g) if grav else kc) / (J0 * p ** 2)
+        out.append(ThresholdConvention(reading=text, timeScale=p, gravityInEquations=grav, omega0Sq=w0,
+                                       mu3Star=float(IdealInstabilityThreshold(par.With(omega0Sq=w0)))))
+    return out

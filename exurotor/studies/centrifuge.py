@@ -19,6 +19,7 @@ phase trajectories of the averaged equations. Equations and choices: docs/centri
 For the ideal source u1AtJump is the speed W at the jump (u1 is not defined there).
 """
 
+import dataclasses
 import math
 import time
 from dataclasses import replace
@@ -34,7 +35,7 @@ NAME = "centrifuge"
 TITLE = ("Centrifuge (seed 001): gyroscopic rigid rotor on a cubic rubber support with a DC motor -- "
          "resonance passage, Sommerfeld effect, averaged solutions, Exudyn model")
 
-__all__ = ["NAME", "TITLE", "Run", "ValidationCases", "Provenance", "PassageSet", "PASSAGE_RANGE"]
+__all__ = ["NAME", "TITLE", "Run", "ValidationCases", "Provenance", "PassageSet", "ThresholdReadings", "PASSAGE_RANGE"]
 
 #: u1 (or W) range of the slow passages, up and down
 PASSAGE_RANGE = (0.9, 1.3)
@@ -323,6 +324,79 @@ def _PhasePlaneFigure(base, quick, outDir):
     return figure, result
 
 
+def _Notes(summary, d, quick, rate):
+    """The study's prose: each paper number and whether it is reproduced (and under which reading)."""
+    up = summary["passageUp"]["nonideal"]
+    conv = summary["idealThresholdConventions"]
+    band = summary["nonIdealThresholdSensitivity"]["hypothesisABand"]
+    hb = summary["hypothesisB"]
+    amp = summary["amplitudeArgument"]["aMaxUpPassageAveraged"]
+    chiB = hb["chiForPaperValue"]
+    return (
+        f"Dimensionless model with time scale p = {d.timeScale:.2f} 1/s; omega1, omega2 = "
+        f"{summary['omega1_rad_s']:.3f}, {summary['omega2_rad_s']:.3f} 1/s (paper 64.94, 71.34: reproduced, with "
+        f"gravity in the natural frequency). Ideal threshold: this model (gravity kept in the equations) gives "
+        f"mu3 = {conv[0]['mu3Star']:.5f} (paper 0.03788, {100 * (conv[0]['mu3Star'] / 0.03788 - 1):+.2f} %); under the "
+        f"reading of Appendix A (time scale with gravity, gravity moments neglected in the equations, w0^2 = "
+        f"{conv[1]['omega0Sq']:.5f}) it is {conv[1]['mu3Star']:.5f} ({100 * (conv[1]['mu3Star'] / 0.03788 - 1):+.2f} %): "
+        f"reproduced under that named reading, no fitted parameter. Non-ideal threshold 0.0565: hypothesis A (the "
+        f"Kononenko form) gives {band[0]:.4f}-{band[1]:.4f} depending on the speed window judged (W <= 1.5 / 2 / "
+        f"unbounded) and on lambda (1 or omega_n), so the match ({summary['mu3VanishNonideal']:.4f} for W <= 1.5, "
+        "lambda = 1) is a choice within that band; hypothesis B (the det condition of the implemented model) gives "
+        f"{hb['mu3Star_chi1']:.4f} at the model's chi = 1 (not reproduced)"
+        + (f" and would need chi = {chiB:.2f}" if chiB else "") + ". The paper's 'much greater amplitudes' of the "
+        f"non-ideal passage do not discriminate: averaged up-passages at |nu| = 0.00025 give aMax "
+        f"{amp['ideal']:.4f} (ideal) against " + ", ".join(f"{v:.4f} ({k.replace('nonIdeal_', '')})"
+                                                           for k, v in amp.items() if k != 'ideal')
+        + f". Passages at |nu| = {rate:g}{' (quick mode: 4x faster ramp than the paper, 0.00025)' if quick else ''}: "
+        f"non-ideal up-passage aMax = {up['aMax']:.4f}, escape at u1 = {up['u1AtJump']:.4f}; the Exudyn multibody "
+        f"model agrees with the full equations to {abs(up['exudynVsFull_aMaxRelError']) * 100:.2f} % in aMax (tilt "
+        f"<= {up['maxTilt_rad']:.3f} rad). chi (motor slope) is not in the surviving text: chi = 1 is a "
+        "reconstruction, so non-ideal passage numbers are conditional on it.")
+
+
+def ThresholdReadings(model, base, quick=False, rate=2.5e-4):
+    """The paper's two thresholds under the readings its text allows (summary entries).
+
+    * ideal 0.03788: the conventions of Appendix A (gravity in the natural frequency or not) and of the
+      time scale (:func:`~exurotor.analysis.centrifuge.IdealThresholdConventions`);
+    * non-ideal 0.0565: hypothesis A over the speed window and lambda
+      (:func:`~exurotor.analysis.averaging.NonIdealThresholdSensitivity`), hypothesis B at the model's
+      chi = 1 and (full run) the chi it would need;
+    * the "much greater amplitudes" argument: averaged up-passages (radial form, |nu| = rate) of the
+      ideal source and of the non-ideal one at chi = 1 and at the chi that B would need.
+    """
+    import scipy.optimize
+    from ..analysis.averaging import NonIdealInstabilityThreshold, NonIdealThresholdSensitivity
+    from ..analysis.centrifuge import IdealThresholdConventions, SimulateAveraged
+    conv = IdealThresholdConventions(model, base)
+    rows = NonIdealThresholdSensitivity(base)
+    band = [min(r.mu3Star for r in rows), max(r.mu3Star for r in rows)]
+    tableA = [{**dataclasses.asdict(r), "speedWindow": r.speedWindow if math.isfinite(r.speedWindow) else "unbounded"}
+              for r in rows]
+    out = {"idealThresholdConventions": [dataclasses.asdict(c) for c in conv],
+           "nonIdealThresholdSensitivity": {
+               "hypothesisA": tableA, "hypothesisABand": band,
+               "paperInsideBand": bool(band[0] <= _PAPER["mu3Nonideal"] <= band[1])}}
+    chiB = None
+    if not quick:
+        # the chi at which hypothesis B would give the paper's value: a reading, not a prediction
+        f = lambda lc: NonIdealInstabilityThreshold(base.With(chi=math.exp(lc)), "B") - _PAPER["mu3Nonideal"]
+        chiB = float(math.exp(scipy.optimize.brentq(f, math.log(5.0), math.log(30.0), xtol=1e-4)))
+    out["hypothesisB"] = {"mu3Star_chi1": float(NonIdealInstabilityThreshold(base, "B")), "chi": base.chi,
+                          "chiForPaperValue": chiB}
+    # amplitude argument: averaged passages over u1 (W) in PASSAGE_RANGE, radial form
+    lo, hi = PASSAGE_RANGE
+    par = base.With(kappa=1.0)
+    tauEnd = (hi - lo) / rate
+    amp = {"ideal": float(np.max(SimulateAveraged(par, tauEnd, source="ideal", rate=rate, speedStart=lo).amplitude))}
+    for chi in (1.0, chiB if chiB is not None else 11.17):
+        pa = SimulateAveraged(par.With(chi=chi), tauEnd, source="nonIdeal", rate=rate, u1Start=lo)
+        amp[f"nonIdeal_chi{chi:.4g}"] = float(np.max(pa.amplitude))
+    out["amplitudeArgument"] = {"rate": rate, "aMaxUpPassageAveraged": amp}
+    return out
+
+
 def Run(outDir, quick=False):
     """Run the study; write PNGs into outDir and return a :class:`StudyResult`.
 
@@ -358,6 +432,7 @@ def Run(outDir, quick=False):
     mu3A = NonIdealInstabilityThreshold(base, "A")
     mu3B = NonIdealInstabilityThreshold(base, "B")
     summary.update(mu3VanishIdeal=mu3I, mu3VanishNonideal=mu3A, mu3VanishNonidealHypothesisB_chi1=mu3B)
+    summary.update(ThresholdReadings(model, base, quick))
     figures.append((_BoundaryFigure(base, outDir),
                     f"Boundaries of the instability region in the (W, a) plane for growing mu3 (C3 = 0.1). The ideal "
                     f"region vanishes at mu3 = {mu3I:.5f} (paper 0.03788); the non-ideal one (hypothesis A, W <= 1.5) "
@@ -407,15 +482,7 @@ def Run(outDir, quick=False):
 
     summary["quick"] = bool(quick)
     validation = ValidationCases(quick=True, _sets=sets)
-    up = summary["passageUp"]["nonideal"]
-    notes = (f"Dimensionless model with time scale p = {d.timeScale:.2f} 1/s; omega1, omega2 = {w1:.3f}, {w2:.3f} 1/s "
-             f"(paper 64.94, 71.34). Instability region (ideal) vanishes at mu3 = {mu3I:.5f} (paper 0.03788, +0.6 %); "
-             f"non-ideal hypothesis A at {mu3A:.4f} (paper 0.0565). Passages at |nu| = {rate:g}"
-             f"{' (quick mode: 4x faster ramp than the paper, 0.00025)' if quick else ''}: non-ideal up-passage "
-             f"aMax = {up['aMax']:.4f}, escape at u1 = {up['u1AtJump']:.4f}; the Exudyn multibody model agrees with the "
-             f"full equations to {abs(up['exudynVsFull_aMaxRelError']) * 100:.2f} % in aMax "
-             f"(tilt <= {up['maxTilt_rad']:.3f} rad). chi (motor slope) is not in the surviving text: chi = 1 is a "
-             f"reconstruction, so non-ideal passage numbers are conditional on it.")
+    notes = _Notes(summary, d, quick, rate)
     return StudyResult(name=NAME, title=TITLE, summary=summary, figures=figures, validation=validation,
                        provenance=Provenance(model), notes=notes)
 
@@ -431,8 +498,9 @@ def ValidationCases(quick=False, _sets=None):
 
 
 def _Cases(quick, sets):
-    from ..analysis.averaging import IdealInstabilityThreshold, KononenkoThresholdClosedForm, NonIdealInstabilityThreshold
-    from ..analysis.centrifuge import CriticalSpeeds, DimensionlessParameters, StationaryStart
+    from ..analysis.averaging import (IdealInstabilityThreshold, KononenkoThresholdClosedForm,
+                                      NonIdealInstabilityThreshold, NonIdealThresholdSensitivity)
+    from ..analysis.centrifuge import CriticalSpeeds, DimensionlessParameters, IdealThresholdConventions, StationaryStart
     from .centrifuge_mbs import (CentrifugeCriticalSpeedsMbs, CentrifugeEigenvalues, EquivalentParameters,
                                  SimulateCentrifugeMbs)
     V = ValidationCase
@@ -440,15 +508,23 @@ def _Cases(quick, sets):
     d = DimensionlessParameters(model, isotropic=True)
     base = d.Averaged(je=0.0)
     w1, w2 = CriticalSpeeds(model)
+    conv = IdealThresholdConventions(model, base)
+    rowsA = NonIdealThresholdSensitivity(base)
+    bandA = (min(r.mu3Star for r in rowsA), max(r.mu3Star for r in rowsA))
     out = [
         V("omega1 (closed form vs paper)", w1, _PAPER["omega1"], 1e-4, "paper", "1/s", "printed to 4 digits"),
         V("omega2 (closed form vs paper)", w2, _PAPER["omega2"], 1e-4, "paper", "1/s", "printed to 4 digits"),
         V("e/r = m e L / J0", d.q, _PAPER["e_over_r"], 1.5e-3, "paper", "-", "printed to 3 digits"),
         V("JP1 = JP / J0", d.j, _PAPER["JP1"], 0.025, "paper", "-", "paper rounds 0.02143 to 0.021"),
-        V("mu3* ideal (region vanishes)", IdealInstabilityThreshold(base), _PAPER["mu3Ideal"], 0.01, "paper", "-",
-          "+0.6 %: unknown convention (docs/centrifuge.md)"),
-        V("mu3* non-ideal, hypothesis A, W <= 1.5", NonIdealInstabilityThreshold(base, "A"), _PAPER["mu3Nonideal"],
-          0.01, "paper", "-", "chi-independent Kononenko form"),
+        V("mu3* ideal (region vanishes), this model (gravity in p and in the equations)",
+          IdealInstabilityThreshold(base), _PAPER["mu3Ideal"], 0.01, "paper", "-",
+          "+0.56 %: the model keeps the gravity moment that the paper's Appendix A drops"),
+        V("mu3* ideal, reading of Appendix A (p with gravity, gravity moments neglected in the equations)",
+          conv[1].mu3Star, _PAPER["mu3Ideal"], 1e-3, "paper", "-",
+          "w0^2 = c1 l0^2 / (c1 l0^2 - m g L) = 1.00416; no fitted parameter (measured -0.03 %)"),
+        V("paper's non-ideal 0.0565 inside the hypothesis-A band (W <= 1.5 / 2 / unbounded, lambda = 1 / omega_n): "
+          "distance", max(0.0, bandA[0] - _PAPER["mu3Nonideal"], _PAPER["mu3Nonideal"] - bandA[1]), 0.0, 1e-12,
+          "paper", "-", f"band {bandA[0]:.4f}-{bandA[1]:.4f}: a match is a choice within it, not a prediction"),
         V("mu3* non-ideal, hypothesis A, unbounded W", NonIdealInstabilityThreshold(base, "A", speedRange=(0.05, math.inf)),
           KononenkoThresholdClosedForm(base.C3), 1e-12, "closed form", "-", "C3 / sqrt(3)"),
     ]

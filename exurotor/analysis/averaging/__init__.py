@@ -45,10 +45,12 @@ from .stationary import (AmplitudesAtSpeed, Backbone, BackbonePeak, ControlParam
                          FrequencyResponseDerivatives, FrequencyResponseFunction, LoadTorque, PeakAmplitude, Phase,
                          SpeedsAtAmplitude)
 from .thresholds import (BistabilityThreshold, IdealInstabilityThreshold, IdealStabilityBoundary,
-                         KononenkoThresholdClosedForm, NonIdealInstabilityThreshold, NonIdealStabilityFunction)
+                         KononenkoThresholdClosedForm, NonIdealInstabilityThreshold, NonIdealStabilityFunction,
+                         NonIdealThresholdSensitivity, ThresholdSensitivityRow)
 from .validity import CheckValidity, ValidityCriterion
 
 __all__ = [
+    "NonIdealThresholdSensitivity", "ThresholdSensitivityRow",
     "AveragedRotorParameters", "ValidityCriterion", "FrequencyResponse", "JumpPoint",
     "FrequencyResponseFunction", "FrequencyResponseDerivatives", "SpeedsAtAmplitude",
     "AmplitudesAtSpeed", "PeakAmplitude", "BackbonePeak", "Backbone", "Phase", "LoadTorque",

@@ -9,6 +9,7 @@
 Equation numbers are those of the seed-001 paper (docs/centrifuge.md).
 """
 
+import dataclasses
 import math
 
 import numpy as np
@@ -21,7 +22,8 @@ from .response import FrequencyResponseCurve
 from .stationary import FrequencyResponseDerivatives, _CubicInS
 
 __all__ = ["IdealStabilityBoundary", "NonIdealStabilityFunction", "IdealInstabilityThreshold",
-           "NonIdealInstabilityThreshold", "KononenkoThresholdClosedForm", "BistabilityThreshold"]
+           "NonIdealInstabilityThreshold", "KononenkoThresholdClosedForm", "BistabilityThreshold",
+           "ThresholdSensitivityRow", "NonIdealThresholdSensitivity"]
 
 
 def IdealStabilityBoundary(W, par):
@@ -261,3 +263,50 @@ def BistabilityThreshold(par, speedRange=(0.5, 1.5), nPoints=1500):
         if k > 20:
             raise ConvergenceError("BistabilityThreshold: folds persist up to mu3 = 2e5")
     return _Brentq(f, lo, hi, xtol=1e-7)
+
+
+@dataclasses.dataclass
+class ThresholdSensitivityRow:
+    """One hypothesis-A threshold of :func:`NonIdealThresholdSensitivity`.
+
+    Attributes:
+        speedWindow: upper end of the speed window W judged (-; ``math.inf`` = unbounded).
+        naturalFrequency: lambda of the Kononenko form (-). lambdaLabel: how it was chosen.
+        mu3Star: mu3 at which the region vanishes (-).
+    """
+    speedWindow: float
+    naturalFrequency: float
+    lambdaLabel: str
+    mu3Star: float
+
+
+def NonIdealThresholdSensitivity(par, speedWindows=(1.5, 2.0, math.inf), naturalFrequencies=None):
+    """Hypothesis-A threshold over the plotted speed window and the choice of lambda.
+
+    The Kononenko-form region is unbounded in W, so the value at which it "vanishes" depends on the
+    window it is judged in, and it scales as 1/lambda^3: the paper's 0.0565 lies inside this band
+    for any of these choices, so a match is a choice within it, not a prediction.
+
+    Args:
+        par: AveragedRotorParameters (C3 and j used).
+        speedWindows: upper ends of the W window (lower end 0.05).
+        naturalFrequencies: dict label -> lambda; default {'1': 1, 'omega_n': sqrt(w0^2 / (1 - j))}.
+
+    Returns:
+        list of ThresholdSensitivityRow (windows x lambdas).
+
+    Example:
+        >>> p = AveragedRotorParameters(q=0.0346, j=0.021, mu1=0.01, mu3=0.01, C3=0.1)
+        >>> rows = NonIdealThresholdSensitivity(p, speedWindows=(math.inf,), naturalFrequencies={"1": 1.0})
+        >>> round(rows[0].mu3Star, 5)
+        0.05774
+    """
+    par = _Par(par, "NonIdealThresholdSensitivity")
+    lams = ({"1": 1.0, "omega_n": par.naturalFrequency} if naturalFrequencies is None else dict(naturalFrequencies))
+    rows = []
+    for W in speedWindows:
+        for label, lam in lams.items():
+            mu = NonIdealInstabilityThreshold(par, "A", speedRange=(0.05, W), naturalFrequency=lam)
+            rows.append(ThresholdSensitivityRow(speedWindow=float(W), naturalFrequency=float(lam), lambdaLabel=label,
+                                                mu3Star=float(mu)))
+    return rows
