@@ -41,6 +41,23 @@ def test_quick_run_summary_keys_and_values(quickRun):
     assert s["mu3VanishIdeal"] == pytest.approx(0.03788, rel=0.01)   # paper, 0.6 % convention offset
     assert s["mu3VanishNonideal"] == pytest.approx(NonIdealInstabilityThreshold(base, "A"), rel=1e-9)
     assert s["mu3VanishNonideal"] == pytest.approx(0.0565, rel=0.01)
+    # the paper's numbers under its own readings: Appendix A drops the gravity moments from the equations
+    # while the time scale keeps them (w0^2 = c1 l0^2 / (c1 l0^2 - m g L), closed form here)
+    conv = {c["reading"][:40]: c for c in s["idealThresholdConventions"]}
+    appA = next(c for c in s["idealThresholdConventions"] if not c["gravityInEquations"] and c["timeScale"] != 65.0)
+    kc = m.stiffnessX * m.supportHeight ** 2
+    assert appA["omega0Sq"] == pytest.approx(kc / (kc - m.mass * m.gravity * m.diskHeight), rel=1e-14)
+    assert appA["mu3Star"] == pytest.approx(IdealInstabilityThreshold(base.With(omega0Sq=appA["omega0Sq"])), rel=1e-9)
+    assert len(conv) == 5
+    # hypothesis A: a band over the window and lambda; its unbounded, lambda = 1 corner is C3 / sqrt(3)
+    sens = s["nonIdealThresholdSensitivity"]
+    corner = [r for r in sens["hypothesisA"] if r["speedWindow"] == "unbounded" and r["lambdaLabel"] == "1"][0]
+    assert corner["mu3Star"] == pytest.approx(base.C3 / math.sqrt(3.0), rel=1e-12)
+    lo, hi = sens["hypothesisABand"]
+    assert lo <= s["mu3VanishNonideal"] <= hi
+    # hypothesis B at the model's chi = 1, in the summary as in the prose
+    assert s["hypothesisB"]["mu3Star_chi1"] == pytest.approx(s["mu3VanishNonidealHypothesisB_chi1"], rel=1e-12)
+    assert f"{s['hypothesisB']['mu3Star_chi1']:.4f}" in res.notes
     for key in ("passageUp", "passageDown"):
         for src in ("ideal", "nonideal"):
             entry = s[key][src]
