@@ -20,6 +20,7 @@ __getattr__, __dir__, __all__ = LazyExports(__name__, {
     ".model.rotor": ["RotorModel"],
     ".model.rigidrotor": ["RigidRotorModel"],
     ".model.modelio": ["LoadRotorModel", "SaveRotorModel"],
+    ".model.rossio": ["LoadRossRotor"],
     ".analysis.modal": ["ModalAnalysis", "Campbell", "CriticalSpeeds"],
     ".analysis.response": ["UnbalanceResponse"],
     ".builders.flexible": ["CreateFlexibleRotor", "AddControlInput"],

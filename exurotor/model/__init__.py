@@ -6,9 +6,10 @@ from .._lazy import LazyExports
 __getattr__, __dir__, __all__ = LazyExports(__name__, {
     ".base": ["SystemMatrices", "LinearRotorSystem"],
     ".material": ["Material", "STEEL"],
-    ".shaft": ["ShaftElement"],
+    ".shaft": ["ShaftElement", "LayeredShaftElement"],
     ".components": ["Disc", "PointMass", "LinearBearing", "Unbalance"],
     ".rotor": ["RotorModel"],
     ".rigidrotor": ["RigidRotorModel", "StationMatrix"],
     ".modelio": ["LoadRotorModel", "SaveRotorModel", "RotorModelFromDict", "RotorModelToDict"],
+    ".rossio": ["LoadRossRotor"],
 })

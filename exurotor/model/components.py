@@ -133,6 +133,7 @@ class LinearBearing:
         node: shaft node index (0-based); for a rigid rotor use ``axialPosition`` instead.
         speeds: table speeds in rad/s, or None for constant coefficients.
         axialPosition: z of the bearing (m), used by rigid-rotor models; optional for FE models.
+        name: optional label (e.g. the element tag of an imported file), named in warnings.
         **coefficients: any of BEARING_COEFFICIENTS; missing ones are 0.
 
     Example:
@@ -142,8 +143,11 @@ class LinearBearing:
         ([[1000000.0, 0.0], [0.0, 2000000.0]], 100.0)
     """
 
-    def __init__(self, node=0, speeds=None, axialPosition=None, **coefficients):
+    def __init__(self, node=0, speeds=None, axialPosition=None, name=None, **coefficients):
         w = "LinearBearing"
+        if name is not None and (not isinstance(name, str) or not name):
+            raise InputError(f"{w}: name = {name!r}: must be a non-empty string or None")
+        self.name = name
         unknown = set(coefficients) - set(BEARING_COEFFICIENTS)
         if unknown:
             raise InputError(f"{w}: unknown coefficient(s) {sorted(unknown)}; allowed {list(BEARING_COEFFICIENTS)}")
@@ -188,8 +192,10 @@ class LinearBearing:
         s = float(speed)
         lo, hi = self.speeds[0], self.speeds[-1]
         if s < lo or s > hi:
-            warnings.warn(f"LinearBearing(node={self.node}): speed {s:g} rad/s outside the table "
-                          f"[{lo:g}, {hi:g}]; coefficient held at the table end", stacklevel=3)
+            label = f"{self.name!r} " if self.name else ""
+            warnings.warn(f"LinearBearing {label}(node {self.node}): {name} at speed {s:g} rad/s "
+                          f"outside its table [{lo:g}, {hi:g}] rad/s; held at the table end",
+                          stacklevel=3)
             s = min(max(s, lo), hi)
         return float(self._interp[name](s))
 
@@ -201,6 +207,8 @@ class LinearBearing:
     def AsDict(self):
         """Plain-data form (for TOML output)."""
         d = {"node": self.node}
+        if self.name is not None:
+            d["name"] = self.name
         if self.axialPosition is not None:
             d["axialPosition"] = self.axialPosition
         if self.speeds is not None:

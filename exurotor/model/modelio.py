@@ -17,7 +17,7 @@ from ..io import ReadTomlFile, WriteTextAtomic
 from .components import BEARING_COEFFICIENTS, Disc, LinearBearing, PointMass, Unbalance
 from .material import Material
 from .rotor import RotorModel
-from .shaft import ShaftElement
+from .shaft import LayeredShaftElement, ShaftElement
 
 __all__ = ["LoadRotorModel", "RotorModelFromDict", "SaveRotorModel", "RotorModelToDict"]
 
@@ -25,11 +25,12 @@ _TOP_KEYS = ("name", "axialOffset", "provenance", "shearDeformation", "rotaryIne
              "materials", "shaft", "disc", "pointMass", "bearing", "unbalance")
 _MATERIAL_KEYS = ("density", "youngsModulus", "shearModulus", "poissonRatio")
 _SHAFT_KEYS = ("length", "outerDiameter", "innerDiameter", "material", "count", "shearDeformation",
-               "rotaryInertia", "gyroscopic", "shearCoefficient")
+               "rotaryInertia", "gyroscopic", "shearCoefficient", "outerDiameterRight",
+               "innerDiameterRight", "span")
 _DISC_MASS_KEYS = ("mass", "polarInertia", "diametralInertia")
 _DISC_GEOMETRY_KEYS = ("outerDiameter", "innerDiameter", "width", "material")
 _DISC_KEYS = ("node",) + _DISC_MASS_KEYS + _DISC_GEOMETRY_KEYS
-_BEARING_KEYS = ("node", "speeds", "axialPosition") + BEARING_COEFFICIENTS
+_BEARING_KEYS = ("node", "speeds", "axialPosition", "name") + BEARING_COEFFICIENTS
 _UNBALANCE_KEYS = ("node", "magnitude", "phase")
 _POINTMASS_KEYS = ("node", "mass")
 _FLAGS = ("shearDeformation", "rotaryInertia", "gyroscopic")
@@ -166,19 +167,47 @@ def _ReadShaft(path, data, materials, flags):
     if not tables:
         raise ModelFileError(path, "shaft", "missing: give at least one [[shaft]] element")
     elements = []
+    layers = []  # (key, first span, count, element, reader) of entries that name a span
     for i, tab in enumerate(tables):
         r = _Reader(path, tab, f"shaft[{i}]", _SHAFT_KEYS)
-        L = r.Float("length", low=0.0, lowOpen=True, unit="m")
-        Do = r.Float("outerDiameter", low=0.0, lowOpen=True, unit="m")
-        Di = r.Float("innerDiameter", 0.0, low=0.0, high=Do, highOpen=True, unit="m")
-        mat = _MaterialRef(path, r, materials)
-        count = r.Int("count", 1, low=1)
-        f = {k: r.Bool(k, flags[k]) for k in _FLAGS}
-        kappa = r.Float("shearCoefficient", low=0.0, high=1.0, lowOpen=True, required=False)
-        e = _Build(path, f"shaft[{i}]", lambda: ShaftElement(L, Do, mat, innerDiameter=Di,
-                                                              shearCoefficient=kappa, **f))
-        elements += [e] * count
-    return elements
+        e, count = _ReadShaftElement(path, r, i, materials, flags)
+        if r.Has("span"):
+            layers.append((i, r.Int("span", low=0), count, e, r))
+        else:
+            elements += [e] * count
+    if not elements:
+        raise ModelFileError(path, "shaft", "every [[shaft]] names a span: give at least one "
+                                            "element without span (the spans are built from those)")
+    spans = [[e] for e in elements]
+    for i, first, count, e, r in layers:
+        if first + count > len(spans):
+            raise r.Error("span", f"= {first!r} with count = {count}: allowed range "
+                                  f"[0, {len(spans) - count}] (the shaft has {len(spans)} spans)")
+        for k in range(first, first + count):
+            if abs(e.length - spans[k][0].length) > 1e-9 * spans[k][0].length:
+                raise r.Error("length", f"= {e.length!r}: a layer must have the length of its span "
+                                        f"{k} ({spans[k][0].length!r} m)")
+            spans[k].append(e)
+    return [s[0] if len(s) == 1 else LayeredShaftElement(s) for s in spans]
+
+
+def _ReadShaftElement(path, r, i, materials, flags):
+    """One [[shaft]] table -> (ShaftElement, count)."""
+    L = r.Float("length", low=0.0, lowOpen=True, unit="m")
+    Do = r.Float("outerDiameter", low=0.0, lowOpen=True, unit="m")
+    Di = r.Float("innerDiameter", 0.0, low=0.0, high=Do, highOpen=True, unit="m")
+    DoR = r.Float("outerDiameterRight", low=0.0, lowOpen=True, unit="m", required=False)
+    DiR = r.Float("innerDiameterRight", low=0.0, high=Do if DoR is None else DoR, highOpen=True,
+                  unit="m", required=False)
+    mat = _MaterialRef(path, r, materials)
+    count = r.Int("count", 1, low=1)
+    f = {k: r.Bool(k, flags[k]) for k in _FLAGS}
+    kappa = r.Float("shearCoefficient", low=0.0, high=1.0, lowOpen=True, required=False)
+    e = _Build(path, f"shaft[{i}]", lambda: ShaftElement(L, Do, mat, innerDiameter=Di,
+                                                          shearCoefficient=kappa,
+                                                          outerDiameterRight=DoR,
+                                                          innerDiameterRight=DiR, **f))
+    return e, count
 
 
 def _Node(r, nNodes):
@@ -240,6 +269,8 @@ def _ReadBearings(path, data, nNodes):
                                                   f"(allowed range ({speeds[j - 1]:g}, inf) rad/s)")
         if r.Has("axialPosition"):
             kw["axialPosition"] = r.Float("axialPosition", unit="m")
+        if r.Has("name"):
+            kw["name"] = r.Str("name")
         for c in BEARING_COEFFICIENTS:
             if not r.Has(c):
                 continue
@@ -348,13 +379,14 @@ def RotorModelToDict(model):
         d["provenance"] = dict(model.provenance)
     d["materials"] = {k: m.AsDict() for k, m in model.materials.items()}
     shaft = []
-    for e in model.shaft:
-        ed = e.AsDict()
+    for span, e in enumerate(model.shaft):
+        ed = e.layers[0].AsDict()
         if shaft and all(shaft[-1].get(k) == v for k, v in ed.items()) and \
                 set(shaft[-1]) - {"count"} == set(ed):
             shaft[-1]["count"] = shaft[-1].get("count", 1) + 1
         else:
             shaft.append(dict(ed))
+        shaft += [dict(layer.AsDict(), span=span) for layer in e.layers[1:]]
     d["shaft"] = shaft
     for key, items, cls in (("disc", model.discs, Disc), ("pointMass", model.pointMasses, PointMass),
                             ("bearing", model.bearings, LinearBearing)):

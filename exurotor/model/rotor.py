@@ -38,7 +38,7 @@ from ..errors import InputError
 from .base import SystemMatrices
 from .components import Disc, LinearBearing, PointMass, Unbalance
 from .material import Material
-from .shaft import ShaftElement
+from .shaft import LayeredShaftElement, ShaftElement
 
 __all__ = ["RotorModel", "COORDINATE_NAMES"]
 
@@ -84,7 +84,8 @@ class RotorModel:
     """FE rotor model (matrix path); a :class:`~exurotor.model.base.LinearRotorSystem`.
 
     Args:
-        shaft: list of :class:`~exurotor.model.shaft.ShaftElement` in axial order; element e joins
+        shaft: list of :class:`~exurotor.model.shaft.ShaftElement` (or
+            :class:`~exurotor.model.shaft.LayeredShaftElement`) in axial order; element e joins
             nodes e and e+1, so there are ``len(shaft) + 1`` nodes, numbered from 0.
         discs: :class:`~exurotor.model.components.Disc` objects (or hook components, module docstring).
         bearings: :class:`~exurotor.model.components.LinearBearing` objects (or hook components).
@@ -124,8 +125,9 @@ class RotorModel:
         if not shaft:
             raise InputError(f"{w}: shaft is empty: give at least one ShaftElement")
         for i, e in enumerate(shaft):
-            if not isinstance(e, ShaftElement):
-                raise InputError(f"{w}: shaft[{i}] = {e!r}: must be a ShaftElement")
+            if not isinstance(e, (ShaftElement, LayeredShaftElement)):
+                raise InputError(f"{w}: shaft[{i}] = {e!r}: must be a ShaftElement or a "
+                                 f"LayeredShaftElement")
         self.shaft = shaft
         self.nElements = len(shaft)
         self.nNodes = self.nElements + 1
@@ -186,11 +188,11 @@ class RotorModel:
                     raise InputError(f"RotorModel: materials[{k!r}] has name {m.name!r}: key and name must agree")
                 out[k] = m
         for i, e in enumerate(self.shaft):
-            m = e.material
-            if m.name in out and out[m.name] != m:
-                raise InputError(f"RotorModel: shaft[{i}].material = {m!r} differs from another material "
-                                 f"of the same name {out[m.name]!r}: names must be unique")
-            out.setdefault(m.name, m)
+            for m in (layer.material for layer in e.layers):
+                if m.name in out and out[m.name] != m:
+                    raise InputError(f"RotorModel: shaft[{i}].material = {m!r} differs from another "
+                                     f"material of the same name {out[m.name]!r}: names must be unique")
+                out.setdefault(m.name, m)
         return out
 
     def NodeDofs(self, node):
