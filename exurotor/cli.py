@@ -2,12 +2,17 @@
 
     exurotor campbell MODEL.toml --rpm START STOP N [--modes K] [--json FILE] [--plot FILE.png]
     exurotor unbalance MODEL.toml --rpm START STOP N --nodes I [J ...] [--json FILE] [--plot FILE.png]
+    exurotor static MODEL.toml [--gravity GX GY GZ] [--speed-rpm RPM] [--json FILE] [--plot FILE.png]
+    exurotor ucs MODEL.toml [--stiffness KMIN KMAX N] [--modes K] [--bearings I ...] [--json FILE] [--plot FILE.png]
+    exurotor level1 MODEL.toml --rpm MCS --stations I [J ...] [--qa Q | --stage P DC HC [RATIO] ...] [--json FILE] [--plot FILE.png]
+    exurotor convert ROSS.toml OUT.toml
     exurotor validate [--json FILE] [--markdown FILE.md] [--quick]
     exurotor reproduce [--study NAME ...] [--out DIR] [--quick]
     exurotor sweep SPEC.toml [--out FILE.csv] [--executor serial|processes|dask] [--workers N] ...
 
-Bad input (wrong file, missing key, out-of-range value) prints one line naming the file, key and
-allowed range, and exits with status 2 (no traceback).
+MODEL.toml is an exurotor model file (docs/models.md) or a rotor file saved by ROSS (docs/ross.md),
+told apart by its content. Bad input (wrong file, missing key, out-of-range value) prints one line
+naming the file, key and allowed range, and exits with status 2 (no traceback).
 """
 
 import argparse
@@ -48,7 +53,7 @@ def _SpeedGrid(rpmArgs):
 
 
 def _CmdCampbell(a):
-    from .model.modelio import LoadRotorModel
+    from .model.rossio import LoadRotorFile as LoadRotorModel
     from .analysis.modal import Campbell
     rpm = _SpeedGrid(a.rpm)
     if a.modes < 1:
@@ -57,10 +62,15 @@ def _CmdCampbell(a):
     if a.modes > model.ndof:
         raise InputError(f"--modes = {a.modes}: allowed range [1, {model.ndof}] for {a.model} ({model.ndof} coordinates)")
     res = Campbell(model, rpm * RPM, nModes=a.modes)
+    _WarnUnstable(res)
 
     def Plot(path):
-        from .plots import PlotCampbell
-        PlotCampbell(res, path=path)
+        if a.color == "logdec":
+            from .apiplots import PlotCampbellLogDec
+            PlotCampbellLogDec(res, path=path)
+        else:
+            from .plots import PlotCampbell
+            PlotCampbell(res, path=path)
     return _Output(a, res.ToDict(), Plot, _PrintCampbell)
 
 
@@ -77,15 +87,30 @@ def _Output(a, data, Plot, Print):
 
 
 def _PrintCampbell(d):
-    print("speed_rpm  " + "  ".join(f"f{i+1}_Hz(zeta,whirl)" for i in range(len(d["dampedFrequencies_Hz"][0]))))
+    print("speed_rpm  " + "  ".join(f"f{i+1}_Hz(zeta,logdec,whirl)"
+                                    for i in range(len(d["dampedFrequencies_Hz"][0]))))
     for k, s in enumerate(d["speeds_rpm"]):
-        cells = [f"{f:9.3f}({z:.3f},{w[0]})" for f, z, w in
-                 zip(d["dampedFrequencies_Hz"][k], d["dampingRatios"][k], d["whirl"][k])]
+        cells = [f"{f:9.3f}({z:.4f},{ld:.4f},{w[0]})" + (" UNSTABLE" if ld < 0 else "") for f, z, ld, w in
+                 zip(d["dampedFrequencies_Hz"][k], d["dampingRatios"][k], d["logDecrements"][k],
+                     d["whirl"][k])]
         print(f"{s:9.1f}  " + "  ".join(cells))
 
 
+def _WarnUnstable(campbellResult):
+    """One warning line on stderr if a mode has negative damping at a requested speed."""
+    from .analysis.stability import UnstableModes
+    bad = UnstableModes(campbellResult)
+    if bad:
+        worst = min(bad, key=lambda b: b[2])
+        speeds = sorted({b[0] for b in bad})
+        _Log(f"exurotor: warning: UNSTABLE: a mode has negative damping at {len(speeds)} speed(s), "
+             f"{speeds[0] / RPM:.0f}-{speeds[-1] / RPM:.0f} rpm (least stable: "
+             f"{worst[1] / (2 * math.pi):.3f} Hz, log dec {worst[2]:.4f} at {worst[0] / RPM:.0f} rpm)")
+    return bad
+
+
 def _CmdUnbalance(a):
-    from .model.modelio import LoadRotorModel
+    from .model.rossio import LoadRotorFile as LoadRotorModel
     from .analysis.response import UnbalanceResponse
     rpm = _SpeedGrid(a.rpm)
     model = LoadRotorModel(a.model)
@@ -94,12 +119,65 @@ def _CmdUnbalance(a):
             raise InputError(f"--nodes: node {n}: allowed range [0, {model.nNodes - 1}] for {a.model}")
     if not getattr(model, "unbalances", None):
         raise InputError(f"{a.model}: unbalance: the model has no [[unbalance]] entry: nothing excites the rotor")
+    api = _Api684Range(a)
+    _WarnUnstableUnbalance(model, rpm * RPM)
     res = UnbalanceResponse(model, rpm * RPM, nodes=a.nodes)
+    data = res.ToDict()
+    tables = []
+    if api is not None:
+        from .analysis.api684 import Api684Evaluation
+        tables = [Api684Evaluation(res, n, api[0], api[1]) for n in a.nodes]
+        data["api684"] = [t.ToDict() for t in tables]
 
     def Plot(path):
-        from .plots import PlotBode
-        PlotBode(res, a.nodes[0], path=path)
-    return _Output(a, res.ToDict(), Plot, lambda data: _PrintUnbalance(data, a.nodes))
+        if tables:
+            from .apiplots import PlotBodeApi684
+            PlotBodeApi684(res, a.nodes[0], tables[0], path=path)
+        else:
+            from .plots import PlotBode
+            PlotBode(res, a.nodes[0], path=path)
+
+    def Print(d):
+        _PrintUnbalance(d, a.nodes)
+        for t in tables:
+            _PrintApi684(t.ToDict())
+    return _Output(a, data, Plot, Print)
+
+
+def _Api684Range(a):
+    """--operating-range MIN MAX (rpm) -> (min, max) in rad/s, or None."""
+    if not getattr(a, "operating_range", None):
+        return None
+    lo, hi = a.operating_range
+    if not (math.isfinite(lo) and math.isfinite(hi)) or lo < 0 or hi <= 0 or hi < lo:
+        raise InputError(f"--operating-range MIN MAX = {lo!r} {hi!r} rpm: need 0 <= MIN <= MAX, MAX > 0")
+    return lo * RPM, hi * RPM
+
+
+def _WarnUnstableUnbalance(model, speeds):
+    """Warn if the rotor has a mode with negative damping at a speed of the unbalance response."""
+    import numpy as np
+    from .analysis.modal import Campbell
+    check = speeds if len(speeds) <= 60 else np.linspace(speeds[0], speeds[-1], 60)
+    cr = Campbell(model, check, nModes=min(12, max(1, model.ndof // 2)), track=False, keepShapes=False)
+    from .analysis.stability import UnstableModes
+    bad = UnstableModes(cr)
+    if bad:
+        s = sorted({b[0] for b in bad})
+        _Log(f"exurotor: warning: UNSTABLE rotor at {s[0] / RPM:.0f}-{s[-1] / RPM:.0f} rpm (a mode has "
+             f"negative damping): the steady unbalance response does not exist there")
+
+
+def _PrintApi684(t):
+    print(f"API 684, node {t['node']} ({t['amplitude']} amplitude), operating range "
+          f"{t['minimumOperatingSpeed_rpm']:.0f}-{t['maximumContinuousSpeed_rpm']:.0f} rpm:")
+    print("  Nc_rpm   peak_um_0pk      AF   SM_%  required_SM_%  position  verdict")
+    for p in t["peaks"]:
+        af = "    n/a" if p["amplificationFactor"] is None else f"{p['amplificationFactor']:7.2f}"
+        req = "     n/a" if p["requiredMargin_percent"] is None else f"{p['requiredMargin_percent']:8.1f}"
+        print(f"{p['criticalSpeed_rpm']:8.0f} {p['peakAmplitude_m'] * 1e6:13.3f} {af} "
+              f"{p['separationMargin_percent']:6.1f} {req}       {p['position']:8s}  {p['verdict'].upper()}")
+    print(f"  verdict: {'PASS' if t['passed'] else 'FAIL'}")
 
 
 def _PrintUnbalance(data, nodes):
@@ -109,6 +187,130 @@ def _PrintUnbalance(data, nodes):
         for k, s in enumerate(data["speeds_rpm"]):
             print(f"{s:9.1f} {d['amplitudeX_m'][k]:.6e} {d['amplitudeY_m'][k]:.6e} "
                   f"{d['phaseX_deg'][k]:8.2f} {d['phaseY_deg'][k]:8.2f}")
+
+
+def _CmdStatic(a):
+    from .model.rossio import LoadRotorFile
+    from .analysis.static import StaticAnalysis
+    if not all(math.isfinite(g) for g in a.gravity):
+        raise InputError(f"--gravity GX GY GZ = {a.gravity}: must be finite numbers (m/s^2)")
+    if not math.isfinite(a.speed_rpm) or a.speed_rpm < 0:
+        raise InputError(f"--speed-rpm = {a.speed_rpm!r}: allowed range [0, inf) rpm")
+    model = LoadRotorFile(a.model)
+    res = StaticAnalysis(model, gravity=a.gravity, speed=a.speed_rpm * RPM)
+
+    def Plot(path):
+        from .apiplots import PlotStatic
+        PlotStatic(res, path=path)
+    return _Output(a, res.ToDict(), Plot, _PrintStatic)
+
+
+def _PrintStatic(d):
+    print(f"gravity {d['gravity_m_s2']} m/s^2, bearings at {d['speed_rpm']:.0f} rpm")
+    print(f"max deflection {d['maxDeflection_m'] * 1e6:.3f} um at z = {d['maxDeflectionAt_m']:.4f} m; "
+          f"max bending moment {d['maxBendingMoment_Nm']:.4g} N m at z = {d['maxBendingMomentAt_m']:.4f} m")
+    print("bearing reactions (force on the rotor):")
+    for r in d["reactions"]:
+        extra = (f"  (to ground: {r['groundForce_N'][0]:.4g}, {r['groundForce_N'][1]:.4g} N)"
+                 if "groundForce_N" in r else "")
+        print(f"  {r['name']:30s} node {r['node']:3d}: Fx = {r['force_N'][0]:11.4g} N, "
+              f"Fy = {r['force_N'][1]:11.4g} N{extra}")
+    for n in d["notes"]:
+        print(f"note: {n}")
+
+
+def _CmdUcs(a):
+    import numpy as np
+    from .model.rossio import LoadRotorFile
+    from .analysis.ucs import UndampedCriticalSpeedMap
+    kmin, kmax, n = a.stiffness
+    try:
+        kmin, kmax, n = float(kmin), float(kmax), int(n)
+    except ValueError:
+        raise InputError(f"--stiffness KMIN KMAX N = {a.stiffness}: two numbers (N/m) and an integer") from None
+    if not (0 < kmin < kmax < math.inf) or not 2 <= n <= 10000:
+        raise InputError(f"--stiffness KMIN KMAX N = {kmin!r} {kmax!r} {n!r}: need 0 < KMIN < KMAX (N/m), "
+                         f"N in [2, 10000]")
+    if a.modes < 1:
+        raise InputError(f"--modes = {a.modes}: allowed range [1, inf)")
+    model = LoadRotorFile(a.model)
+    res = UndampedCriticalSpeedMap(model, np.logspace(math.log10(kmin), math.log10(kmax), n),
+                                   nModes=a.modes, bearings=a.bearings)
+
+    def Plot(path):
+        from .apiplots import PlotUcs
+        PlotUcs(res, path=path)
+    return _Output(a, res.ToDict(), Plot, _PrintUcs)
+
+
+def _PrintUcs(d):
+    nM = len(d["criticalSpeeds_rpm"][0])
+    print("stiffness_N_m  " + "  ".join(f"mode{i + 1}_rpm" for i in range(nM)))
+    for k, row in zip(d["stiffnesses_N_m"], d["criticalSpeeds_rpm"]):
+        print(f"{k:13.4e}  " + "  ".join(f"{v:9.1f}" for v in row))
+    if d["intersections"]:
+        print("intersections with the bearing stiffness curves:")
+        for i in d["intersections"]:
+            print(f"  {i['name']} {i['coefficient']}: mode {i['mode'] + 1} at {i['speed_rpm']:.0f} rpm, "
+                  f"k = {i['stiffness_N_m']:.4g} N/m")
+
+
+def _CmdLevel1(a):
+    from .model.rossio import LoadRotorFile
+    from .analysis.stability import AnticipatedCrossCoupling, LevelOneStability
+    if not math.isfinite(a.rpm) or a.rpm <= 0:
+        raise InputError(f"--rpm = {a.rpm!r}: allowed range (0, inf) rpm (the maximum continuous speed)")
+    if a.qa is not None and a.stage:
+        raise InputError("--qa and --stage: give one of them (QA directly, or the stages to compute it)")
+    if a.qa is not None and not (math.isfinite(a.qa) and a.qa > 0):
+        raise InputError(f"--qa = {a.qa!r}: allowed range (0, inf) N/m")
+    model = LoadRotorFile(a.model)
+    for s in a.stations:
+        if not 0 <= s < model.nNodes:
+            raise InputError(f"--stations: node {s}: allowed range [0, {model.nNodes - 1}] for {a.model}")
+    qA = a.qa
+    if a.stage:
+        rows = []
+        for st in a.stage:
+            if len(st) not in (3, 4):
+                raise InputError(f"--stage {' '.join(map(str, st))}: give P_W DC_m HC_m [DENSITY_RATIO]")
+            rows.append(list(st) + [1.0] * (4 - len(st)))
+        qA = AnticipatedCrossCoupling([r[0] for r in rows], a.rpm * RPM, [r[1] for r in rows],
+                                      [r[2] for r in rows], [r[3] for r in rows])
+    res = LevelOneStability(model, a.rpm * RPM, a.stations, qA=qA)
+
+    def Plot(path):
+        from .apiplots import PlotLevelOne
+        PlotLevelOne(res, path=path)
+    return _Output(a, res.ToDict(), Plot, _PrintLevel1)
+
+
+def _PrintLevel1(d):
+    print(f"API 617 level I at {d['speed_rpm']:.0f} rpm, cross-coupling at nodes {d['stations']}")
+    print("  Q_N_m          logdec   freq_Hz")
+    for q, ld, f in zip(d["crossCouplings_N_m"], d["logDecrements"], d["frequencies_Hz"]):
+        print(f"  {q:12.5g} {ld:9.4f} {f:9.3f}" + ("  UNSTABLE" if ld < 0 else ""))
+    q0 = "not reached" if d["Q0_N_m"] is None else f"{d['Q0_N_m']:.5g} N/m"
+    print(f"Q0 (log dec = 0): {q0}")
+    if d["QA_N_m"] is not None:
+        ratio = "n/a" if d["Q0_over_QA"] is None else f"{d['Q0_over_QA']:.3f}"
+        print(f"QA = {d['QA_N_m']:.5g} N/m, log dec at QA = {d['logDecAtQA']:.4f}, Q0/QA = {ratio}: "
+              f"{'LEVEL II REQUIRED' if d['levelTwoRequired'] else 'level I passed'}")
+    for n in d["notes"]:
+        print(f"note: {n}")
+
+
+def _CmdConvert(a):
+    from pathlib import Path
+    from .model.modelio import SaveRotorModel
+    from .model.rossio import LoadRossRotor
+    if Path(a.output).resolve() == Path(a.ross).resolve():
+        raise InputError(f"convert: OUT.toml = {a.output!r} is the input file: give another path")
+    model = LoadRossRotor(a.ross)
+    SaveRotorModel(model, a.output)
+    _Log(f"exurotor: wrote {a.output} ({model.nElements} shaft spans, {len(model.discs)} discs, "
+         f"{len(model.bearings)} bearings and seals)")
+    return 0
 
 
 def _CmdValidate(a):
@@ -162,6 +364,47 @@ def _ModelCommand(sub, name, help, func):
     return c
 
 
+def _AddRossCommands(sub):
+    """static, ucs, level1, convert."""
+    def Outputs(c):
+        c.add_argument("--json", metavar="FILE", help="write the results as JSON (instead of the table)")
+        c.add_argument("--plot", metavar="FILE.png")
+
+    st = sub.add_parser("static", help="static sag, bearing reactions, shear force and bending moment under gravity")
+    st.add_argument("model", help="rotor model (exurotor or ROSS TOML)")
+    st.add_argument("--gravity", nargs=3, type=float, default=[0.0, -9.80665, 0.0],
+                    metavar=("GX", "GY", "GZ"), help="gravity (m/s^2), default 0 -9.80665 0")
+    st.add_argument("--speed-rpm", type=float, default=0.0, help="speed of the bearing stiffness (rpm)")
+    Outputs(st)
+    st.set_defaults(func=_CmdStatic)
+
+    uc = sub.add_parser("ucs", help="undamped critical speed map against bearing stiffness")
+    uc.add_argument("model", help="rotor model (exurotor or ROSS TOML)")
+    uc.add_argument("--stiffness", nargs=3, default=["1e5", "1e10", "50"], metavar=("KMIN", "KMAX", "N"),
+                    help="log-spaced stiffness grid (N/m), default 1e5 1e10 50")
+    uc.add_argument("--modes", type=int, default=4, help="number of modes (default 4)")
+    uc.add_argument("--bearings", nargs="+", type=int, metavar="I",
+                    help="indices of the bearings to vary (default all)")
+    Outputs(uc)
+    uc.set_defaults(func=_CmdUcs)
+
+    l1 = sub.add_parser("level1", help="API 617 level I stability (cross-coupling swept to zero log dec)")
+    l1.add_argument("model", help="rotor model (exurotor or ROSS TOML)")
+    l1.add_argument("--rpm", type=float, required=True, help="maximum continuous speed (rpm)")
+    l1.add_argument("--stations", nargs="+", type=int, required=True, metavar="I",
+                    help="nodes where the cross-coupling acts (impellers)")
+    l1.add_argument("--qa", type=float, help="anticipated cross-coupling QA (N/m)")
+    l1.add_argument("--stage", nargs="+", type=float, action="append", metavar="V",
+                    help="one stage: power P (W), impeller diameter DC (m), width HC (m) [, density ratio]")
+    Outputs(l1)
+    l1.set_defaults(func=_CmdLevel1)
+
+    cv = sub.add_parser("convert", help="convert a ROSS rotor file into an exurotor model file")
+    cv.add_argument("ross", help="rotor file saved by ROSS (TOML)")
+    cv.add_argument("output", help="exurotor model file to write (TOML)")
+    cv.set_defaults(func=_CmdConvert)
+
+
 def _Parser():
     p = argparse.ArgumentParser(prog="exurotor", description="Rotordynamics for Exudyn.")
     from . import __version__
@@ -173,6 +416,12 @@ def _Parser():
 
     u = _ModelCommand(sub, "unbalance", "unbalance response over speed", _CmdUnbalance)
     u.add_argument("--nodes", nargs="+", type=int, required=True, metavar="I")
+
+    c.add_argument("--color", choices=["zeta", "logdec"], default="zeta",
+                   help="colour of the plot markers: damping ratio or log decrement (unstable marked)")
+    u.add_argument("--operating-range", nargs=2, type=float, metavar=("MIN", "MAX"),
+                   help="operating speed range (rpm): API 684 critical speeds, AF, separation margins")
+    _AddRossCommands(sub)
 
     v = sub.add_parser("validate", help="run the analytic validation suite, print the V&V table")
     v.add_argument("--json", metavar="FILE")
@@ -198,9 +447,16 @@ def _Parser():
     return p
 
 
+def _OneLineWarnings():
+    """Warnings on stderr as one line each ("exurotor: warning: ..."), without source lines."""
+    import warnings
+    warnings.formatwarning = lambda message, category, *args, **kwargs: f"exurotor: warning: {message}\n"
+
+
 def main(argv=None):
     """Entry point of the ``exurotor`` console script; returns the exit status."""
     args = _Parser().parse_args(argv)
+    _OneLineWarnings()
     try:
         return args.func(args)
     except InputError as e:  # bad input: one line naming file/key/range, no traceback

@@ -90,16 +90,18 @@ class CampbellResult(_FrequenciesInHz):
              "naturalFrequencies_Hz": [[...], ...],   # nSpeeds lists
              "dampedFrequencies_Hz": [[...], ...],
              "dampingRatios": [[...], ...],
+             "logDecrements": [[...], ...],
              "whirl": [["forward"|"backward"|"mixed", ...], ...]}
         """
         out = {"speeds_rpm": [float(v) for v in self.speedsRpm],
                "naturalFrequencies_Hz": [], "dampedFrequencies_Hz": [], "dampingRatios": [],
-               "whirl": []}
+               "logDecrements": [], "whirl": []}
         for i in range(self.nSpeeds):
             o = self.SortedOrder(i)
             out["naturalFrequencies_Hz"].append([float(v) for v in self.naturalFrequenciesHz[i, o]])
             out["dampedFrequencies_Hz"].append([float(v) for v in self.dampedFrequenciesHz[i, o]])
             out["dampingRatios"].append([float(v) for v in self.dampingRatios[i, o]])
+            out["logDecrements"].append([float(v) for v in self.logDecrements[i, o]])
             out["whirl"].append([str(self.whirl[i][j]) for j in o])
         return out
 

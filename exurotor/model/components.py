@@ -185,19 +185,27 @@ class LinearBearing:
         """True if any coefficient is tabulated against speed."""
         return bool(self._interp)
 
+    def _Clamp(self, speed):
+        """Speed held inside the table; warns once per bearing and side (below / above the table)."""
+        s = float(speed)
+        lo, hi = self.speeds[0], self.speeds[-1]
+        if s < lo or s > hi:
+            side = "below" if s < lo else "above"
+            warned = self.__dict__.setdefault("_warnedSides", set())
+            if side not in warned:
+                warned.add(side)
+                label = f"{self.name!r} " if self.name else ""
+                warnings.warn(f"LinearBearing {label}(node {self.node}): speed {s:g} rad/s is {side} its "
+                              f"coefficient table [{lo:g}, {hi:g}] rad/s; coefficients held at the table "
+                              f"end (further speeds {side} the table not reported)", stacklevel=4)
+            s = min(max(s, lo), hi)
+        return s
+
     def Value(self, name, speed):
         """One coefficient at ``speed`` (rad/s)."""
         if name not in self._interp:
             return float(self._values[name])
-        s = float(speed)
-        lo, hi = self.speeds[0], self.speeds[-1]
-        if s < lo or s > hi:
-            label = f"{self.name!r} " if self.name else ""
-            warnings.warn(f"LinearBearing {label}(node {self.node}): {name} at speed {s:g} rad/s "
-                          f"outside its table [{lo:g}, {hi:g}] rad/s; held at the table end",
-                          stacklevel=3)
-            s = min(max(s, lo), hi)
-        return float(self._interp[name](s))
+        return float(self._interp[name](self._Clamp(speed)))
 
     def Coefficients(self, speed=0.0):
         """Return (K, C), each a 2x2 ndarray, at ``speed`` (rad/s)."""

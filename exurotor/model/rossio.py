@@ -40,7 +40,7 @@ from .material import Material
 from .rotor import RotorModel
 from .shaft import LayeredShaftElement, ShaftElement
 
-__all__ = ["LoadRossRotor", "RossRotorFromDict", "IsRossRotorData", "RossImportWarning",
+__all__ = ["LoadRossRotor", "LoadRotorFile", "RossRotorFromDict", "IsRossRotorData", "RossImportWarning",
            "RossPedestal", "HutchinsonShearCoefficient"]
 
 _ELEMENT_KEY = re.compile(r"^(ShaftElement|DiskElement|BearingElement|SealElement|PointMass)\w*?_")
@@ -494,3 +494,19 @@ def LoadRossRotor(path):
         warnings.warn(f"{p.name}: ignored (exurotor models lateral dynamics): " + "; ".join(ignored),
                       RossImportWarning, stacklevel=2)
     return model
+
+
+def LoadRotorFile(path):
+    """A rotor model file in either format, told apart by its content: exurotor's own
+    (docs/models.md, :func:`~exurotor.model.modelio.LoadRotorModel`) or a ROSS-saved one
+    (:func:`LoadRossRotor`).
+
+    Raises:
+        ModelFileError: as the reader of the detected format.
+    """
+    from .modelio import RotorModelFromDict
+    p = Path(path)
+    data = ReadTomlFile(p)
+    if IsRossRotorData(data):
+        return LoadRossRotor(p)
+    return RotorModelFromDict(data, source=str(p))
