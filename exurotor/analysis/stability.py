@@ -258,9 +258,17 @@ def LevelOneStability(model, speed, stations, crossCouplings=None, qA=None, weig
         if Q.size < 2 or np.any(Q < 0.0) or np.any(np.diff(Q) <= 0.0) or not np.isfinite(Q).all():
             raise InputError(f"{w}: crossCouplings: must be at least 2 increasing values >= 0 N/m")
     tracker = _ModeTracker(sysQ, speed, nModes)
-    lam, v = _FirstForward(sysQ, speed, Q[0], nModes)
+    # pick the mode where Q > 0 has split forward and backward whirl (at Q = 0 an isotropic
+    # rotor's pair can be degenerate), then follow it to every Q of the sweep
+    seed = 1 if Q[0] == 0.0 else 0
+    lam0, v0 = _FirstForward(sysQ, speed, Q[seed], nModes)
     lams, vecs = [], []
-    for q in Q:
+    if seed:
+        lam, v = tracker.At(Q[0], lam0, v0)
+        lams.append(lam)
+        vecs.append(v)
+    lam, v = lam0, v0
+    for q in Q[seed:]:
         lam, v = tracker.At(q, lam, v)
         lams.append(lam)
         vecs.append(v)

@@ -4,7 +4,8 @@ Every bearing of the model (or the ones chosen) is replaced by an isotropic spri
 with no damping and no cross-coupling; other bearings (e.g. seals) are left out, and so are
 pedestals' own masses. Without damping and gyroscopic effect (speed 0) the x-z and y-z planes
 decouple and are equal, so the natural frequencies are those of one plane,
-``K_x phi = w^2 M_x phi`` on the [x, thetaY] coordinates (``scipy.linalg.eigh``), for each
+``K_x phi = w^2 M_x phi`` on the [x, thetaY] coordinates (``scipy.linalg.eigh``, solved as
+``M_x phi = w^-2 K_x phi`` for the largest w^-2, which keeps soft-bearing modes accurate), for each
 stiffness of a grid. The bearings' actual direct stiffness against speed, kxx(speed) and
 kyy(speed), drawn on the same axes (stiffness, speed), crosses the mode lines where a critical
 speed of the real rotor is expected: those crossings are the ``intersections``.
@@ -27,7 +28,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from ..checks import CheckInteger
-from ..errors import InputError
+from ..errors import InputError, NumericalError
 
 __all__ = ["UcsResult", "UndampedCriticalSpeedMap"]
 
@@ -141,11 +142,18 @@ def UndampedCriticalSpeedMap(model, stiffnesses, nModes=4, bearings=None, bearin
     M, K0 = _PlaneMatrices(model)
     rows = [2 * n for n in nodes]
     freq = np.empty((k.size, nModes))
+    n = M.shape[0]
     for j, kj in enumerate(k):
         K = K0.copy()
         K[rows, rows] += kj
-        lam = eigh(K, M, eigvals_only=True, subset_by_index=[0, nModes - 1])
-        freq[j] = np.sqrt(np.maximum(lam, 0.0))
+        # the lowest w^2 as the largest 1/w^2 of M phi = (1/w^2) K phi: accurate for soft bearings,
+        # where the lowest w^2 of K phi = w^2 M phi is lost next to the stiff shaft modes
+        try:
+            mu = eigh(M, K, eigvals_only=True, subset_by_index=[n - nModes, n - 1])
+        except np.linalg.LinAlgError:
+            raise NumericalError(f"{w}: stiffness matrix not positive definite at k = {kj:g} N/m "
+                                 f"(is the rotor held by the varied bearings?)") from None
+        freq[j] = 1.0 / np.sqrt(mu[::-1])
     res = UcsResult(k, freq, bearingNodes=nodes)
     for b in chosen:
         base = b.bearing if (not isinstance(b, LinearBearing) and hasattr(b, "bearing")) else b

@@ -300,6 +300,10 @@ def _SynchronousTables(rd, key, t):
     speed = None if speed is None or np.size(speed) <= 1 else np.asarray(speed, dtype=float)
     frequency = None if frequency is None or np.size(frequency) <= 1 else np.asarray(frequency, dtype=float)
     names = BEARING_COEFFICIENTS + _MASS_COEFFICIENTS + _AXIAL_COEFFICIENTS
+    t = dict(t)
+    for yy, xx in (("kyy", "kxx"), ("cyy", "cxx"), ("myy", "mxx")):
+        if t.get(yy) is None and xx in t:      # ROSS: kyy, cyy, myy default to kxx, cxx, mxx
+            t[yy] = t[xx]
     if speed is not None and frequency is not None:
         out = {}
         for c in names:

@@ -5,7 +5,8 @@ Run with ROSS installed (it is never a dependency of exurotor; it needs Python >
     python3.13 -m venv /tmp/ross && /tmp/ross/bin/pip install ross-rotordynamics
     /tmp/ross/bin/python tests/model/data/make_ross_fixtures.py
 
-It writes ``ross_compressor.toml`` (saved by ``ross.Rotor.save``) and
+It writes ``ross_compressor.toml`` (saved by ``ross.Rotor.save``), ``ross_rotor_no_pedestal.toml``
+(the same rotor with both journal bearings to ground, for the conversion test) and
 ``ross_compressor_modes.json``: ROSS's damped natural frequencies (rad/s) and log decrements of
 the lowest lateral modes at two speeds that are points of the bearing and seal speed tables (so
 that interpolation of the tables plays no part), from ``Rotor.run_modal(speed, num_modes=24,
@@ -24,7 +25,7 @@ SPEEDS = np.array([0.0, 200.0, 400.0, 600.0, 800.0, 1000.0, 1200.0])   # rad/s
 MODAL_SPEEDS = (400.0, 1000.0)                                        # rad/s, table points
 
 
-def CompressorLikeRotor():
+def CompressorLikeRotor(pedestal=True):
     steel = rs.Material(name="steel_4140", rho=7850.0, E=205e9, G_s=80e9)
     # a layer that only adds mass and rotary inertia (an impeller hub modelled as shaft)
     hub = rs.Material(name="hub_mass_only", rho=7850.0, E=6894.75, G_s=6894.75)
@@ -42,9 +43,6 @@ def CompressorLikeRotor():
     for n in (7, 9, 11):          # impeller hubs: mass-only layers over the impeller spans
         shaft.append(rs.ShaftElement(L=0.08, idl=0.11, odl=0.16, material=hub, n=n))
     shaft.append(rs.ShaftElement(L=0.07, idl=0.10, odl=0.125, material=sleeve, n=4))  # sleeve
-    shaft.append(rs.ShaftElement(L=0.06, idl=0.0, odl=0.075, material=steel, n=0,
-                                 axial_force=5e3, torque=200.0) if False else None)
-    shaft = [s for s in shaft if s is not None]
     disks = [rs.DiskElement(n=8, m=22.0, Id=0.12, Ip=0.21),
              rs.DiskElement(n=10, m=21.0, Id=0.115, Ip=0.20),
              rs.DiskElement(n=12, m=20.0, Id=0.11, Ip=0.19),
@@ -58,9 +56,11 @@ def CompressorLikeRotor():
                           tag="Journal bearing DE"),
         # non-drive-end bearing sits on a pedestal (point mass on springs)
         rs.BearingElement(n=17, kxx=0.9 * kb, kyy=kb, kxy=0.8 * kxy, kyx=-0.8 * kxy, cxx=cb,
-                          cyy=cb, speed=SPEEDS, n_link=21, tag="Journal bearing NDE"),
-        rs.BearingElement(n=21, kxx=4e8, kyy=5e8, cxx=2e4, cyy=2e4, tag="Pedestal NDE"),
+                          cyy=cb, speed=SPEEDS, n_link=21 if pedestal else None,
+                          tag="Journal bearing NDE"),
     ]
+    if pedestal:
+        bearings.append(rs.BearingElement(n=21, kxx=4e8, kyy=5e8, cxx=2e4, cyy=2e4, tag="Pedestal NDE"))
     ks = np.array([1.0e6, 1.5e6, 2.5e6, 4.0e6, 6.0e6, 8.5e6, 1.1e7])
     kc = np.array([0.0, 4.0e5, 1.0e6, 1.8e6, 2.8e6, 4.0e6, 5.4e6])
     cs = np.array([3.0e3, 3.0e3, 3.1e3, 3.2e3, 3.3e3, 3.4e3, 3.5e3])
@@ -68,7 +68,7 @@ def CompressorLikeRotor():
                             tag="Balance piston seal"),
              rs.SealElement(n=14, kxx=0.5 * ks, kyy=0.5 * ks, kxy=0.5 * kc, kyx=-0.5 * kc,
                             cxx=0.5 * cs, cyy=0.5 * cs, speed=SPEEDS, tag="Eye seal")]
-    masses = [rs.PointMass(n=21, m=35.0, tag="Pedestal mass")]
+    masses = [rs.PointMass(n=21, m=35.0, tag="Pedestal mass")] if pedestal else []
     return rs.Rotor(shaft, disks, bearings + seals, point_mass_elements=masses)
 
 
@@ -83,11 +83,11 @@ def LateralModes(rotor, speed, nModes=10):
 
 
 def main():
-    rotor = CompressorLikeRotor()
-    path = HERE / "ross_compressor.toml"
-    if path.exists():
-        path.unlink()
-    rotor.save(path)
+    for name, pedestal in (("ross_rotor_no_pedestal.toml", False), ("ross_compressor.toml", True)):
+        path = HERE / name
+        if path.exists():
+            path.unlink()          # Rotor.save adds to an existing file
+        CompressorLikeRotor(pedestal).save(path)
     modes = {"ross_version": rs.__version__, "file": path.name,
              "method": "ross Rotor.run_modal(speed, num_modes=24, sparse=False) on "
                        "convert_6dof_to_4dof(Rotor.load(file)); lowest modes by damped frequency",
