@@ -32,7 +32,8 @@ def test_campbell_json_matches_dense_eigenvalues(tmp_path):
     assert main(["campbell", str(EXAMPLE), "--rpm", "0", "6000", "4", "--modes", "6", "--json", str(out),
                  "--plot", str(tmp_path / "c.png")]) == 0
     d = json.loads(out.read_text())
-    assert set(d) == {"speeds_rpm", "naturalFrequencies_Hz", "dampedFrequencies_Hz", "dampingRatios", "whirl"}
+    assert set(d) == {"speeds_rpm", "naturalFrequencies_Hz", "dampedFrequencies_Hz", "dampingRatios",
+                      "logDecrements", "whirl"}
     model = LoadRotorModel(EXAMPLE)
     for k, rpm in enumerate(d["speeds_rpm"]):
         lam = _DenseEig(model, rpm * math.pi / 30)[:6]
