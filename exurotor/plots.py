@@ -15,7 +15,7 @@ from .checks import CheckPositive
 from .errors import InputError
 
 __all__ = ["PlotCampbell", "PlotModeShape", "PlotBode", "PlotPolar", "PlotOrbit",
-           "PlotTimeHistory", "Pyplot", "SaveFigure", "SaveFigureInto"]
+           "PlotTimeHistory", "Pyplot", "SaveFigure", "SaveFigureInto", "FinishFigure"]
 
 _TWO_PI = 2.0 * math.pi
 _MARKERS = {"forward": ("^", "-"), "backward": ("v", "--"), "mixed": ("o", ":")}
@@ -51,7 +51,8 @@ def SaveFigureInto(fig, folder, name, dpi=110):
     return name
 
 
-def _Finish(fig, path):
+def FinishFigure(fig, path):
+    """Save ``fig`` to ``path`` (if given; format from the file ending) and return it."""
     if path is not None:
         SaveFigure(fig, path)
     return fig
@@ -134,7 +135,7 @@ def PlotCampbell(campbellResult, path=None, harmonics=(1,), units="rpm", critica
     ax.set_title(title)
     ax.grid(True, alpha=0.3)
     ax.legend(loc="upper left", fontsize=8)
-    return _Finish(fig, path)
+    return FinishFigure(fig, path)
 
 
 def PlotModeShape(rotor, modalResult, modeIndex, path=None):
@@ -172,7 +173,7 @@ def PlotModeShape(rotor, modalResult, modeIndex, path=None):
     ax.set_ylabel("normalised displacement (-)")
     ax.grid(True, alpha=0.3)
     ax.legend(fontsize=8)
-    return _Finish(fig, path)
+    return FinishFigure(fig, path)
 
 
 def PlotBode(unbalanceResult, node, path=None):
@@ -194,7 +195,7 @@ def PlotBode(unbalanceResult, node, path=None):
     a2.set_xlabel("speed (rpm)")
     a2.grid(True, alpha=0.3)
     a1.set_title(f"unbalance response, node {node}")
-    return _Finish(fig, path)
+    return FinishFigure(fig, path)
 
 
 def PlotPolar(unbalanceResult, node, path=None):
@@ -207,7 +208,7 @@ def PlotPolar(unbalanceResult, node, path=None):
         ax.plot(np.angle(data), np.abs(data) * 1e6, ".-", ms=3, label=lab)
     ax.set_title(f"polar plot, node {node} (um, 0-pk)")
     ax.legend(loc="lower right")
-    return _Finish(fig, path)
+    return FinishFigure(fig, path)
 
 
 def PlotOrbit(x, y, path=None, title="orbit"):
@@ -227,7 +228,7 @@ def PlotOrbit(x, y, path=None, title="orbit"):
     ax.set_title(title)
     ax.grid(True, alpha=0.3)
     ax.legend(fontsize=8)
-    return _Finish(fig, path)
+    return FinishFigure(fig, path)
 
 
 def PlotTimeHistory(t, signals, path=None, ylabel="", title="time history"):
@@ -248,4 +249,4 @@ def PlotTimeHistory(t, signals, path=None, ylabel="", title="time history"):
     ax.set_title(title)
     ax.grid(True, alpha=0.3)
     ax.legend(fontsize=8)
-    return _Finish(fig, path)
+    return FinishFigure(fig, path)
