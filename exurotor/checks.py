@@ -10,7 +10,7 @@ import math
 from .errors import InputError
 
 __all__ = ["CheckFinite", "CheckPositive", "CheckNonNegative", "CheckRange", "CheckInteger",
-           "CheckChoice", "CheckIncreasing"]
+           "CheckChoice", "CheckIncreasing", "CheckOutputFile", "CheckOutputFolder"]
 
 
 def _Where(where):
@@ -82,3 +82,84 @@ def CheckIncreasing(name, values, where=""):
             raise InputError(f"{_Where(where)}{name}: must be strictly increasing "
                              f"({name}[{i-1}] = {out[i-1]!r}, {name}[{i}] = {out[i]!r})")
     return out
+
+
+def _OutputProblem(path):
+    """Why a file cannot be written at ``path`` ('' if it looks writable)."""
+    from pathlib import Path
+    path = Path(path)
+    if path.is_dir():
+        return "is a folder; give a file path"
+    folder = path.parent
+    while not folder.exists() and folder != folder.parent:
+        folder = folder.parent  # the first existing ancestor: the rest is created
+    if not folder.is_dir():
+        return f"lies under {str(folder)!r}, which is a file, not a folder"
+    if not _CanWriteIn(folder):
+        return f"folder {str(folder)!r} is not writable"
+    return ""
+
+
+def _CanWriteIn(folder):
+    """True if a file can be created in ``folder`` (tried, not guessed: os.access lies for root)."""
+    import tempfile
+    try:
+        with tempfile.TemporaryFile(dir=folder):
+            pass
+    except OSError:
+        return False
+    return True
+
+
+def CheckOutputFile(name, path, suffixes=None, where=""):
+    """Return ``Path(path)``; raise unless a file can be written there (checked before any work).
+
+    Args:
+        name: argument name for the message (e.g. ``"--json"``).
+        path: the file to be written; missing parent folders are allowed (they are created).
+        suffixes: allowed file name endings (e.g. ``(".png", ".pdf", ".svg")``), or None.
+        where: context for the message.
+
+    Raises:
+        InputError: the path is a folder, lies under a file, its folder is not writable, or its
+            ending is not one of ``suffixes``.
+
+    Example:
+        >>> CheckOutputFile("--plot", "/tmp/x.png", (".png",)).name
+        'x.png'
+    """
+    from pathlib import Path
+    if not isinstance(path, (str, Path)) or not str(path):
+        raise InputError(f"{_Where(where)}{name} = {path!r}: must be a file path")
+    p = Path(path)
+    if suffixes is not None and p.suffix.lower() not in suffixes:
+        raise InputError(f"{_Where(where)}{name} = {str(path)!r}: file type {p.suffix or '(none)'!r} "
+                         f"is not supported; use one of {', '.join(suffixes)}")
+    problem = _OutputProblem(p)
+    if problem:
+        raise InputError(f"{_Where(where)}{name} = {str(path)!r}: {problem}")
+    return p
+
+
+def CheckOutputFolder(name, path, where=""):
+    """Return ``Path(path)``; raise unless it is (or can be created as) a writable folder.
+
+    Example:
+        >>> CheckOutputFolder("--out", "/tmp").name
+        'tmp'
+    """
+    from pathlib import Path
+    if not isinstance(path, (str, Path)) or not str(path):
+        raise InputError(f"{_Where(where)}{name} = {path!r}: must be a folder path")
+    p = Path(path)
+    if p.exists() and not p.is_dir():
+        raise InputError(f"{_Where(where)}{name} = {str(path)!r}: is a file, not a folder")
+    folder = p
+    while not folder.exists() and folder != folder.parent:
+        folder = folder.parent
+    if not folder.is_dir():
+        raise InputError(f"{_Where(where)}{name} = {str(path)!r}: lies under {str(folder)!r}, which "
+                         f"is a file, not a folder")
+    if not _CanWriteIn(folder):
+        raise InputError(f"{_Where(where)}{name} = {str(path)!r}: folder {str(folder)!r} is not writable")
+    return p

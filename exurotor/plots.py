@@ -1,9 +1,13 @@
 """Matplotlib figures of the analyses: Campbell diagram, mode shape, Bode, polar, orbit, time history.
 
-Every function returns the Figure; with ``path`` it also writes a PNG (atomically) and closes the
-figure, so that long studies do not accumulate open figures. The Agg backend is used unless
-another one is already active, so the functions work without a display. Units on the axes:
-speeds in rpm, frequencies in Hz, displacements in micrometres (0-peak).
+Every function returns the Figure; with ``path`` it also writes the file (atomically; the format
+from the file name: .png, .pdf, .svg, .eps, .ps) and closes the figure, so that long studies do
+not accumulate open figures. The Agg backend is used unless another one is already active, so the
+functions work without a display. Units on the axes: ``units="rpm"`` (default) gives speeds in rpm
+and frequencies in Hz, ``units="rad/s"`` both in rad/s; displacements in micrometres (0-peak).
+
+:func:`RotorStudyFigures` draws the standard figures of a rotor study in one call: Campbell
+diagram with the 1X line, Bode and polar plots at the probes, orbits and mode shapes.
 """
 
 import io
@@ -15,9 +19,28 @@ from .checks import CheckPositive
 from .errors import InputError
 
 __all__ = ["PlotCampbell", "PlotModeShape", "PlotBode", "PlotPolar", "PlotOrbit",
-           "PlotTimeHistory", "Pyplot", "SaveFigure", "SaveFigureInto"]
+           "PlotTimeHistory", "Pyplot", "SaveFigure", "SaveFigureInto", "RotorStudyFigures",
+           "FIGURE_SUFFIXES", "UNITS", "CheckUnits"]
 
 _TWO_PI = 2.0 * math.pi
+#: file endings a figure can be written as (the format follows the ending)
+FIGURE_SUFFIXES = (".png", ".pdf", ".svg", ".eps", ".ps")
+#: unit conventions of plots, tables and JSON: "rpm" (speeds in rpm, frequencies in Hz) or
+#: "rad/s" (speeds and frequencies in rad/s)
+UNITS = ("rpm", "rad/s")
+
+
+def CheckUnits(units, where=""):
+    """Return ``units`` if it is one of :data:`UNITS`; else raise InputError."""
+    from .checks import CheckChoice
+    return CheckChoice("units", units, UNITS, where=where)
+
+
+def _SpeedScale(units):
+    """(speed factor from rad/s, speed label, frequency factor from rad/s, frequency label)."""
+    if units == "rpm":
+        return 60.0 / _TWO_PI, "rpm", 1.0 / _TWO_PI, "Hz"
+    return 1.0, "rad/s", 1.0, "rad/s"
 _MARKERS = {"forward": ("^", "-"), "backward": ("v", "--"), "mixed": ("o", ":")}
 
 
@@ -35,17 +58,29 @@ def Pyplot():
 
 
 def SaveFigure(fig, path, dpi=110):
-    """Write ``fig`` as PNG to ``path`` atomically and close it; returns ``path``."""
+    """Write ``fig`` to ``path`` atomically and close it; returns ``path``.
+
+    The format follows the file ending (one of :data:`FIGURE_SUFFIXES`, e.g. ``.pdf``).
+
+    Raises:
+        InputError: an ending that is not a figure format (checked before drawing).
+    """
+    from pathlib import Path
     from .io import WriteBytesAtomic
+    suffix = Path(path).suffix.lower()
+    if suffix not in FIGURE_SUFFIXES:
+        Pyplot().close(fig)
+        raise InputError(f"figure path {str(path)!r}: file type {suffix or '(none)'!r} is not "
+                         f"supported; use one of {', '.join(FIGURE_SUFFIXES)}")
     buf = io.BytesIO()
-    fig.savefig(buf, format="png", dpi=dpi, bbox_inches="tight")
+    fig.savefig(buf, format=suffix[1:], dpi=dpi, bbox_inches="tight")
     WriteBytesAtomic(path, buf.getvalue())
     Pyplot().close(fig)
     return path
 
 
 def SaveFigureInto(fig, folder, name, dpi=110):
-    """Save ``fig`` as ``folder/name`` (PNG, atomic), close it and return ``name`` (for figure lists)."""
+    """Save ``fig`` as ``folder/name`` (atomic), close it and return ``name`` (for figure lists)."""
     from pathlib import Path
     SaveFigure(fig, Path(folder) / name, dpi=dpi)
     return name
@@ -58,21 +93,26 @@ def _Finish(fig, path):
 
 
 def PlotCampbell(campbellResult, path=None, harmonics=(1,), units="rpm", criticalSpeeds=None,
-                 title="Campbell diagram"):
-    """Campbell diagram: damped natural frequencies (Hz) against speed.
+                 title="Campbell diagram", damping="ratio", focus=True):
+    """Campbell diagram: damped natural frequencies against speed.
 
     Forward / backward / mixed whirl are drawn with up / down / round markers and solid / dashed /
-    dotted lines; the marker colour is the damping ratio (colour bar). The lines
-    ``h * speed`` of ``harmonics`` are drawn and their crossings (critical speeds) marked.
+    dotted lines; the marker colour is the damping (colour bar: damping ratio, or log decrement
+    with ``damping="logdec"``). The lines ``h * speed`` of ``harmonics`` are drawn and their
+    crossings (critical speeds) marked.
 
     Args:
         campbellResult: :class:`exurotor.analysis.modal.CampbellResult`.
-        path: PNG file to write, or None.
+        path: figure file to write (format from the ending), or None.
         harmonics: excitation orders to draw (e.g. (1,) or (0.5, 1, 2)).
-        units: "rpm" or "rad/s" on the speed axis.
+        units: "rpm" (speed in rpm, frequency in Hz) or "rad/s" (both in rad/s).
         criticalSpeeds: list from :func:`~exurotor.analysis.modal.CriticalSpeeds` for the first
             harmonic; computed from the result if None.
         title: figure title.
+        damping: colour scale, "ratio" (damping ratio) or "logdec" (log decrement).
+        focus: limit the frequency axis to the region the excitation lines cross (up to 1.2 times
+            the highest line at the top speed, but always showing the lowest branch); False shows
+            every branch.
 
     Example:
         >>> import numpy as np
@@ -82,58 +122,67 @@ def PlotCampbell(campbellResult, path=None, harmonics=(1,), units="rpm", critica
         >>> fig = PlotCampbell(cr)
     """
     from .analysis.modal import CampbellResult, CriticalSpeeds
+    from .checks import CheckChoice
     if not isinstance(campbellResult, CampbellResult):
         raise InputError(f"PlotCampbell: campbellResult = {type(campbellResult).__name__}: "
                          f"must be a CampbellResult")
-    if units not in ("rpm", "rad/s"):
-        raise InputError(f"PlotCampbell: units = {units!r}: must be one of ['rad/s', 'rpm']")
+    CheckUnits(units, where="PlotCampbell")
+    CheckChoice("damping", damping, ("ratio", "logdec"), where="PlotCampbell")
     harmonics = [CheckPositive(f"harmonics[{i}]", h, where="PlotCampbell") for i, h in enumerate(harmonics)]
     plt = Pyplot()
     cr = campbellResult
-    scale = 60.0 / _TWO_PI if units == "rpm" else 1.0
-    x = cr.speeds * scale
-    fHz = cr.dampedFrequencies / _TWO_PI
-    zeta = cr.dampingRatios
+    sScale, sLabel, fScale, fLabel = _SpeedScale(units)
+    x = cr.speeds * sScale
+    f = cr.dampedFrequencies * fScale
+    colour = cr.dampingRatios if damping == "ratio" else cr.logDecrements
     fig, ax = plt.subplots(figsize=(8, 5.5))
-    finite = zeta[np.isfinite(zeta)]
+    finite = colour[np.isfinite(colour)]
     vmin, vmax = (float(finite.min()), float(finite.max())) if finite.size else (0.0, 1.0)
     if vmax <= vmin:
         vmax = vmin + 1e-6
     norm = plt.Normalize(vmin, vmax)
     cmap = plt.get_cmap("viridis")
     sc = None
-    for j in range(fHz.shape[1]):
+    for j in range(f.shape[1]):
         labels = [cr.whirl[i][j] for i in range(cr.nSpeeds)]
-        ax.plot(x, fHz[:, j], color="0.6", lw=0.8, zorder=1,
+        ax.plot(x, f[:, j], color="0.6", lw=0.8, zorder=1,
                 ls=_MARKERS.get(max(set(labels), key=labels.count), ("o", "-"))[1])
         for kind, (marker, _) in _MARKERS.items():
             sel = np.array([lab == kind for lab in labels])
             if np.any(sel):
-                sc = ax.scatter(x[sel], fHz[sel, j], c=zeta[sel, j], cmap=cmap, norm=norm,
+                sc = ax.scatter(x[sel], f[sel, j], c=colour[sel, j], cmap=cmap, norm=norm,
                                 marker=marker, s=22, zorder=2, edgecolors="none")
     xmax = float(np.nanmax(x)) if x.size else 1.0
-    ymax = float(np.nanmax(fHz)) if np.isfinite(fHz).any() else 1.0
+    ymax = float(np.nanmax(f)) if np.isfinite(f).any() else 1.0
     for h in harmonics:
-        ax.plot(x, h * cr.speeds / _TWO_PI, color="k", lw=1.0,
-                label=f"{h:g}X", zorder=0)
+        ax.plot(x, h * cr.speeds * fScale, color="k", lw=1.0, label=f"{h:g}X", zorder=0)
     if criticalSpeeds is None:
         criticalSpeeds = CriticalSpeeds(cr, harmonic=float(harmonics[0])) if harmonics else []
     if criticalSpeeds:
-        ax.plot([c["speed"] * scale for c in criticalSpeeds],
-                [c["frequencyHz"] for c in criticalSpeeds], "rx", ms=9, mew=2,
+        ax.plot([c["speed"] * sScale for c in criticalSpeeds],
+                [c["frequencyHz"] * _TWO_PI * fScale for c in criticalSpeeds], "rx", ms=9, mew=2,
                 label="critical speeds", zorder=3)
     for kind, (marker, ls) in _MARKERS.items():
         ax.plot([], [], marker=marker, ls=ls, color="0.3", label=kind)
     if sc is not None:
-        fig.colorbar(plt.cm.ScalarMappable(norm=norm, cmap=cmap), ax=ax, label="damping ratio (-)")
+        fig.colorbar(plt.cm.ScalarMappable(norm=norm, cmap=cmap), ax=ax,
+                     label="damping ratio (-)" if damping == "ratio" else "log decrement (-)")
     ax.set_xlim(float(np.nanmin(x)) if x.size else 0.0, xmax)
-    ax.set_ylim(0.0, 1.05 * ymax)
-    ax.set_xlabel(f"speed ({units})")
-    ax.set_ylabel("damped natural frequency (Hz)")
+    ax.set_ylim(0.0, _FocusTop(f, max(harmonics) * float(np.nanmax(cr.speeds)) * fScale, ymax)
+                if focus and harmonics and x.size else 1.05 * ymax)
+    ax.set_xlabel(f"speed ({sLabel})")
+    ax.set_ylabel(f"damped natural frequency ({fLabel})")
     ax.set_title(title)
     ax.grid(True, alpha=0.3)
     ax.legend(loc="upper left", fontsize=8)
     return _Finish(fig, path)
+
+
+def _FocusTop(f, lineTop, ymax):
+    """Upper frequency limit: 1.2 x the highest excitation line, at least the lowest branch."""
+    lowest = float(np.nanmin(f)) if np.isfinite(f).any() else lineTop
+    top = max(1.2 * lineTop, 1.1 * lowest)
+    return min(top, 1.05 * ymax) if ymax > 0 else top
 
 
 def PlotModeShape(rotor, modalResult, modeIndex, path=None):
@@ -164,9 +213,10 @@ def PlotModeShape(rotor, modalResult, modeIndex, path=None):
     major = 0.5 * (np.abs(X + 1j * Y) + np.abs(X - 1j * Y))
     ax.fill_between(z, -major, major, color="0.85", zorder=0, label="orbit major semi-axis")
     f = modalResult.dampedFrequenciesHz[int(modeIndex)]
-    ax.set_title(f"mode {int(modeIndex)}: {f:.2f} Hz, zeta = "
-                 f"{modalResult.dampingRatios[int(modeIndex)]:.4f}, {modalResult.whirl[int(modeIndex)]}"
-                 f" at {modalResult.speedRpm:.0f} rpm")
+    ax.set_title(f"mode {int(modeIndex)}: {f:.2f} Hz, damping ratio "
+                 f"{modalResult.dampingRatios[int(modeIndex)]:.4f}, log decrement "
+                 f"{modalResult.logDecrements[int(modeIndex)]:.4f}, {modalResult.whirl[int(modeIndex)]}"
+                 f" whirl, at {modalResult.speedRpm:.0f} rpm")
     ax.set_xlabel("axial position z (m)" if hasattr(rotor, "nodePositions") else "station")
     ax.set_ylabel("normalised displacement (-)")
     ax.grid(True, alpha=0.3)
@@ -174,43 +224,82 @@ def PlotModeShape(rotor, modalResult, modeIndex, path=None):
     return _Finish(fig, path)
 
 
-def PlotBode(unbalanceResult, node, path=None):
-    """Amplitude (um, 0-peak) and phase (deg) of x and y at one station against speed (rpm)."""
+def _Nodes(nodes):
+    """A station index or a list of them -> list of int."""
+    if isinstance(nodes, (list, tuple, np.ndarray)):
+        out = [int(n) for n in nodes]
+    else:
+        out = [int(nodes)]
+    if not out:
+        raise InputError("nodes: give at least one station")
+    return out
+
+
+def PlotBode(unbalanceResult, node, path=None, units="rpm"):
+    """Amplitude (um, 0-peak) and unwrapped phase (deg) of x and y against speed.
+
+    Args:
+        unbalanceResult: :class:`exurotor.analysis.response.UnbalanceResult`.
+        node: a station, or a list of stations (all drawn in one figure).
+        path: figure file or None.
+        units: "rpm" or "rad/s" on the speed axis.
+
+    The phase is ``arg X`` of ``x(t) = |X| cos(speed t + phase)``, unwrapped along the speed
+    grid (so a resonance shows its full phase change instead of jumps at +-180 deg).
+    """
+    CheckUnits(units, where="PlotBode")
+    nodes = _Nodes(node)
     plt = Pyplot()
     r = unbalanceResult
-    x = r.speedsRpm
+    sScale, sLabel, _, _ = _SpeedScale(units)
+    x = r.speeds * sScale
     fig, (a1, a2) = plt.subplots(2, 1, sharex=True, figsize=(8, 6))
-    a1.semilogy(x, r.AmplitudeX(node) * 1e6, label="x")
-    a1.semilogy(x, r.AmplitudeY(node) * 1e6, "--", label="y")
+    for n in nodes:
+        tag = f"node {n} " if len(nodes) > 1 else ""
+        a1.semilogy(x, r.AmplitudeX(n) * 1e6, label=f"{tag}x")
+        a1.semilogy(x, r.AmplitudeY(n) * 1e6, "--", label=f"{tag}y")
+        a2.plot(x, np.unwrap(r.PhaseX(n), period=360.0), label=f"{tag}x")
+        a2.plot(x, np.unwrap(r.PhaseY(n), period=360.0), "--", label=f"{tag}y")
     a1.set_ylabel("amplitude (um, 0-pk)")
     a1.grid(True, which="both", alpha=0.3)
-    a1.legend()
-    a2.plot(x, r.PhaseX(node), label="x")
-    a2.plot(x, r.PhaseY(node), "--", label="y")
-    a2.set_ylabel("phase (deg)")
-    a2.set_ylim(-185, 185)
-    a2.set_yticks([-180, -90, 0, 90, 180])
-    a2.set_xlabel("speed (rpm)")
+    a1.legend(fontsize=8)
+    a2.set_ylabel("phase (deg, unwrapped)")
+    a2.set_xlabel(f"speed ({sLabel})")
     a2.grid(True, alpha=0.3)
-    a1.set_title(f"unbalance response, node {node}")
+    a1.set_title(f"unbalance response, node{'s' if len(nodes) > 1 else ''} "
+                 f"{', '.join(map(str, nodes))}")
     return _Finish(fig, path)
 
 
 def PlotPolar(unbalanceResult, node, path=None):
-    """Polar (Nyquist) plot of X and Y (um) at one station over the speed grid."""
+    """Polar (Nyquist) plot of X and Y (um, 0-peak) at one or more stations over the speed grid;
+    the lowest speed is marked with a dot."""
+    nodes = _Nodes(node)
     plt = Pyplot()
     r = unbalanceResult
     fig = plt.figure(figsize=(6, 6))
     ax = fig.add_subplot(projection="polar")
-    for data, lab in ((r.ResponseX(node), "x"), (r.ResponseY(node), "y")):
-        ax.plot(np.angle(data), np.abs(data) * 1e6, ".-", ms=3, label=lab)
-    ax.set_title(f"polar plot, node {node} (um, 0-pk)")
-    ax.legend(loc="lower right")
+    for n in nodes:
+        tag = f"node {n} " if len(nodes) > 1 else ""
+        for data, lab in ((r.ResponseX(n), "x"), (r.ResponseY(n), "y")):
+            line, = ax.plot(np.angle(data), np.abs(data) * 1e6, ".-", ms=3, label=f"{tag}{lab}")
+            ax.plot(np.angle(data[:1]), np.abs(data[:1]) * 1e6, "o", color=line.get_color(), ms=5)
+    ax.set_title(f"polar plot, node{'s' if len(nodes) > 1 else ''} {', '.join(map(str, nodes))} "
+                 f"(um, 0-pk; dot: lowest speed)")
+    ax.legend(loc="lower right", fontsize=8)
     return _Finish(fig, path)
 
 
-def PlotOrbit(x, y, path=None, title="orbit"):
-    """Orbit y(x) in um with equal axes; the start point is marked."""
+def PlotOrbit(x, y, path=None, title="orbit", startTime=None):
+    """Orbit y(x) in um with equal axes; the start point is marked.
+
+    Args:
+        x, y: displacements (m), equal shapes.
+        path: figure file or None.
+        title: figure title.
+        startTime: time (s) of the first point, for its label (``t = 0.8 s``); None labels it
+            "start" (e.g. an orbit over one revolution of a steady state, which has no time).
+    """
     plt = Pyplot()
     x = np.asarray(x, dtype=float) * 1e6
     y = np.asarray(y, dtype=float) * 1e6
@@ -219,7 +308,8 @@ def PlotOrbit(x, y, path=None, title="orbit"):
                          f"and non-empty")
     fig, ax = plt.subplots(figsize=(5.5, 5.5))
     ax.plot(x, y, "-")
-    ax.plot(x[:1], y[:1], "ko", ms=5, label="t = 0")
+    label = "start" if startTime is None else f"t = {float(startTime):.4g} s"
+    ax.plot(x[:1], y[:1], "ko", ms=5, label=label)
     ax.set_aspect("equal", adjustable="datalim")
     ax.set_xlabel("x (um)")
     ax.set_ylabel("y (um)")

@@ -82,7 +82,7 @@ def test_bad_model_key_names_file_and_key(tmp_path, capsys):
                    '[[shaft]]\nlength = -0.2\nouterDiameter = 0.05\nmaterial = "steel"\n')
     assert main(["campbell", str(bad), "--rpm", "0", "100", "2"]) == 2
     err = capsys.readouterr().err
-    assert "bad.toml: shaft[0].length" in err and "allowed range (0, inf)" in err
+    assert "bad.toml: shaft[0].length" in err and "allowed range [1e-06, 1000] m" in err
 
 
 def test_console_script_runs_headless(tmp_path):

@@ -81,6 +81,21 @@ class CampbellResult(_FrequenciesInHz):
         idx = np.nonzero(np.isfinite(wd))[0]
         return idx[np.argsort(wd[idx], kind="stable")]
 
+    def Save(self, path, units="rad/s"):
+        """Write this result as JSON, losslessly (see :mod:`exurotor.analysis.resultio`)."""
+        from .resultio import SaveResult
+        return SaveResult(self, path, units)
+
+    @classmethod
+    def Load(cls, path):
+        """Read a result written by :meth:`Save` (or the command line's ``--json``)."""
+        from .resultio import LoadResult
+        res = LoadResult(path)
+        if not isinstance(res, cls):
+            from ..errors import ModelFileError
+            raise ModelFileError(path, "kind", f"holds a {type(res).__name__}, not a {cls.__name__}")
+        return res
+
     def ToDict(self):
         """Plain-data form for JSON (per speed, modes sorted by damped frequency).
 

@@ -123,6 +123,21 @@ class ModalResult(_FrequenciesInHz):
         """Speed in rpm."""
         return self.speed * 60.0 / _TWO_PI
 
+    def Save(self, path, units="rad/s"):
+        """Write this result as JSON, losslessly (see :mod:`exurotor.analysis.resultio`)."""
+        from .resultio import SaveResult
+        return SaveResult(self, path, units)
+
+    @classmethod
+    def Load(cls, path):
+        """Read a result written by :meth:`Save` (or the command line's ``--json``)."""
+        from .resultio import LoadResult
+        res = LoadResult(path)
+        if not isinstance(res, cls):
+            from ..errors import ModelFileError
+            raise ModelFileError(path, "kind", f"holds a {type(res).__name__}, not a {cls.__name__}")
+        return res
+
 
 def _BuildModal(speed, lam, Phi, lateralDofs, nModes, tiltDofs=None, zero=0.0):
     idx = _SelectOscillatory(lam, zero)

@@ -8,6 +8,7 @@ as ``count``, discs as mass and inertias); load -> save -> load gives identical 
 """
 
 import math
+import warnings
 from pathlib import Path
 
 import numpy as np
@@ -34,6 +35,22 @@ _UNBALANCE_KEYS = ("node", "magnitude", "phase")
 _POINTMASS_KEYS = ("node", "mass")
 _FLAGS = ("shearDeformation", "rotaryInertia", "gyroscopic")
 _INF = math.inf
+
+# Physically meaningful ranges of the model-file values (SI). They keep every derived quantity
+# (areas, I = pi D^4/64, element stiffness 12EI/L^3, ...) finite and non-zero in float64: a value
+# outside is a typo or a unit slip (mm for m), not a rotor.
+_LENGTH = (1e-6, 1e3)           # m: element length, disc width
+_DIAMETER = (1e-6, 1e2)         # m
+_POSITION = 1e4                 # m: |axial positions|
+_DENSITY = (1e-3, 1e6)          # kg/m^3
+_MODULUS = (1e2, 1e14)          # Pa
+_MASS = 1e9                     # kg
+_INERTIA = 1e10                 # kg m^2
+_STIFFNESS = 1e13               # N/m: |k|
+_DAMPING = 1e10                 # N s/m: |c|
+_BEARING_SPEED = 1e7            # rad/s: |table speed|
+_UNBALANCE = 1e4                # kg m
+_PHASE = 1e6                    # rad
 
 
 def _Range(low, high, lowOpen, highOpen, unit):
@@ -131,6 +148,24 @@ def _Build(path, key, factory):
         raise
     except InputError as e:
         raise ModelFileError(path, key, str(e)) from None
+    except ArithmeticError as e:  # overflow / division by zero of derived quantities
+        raise ModelFileError(path, key, f"the values give a non-finite result ({type(e).__name__}: "
+                                        f"{e}); check the units") from None
+
+
+def _WarnIfNotSupported(path, bearings):
+    """Warn for a rotor that no bearing holds: free-free, or held only by cross-coupled stiffness."""
+    if not bearings:
+        warnings.warn(f"{path}: no [[bearing]]: the rotor is free-free; its rigid-body modes (zero "
+                      f"frequency) are left out of modal results", stacklevel=3)
+        return
+    direct = 0.0
+    for b in bearings:
+        d = b.AsDict() if hasattr(b, "AsDict") else {}
+        direct += sum(float(np.max(np.abs(d.get(k, 0.0)))) for k in ("kxx", "kyy"))
+    if direct == 0.0:
+        warnings.warn(f"{path}: no bearing has direct stiffness (kxx, kyy all 0): nothing holds the "
+                      f"rotor in place (rigid-body or unstable modes)", stacklevel=3)
 
 
 def _ReadMaterials(path, data):
@@ -141,12 +176,12 @@ def _ReadMaterials(path, data):
     out = {}
     for name, tab in mats.items():
         r = _Reader(path, tab, f"materials.{name}", _MATERIAL_KEYS)
-        rho = r.Float("density", low=0.0, lowOpen=True, unit="kg/m^3")
-        E = r.Float("youngsModulus", low=0.0, lowOpen=True, unit="Pa")
-        G = r.Float("shearModulus", low=0.0, lowOpen=True, unit="Pa", required=False)
+        rho = r.Float("density", low=_DENSITY[0], high=_DENSITY[1], unit="kg/m^3")
+        E = r.Float("youngsModulus", low=_MODULUS[0], high=_MODULUS[1], unit="Pa")
+        G = r.Float("shearModulus", low=_MODULUS[0], high=_MODULUS[1], unit="Pa", required=False)
         nu = r.Float("poissonRatio", low=-1.0, high=0.5, lowOpen=True, highOpen=True, required=False)
         if G is None and nu is None:
-            raise r.Error("shearModulus", "missing: give shearModulus (allowed range (0, inf) Pa) "
+            raise r.Error("shearModulus", f"missing: give shearModulus (allowed range [{_MODULUS[0]:g}, {_MODULUS[1]:g}] Pa) "
                                           "or poissonRatio (allowed range (-1, 0.5))")
         out[name] = _Build(path, f"materials.{name}",
                            lambda: Material(name, rho, E, shearModulus=G, poissonRatio=nu))
@@ -168,8 +203,8 @@ def _ReadShaft(path, data, materials, flags):
     elements = []
     for i, tab in enumerate(tables):
         r = _Reader(path, tab, f"shaft[{i}]", _SHAFT_KEYS)
-        L = r.Float("length", low=0.0, lowOpen=True, unit="m")
-        Do = r.Float("outerDiameter", low=0.0, lowOpen=True, unit="m")
+        L = r.Float("length", low=_LENGTH[0], high=_LENGTH[1], unit="m")
+        Do = r.Float("outerDiameter", low=_DIAMETER[0], high=_DIAMETER[1], unit="m")
         Di = r.Float("innerDiameter", 0.0, low=0.0, high=Do, highOpen=True, unit="m")
         mat = _MaterialRef(path, r, materials)
         count = r.Int("count", 1, low=1)
@@ -197,15 +232,15 @@ def _ReadDiscs(path, data, materials, nNodes):
             raise r.Error(byGeometry[0], f"cannot be combined with {byMass[0]}: give either "
                                          f"{', '.join(_DISC_MASS_KEYS)} or {', '.join(_DISC_GEOMETRY_KEYS)}")
         if byGeometry:
-            Do = r.Float("outerDiameter", low=0.0, lowOpen=True, unit="m")
+            Do = r.Float("outerDiameter", low=_DIAMETER[0], high=_DIAMETER[1], unit="m")
             Di = r.Float("innerDiameter", 0.0, low=0.0, high=Do, highOpen=True, unit="m")
-            width = r.Float("width", low=0.0, lowOpen=True, unit="m")
+            width = r.Float("width", low=_LENGTH[0], high=_LENGTH[1], unit="m")
             mat = _MaterialRef(path, r, materials)
             discs.append(_Build(path, key, lambda: Disc.FromGeometry(node, Do, width, mat.density, Di)))
         else:
-            m = r.Float("mass", low=0.0, lowOpen=True, unit="kg")
-            Jp = r.Float("polarInertia", low=0.0, unit="kg m^2")
-            Jd = r.Float("diametralInertia", low=0.0, unit="kg m^2")
+            m = r.Float("mass", low=0.0, high=_MASS, lowOpen=True, unit="kg")
+            Jp = r.Float("polarInertia", low=0.0, high=_INERTIA, unit="kg m^2")
+            Jd = r.Float("diametralInertia", low=0.0, high=_INERTIA, unit="kg m^2")
             discs.append(_Build(path, key, lambda: Disc(node, m, Jp, Jd)))
     return discs
 
@@ -215,7 +250,7 @@ def _ReadPointMasses(path, data, nNodes):
     for i, tab in enumerate(_Tables(path, data, "pointMass")):
         r = _Reader(path, tab, f"pointMass[{i}]", _POINTMASS_KEYS)
         node = _Node(r, nNodes)
-        m = r.Float("mass", low=0.0, lowOpen=True, unit="kg")
+        m = r.Float("mass", low=0.0, high=_MASS, lowOpen=True, unit="kg")
         out.append(_Build(path, f"pointMass[{i}]", lambda: PointMass(node, m)))
     return out
 
@@ -233,17 +268,19 @@ def _ReadBearings(path, data, nNodes):
             if not isinstance(s, list) or len(s) < 2:
                 raise r.Error("speeds", f"= {s!r}: must be a list of at least 2 speeds (rad/s), "
                                         f"strictly increasing")
-            speeds = [r.Number(f"speeds[{j}]", v, unit="rad/s") for j, v in enumerate(s)]
+            speeds = [r.Number(f"speeds[{j}]", v, -_BEARING_SPEED, _BEARING_SPEED, unit="rad/s")
+                      for j, v in enumerate(s)]
             for j in range(1, len(speeds)):
                 if speeds[j] <= speeds[j - 1]:
                     raise r.Error(f"speeds[{j}]", f"= {speeds[j]!r}: speeds must be strictly increasing "
                                                   f"(allowed range ({speeds[j - 1]:g}, inf) rad/s)")
         if r.Has("axialPosition"):
-            kw["axialPosition"] = r.Float("axialPosition", unit="m")
+            kw["axialPosition"] = r.Float("axialPosition", low=-_POSITION, high=_POSITION, unit="m")
         for c in BEARING_COEFFICIENTS:
             if not r.Has(c):
                 continue
-            low = 0.0 if c in ("cxx", "cyy") else -_INF
+            high = _STIFFNESS if c[0] == "k" else _DAMPING
+            low = 0.0 if c in ("cxx", "cyy") else -high
             unit = "N/m" if c[0] == "k" else "N s/m"
             v = tab[c]
             if isinstance(v, list):
@@ -252,9 +289,9 @@ def _ReadBearings(path, data, nNodes):
                                      "speeds = [...] (rad/s) in the same [[bearing]]")
                 if len(v) != len(speeds):
                     raise r.Error(c, f"has {len(v)} values: must have one per speed ({len(speeds)})")
-                kw[c] = [r.Number(f"{c}[{j}]", x, low=low, unit=unit) for j, x in enumerate(v)]
+                kw[c] = [r.Number(f"{c}[{j}]", x, low=low, high=high, unit=unit) for j, x in enumerate(v)]
             else:
-                kw[c] = r.Float(c, low=low, unit=unit)
+                kw[c] = r.Float(c, low=low, high=high, unit=unit)
         out.append(_Build(path, key, lambda: LinearBearing(node=node, speeds=speeds, **kw)))
     return out
 
@@ -264,8 +301,8 @@ def _ReadUnbalances(path, data, nNodes):
     for i, tab in enumerate(_Tables(path, data, "unbalance")):
         r = _Reader(path, tab, f"unbalance[{i}]", _UNBALANCE_KEYS)
         node = _Node(r, nNodes)
-        U = r.Float("magnitude", low=0.0, unit="kg m")
-        phase = r.Float("phase", 0.0, unit="rad")
+        U = r.Float("magnitude", low=0.0, high=_UNBALANCE, unit="kg m")
+        phase = r.Float("phase", 0.0, low=-_PHASE, high=_PHASE, unit="rad")
         out.append(_Build(path, f"unbalance[{i}]", lambda: Unbalance(node, U, phase)))
     return out
 
@@ -290,7 +327,7 @@ def RotorModelFromDict(data, source="<dict>"):
     path = source
     top = _Reader(path, data, "", _TOP_KEYS)
     name = top.Str("name", "rotor")
-    offset = top.Float("axialOffset", 0.0, unit="m")
+    offset = top.Float("axialOffset", 0.0, low=-_POSITION, high=_POSITION, unit="m")
     provenance = data.get("provenance", {})
     if not isinstance(provenance, dict):
         raise ModelFileError(path, "provenance", f"must be a table, got {type(provenance).__name__}")
@@ -302,6 +339,7 @@ def RotorModelFromDict(data, source="<dict>"):
     pointMasses = _ReadPointMasses(path, data, nNodes)
     bearings = _ReadBearings(path, data, nNodes)
     unbalances = _ReadUnbalances(path, data, nNodes)
+    _WarnIfNotSupported(path, bearings)
     return _Build(path, "", lambda: RotorModel(shaft, discs=discs, bearings=bearings,
                                                unbalances=unbalances, pointMasses=pointMasses,
                                                name=name, materials=materials, axialOffset=offset,

@@ -168,7 +168,7 @@ def test_error_toml_syntax(tmp_path):
 def test_error_missing_key(tmp_path):
     e = _Error(tmp_path, BASE.replace("length = 0.25\nouterDiameter = 0.06", "outerDiameter = 0.06"))
     assert e.key == "shaft[1].length"
-    assert "missing" in str(e) and "(0, inf) m" in str(e)
+    assert "missing" in str(e) and "[1e-06, 1000] m" in str(e)
 
 
 def test_error_unknown_key(tmp_path):
@@ -183,7 +183,7 @@ def test_error_unknown_top_level_key(tmp_path):
 
 def test_error_wrong_type(tmp_path):
     e = _Error(tmp_path, BASE.replace("mass = 32.59", 'mass = "heavy"'))
-    assert e.key == "disc[0].mass" and "must be a number" in str(e) and "(0, inf) kg" in str(e)
+    assert e.key == "disc[0].mass" and "must be a number" in str(e) and "(0, 1e+09] kg" in str(e)
 
 
 def test_error_wrong_type_integer(tmp_path):
@@ -194,7 +194,7 @@ def test_error_wrong_type_integer(tmp_path):
 def test_error_out_of_range(tmp_path):
     e = _Error(tmp_path, BASE.replace("outerDiameter = 0.05\nmaterial", "outerDiameter = -0.05\nmaterial"))
     assert e.key == "shaft[2].outerDiameter"
-    assert "-0.05" in str(e) and "allowed range (0, inf) m" in str(e)
+    assert "-0.05" in str(e) and "allowed range [1e-06, 100] m" in str(e)
 
 
 def test_error_inner_diameter_not_below_outer(tmp_path):
@@ -234,4 +234,4 @@ def test_error_speeds_not_increasing(tmp_path):
 
 def test_error_negative_direct_damping(tmp_path):
     e = _Error(tmp_path, BASE.replace("node = 6\nkxx = 1e6", "node = 6\ncyy = -5.0\nkxx = 1e6"))
-    assert e.key == "bearing[1].cyy" and "allowed range [0, inf) N s/m" in str(e)
+    assert e.key == "bearing[1].cyy" and "allowed range [0, 1e+10] N s/m" in str(e)
