@@ -10,7 +10,13 @@ import math
 from .errors import InputError
 
 __all__ = ["CheckFinite", "CheckPositive", "CheckNonNegative", "CheckRange", "CheckInteger",
-           "CheckChoice", "CheckIncreasing", "CheckOutputFile", "CheckOutputFolder"]
+           "CheckChoice", "CheckIncreasing", "CheckOutputFile", "CheckOutputFolder", "MAX_SPEED_RPM",
+           "MAX_SPEED"]
+
+#: highest spin speed accepted from a user (rpm): above any machine, far below float trouble
+MAX_SPEED_RPM = 1e7
+#: the same in rad/s
+MAX_SPEED = MAX_SPEED_RPM * math.pi / 30.0
 
 
 def _Where(where):
@@ -132,12 +138,12 @@ def CheckOutputFile(name, path, suffixes=None, where=""):
     if not isinstance(path, (str, Path)) or not str(path):
         raise InputError(f"{_Where(where)}{name} = {path!r}: must be a file path")
     p = Path(path)
-    if suffixes is not None and p.suffix.lower() not in suffixes:
-        raise InputError(f"{_Where(where)}{name} = {str(path)!r}: file type {p.suffix or '(none)'!r} "
-                         f"is not supported; use one of {', '.join(suffixes)}")
     problem = _OutputProblem(p)
     if problem:
         raise InputError(f"{_Where(where)}{name} = {str(path)!r}: {problem}")
+    if suffixes is not None and p.suffix.lower() not in suffixes:
+        raise InputError(f"{_Where(where)}{name} = {str(path)!r}: file type {p.suffix or '(none)'!r} "
+                         f"is not supported; use one of {', '.join(suffixes)}")
     return p
 
 

@@ -1,24 +1,34 @@
 """The ``exurotor`` command.
 
-    exurotor campbell MODEL.toml --rpm START STOP N [--modes K] [--json FILE] [--plot FILE.png]
-    exurotor unbalance MODEL.toml --rpm START STOP N --nodes I [J ...] [--json FILE] [--plot FILE.png]
+    exurotor campbell MODEL.toml --rpm START STOP N [--modes K] [--units rpm|rad/s] [--json FILE] [--plot FILE]
+    exurotor unbalance MODEL.toml --rpm START STOP N --nodes I [J ...] [--units rpm|rad/s] [--json FILE] [--plot FILE]
     exurotor validate [--json FILE] [--markdown FILE.md] [--quick]
     exurotor reproduce [--study NAME ...] [--out DIR] [--quick]
     exurotor sweep SPEC.toml [--out FILE.csv] [--executor serial|processes|dask] [--workers N] ...
 
-Bad input (wrong file, missing key, out-of-range value) prints one line naming the file, key and
-allowed range, and exits with status 2 (no traceback).
+Bad input (wrong file, missing key, out-of-range value, an output path that cannot be written)
+prints one line naming the file or argument, the value and the allowed range, and exits with
+status 2 (no traceback) before any computation starts. Numerical trouble prints one line and exits
+with 1; an interruption (Ctrl-C or SIGTERM) prints "interrupted" and exits with 130 (143 for
+SIGTERM). ``--units`` chooses speeds in rpm and frequencies in Hz (default) or both in rad/s for
+the table, the JSON field names and the plot. ``--plot`` writes the format of its file ending
+(.png, .pdf, .svg, .eps, .ps).
 """
 
 import argparse
 import math
+import signal
 import sys
+import warnings
 
 from .errors import ExurotorError, InputError
 
-__all__ = ["main"]
+__all__ = ["main", "MAX_RPM"]
+
+from .checks import MAX_SPEED_RPM as MAX_RPM  # noqa: E402 - the highest speed accepted (rpm)
 
 RPM = math.pi / 30.0  # rad/s per rpm
+_PLOT_SUFFIXES = (".png", ".pdf", ".svg", ".eps", ".ps")  # = plots.FIGURE_SUFFIXES (no matplotlib import here)
 
 
 def _Log(msg):
@@ -26,18 +36,23 @@ def _Log(msg):
 
 
 def _SpeedGrid(rpmArgs):
+    """--rpm START STOP N -> the speed grid (rpm), each part checked and blamed by name."""
     import numpy as np
-    start, stop, n = rpmArgs
+    names = ("START", "STOP")
+    values = []
+    for name, text in zip(names, rpmArgs[:2]):
+        try:
+            v = float(text)
+        except ValueError:
+            raise InputError(f"--rpm {name} = {text!r}: must be a number (rpm)") from None
+        if not math.isfinite(v) or not 0.0 <= v <= MAX_RPM:
+            raise InputError(f"--rpm {name} = {text!r}: allowed range [0, {MAX_RPM:g}] rpm")
+        values.append(v)
+    start, stop = values
     try:
-        start, stop = float(start), float(stop)
+        n = int(rpmArgs[2])
     except ValueError:
-        raise InputError(f"--rpm START STOP N: START = {rpmArgs[0]!r}, STOP = {rpmArgs[1]!r}: must be numbers") from None
-    try:
-        n = int(n)
-    except ValueError:
-        raise InputError(f"--rpm START STOP N: N = {rpmArgs[2]!r}: must be an integer >= 1") from None
-    if not (math.isfinite(start) and math.isfinite(stop)) or start < 0:
-        raise InputError(f"--rpm START = {start!r}: allowed range [0, inf)")
+        raise InputError(f"--rpm N = {rpmArgs[2]!r}: must be an integer in [1, 100000]") from None
     if stop < start:
         raise InputError(f"--rpm STOP = {stop!r}: must be >= START = {start!r}")
     if n < 1 or n > 100000:
@@ -47,28 +62,83 @@ def _SpeedGrid(rpmArgs):
     return np.linspace(start, stop, n)
 
 
-def _CmdCampbell(a):
-    from .model.modelio import LoadRotorModel
+def _CheckOutputs(a):
+    """--json and --plot: writable, and --plot of a known figure type (before any work)."""
+    from .checks import CheckOutputFile
+    if getattr(a, "json", None):
+        CheckOutputFile("--json", a.json)
+    if getattr(a, "plot", None):
+        CheckOutputFile("--plot", a.plot, _PLOT_SUFFIXES)
+
+
+def _LoadModel(path, rpm):
+    """The rotor model of a model file (a machine file linearised at its operating point), or the
+    one-line pointer to the loader a machine file needs."""
+    from .machinefiles import LoadLinearModel
+    return LoadLinearModel(path, speedRangeRpm=(float(rpm[0]), float(rpm[-1])), log=_Log)
+
+
+class _SpeedTicker:
+    """A rotor model that ticks a progress bar each time an analysis asks for its speed-dependent
+    part (one call per speed of a grid); everything else is the model's own."""
+
+    def __init__(self, model, bar):
+        self._model = model
+        self._bar = bar
+
+    def __getattr__(self, name):
+        return getattr(self._model, name)
+
+    @property
+    def isSpeedDependent(self):
+        return True  # ask per speed: the bearing part is cheap, and it drives the bar
+
+    def BearingMatrices(self, speed=0.0):
+        self._bar.update(1)
+        return self._model.BearingMatrices(speed)
+
+
+def _Campbell(model, speeds, nModes):
+    """Campbell diagram with progress for long grids (a tick per speed where the model allows)."""
     from .analysis.modal import Campbell
+    from .progress import Progress
+    if len(speeds) < 50 or not callable(getattr(model, "BearingMatrices", None)):
+        return Campbell(model, speeds, nModes=nModes, keepShapes=False)
+    bar = Progress(total=len(speeds), desc=f"campbell ({len(speeds)} speeds, {model.ndof} coordinates)")
+    try:
+        return Campbell(_SpeedTicker(model, bar), speeds, nModes=nModes, keepShapes=False)
+    finally:
+        bar.close()
+
+
+def _CmdCampbell(a):
+    from .errors import NumericalError
     rpm = _SpeedGrid(a.rpm)
-    if a.modes < 1:
+    if a.modes < 1 or a.modes > 10 ** 6:
         raise InputError(f"--modes = {a.modes}: allowed range [1, {10**6}]")
-    model = LoadRotorModel(a.model)
+    _CheckOutputs(a)
+    model = _LoadModel(a.model, rpm)
     if a.modes > model.ndof:
         raise InputError(f"--modes = {a.modes}: allowed range [1, {model.ndof}] for {a.model} ({model.ndof} coordinates)")
-    res = Campbell(model, rpm * RPM, nModes=a.modes)
+    res = _Campbell(model, rpm * RPM, a.modes)
+    if res.nModes == 0 or not (res.dampedFrequencies == res.dampedFrequencies).any():
+        raise NumericalError(f"{a.model}: no oscillatory mode at any speed of the grid (all eigenvalues "
+                             f"real): nothing to draw in a Campbell diagram")
 
     def Plot(path):
         from .plots import PlotCampbell
-        PlotCampbell(res, path=path)
-    return _Output(a, res.ToDict(), Plot, _PrintCampbell)
+        PlotCampbell(res, path=path, units=a.units)
+    return _Output(a, res, Plot, _PrintCampbell)
 
 
-def _Output(a, data, Plot, Print):
-    """--json FILE (else the table ``Print(data)`` on stdout) and --plot FILE.png (``Plot(path)``)."""
-    from .io import WriteJsonAtomic
+def _Output(a, res, Plot, Print):
+    """--json FILE (else the table ``Print(data)`` on stdout) and --plot FILE (``Plot(path)``)."""
+    from .analysis.resultio import ResultToDict
+    from .io import WriteTextAtomic
+    import json
+    data = ResultToDict(res, units=a.units)
     if a.json:
-        WriteJsonAtomic(a.json, data)
+        WriteTextAtomic(a.json, json.dumps(data, indent=1, allow_nan=False) + "\n")
     if a.plot:
         Plot(a.plot)
     if not a.json:
@@ -76,42 +146,64 @@ def _Output(a, data, Plot, Print):
     return 0
 
 
+def _Cell(v, fmt):
+    return "-" if v is None or isinstance(v, str) else format(v, fmt)
+
+
 def _PrintCampbell(d):
-    print("speed_rpm  " + "  ".join(f"f{i+1}_Hz(zeta,whirl)" for i in range(len(d["dampedFrequencies_Hz"][0]))))
-    for k, s in enumerate(d["speeds_rpm"]):
-        cells = [f"{f:9.3f}({z:.3f},{w[0]})" for f, z, w in
-                 zip(d["dampedFrequencies_Hz"][k], d["dampingRatios"][k], d["whirl"][k])]
-        print(f"{s:9.1f}  " + "  ".join(cells))
+    """One row per speed, one column group per tracked mode (a column follows one mode branch)."""
+    sN = "rpm" if d["units"] == "rpm" else "rad_s"
+    fN = "Hz" if d["units"] == "rpm" else "rad_s"
+    f = d[f"dampedFrequencies_{fN}"]
+    nCols = len(f[0]) if f else 0
+    print(f"speed_{sN:<5} " + " ".join(f"| mode{j + 1}_{fN:<5} damping_ratio log_dec whirl " for j in range(nCols)))
+    for k, s in enumerate(d[f"speeds_{sN}"]):
+        cells = []
+        for j in range(nCols):
+            w = d["whirl"][k][j]
+            cells.append(f"| {_Cell(f[k][j], '11.4f')} {_Cell(d['dampingRatios'][k][j], '13.5f')} "
+                         f"{_Cell(d['logDecrements'][k][j], '7.4f')} {(w or '-'):<8}")
+        print(f"{s:11.2f} " + " ".join(cells))
+    for c in d.get("criticalSpeeds", []):
+        print(f"critical speed (1X): {c[f'speed_{sN}']:.2f} {sN.replace('_', '/')}, mode {c['mode'] + 1}, "
+              f"{c['whirl']} whirl")
 
 
 def _CmdUnbalance(a):
-    from .model.modelio import LoadRotorModel
-    from .analysis.response import UnbalanceResponse
     rpm = _SpeedGrid(a.rpm)
-    model = LoadRotorModel(a.model)
+    _CheckOutputs(a)
+    model = _LoadModel(a.model, rpm)
+    from .analysis.response import UnbalanceResponse
+    nStations = len(model.lateralDofs)
     for n in a.nodes:
-        if n < 0 or n >= model.nNodes:
-            raise InputError(f"--nodes: node {n}: allowed range [0, {model.nNodes - 1}] for {a.model}")
-    if not getattr(model, "unbalances", None):
+        if n < 0 or n >= nStations:
+            raise InputError(f"--nodes: node {n}: allowed range [0, {nStations - 1}] for {a.model}")
+    if not getattr(model, "unbalances", None) and not getattr(model, "unbalanceMagnitude", 0.0):
         raise InputError(f"{a.model}: unbalance: the model has no [[unbalance]] entry: nothing excites the rotor")
-    res = UnbalanceResponse(model, rpm * RPM, nodes=a.nodes)
+    nodes = list(dict.fromkeys(a.nodes))  # each station once, in the order given
+    res = UnbalanceResponse(model, rpm * RPM, nodes=nodes)
 
     def Plot(path):
         from .plots import PlotBode
-        PlotBode(res, a.nodes[0], path=path)
-    return _Output(a, res.ToDict(), Plot, lambda data: _PrintUnbalance(data, a.nodes))
+        PlotBode(res, nodes, path=path, units=a.units)
+    return _Output(a, res, Plot, _PrintUnbalance)
 
 
-def _PrintUnbalance(data, nodes):
-    for n in nodes:
-        d = data[str(n)]
-        print(f"node {n}: speed_rpm amplitudeX_m amplitudeY_m phaseX_deg phaseY_deg")
-        for k, s in enumerate(data["speeds_rpm"]):
-            print(f"{s:9.1f} {d['amplitudeX_m'][k]:.6e} {d['amplitudeY_m'][k]:.6e} "
-                  f"{d['phaseX_deg'][k]:8.2f} {d['phaseY_deg'][k]:8.2f}")
+def _PrintUnbalance(data):
+    sN = "rpm" if data["units"] == "rpm" else "rad_s"
+    for c, n in enumerate(data["nodes"]):
+        print(f"node {n}: speed_{sN} amplitudeX_m amplitudeY_m phaseX_deg phaseY_deg")
+        for k, s in enumerate(data[f"speeds_{sN}"]):
+            print(f"{s:11.2f} {data['amplitudeX_m'][k][c]:.6e} {data['amplitudeY_m'][k][c]:.6e} "
+                  f"{data['phaseX_deg'][k][c]:8.2f} {data['phaseY_deg'][k][c]:8.2f}")
 
 
 def _CmdValidate(a):
+    from .checks import CheckOutputFile
+    if a.json:
+        CheckOutputFile("--json", a.json)
+    if a.markdown:
+        CheckOutputFile("--markdown", a.markdown)
     from .studies.validation import AllValidationCases
     from .report import ValidationTableMarkdown
     from .io import WriteJsonAtomic
@@ -134,6 +226,8 @@ def _CmdValidate(a):
 
 
 def _CmdReproduce(a):
+    from .checks import CheckOutputFolder
+    CheckOutputFolder("--out", a.out)
     from .reproduce import RunStudies
     outcomes = RunStudies(names=a.study or None, outDir=a.out, quick=a.quick, log=_Log)
     failed = [n for n, r, e in outcomes if r is None]
@@ -151,28 +245,41 @@ def _CmdSweep(a):
                      cacheDir=a.cache, noCache=a.no_cache, log=_Log)
 
 
+class _OneLineParser(argparse.ArgumentParser):
+    """argparse with a one-line error (no usage block): 'exurotor campbell: error: ...'."""
+
+    def error(self, message):
+        self.exit(2, f"{self.prog}: error: {message} (see {self.prog} --help)\n")
+
+
 def _ModelCommand(sub, name, help, func):
-    """Subcommand on a rotor model file over a speed grid, with --json and --plot."""
+    """Subcommand on a rotor model file over a speed grid, with --units, --json and --plot."""
     c = sub.add_parser(name, help=help)
     c.add_argument("model", help="rotor model (TOML, see docs/models.md)")
-    c.add_argument("--rpm", nargs=3, required=True, metavar=("START", "STOP", "N"))
+    c.add_argument("--rpm", nargs=3, required=True, metavar=("START", "STOP", "N"),
+                   help=f"speed grid in rpm, 0 <= START <= STOP <= {MAX_RPM:g}, N in [1, 100000]")
+    c.add_argument("--units", choices=["rpm", "rad/s"], default="rpm",
+                   help="rpm: speeds in rpm, frequencies in Hz (default); rad/s: both in rad/s "
+                        "(table, JSON field names, plot)")
     c.add_argument("--json", metavar="FILE", help="write the results as JSON (instead of the table)")
-    c.add_argument("--plot", metavar="FILE.png")
+    c.add_argument("--plot", metavar="FILE", help="figure; the format follows the ending: "
+                   + ", ".join(_PLOT_SUFFIXES))
     c.set_defaults(func=func)
     return c
 
 
 def _Parser():
-    p = argparse.ArgumentParser(prog="exurotor", description="Rotordynamics for Exudyn.")
+    p = _OneLineParser(prog="exurotor", description="Rotordynamics for Exudyn.")
     from . import __version__
     p.add_argument("--version", action="version", version=f"exurotor {__version__}")
-    sub = p.add_subparsers(dest="command", required=True)
+    sub = p.add_subparsers(dest="command", required=True, parser_class=_OneLineParser)
 
     c = _ModelCommand(sub, "campbell", "Campbell diagram of a rotor model file", _CmdCampbell)
     c.add_argument("--modes", type=int, default=8, help="lowest lateral modes to keep (default 8)")
 
     u = _ModelCommand(sub, "unbalance", "unbalance response over speed", _CmdUnbalance)
-    u.add_argument("--nodes", nargs="+", type=int, required=True, metavar="I")
+    u.add_argument("--nodes", nargs="+", type=int, required=True, metavar="I",
+                   help="stations (node numbers) to report and plot")
 
     v = sub.add_parser("validate", help="run the analytic validation suite, print the V&V table")
     v.add_argument("--json", metavar="FILE")
@@ -198,10 +305,28 @@ def _Parser():
     return p
 
 
+class _Terminated(KeyboardInterrupt):
+    """SIGTERM, handled like Ctrl-C (pending work cancelled, one line, no traceback)."""
+
+
+def _OnSigterm(signum, frame):
+    raise _Terminated()
+
+
+def _ShowWarning(message, category, filename, lineno, file=None, line=None):
+    """Warnings as one line each ('exurotor: warning: ...'), without the source line."""
+    print(f"exurotor: warning: {message}", file=sys.stderr, flush=True)
+
+
 def main(argv=None):
     """Entry point of the ``exurotor`` console script; returns the exit status."""
-    args = _Parser().parse_args(argv)
+    import threading
+    onMain = threading.current_thread() is threading.main_thread()
+    oldTerm = signal.signal(signal.SIGTERM, _OnSigterm) if onMain else None
+    oldShow = warnings.showwarning
+    warnings.showwarning = _ShowWarning
     try:
+        args = _Parser().parse_args(argv)
         return args.func(args)
     except InputError as e:  # bad input: one line naming file/key/range, no traceback
         print(f"exurotor: error: {e}", file=sys.stderr)
@@ -209,9 +334,26 @@ def main(argv=None):
     except ExurotorError as e:  # numerical trouble: say what happened
         print(f"exurotor: failed: {e}", file=sys.stderr)
         return 1
+    except MemoryError:
+        print("exurotor: failed: out of memory (the model or the grid is too large for this machine)",
+              file=sys.stderr)
+        return 1
+    except Exception as e:  # noqa: BLE001 - LAPACK failures are numerical trouble, the rest a bug
+        import numpy as np
+        if not isinstance(e, np.linalg.LinAlgError):
+            raise
+        print(f"exurotor: failed: linear algebra: {e}", file=sys.stderr)
+        return 1
+    except _Terminated:
+        print("exurotor: interrupted (SIGTERM)", file=sys.stderr)
+        return 143
     except KeyboardInterrupt:
         print("exurotor: interrupted", file=sys.stderr)
         return 130
+    finally:
+        warnings.showwarning = oldShow
+        if onMain:
+            signal.signal(signal.SIGTERM, oldTerm)
 
 
 if __name__ == "__main__":

@@ -46,6 +46,9 @@ __all__ = ["RunSweep", "SweepResult", "GridCases", "MonteCarloCases", "CaseKey",
            "LimitBlasThreads", "BlasThreadLimit", "DISTRIBUTIONS"]
 
 
+_POLL_S = 0.25  # s between two looks at the futures (keeps the sweep responsive to signals)
+
+
 def _RunCase(task, params):
     """Run one case; never raises for an ordinary exception (returns ('failed', text))."""
     try:
@@ -201,14 +204,19 @@ def _Outcomes(task, cases, todo, executor):
         return
     futures = {executor.submit(_RunCase, task, cases[i]): i for i in todo}
     try:
-        for f in cf.as_completed(futures):
-            try:
-                outcome = f.result()
-            except BaseException as e:  # worker died, pool broken, cancelled ...
-                if isinstance(e, KeyboardInterrupt):
-                    raise
-                outcome = ("failed", f"executor: {type(e).__name__}: {e}")
-            yield futures[f], outcome
+        pending = set(futures)
+        while pending:
+            # short waits, not one long one: a signal may reach another thread, and the main
+            # thread only runs its handler (Ctrl-C, SIGTERM) when it wakes up
+            done, pending = cf.wait(pending, timeout=_POLL_S, return_when=cf.FIRST_COMPLETED)
+            for f in sorted(done, key=futures.get):
+                try:
+                    outcome = f.result()
+                except BaseException as e:  # worker died, pool broken, cancelled ...
+                    if isinstance(e, KeyboardInterrupt):
+                        raise
+                    outcome = ("failed", f"executor: {type(e).__name__}: {e}")
+                yield futures[f], outcome
     except BaseException:  # KeyboardInterrupt, or GeneratorExit from close()
         for f in futures:
             f.cancel()

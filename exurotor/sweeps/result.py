@@ -25,8 +25,9 @@ class SweepResult:
         parameters: dict name -> (nCases,) array of every parameter whose value is a scalar in
             all cases (object array with None where a case lacks it).
         outputs: dict name -> array (nCases, *shape) of every output; numeric outputs of equal
-            shape are stacked as float (or complex) arrays with NaN for failed cases, others as
-            object arrays with None.
+            shape are stacked as float (or complex) arrays with NaN for failed cases, boolean
+            outputs (flags such as ``stable``) as bool arrays with False for failed cases (check
+            ``status``), others as object arrays with None.
 
     Example:
         >>> r = SweepResult("t", [{"x": 1.0}, {"x": 2.0}], [{"y": 1.0}, None], ["ok", "failed"],
@@ -96,6 +97,15 @@ class SweepResult:
             arrs = [np.asarray(v) for v in present]
             shapes = {a.shape for a in arrs}
             kinds = {a.dtype.kind for a in arrs}
+            if len(shapes) == 1 and kinds == {"b"}:
+                # flags (e.g. 'stable') stay boolean; a failed case is not known to be True
+                shape = shapes.pop()
+                a = np.zeros((n,) + shape, dtype=bool)
+                for i, v in enumerate(vals):
+                    if v is not None:
+                        a[i] = np.asarray(v, dtype=bool)
+                out[k] = a
+                continue
             if len(shapes) == 1 and kinds <= set("biufc"):
                 shape = shapes.pop()
                 if len(present) == n and len(kinds) == 1 and kinds <= set("biu"):

@@ -38,9 +38,10 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
-from .blasthreads import BlasThreadLimit, LimitBlasThreads
+from .blasthreads import BlasThreadLimit
+from .workers import IgnoringSigint, StopWorkers, WorkerStart
 from ..checks import CheckChoice, CheckInteger
-from ..errors import InputError, ModelFileError
+from ..errors import ExurotorError, InputError, ModelFileError
 from ..io import ReadTomlFile
 from .engine import RunSweep
 from .cases import CheckDistribution, GridCases, MonteCarloCases, PlainData
@@ -109,7 +110,7 @@ class SweepSpec:
         else:
             with MakeExecutor(self.executorKind, self.workers, self.address) as ex:
                 res = RunSweep(self.task, self.cases, ex, self.cache, self.progress)
-        res.ToCsv(out)
+        _WriteCsvOrRescue(res, out)
         return res
 
     def CheckedOutput(self, outPath=None):
@@ -128,19 +129,36 @@ class SweepSpec:
         return out
 
 
+def _WriteCsvOrRescue(res, out):
+    """Write the CSV; if ``out`` became unwritable during the run, keep the results elsewhere.
+
+    Raises:
+        ExurotorError: naming the file that could not be written and where the results are.
+    """
+    try:
+        res.ToCsv(out)
+        return
+    except OSError as e:
+        problem = e.strerror or str(e)
+    import tempfile
+    for folder in (Path.cwd(), Path(tempfile.gettempdir())):
+        try:
+            fd, rescue = tempfile.mkstemp(prefix=f"{Path(out).stem}-", suffix=".csv", dir=folder)
+            os.close(fd)
+            res.ToCsv(rescue)
+        except OSError:
+            continue
+        raise ExurotorError(f"output file {str(out)!r}: cannot be written ({problem}); the results "
+                            f"of the {len(res)} cases are in {rescue}")
+    raise ExurotorError(f"output file {str(out)!r}: cannot be written ({problem}), nor a copy in the "
+                        f"working or temporary folder")
+
+
 # --------------------------------------------------------------------------- reading a spec
 def _OutputProblem(path):
-    """Why a file cannot be written at ``path`` ('' if it looks writable)."""
-    if path.is_dir():
-        return "is a folder; give a CSV file path"
-    folder = path.parent
-    while not folder.exists() and folder != folder.parent:
-        folder = folder.parent  # the first existing ancestor: the rest is created
-    if not folder.is_dir():
-        return f"its folder {str(folder)!r} is a file"
-    if not os.access(folder, os.W_OK | os.X_OK):
-        return f"folder {str(folder)!r} is not writable"
-    return ""
+    """Why a file cannot be written at ``path`` ('' if it can)."""
+    from ..checks import _OutputProblem as Problem
+    return Problem(path)
 
 
 def _ResolveTask(path, name):
@@ -360,7 +378,8 @@ def MakeExecutor(kind="serial", workers=2, address="local"):
 
     Args:
         kind: 'serial', 'processes' (``ProcessPoolExecutor(workers)``, BLAS limited to one thread
-            per worker) or 'dask'.
+            per worker, workers ended with the sweep: :mod:`exurotor.sweeps.workers`) or 'dask'
+            (local workers started with SIGINT ignored: Ctrl-C reaches only the sweep).
         workers: number of worker processes (processes; dask with address 'local').
         address: dask only: 'local' starts a ``distributed.LocalCluster(n_workers=workers,
             processes=True, threads_per_worker=1)``; otherwise a scheduler address to connect to.
@@ -378,11 +397,13 @@ def MakeExecutor(kind="serial", workers=2, address="local"):
     if kind == "serial":
         yield None
     elif kind == "processes":
-        ex = cf.ProcessPoolExecutor(max_workers=workers, initializer=LimitBlasThreads)
+        ex = cf.ProcessPoolExecutor(max_workers=workers, initializer=WorkerStart, initargs=(os.getpid(),))
         try:
             yield ex
-        finally:
-            ex.shutdown(wait=True, cancel_futures=True)
+        except BaseException:  # interrupted or failed: do not wait for the running cases
+            StopWorkers(ex)
+            raise
+        ex.shutdown(wait=True, cancel_futures=True)
     else:
         try:
             import distributed
@@ -391,8 +412,9 @@ def MakeExecutor(kind="serial", workers=2, address="local"):
                              "(pip install 'exurotor[dask]')") from None
         cluster = None
         if address == "local":
-            cluster = distributed.LocalCluster(n_workers=workers, processes=True, threads_per_worker=1,
-                                               dashboard_address=None)
+            with IgnoringSigint():  # the workers inherit it: Ctrl-C reaches only this process
+                cluster = distributed.LocalCluster(n_workers=workers, processes=True, threads_per_worker=1,
+                                                   dashboard_address=None)
             client = distributed.Client(cluster)
         else:
             try:
@@ -402,6 +424,11 @@ def MakeExecutor(kind="serial", workers=2, address="local"):
                                  f"({type(e).__name__}: {e})") from None
         try:
             yield client.get_executor()
+        except BaseException:
+            # interrupted: the cancelled tasks' warnings of the shutting-down workers are noise
+            import logging
+            logging.getLogger("distributed").setLevel(logging.ERROR)
+            raise
         finally:
             client.close()
             if cluster is not None:

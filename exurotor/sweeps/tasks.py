@@ -30,6 +30,7 @@ import re
 
 import numpy as np
 
+from ..checks import MAX_SPEED, MAX_SPEED_RPM
 from ..errors import InputError, NumericalError
 from ..model.components import BEARING_COEFFICIENTS
 
@@ -170,20 +171,21 @@ def _Speeds(params):
     k = given[0]
     v = params[k]
     if k == "speed":
-        if isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v) or v < 0:
-            raise ParameterError("speed", f"= {v!r}: must be a number in [0, inf) rad/s")
+        if isinstance(v, bool) or not isinstance(v, (int, float)) or not 0 <= v <= MAX_SPEED:
+            raise ParameterError("speed", f"= {v!r}: must be a number in [0, {MAX_SPEED:.6g}] rad/s")
         return np.array([float(v)]), True
     if k == "speeds":
         if not isinstance(v, list) or not v or not all(
-                isinstance(s, (int, float)) and not isinstance(s, bool) and math.isfinite(s) and s >= 0 for s in v):
-            raise ParameterError("speeds", f"= {v!r}: must be a non-empty list of speeds in [0, inf) rad/s")
+                isinstance(s, (int, float)) and not isinstance(s, bool) and 0 <= s <= MAX_SPEED for s in v):
+            raise ParameterError("speeds", f"= {v!r}: must be a non-empty list of speeds in "
+                                 f"[0, {MAX_SPEED:.6g}] rad/s")
         return np.array(v, dtype=float), False
     if not (isinstance(v, list) and len(v) == 3):
         raise ParameterError("rpm", f"= {v!r}: must be [START, STOP, N]")
     start, stop, n = v
     if not all(isinstance(x, (int, float)) and not isinstance(x, bool) for x in v) or not (
-            math.isfinite(start) and math.isfinite(stop)) or start < 0 or stop < start:
-        raise ParameterError("rpm", f"= {v!r}: need 0 <= START <= STOP (rpm)")
+            0 <= start <= stop <= MAX_SPEED_RPM):
+        raise ParameterError("rpm", f"= {v!r}: need 0 <= START <= STOP <= {MAX_SPEED_RPM:g} (rpm)")
     if not isinstance(n, int) or not 1 <= n <= 100000:
         raise ParameterError("rpm", f"N = {n!r}: must be an integer in [1, 100000]")
     return np.linspace(start, stop, n) * RPM, False

@@ -103,7 +103,7 @@ def test_sweep_main_returns_1_when_a_case_fails(tmp_path):
 
     (("progress = false", 'progress = false\nspeeds = "fast"'), "sweep.speeds", "non-empty list of speeds"),
     (("progress = false", "progress = false\nspeeds = [0.0, 1.0]"), "sweep.speeds", "which [parameters] gives too"),
-    (("speed = 0.0", ""), "sweep.speeds", "speed = -1.0: must be a number in [0, inf)"),
+    (("speed = 0.0", ""), "sweep.speeds", "speed = -1.0: must be a number in [0, 1.0472e+06] rad/s"),
     (("speed = 0.0", "speed = 0.0\nday = 1979-05-27"), "parameters.day", "must be plain data"),
     (('"bearing.kyy" = [5e5, 2e6]', '"bearing.kyy" = [5e5, nan]'), "grid.bearing.kyy", "kyy[1] = nan: must be finite"),
 ])
