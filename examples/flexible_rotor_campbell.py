@@ -17,13 +17,17 @@ from exurotor.builders.flexible import CreateFlexibleRotor
 from exurotor.model.modelio import LoadRotorModel
 from exurotor.plots import PlotCampbell
 
+# figures go into a folder of their own in the working directory, not next to the sources
+FIGURES = Path("example_figures")
+FIGURES.mkdir(exist_ok=True)
+
 rotor = LoadRotorModel(Path(__file__).resolve().parents[1] / "models" / "fe17_benchmark.toml")
 
 rpm = np.linspace(0.0, 9000.0, 61)
 campbell = Campbell(rotor, rpm * math.pi / 30, nModes=8)
 for c in CriticalSpeeds(campbell, refine=True, system=rotor):
     print(f"critical speed {c['rpm']:7.0f} rpm  ({c['frequencyHz']:6.2f} Hz, {c['whirl']})")
-PlotCampbell(campbell, path="fe17_campbell.png")
+PlotCampbell(campbell, path=FIGURES / "fe17_campbell.png")
 
 # the same rotor in Exudyn: one GenericODE2 (FE coordinates + spin angle)
 SC = exu.SystemContainer()

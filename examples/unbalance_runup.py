@@ -18,6 +18,10 @@ from exurotor.laws.dcmotor import IdealSource
 from exurotor.model.modelio import LoadRotorModel
 from exurotor.plots import PlotTimeHistory
 
+# figures go into a folder of their own in the working directory, not next to the sources
+FIGURES = Path("example_figures")
+FIGURES.mkdir(exist_ok=True)
+
 rotor = LoadRotorModel(Path(__file__).resolve().parents[1] / "models" / "fe17_benchmark.toml")
 disc = rotor.discs[0].node
 endTime, topSpeed = 4.0, 6000.0 * math.pi / 30
@@ -36,6 +40,6 @@ crit = CriticalSpeeds(Campbell(rotor, np.linspace(0.0, topSpeed, 41), nModes=4),
 forward = min(c["speed"] for c in crit if c["whirl"] == "forward")
 print(f"peak radius {r.max() * 1e6:.1f} um at {speedAtPeak * 30 / math.pi:.0f} rpm; "
       f"first forward critical speed {forward * 30 / math.pi:.0f} rpm")
-PlotTimeHistory(t, {"x disc (m)": x, "y disc (m)": y}, path="runup.png")
+PlotTimeHistory(t, {"x disc (m)": x, "y disc (m)": y}, path=FIGURES / "runup.png")
 # a run-up passes the resonance late (the peak lags the critical speed by a few per cent)
 assert 0.97 < speedAtPeak / forward < 1.10

@@ -18,3 +18,6 @@ def test_example_runs(script, tmp_path):
                        timeout=300)
     assert r.returncode == 0, f"{script.name} failed:\n{r.stdout[-2000:]}\n{r.stderr[-4000:]}"
     assert not (tmp_path / "solution").exists()  # no Exudyn solution files
+    # figures only in the folder the example makes for them
+    stray = [p.name for p in tmp_path.iterdir() if p.is_file()]
+    assert not stray, f"{script.name} wrote {stray} into the working directory"
