@@ -11,7 +11,7 @@ from .errors import InputError
 
 __all__ = ["CheckFinite", "CheckPositive", "CheckNonNegative", "CheckRange", "CheckInteger",
            "CheckChoice", "CheckIncreasing", "CheckOutputFile", "CheckOutputFolder", "MAX_SPEED_RPM",
-           "MAX_SPEED"]
+           "MAX_SPEED", "OutputProblem"]
 
 #: highest spin speed accepted from a user (rpm): above any machine, far below float trouble
 MAX_SPEED_RPM = 1e7
@@ -90,7 +90,7 @@ def CheckIncreasing(name, values, where=""):
     return out
 
 
-def _OutputProblem(path):
+def OutputProblem(path):
     """Why a file cannot be written at ``path`` ('' if it looks writable)."""
     from pathlib import Path
     path = Path(path)
@@ -138,7 +138,7 @@ def CheckOutputFile(name, path, suffixes=None, where=""):
     if not isinstance(path, (str, Path)) or not str(path):
         raise InputError(f"{_Where(where)}{name} = {path!r}: must be a file path")
     p = Path(path)
-    problem = _OutputProblem(p)
+    problem = OutputProblem(p)
     if problem:
         raise InputError(f"{_Where(where)}{name} = {str(path)!r}: {problem}")
     if suffixes is not None and p.suffix.lower() not in suffixes:

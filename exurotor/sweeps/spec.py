@@ -40,7 +40,7 @@ from typing import Any
 
 from .blasthreads import BlasThreadLimit
 from .workers import IgnoringSigint, StopWorkers, WorkerStart
-from ..checks import CheckChoice, CheckInteger
+from ..checks import CheckChoice, CheckInteger, OutputProblem
 from ..errors import ExurotorError, InputError, ModelFileError
 from ..io import ReadTomlFile
 from .engine import RunSweep
@@ -121,7 +121,7 @@ class SweepSpec:
                 its folder is a file or not writable.
         """
         out = Path(outPath) if outPath is not None else self.output
-        problem = _OutputProblem(out)
+        problem = OutputProblem(out)
         if problem and outPath is None:
             raise ModelFileError(self.path, "sweep.output", f"= {str(out)!r}: {problem}")
         if problem:
@@ -155,12 +155,6 @@ def _WriteCsvOrRescue(res, out):
 
 
 # --------------------------------------------------------------------------- reading a spec
-def _OutputProblem(path):
-    """Why a file cannot be written at ``path`` ('' if it can)."""
-    from ..checks import _OutputProblem as Problem
-    return Problem(path)
-
-
 def _ResolveTask(path, name):
     from . import tasks as sweeptasks
     allowed = f"{sorted(sweeptasks.TASKS)} or 'package.module:Function'"
