@@ -146,7 +146,7 @@ def ResultToDict(result, units="rad/s"):
         units: "rad/s" (SI, exact round trip) or "rpm" (speeds in rpm, frequencies in Hz).
 
     Example:
-        >>> from exurotor.analysis.modal import CampbellResult
+        >>> from exurotor.analysis.campbell import CampbellResult
         >>> s = np.array([0.0, 100.0]); e = np.array([[-1 + 10j], [-1 + 10j]])
         >>> cr = CampbellResult(s, e, abs(e), e.imag, -e.real / abs(e), 0 * s[:, None], [["forward"]] * 2)
         >>> sorted(ResultToDict(cr, "rpm"))[:3]
