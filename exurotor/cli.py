@@ -15,10 +15,9 @@ import math
 import sys
 
 from .errors import ExurotorError, InputError
+from .units import RPM
 
 __all__ = ["main"]
-
-RPM = math.pi / 30.0  # rad/s per rpm
 
 
 def _Log(msg):

@@ -7,17 +7,16 @@ speeds in rpm, frequencies in Hz, displacements in micrometres (0-peak).
 """
 
 import io
-import math
 
 import numpy as np
 
 from .checks import CheckPositive
 from .errors import InputError
+from .units import TWO_PI
 
 __all__ = ["PlotCampbell", "PlotModeShape", "PlotBode", "PlotPolar", "PlotOrbit",
            "PlotTimeHistory", "Pyplot", "SaveFigure", "SaveFigureInto"]
 
-_TWO_PI = 2.0 * math.pi
 _MARKERS = {"forward": ("^", "-"), "backward": ("v", "--"), "mixed": ("o", ":")}
 
 
@@ -91,9 +90,9 @@ def PlotCampbell(campbellResult, path=None, harmonics=(1,), units="rpm", critica
     harmonics = [CheckPositive(f"harmonics[{i}]", h, where="PlotCampbell") for i, h in enumerate(harmonics)]
     plt = Pyplot()
     cr = campbellResult
-    scale = 60.0 / _TWO_PI if units == "rpm" else 1.0
+    scale = 60.0 / TWO_PI if units == "rpm" else 1.0
     x = cr.speeds * scale
-    fHz = cr.dampedFrequencies / _TWO_PI
+    fHz = cr.dampedFrequencies / TWO_PI
     zeta = cr.dampingRatios
     fig, ax = plt.subplots(figsize=(8, 5.5))
     finite = zeta[np.isfinite(zeta)]
@@ -115,7 +114,7 @@ def PlotCampbell(campbellResult, path=None, harmonics=(1,), units="rpm", critica
     xmax = float(np.nanmax(x)) if x.size else 1.0
     ymax = float(np.nanmax(fHz)) if np.isfinite(fHz).any() else 1.0
     for h in harmonics:
-        ax.plot(x, h * cr.speeds / _TWO_PI, color="k", lw=1.0,
+        ax.plot(x, h * cr.speeds / TWO_PI, color="k", lw=1.0,
                 label=f"{h:g}X", zorder=0)
     if criticalSpeeds is None:
         criticalSpeeds = CriticalSpeeds(cr, harmonic=float(harmonics[0])) if harmonics else []

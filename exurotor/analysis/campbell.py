@@ -7,7 +7,6 @@ branches are followed from speed to speed by an assignment on the MAC of consecu
 Critical speeds from the diagram: :mod:`exurotor.analysis.criticalspeeds`.
 """
 
-import math
 import time
 import warnings
 from dataclasses import dataclass, field
@@ -15,15 +14,14 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from ..checks import CheckChoice, CheckInteger, CheckPositive
-from .modalanalysis import ModalAssuranceCriterion, FrequenciesInHz, ModalQuantities, NormaliseShapes
+from ..units import TWO_PI
+from .modalanalysis import FrequenciesInHz, ModalAssuranceCriterion, ModalQuantities, NormaliseShapes
 from .reducedbasis import NotReducible, ReducedSolver
 from .speedgrid import CheckShapes, CheckSpeeds, CheckSystem, MatrixFeed
 from .statespace import DampedEigenvalues, SelectOscillatory, ZeroLevel
 from .whirl import TiltDofs, WhirlLabels
 
 __all__ = ["CampbellResult", "Campbell"]
-
-_TWO_PI = 2.0 * math.pi
 
 
 @dataclass
@@ -73,7 +71,7 @@ class CampbellResult(FrequenciesInHz):
     @property
     def speedsRpm(self):
         """Speeds in rpm."""
-        return self.speeds * 60.0 / _TWO_PI
+        return self.speeds * 60.0 / TWO_PI
 
     def SortedOrder(self, speedIndex):
         """Column indices at one speed sorted by damped frequency (missing modes left out)."""

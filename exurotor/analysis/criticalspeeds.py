@@ -4,13 +4,13 @@ Linear interpolation on the Campbell grid, optionally refined by a secant iterat
 dense single-speed modal analysis.
 """
 
-import math
 from dataclasses import asdict, dataclass
 
 import numpy as np
 
 from ..checks import CheckPositive
 from ..errors import InputError, NumericalError
+from ..units import TWO_PI
 from .campbell import CampbellResult
 from .modalanalysis import ModalAnalysis, ModalAssuranceCriterion
 
@@ -36,8 +36,6 @@ class CriticalSpeed:
     def AsDict(self):
         """Plain dict with the attribute names (for JSON)."""
         return asdict(self)
-
-_TWO_PI = 2.0 * math.pi
 
 
 def CriticalSpeeds(campbellResult, harmonic=1.0, system=None, refine=False, tolerance=1e-10,
@@ -98,8 +96,8 @@ def CriticalSpeeds(campbellResult, harmonic=1.0, system=None, refine=False, tole
                              if campbellResult.modeShapes is not None else None)
                     sc, whirl = _RefineCrossing(system, harmonic, s[i], s[i + 1], sc, shape,
                                                 wd[near, j], tolerance, maxIterations)
-                out.append(CriticalSpeed(speed=float(sc), rpm=float(sc * 60.0 / _TWO_PI),
-                                         frequencyHz=float(harmonic * sc / _TWO_PI), mode=int(j), whirl=whirl))
+                out.append(CriticalSpeed(speed=float(sc), rpm=float(sc * 60.0 / TWO_PI),
+                                         frequencyHz=float(harmonic * sc / TWO_PI), mode=int(j), whirl=whirl))
     out.sort(key=lambda c: c.speed)
     return out
 

@@ -15,19 +15,17 @@ Example:
     447.214
 """
 
-import math
 from dataclasses import dataclass
 
 import numpy as np
 
 from ..checks import CheckFinite, CheckInteger
+from ..units import TWO_PI
 from .speedgrid import CheckShapes, CheckSystem
 from .statespace import DampedEigenvalues, SelectOscillatory, ZeroLevel
 from .whirl import TiltDofs, WhirlLabels
 
 __all__ = ["ModalResult", "ModalAnalysis", "ModalAssuranceCriterion"]
-
-_TWO_PI = 2.0 * math.pi
 
 
 def _GetMatrices(system, speed, n, where):
@@ -70,7 +68,7 @@ def ModalQuantities(lam):
     wd = lam.imag
     with np.errstate(invalid="ignore", divide="ignore"):
         zeta = np.where(wn > 0, -lam.real / np.where(wn > 0, wn, 1.0), 0.0)
-        logdec = _TWO_PI * zeta / np.sqrt(np.maximum(1.0 - zeta ** 2, 1e-300))
+        logdec = TWO_PI * zeta / np.sqrt(np.maximum(1.0 - zeta ** 2, 1e-300))
     return wn, wd, zeta, logdec
 
 
@@ -80,12 +78,12 @@ class FrequenciesInHz:
     @property
     def naturalFrequenciesHz(self):
         """|lambda| / 2 pi (Hz)."""
-        return self.naturalFrequencies / _TWO_PI
+        return self.naturalFrequencies / TWO_PI
 
     @property
     def dampedFrequenciesHz(self):
         """Im lambda / 2 pi (Hz)."""
-        return self.dampedFrequencies / _TWO_PI
+        return self.dampedFrequencies / TWO_PI
 
 
 @dataclass
@@ -121,7 +119,7 @@ class ModalResult(FrequenciesInHz):
     @property
     def speedRpm(self):
         """Speed in rpm."""
-        return self.speed * 60.0 / _TWO_PI
+        return self.speed * 60.0 / TWO_PI
 
 
 def _BuildModal(speed, lam, Phi, lateralDofs, nModes, tiltDofs=None, zero=0.0):

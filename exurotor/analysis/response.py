@@ -17,7 +17,6 @@ speed. On the 72-DOF reference rotor 500 speeds take ~15-25 ms (about 7-10x fast
 LU per speed) with ~0.5 MB of extra memory.
 """
 
-import math
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -27,11 +26,10 @@ import scipy.sparse as sps
 from ..checks import CheckChoice, CheckFinite, CheckInteger
 from ..errors import InputError, NumericalError
 from ..model.base import SystemMatrices
+from ..units import TWO_PI
 from .speedgrid import CheckSpeeds, CheckSystem, MatrixFeed
 
 __all__ = ["UnbalanceResult", "UnbalanceResponse", "HarmonicResponse"]
-
-_TWO_PI = 2.0 * math.pi
 
 
 @dataclass
@@ -52,7 +50,7 @@ class UnbalanceResult:
 
     @property
     def speedsRpm(self):
-        return self.speeds * 60.0 / _TWO_PI
+        return self.speeds * 60.0 / TWO_PI
 
     def _Col(self, node):
         try:
@@ -109,7 +107,7 @@ class UnbalanceResult:
                          where="UnbalanceResult.Orbit")
         nPoints = CheckInteger("nPoints", nPoints, low=3, where="UnbalanceResult.Orbit")
         c = self._Col(node)
-        th = np.linspace(0.0, _TWO_PI, nPoints)
+        th = np.linspace(0.0, TWO_PI, nPoints)
         e = np.exp(1j * th)
         return (self.X[i, c] * e).real, (self.Y[i, c] * e).real
 

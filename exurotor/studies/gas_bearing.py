@@ -23,6 +23,7 @@ from ..reynolds.validation import (FiniteDifferenceActiveForce, FiniteDifference
                                    PlainBearing)
 from ..model.provenance import ReadProvenance
 from ..modelfiles import ModelFile
+from ..units import TWO_PI
 from .base import StudyResult, ValidationCase
 
 NAME = "gas_bearing"
@@ -30,9 +31,7 @@ TITLE = "Controllable hybrid gas bearing: compressible Reynolds equation with in
 
 __all__ = ["NAME", "TITLE", "Run", "ValidationCases"]
 
-_TWO_PI = 2.0 * math.pi
 _MODEL = ModelFile("gas_bearing.toml")
-
 
 
 def Run(outDir, quick=False):
@@ -56,10 +55,10 @@ def Run(outDir, quick=False):
     speedsRpm = [0.0, 2000.0, 4000.0]
     eqs = {}
     for rpm in Progress(speedsRpm, desc="equilibria"):
-        eqs[rpm] = EquilibriumPosition(bearing, load, speed=rpm * _TWO_PI / 60, grid=grid)
+        eqs[rpm] = EquilibriumPosition(bearing, load, speed=rpm * TWO_PI / 60, grid=grid)
     eq0 = eqs[0.0]
     s0 = eq0.solution
-    eqPlain = EquilibriumPosition(plain, load, speed=4000 * _TWO_PI / 60, grid=grid)
+    eqPlain = EquilibriumPosition(plain, load, speed=4000 * TWO_PI / 60, grid=grid)
     summary["operatingPoint"] = {
         "speed_rpm": 0.0, "staticLoad_N": list(load), "position_um": [v * 1e6 for v in eq0.position],
         "eccentricityRatio": eq0.eccentricityRatio, "newtonIterations": s0.iterations,
@@ -102,7 +101,7 @@ def Run(outDir, quick=False):
     Wh = np.zeros((2, epsList.size))
     for i, rpm in enumerate((0.0, 4000.0)):
         for k, e in enumerate(epsList):
-            s = SolveStatic(bearing, (0.0, -e * C), speed=rpm * _TWO_PI / 60, grid=grid)
+            s = SolveStatic(bearing, (0.0, -e * C), speed=rpm * TWO_PI / 60, grid=grid)
             Wh[i, k] = s.loadCapacity
     fig, axs = plt.subplots(1, 3, figsize=(14, 3.8))
     for i, lam in enumerate(lams):
@@ -132,7 +131,7 @@ def Run(outDir, quick=False):
 
     # --- figure 3: K(w), D(w) with and without injection --------------------------------------------
     fHz = np.linspace(0.0, 1000.0, 11 if quick else 41)
-    w = _TWO_PI * fHz
+    w = TWO_PI * fHz
     cases = {"hybrid 0 rpm": DynamicCoefficients(s0, w),
              "hybrid 4000 rpm": DynamicCoefficients(eqs[4000.0].solution, w),
              "no injection 4000 rpm": DynamicCoefficients(eqPlain.solution, w, includeInputs=False)}
@@ -211,9 +210,9 @@ def Run(outDir, quick=False):
     fig, axs = plt.subplots(1, 2, figsize=(11, 3.8))
     for (i, j), col in (((0, 0), "C0"), ((1, 1), "C1")):
         axs[0].plot(fHz, r0.stiffness[:, i, j] / 1e6, "o", color=col, ms=4, label=f"K{'xy'[i]}{'xy'[j]} Reynolds")
-        axs[0].plot(wf / _TWO_PI, Kf[:, i, j] / 1e6, "-", color=col, label=f"K{'xy'[i]}{'xy'[j]} fit")
+        axs[0].plot(wf / TWO_PI, Kf[:, i, j] / 1e6, "-", color=col, label=f"K{'xy'[i]}{'xy'[j]} fit")
         axs[1].plot(fHz, r0.damping[:, i, j], "o", color=col, ms=4, label=f"D{'xy'[i]}{'xy'[j]} Reynolds")
-        axs[1].plot(wf / _TWO_PI, Df[:, i, j], "-", color=col, label=f"D{'xy'[i]}{'xy'[j]} fit")
+        axs[1].plot(wf / TWO_PI, Df[:, i, j], "-", color=col, label=f"D{'xy'[i]}{'xy'[j]} fit")
     axs[0].set_ylabel("K (N/um)")
     axs[1].set_ylabel("D (N s/m)")
     for ax in axs:
