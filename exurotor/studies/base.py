@@ -16,7 +16,7 @@ import math
 from dataclasses import dataclass, field
 from typing import Any
 
-__all__ = ["ValidationCase", "StudyResult", "RelativeError"]
+__all__ = ["ValidationCase", "StudyResult", "RelativeError", "CALIBRATION"]
 
 
 def RelativeError(computed, reference):
@@ -25,6 +25,11 @@ def RelativeError(computed, reference):
     if r == 0.0:
         return abs(c - r)
     return abs(c - r) / abs(r)
+
+
+#: referenceKind of a row that re-checks a calibration target: it shows the fit converged and is
+#: not validation (the target is data the model was fitted to, never a prediction)
+CALIBRATION = "calibration round trip"
 
 
 @dataclass
@@ -36,7 +41,8 @@ class ValidationCase:
         computed: the value exurotor computed.
         reference: the independent value (closed form, published number, second method).
         tolerance: allowed relative error (absolute if reference == 0).
-        referenceKind: where the reference comes from, e.g. 'closed form', 'paper', 'second method'.
+        referenceKind: where the reference comes from, e.g. 'closed form', 'paper', 'second method';
+            :data:`CALIBRATION` for a row that only checks that a fit met its target (not validation).
         unit: unit of computed/reference, for the table.
         note: why this tolerance, or anything a reader needs.
     """

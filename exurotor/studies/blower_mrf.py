@@ -36,7 +36,7 @@ from ..checks import CheckChoice, CheckFinite, CheckInteger, CheckNonNegative, C
 from ..errors import InputError, NumericalError
 from ..plots import Pyplot as _Plt, SaveFigureInto as _Save
 from ..progress import Progress
-from .base import StudyResult, ValidationCase
+from .base import CALIBRATION, StudyResult, ValidationCase
 
 NAME = "blower_mrf"
 TITLE = "Blower rotor with an MRF damper: semi-active optimal control (Pontryagin), matrix path and Exudyn"
@@ -745,7 +745,7 @@ def ValidationCases(quick=False, _precomputed=None):
     for mode, rpm, fRef in (("1B", 3080.0, 6.1), ("1F", 6600.0, 13.67)):
         cm = ComplexModes(und, rpm * _RPM)
         out.append(V(f"R2 undamped f_{mode}({rpm:g} rpm) (calibration)", cm.frequencyHz[cm.Index(mode)], fRef, 1e-4,
-                     "paper", "Hz", "k and l1 fitted to the two printed frequencies; file values to 9 digits"))
+                     CALIBRATION, "Hz", "k and l1 fitted to the two printed frequencies; file values to 9 digits"))
     ex0, ex1 = pre.get("ex") or (ExudynCampbellCheck(b, (0.0, 3080.0, 6600.0), 0.0),
                                  ExudynCampbellCheck(b, (0.0, 3080.0, 6600.0), b.mrf.maxCoefficient))
     out.append(V("Exudyn vs matrix Campbell, MRF off (max rel. eigenvalue error)", ex0["maxRelError"], 0.0, 1e-8,

@@ -27,7 +27,7 @@ from ..io import ReadTomlFile
 from ..plots import Pyplot as _Plt, SaveFigureInto as _Save
 from ..analysis.identification import IdentifyDamping
 from ..modelfiles import ModelFile
-from .base import StudyResult, ValidationCase
+from .base import CALIBRATION, StudyResult, ValidationCase
 
 NAME = "gas_bearing_rig"
 TITLE = "Flexible rotor on a ball bearing and a controllable gas bearing: Campbell, PD control, Table 1"
@@ -573,9 +573,9 @@ def ValidationCases(quick=False, rig=None, table=None, ident=None, acc=None):
     rig = rig or LoadGasBearingRig()
     out = []
     z = ClosedLoopTable(rig, 0.0, None)
-    out.append(V("case B vertical damping (calibrated)", z["vertical"], 0.029, 1e-4, "paper", "-",
+    out.append(V("case B vertical damping (calibrated)", z["vertical"], 0.029, 1e-4, CALIBRATION, "-",
                  "calibration target, seed Table 1"))
-    out.append(V("case B horizontal damping (calibrated)", z["horizontal"], 0.051, 1e-4, "paper", "-",
+    out.append(V("case B horizontal damping (calibrated)", z["horizontal"], 0.051, 1e-4, CALIBRATION, "-",
                  "calibration target, seed Table 1"))
     fit = rig.gasBearing.fits[0]
     out.append(V("rational fit max rel. error vs Reynolds table (0 rpm)", fit.fitError, 0.0, 1e-4, "second method", "-",

@@ -223,24 +223,18 @@ def test_dimensional_wrapper():
     assert dim["energy"] <= dim["energyPassive"] and np.max(dim["u"]) == pytest.approx(4000.0, rel=1e-9)
 
 
-def test_bad_inputs():
-    with pytest.raises(InputError, match="wMax"):
-        PeriodicOCT(0.02, 1.0, -0.1)
-    with pytest.raises(InputError, match="uMax"):
-        SdofOscillator(1.0, 1.0, 0.0, 1.0, 1.0, uMax=-1.0)
-    with pytest.raises(InputError, match="mass"):
-        SdofOscillator(0.0, 1.0, 0.0, 1.0, 1.0, uMax=1.0)
-    with pytest.raises(InputError, match="stiffness"):
-        SdofOscillator(1.0, -5.0, 0.0, 1.0, 1.0, uMax=1.0)
-    with pytest.raises(InputError, match="nPeriods"):
-        FiniteHorizonOCT(0.02, 1.0, 0.1, 0)
-    with pytest.raises(InputError, match="one forcing period"):
-        SingleShootingOCT(0.02, 1.0, 0.1, 0.5)
-    with pytest.raises(InputError, match="horizon"):
-        SdofOscillator(1.0, 1.0, 0.1, 1.0, 1.0, uMax=1.0).FiniteHorizonOCT(horizon=1.0)
-    with pytest.raises(InputError, match="rho"):
-        PassiveEnergy(0.02, 0.0)
-    with pytest.raises(InputError, match="w must be"):
-        ReplayControl(0.02, 1.0, [0.1, -0.1, 0.1, 0.1], 3)
-    with pytest.raises(InputError, match="start"):
-        SingleShootingOCT(0.02, 0.5, 0.15, 1, start="zero")
+@pytest.mark.parametrize("call, match", [
+    (lambda: PeriodicOCT(0.02, 1.0, -0.1), "wMax"),
+    (lambda: SdofOscillator(1.0, 1.0, 0.0, 1.0, 1.0, uMax=-1.0), "uMax"),
+    (lambda: SdofOscillator(0.0, 1.0, 0.0, 1.0, 1.0, uMax=1.0), "mass"),
+    (lambda: SdofOscillator(1.0, -5.0, 0.0, 1.0, 1.0, uMax=1.0), "stiffness"),
+    (lambda: FiniteHorizonOCT(0.02, 1.0, 0.1, 0), "nPeriods"),
+    (lambda: SingleShootingOCT(0.02, 1.0, 0.1, 0.5), "one forcing period"),
+    (lambda: SdofOscillator(1.0, 1.0, 0.1, 1.0, 1.0, uMax=1.0).FiniteHorizonOCT(horizon=1.0), "horizon"),
+    (lambda: PassiveEnergy(0.02, 0.0), "rho"),
+    (lambda: ReplayControl(0.02, 1.0, [0.1, -0.1, 0.1, 0.1], 3), "w must be"),
+    (lambda: SingleShootingOCT(0.02, 0.5, 0.15, 1, start="zero"), "start"),
+], ids=["wMax", "uMax", "mass", "stiffness", "nPeriods", "period", "horizon", "rho", "schedule", "start"])
+def test_bad_inputs(call, match):
+    with pytest.raises(InputError, match=match):
+        call()

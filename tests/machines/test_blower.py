@@ -4,10 +4,13 @@ Reference numbers are from docs/blower.md (seed-000 reference table, items 1-18)
 paper, [M] identities, [R] values of the reconstructed parameter sets recomputed independently.
 """
 
+import math
+
 import numpy as np
 import pytest
 
 from exurotor.analysis.complexmodes import ComplexModes, ModalResponseSum, ModalSdof
+from exurotor.analysis.jeffcott import RigidRotorEigenvalues
 from exurotor.analysis.response import HarmonicResponse
 from exurotor.analysis.statespace import StateMatrix
 from exurotor.errors import InputError, ModelFileError
@@ -121,23 +124,41 @@ def test_whirl_purity_and_labels(r2):
     assert cm.frequencyHz[cm.Index("1F")] > ComplexModes(r2.rotor, 0.0).frequencyHz[0]
 
 
-def test_calibration_frequencies(r2, r1):
-    # [T + R] items 7, 8, 9, 12: the paper's printed frequencies (1e-3 Hz: calibration target;
-    # TOML stores 9 significant digits) and the recomputed Omega = 0 and damped values
-    st2 = _Stations(r2.rotor)
-    def F(b, rpm, name, damped=False):
-        sysm = b.rotor if damped else _Undamped(b.rotor)
-        cm = ComplexModes(sysm, rpm * RPM, whirlStations=_Stations(b.rotor))
-        return cm.frequencyHz[cm.Index(name)]
-    assert F(r2, 3080, "1B") == pytest.approx(6.100, abs=1e-3)
-    assert F(r2, 3080, "1B", damped=True) == pytest.approx(6.0985, abs=1e-3)
-    assert F(r2, 6600, "1F") == pytest.approx(13.670, abs=1e-3)
-    assert F(r2, 6600, "1F", damped=True) == pytest.approx(13.6686, abs=1e-3)
-    assert F(r1, 6600, "1F") == pytest.approx(13.670, abs=1e-3)
-    assert F(r1, 3080, "1B") == pytest.approx(0.610, abs=1e-3)
-    cm0 = ComplexModes(_Undamped(r2.rotor), 0.0, whirlStations=st2)
-    assert cm0.frequencyHz[0] == pytest.approx(8.7729, abs=1e-3)
-    assert cm0.frequencyHz[2] == pytest.approx(36.9304, abs=1e-3)
+def _Frequency(b, rpm, name, damped=False):
+    sysm = b.rotor if damped else _Undamped(b.rotor)
+    cm = ComplexModes(sysm, rpm * RPM, whirlStations=_Stations(b.rotor))
+    return cm.frequencyHz[cm.Index(name)]
+
+
+@pytest.mark.calibration
+def test_calibration_targets_are_met(r2, r1):
+    # k and l1 were fitted to these printed frequencies: this shows the fit converged (TOML stores 9
+    # significant digits -> 1e-3 Hz), it does not validate the model
+    assert _Frequency(r2, 3080, "1B") == pytest.approx(6.100, abs=1e-3)
+    assert _Frequency(r2, 6600, "1F") == pytest.approx(13.670, abs=1e-3)
+    assert _Frequency(r1, 6600, "1F") == pytest.approx(13.670, abs=1e-3)
+    assert _Frequency(r1, 3080, "1B") == pytest.approx(0.610, abs=1e-3)
+
+
+@pytest.mark.parametrize("rpm", [0.0, 3080.0, 6600.0])
+def test_undamped_frequencies_vs_characteristic_polynomial(r2, rpm):
+    # second method: the hand-written characteristic polynomial of the undamped rigid rotor
+    # (numpy.roots) against the state-space eigenvalues; simple roots agree to ~1e-12, the double
+    # roots of the isotropic bearings at 0 rpm only to ~sqrt(eps) -> 1e-6
+    rot = r2.rotor
+    bearings = [(b.axialPosition, b.Value("kxx", 0.0), b.Value("kyy", 0.0)) for b in rot.bearings]
+    ref = RigidRotorEigenvalues(rot.mass, rot.polarInertia, rot.diametralInertia, bearings, rpm * RPM,
+                                rot.centerOfMass).imag / (2 * math.pi)
+    cm = ComplexModes(_Undamped(rot), rpm * RPM, whirlStations=_Stations(rot))
+    np.testing.assert_allclose(np.sort(cm.frequencyHz[:cm.nPairs]), np.sort(ref), rtol=1e-6)
+
+
+def test_rubber_damping_lowers_the_calibrated_frequencies_slightly(r2):
+    # [R] items 7, 8: the damped 1B and 1F lie 1.5e-3 and 1.4e-3 Hz below the undamped ones (recomputed
+    # in the reference table of docs/blower.md; the shift is second order in the damping ratio)
+    assert _Frequency(r2, 3080, "1B", damped=True) == pytest.approx(6.0985, abs=1e-3)
+    assert _Frequency(r2, 6600, "1F", damped=True) == pytest.approx(13.6686, abs=1e-3)
+    assert _Frequency(r2, 3080, "1B", damped=True) < _Frequency(r2, 3080, "1B")
 
 
 def test_campbell_damping_trends(r2):
@@ -254,20 +275,18 @@ def test_bad_inputs():
         ModalSdof(cm, 0, [1.0, 0, 0, 0], force=np.ones(4))
 
 
-def test_model_file_errors(tmp_path):
-    p = tmp_path / "bad.toml"
+@pytest.mark.parametrize("old, new, match", [
+    ("mass = 60.13", "mass = -60.13", "rotor.mass"),
+    ("bearing = 0", "bearing = 5", "mrf.bearing"),
+    ("speedRangeRpm = [0.0, 7200.0]", "speedRangeRpm = [7200.0]", "speedRangeRpm"),
+    ("kxx = 407245.503", "kxx = 'stiff'", r"bearings\[0\]\.kxx"),   # named with its bearing's index
+    ('unit = "kg"', 'unit = ""', r"provenance\[0\]\.unit"),
+], ids=["mass", "mrf bearing", "speed range", "bearing coefficient", "provenance unit"])
+def test_model_file_errors(tmp_path, old, new, match):
     from exurotor.machines.blower import _MODELS
     text = (_MODELS / "blower_R2.toml").read_text()
-    p.write_text(text.replace("mass = 60.13", "mass = -60.13"))
-    with pytest.raises(ModelFileError, match="rotor.mass"):
-        LoadBlowerModel(p)
-    p.write_text(text.replace("bearing = 0", "bearing = 5"))
-    with pytest.raises(ModelFileError, match="mrf.bearing"):
-        LoadBlowerModel(p)
-    p.write_text(text.replace("speedRangeRpm = [0.0, 7200.0]", "speedRangeRpm = [7200.0]"))
-    with pytest.raises(ModelFileError, match="speedRangeRpm"):
-        LoadBlowerModel(p)
-    # a bad bearing coefficient is named with its bearing's index
-    p.write_text(text.replace("kxx = 407245.503", "kxx = 'stiff'", 1))
-    with pytest.raises(ModelFileError, match=r"bearings\[0\]\.kxx"):
+    assert old in text
+    p = tmp_path / "bad.toml"
+    p.write_text(text.replace(old, new, 1))
+    with pytest.raises(ModelFileError, match=match):
         LoadBlowerModel(p)

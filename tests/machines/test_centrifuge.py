@@ -44,6 +44,7 @@ def test_dimensionless_paper_values(model):
     assert w2 / 65.0 == pytest.approx(71.34 / 65.0, abs=0.005 / 65)
 
 
+@pytest.mark.calibration
 def test_reconstructed_dimensional_values_give_study_targets(model):
     # the reconstructed b1, b3, c3, motor constants must give the study's mu1, mu3, C3, chi;
     # the file stores 7 significant digits -> 1e-6

@@ -160,78 +160,47 @@ def test_error_missing_file(tmp_path):
     assert info.value.key == "" and "nope.toml" in str(info.value)
 
 
-def test_error_toml_syntax(tmp_path):
-    e = _Error(tmp_path, BASE.replace("count = 2", "count = = 2"))
-    assert e.key == "" and "TOML syntax error" in str(e) and "line 11" in str(e)
+def _Replace(old, new):
+    return lambda text: text.replace(old, new)
 
 
-def test_error_missing_key(tmp_path):
-    e = _Error(tmp_path, BASE.replace("length = 0.25\nouterDiameter = 0.06", "outerDiameter = 0.06"))
-    assert e.key == "shaft[1].length"
-    assert "missing" in str(e) and "(0, inf) m" in str(e)
+# one row per kind of mistake: (edit of BASE, key named in the error, fragments of the message)
+BAD_FILES = [
+    ("toml syntax", _Replace("count = 2", "count = = 2"), "", ["TOML syntax error", "line 11"]),
+    ("missing key", _Replace("length = 0.25\nouterDiameter = 0.06", "outerDiameter = 0.06"), "shaft[1].length",
+     ["missing", "(0, inf) m"]),
+    ("unknown key", _Replace("kxx = 1e6\nkyy = 1e6\n[[unbalance]]", "kxx = 1e6\nkzz = 1e6\n[[unbalance]]"),
+     "bearing[1].kzz", ["unknown key", "kyy"]),
+    ("unknown top-level key", lambda text: "[[shafts]]\nlength = 1.0\n" + text, "shafts", ["allowed keys"]),
+    ("wrong type", _Replace("mass = 32.59", 'mass = "heavy"'), "disc[0].mass", ["must be a number", "(0, inf) kg"]),
+    ("wrong type integer", _Replace("count = 3", "count = 3.0"), "shaft[2].count", ["must be an integer"]),
+    ("out of range", _Replace("outerDiameter = 0.05\nmaterial", "outerDiameter = -0.05\nmaterial"),
+     "shaft[2].outerDiameter", ["-0.05", "allowed range (0, inf) m"]),
+    ("inner diameter not below outer", _Replace("innerDiameter = 0.0", "innerDiameter = 0.05"),
+     "shaft[0].innerDiameter", ["allowed range [0, 0.05) m"]),
+    ("material moduli inconsistent", _Replace("shearModulus = 81.2e9", "shearModulus = 81.2e9\npoissonRatio = 0.2"),
+     "materials.steel", ["disagree"]),
+    ("unknown material", _Replace('outerDiameter = 0.06\nmaterial = "steel"', 'outerDiameter = 0.06\nmaterial = "brass"'),
+     "shaft[1].material", ["'brass'", "steel"]),
+    ("node out of range", _Replace("node = 6", "node = 7"), "bearing[1].node", ["allowed range [0, 6]"]),
+    ("mixed disc forms", _Replace("mass = 32.59", "mass = 32.59\nwidth = 0.05"), "disc[0].width", ["either"]),
+    ("table length mismatch", _Replace("node = 6\nkxx = 1e6", "node = 6\nspeeds = [0.0, 100.0]\nkxx = [1e6, 2e6, 3e6]"),
+     "bearing[1].kxx", ["one per speed (2)"]),
+    ("speeds not increasing", _Replace("node = 6\nkxx = 1e6", "node = 6\nspeeds = [0.0, 100.0, 50.0]\nkxx = 1e6"),
+     "bearing[1].speeds[2]", ["strictly increasing"]),
+    ("negative direct damping", _Replace("node = 6\nkxx = 1e6", "node = 6\ncyy = -5.0\nkxx = 1e6"),
+     "bearing[1].cyy", ["allowed range [0, inf) N s/m"]),
+    ("provenance row without unit",
+     lambda text: text + '[[provenance]]\nquantity = "k"\nvalue = 1.0\nsource = "defined"\n',
+     "provenance[0].unit", ["missing"]),
+]
 
 
-def test_error_unknown_key(tmp_path):
-    e = _Error(tmp_path, BASE.replace("kxx = 1e6\nkyy = 1e6\n[[unbalance]]", "kxx = 1e6\nkzz = 1e6\n[[unbalance]]"))
-    assert e.key == "bearing[1].kzz" and "unknown key" in str(e) and "kyy" in str(e)
-
-
-def test_error_unknown_top_level_key(tmp_path):
-    e = _Error(tmp_path, "[[shafts]]\nlength = 1.0\n" + BASE)
-    assert e.key == "shafts" and "allowed keys" in str(e)
-
-
-def test_error_wrong_type(tmp_path):
-    e = _Error(tmp_path, BASE.replace("mass = 32.59", 'mass = "heavy"'))
-    assert e.key == "disc[0].mass" and "must be a number" in str(e) and "(0, inf) kg" in str(e)
-
-
-def test_error_wrong_type_integer(tmp_path):
-    e = _Error(tmp_path, BASE.replace("count = 3", "count = 3.0"))
-    assert e.key == "shaft[2].count" and "must be an integer" in str(e)
-
-
-def test_error_out_of_range(tmp_path):
-    e = _Error(tmp_path, BASE.replace("outerDiameter = 0.05\nmaterial", "outerDiameter = -0.05\nmaterial"))
-    assert e.key == "shaft[2].outerDiameter"
-    assert "-0.05" in str(e) and "allowed range (0, inf) m" in str(e)
-
-
-def test_error_inner_diameter_not_below_outer(tmp_path):
-    e = _Error(tmp_path, BASE.replace("innerDiameter = 0.0", "innerDiameter = 0.05"))
-    assert e.key == "shaft[0].innerDiameter" and "allowed range [0, 0.05) m" in str(e)
-
-
-def test_error_material_moduli_inconsistent(tmp_path):
-    e = _Error(tmp_path, BASE.replace("shearModulus = 81.2e9", "shearModulus = 81.2e9\npoissonRatio = 0.2"))
-    assert e.key == "materials.steel" and "disagree" in str(e)
-
-
-def test_error_unknown_material(tmp_path):
-    e = _Error(tmp_path, BASE.replace('outerDiameter = 0.06\nmaterial = "steel"', 'outerDiameter = 0.06\nmaterial = "brass"'))
-    assert e.key == "shaft[1].material" and "'brass'" in str(e) and "steel" in str(e)
-
-
-def test_error_node_out_of_range(tmp_path):
-    e = _Error(tmp_path, BASE.replace("node = 6", "node = 7"))
-    assert e.key == "bearing[1].node" and "allowed range [0, 6]" in str(e)
-
-
-def test_error_mixed_disc_forms(tmp_path):
-    e = _Error(tmp_path, BASE.replace("mass = 32.59", "mass = 32.59\nwidth = 0.05"))
-    assert e.key == "disc[0].width" and "either" in str(e)
-
-
-def test_error_table_length_mismatch(tmp_path):
-    e = _Error(tmp_path, BASE.replace("node = 6\nkxx = 1e6", "node = 6\nspeeds = [0.0, 100.0]\nkxx = [1e6, 2e6, 3e6]"))
-    assert e.key == "bearing[1].kxx" and "one per speed (2)" in str(e)
-
-
-def test_error_speeds_not_increasing(tmp_path):
-    e = _Error(tmp_path, BASE.replace("node = 6\nkxx = 1e6", "node = 6\nspeeds = [0.0, 100.0, 50.0]\nkxx = 1e6"))
-    assert e.key == "bearing[1].speeds[2]" and "strictly increasing" in str(e)
-
-
-def test_error_negative_direct_damping(tmp_path):
-    e = _Error(tmp_path, BASE.replace("node = 6\nkxx = 1e6", "node = 6\ncyy = -5.0\nkxx = 1e6"))
-    assert e.key == "bearing[1].cyy" and "allowed range [0, inf) N s/m" in str(e)
+@pytest.mark.parametrize("edit, key, fragments", [r[1:] for r in BAD_FILES], ids=[r[0] for r in BAD_FILES])
+def test_error_names_key_value_and_range(tmp_path, edit, key, fragments):
+    text = edit(BASE)
+    assert text != BASE, "the edit must change the file"
+    e = _Error(tmp_path, text)
+    assert e.key == key and "\n" not in str(e)
+    for fragment in fragments:
+        assert fragment in str(e)

@@ -36,8 +36,13 @@ def test_quick_run_has_every_key_and_figure(quickRun):
     for name, caption in res.figures:
         assert (out / name).stat().st_size > 5000 and caption
     assert res.name == blower_mrf.NAME == "blower_mrf"
-    # the printed frequencies: calibration of the undamped model (6.1 / 13.67 Hz); the damped values
-    # differ by the rubber damping only (1.5e-3 / 1.4e-3 Hz, seed note item 7/8)
+
+
+@pytest.mark.calibration
+def test_quick_run_frequencies_near_calibration_targets(quickRun):
+    # the printed frequencies are the calibration of the undamped model (6.1 / 13.67 Hz); the damped
+    # values differ by the rubber damping only (1.5e-3 / 1.4e-3 Hz, seed note item 7/8)
+    s = quickRun[1].summary
     assert s["f1B_3080rpm_Hz"] == pytest.approx(6.1, abs=3e-3)
     assert s["f1F_6600rpm_Hz"] == pytest.approx(13.67, abs=3e-3)
 
