@@ -46,6 +46,28 @@ class SystemMatrices:
 
 @runtime_checkable
 class LinearRotorSystem(Protocol):
+    """What the matrix-path analyses need of a rotor model (a structural protocol: no base class).
+
+    ``M q'' + (C(speed) + speed G) q' + K(speed) q = f(t)`` with ``q`` of length ``ndof``.
+
+    Attributes:
+        ndof: number of coordinates n.
+        lateralDofs: int array (nStations, 2), the indices of the (x, y) displacement of each station;
+            the whirl direction (forward/backward) is read from these coordinates.
+
+    Methods:
+        Matrices(speed): :class:`SystemMatrices` at spin speed ``speed`` (rad/s): M, K(speed),
+            C(speed) and G, with G *not* multiplied by the speed.
+        UnbalanceForce(speed): complex (n,) amplitude F of the synchronous unbalance force,
+            ``f(t) = Re(F e^{i speed t})`` in N (N m on rotations), the factor speed^2 included.
+
+    Example:
+        >>> from exurotor.model.rigidrotor import RigidRotorModel
+        >>> from exurotor.model.components import LinearBearing
+        >>> b = [LinearBearing(axialPosition=z, kxx=1e6, kyy=1e6) for z in (-0.2, 0.2)]
+        >>> isinstance(RigidRotorModel(10.0, 0.05, 0.025, b), LinearRotorSystem)
+        True
+    """
     ndof: int
     lateralDofs: Any
 

@@ -1,4 +1,11 @@
-"""The studies run by ``exurotor reproduce``; each module has NAME, TITLE and Run(outDir, quick)."""
+"""The studies run by ``exurotor reproduce``.
+
+Each study module listed in :data:`STUDIES` has ``NAME``, ``TITLE``, ``Run(outDir, quick)`` (writes
+its figures, returns a :class:`~exurotor.studies.base.StudyResult`) and ``ValidationCases(quick)``.
+The other modules of the package are not studies: ``base`` (StudyResult, ValidationCase),
+``blower_matrix`` (the blower study's matrix-path steps), ``centrifuge_mbs`` (the centrifuge's
+Exudyn model) and ``suites/`` (validation rows found by ``exurotor validate``).
+"""
 
 #: study name -> module path, in report order
 STUDIES = {

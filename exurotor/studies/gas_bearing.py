@@ -7,7 +7,9 @@ for the time domain, grid convergence, and the solver's validation rows (compute
 
 import math
 import time
+from dataclasses import dataclass
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 
@@ -34,24 +36,71 @@ __all__ = ["NAME", "TITLE", "Run", "ValidationCases"]
 _MODEL = ModelFile("gas_bearing.toml")
 
 
+@dataclass
+class _Setup:
+    """What every step of the study uses: the bearing file, its plain twin, the load and the grid."""
+    bearing: Any
+    plain: Any
+    load: tuple
+    grid: Any
+    quick: bool
+    outDir: Path
+    plt: Any
+
+
 def Run(outDir, quick=False):
     """Run the study; write PNGs into outDir and return a :class:`StudyResult`."""
     from ..reynolds.modelfile import ReadGasBearingFile
-    from ..reynolds.rationalfit import RationalFit
 
-    plt = _Plt()
     outDir = Path(outDir)
     outDir.mkdir(parents=True, exist_ok=True)
     bearing, raw = ReadGasBearingFile(_MODEL)
     op = raw.get("operatingPoint", {})
-    load = tuple(op.get("staticLoad", [0.0, -20.0]))
-    grid = Grid(48, 16) if quick else Grid(72, 24)
-    plain = GasBearing(radius=bearing.radius, length=bearing.length, clearance=bearing.clearance, gas=bearing.gas,
-                       name="same bearing, no injection")
+    st = _Setup(bearing=bearing, load=tuple(op.get("staticLoad", [0.0, -20.0])),
+                grid=Grid(48, 16) if quick else Grid(72, 24), quick=quick, outDir=outDir, plt=_Plt(),
+                plain=GasBearing(radius=bearing.radius, length=bearing.length, clearance=bearing.clearance,
+                                 gas=bearing.gas, name="same bearing, no injection"))
     figures, summary = [], {}
-    C = bearing.clearance
+    eqs, eqPlain = _OperatingPoints(st, summary)
+    figures.append(_PressureFields(st, eqs[0.0], eqPlain))
+    figures.append(_LoadMaps(st, summary))
+    w, fHz, cases, fig3 = _DynamicCoefficientMaps(st, eqs, eqPlain, summary)
+    figures.append(fig3)
+    fig4, bxx, byy = _ActiveForceCoefficients(st, eqs, w, fHz, cases, summary)
+    figures.append(fig4)
+    figures.append(_RationalFitFigure(st, w, fHz, cases["hybrid 0 rpm"], summary))
+    _GridStudy(st, eqs[0.0], summary)
 
-    # --- operating points ---------------------------------------------------------------------------
+    # --- validation (live) --------------------------------------------------------------------------
+    gpi = st.bearing.gapPerInput
+    validation = ValidationCases(quick=quick)
+    summary["validation"] = {"passed": int(sum(c.passed for c in validation)), "total": len(validation)}
+
+    notes = (
+        "The geometry of the DTU rig (R, L, C, injector layout, C_d, feed length, actuator sensitivity) is not in "
+        "the seed text and is reconstructed (see provenance). The injection follows the seed's Eq. 2-3 (annular "
+        "Hagen-Poiseuille flow, dp/dx = (p_s - p)/l). With the reconstructed 0.15 um/V sensitivity the model gives "
+        f"B_xx = {bxx:.2f} N/V and B_yy = {byy:.2f} N/V at 0 rpm, 8 bar, i.e. {bxx / 9.2:.2f} and {byy / 11:.2f} "
+        "of the seed's measured 9.2 and 11 N/V; B is linear in the sensitivity, and "
+        f"{gpi * 9.2 / bxx * 1e6:.2f} um/V would reproduce B_xx (not applied). The model gives B_xx ~ B_yy "
+        "because the reconstructed load gives a small eccentricity; the model also predicts a phase lag of B "
+        "with frequency (gas film compressibility), which the seed's constant-B assumption neglects. "
+        "Injected-case damping converges more slowly with the grid than stiffness because the 2 mm orifice "
+        "spans about one cell on 72 x 24 (see hybridGridStudy).")
+    return StudyResult(name=NAME, title=TITLE, summary=summary, figures=figures, validation=validation,
+                       provenance=ReadProvenance(raw.get("provenance"), _MODEL), notes=notes)
+
+
+def _LegendAndGrid(axes, fontsize):
+    """Legend and a light grid on each of ``axes``."""
+    for ax in axes:
+        ax.legend(fontsize=fontsize)
+        ax.grid(alpha=0.3)
+
+
+def _OperatingPoints(st, summary):
+    """Equilibria of the hybrid bearing at 0, 2000, 4000 rpm and of the plain one at 4000 rpm."""
+    bearing, plain, load, grid = st.bearing, st.plain, st.load, st.grid
     speedsRpm = [0.0, 2000.0, 4000.0]
     eqs = {}
     for rpm in Progress(speedsRpm, desc="equilibria"):
@@ -68,8 +117,13 @@ def Run(outDir, quick=False):
     summary["plainBearing4000rpm"] = {"eccentricityRatio": eqPlain.eccentricityRatio,
                                       "attitudeAngle_deg": eqPlain.attitudeAngle,
                                       "bearingNumber": eqPlain.solution.bearingNumber}
+    return eqs, eqPlain
 
-    # --- figure 1: pressure fields ------------------------------------------------------------------
+
+def _PressureFields(st, eq0, eqPlain):
+    """Figure 1: film pressure of the hybrid (0 rpm) and the plain (4000 rpm) bearing."""
+    bearing, outDir, plt = st.bearing, st.outDir, st.plt
+    s0 = eq0.solution
     fig, axs = plt.subplots(1, 2, figsize=(11, 3.8))
     for ax, s, ttl in ((axs[0], s0, f"hybrid, 0 rpm, 8 bar, eps = {eq0.eccentricityRatio:.3f}"),
                        (axs[1], eqPlain.solution,
@@ -80,11 +134,15 @@ def Run(outDir, quick=False):
         ax.set_xlabel("theta (deg, from +x toward +y)")
         ax.set_ylabel("z (mm)")
         ax.set_title(ttl, fontsize=9)
-    figures.append((_Save(fig, outDir, "pressure_fields.png"),
-                    "Film pressure above ambient at the 20 N equilibrium: hybrid bearing at 0 rpm (left, the four "
-                    "injectors at 0/90/180/270 deg) and the same bearing without injection at 4000 rpm (right)."))
+    return (_Save(fig, outDir, "pressure_fields.png"),
+            "Film pressure above ambient at the 20 N equilibrium: hybrid bearing at 0 rpm (left, the four "
+            "injectors at 0/90/180/270 deg) and the same bearing without injection at 4000 rpm (right).")
 
-    # --- figure 2: load and attitude vs eccentricity and bearing number (plain, L/D = 1) -----------
+
+def _LoadMaps(st, summary):
+    """Figure 2: load and attitude of the plain bearing (L/D = 1) and load of the hybrid one."""
+    bearing, plain, load, grid, quick, outDir, plt = st.bearing, st.plain, st.load, st.grid, st.quick, st.outDir, st.plt
+    C = bearing.clearance
     epsList = np.array([0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8]) if not quick else np.array([0.1, 0.3, 0.5, 0.7])
     lams = [0.3, 1.0, 3.0, 10.0, 30.0]
     pb = PlainBearing(1.0)
@@ -122,14 +180,19 @@ def Run(outDir, quick=False):
     axs[2].set_ylabel("load capacity (N)")
     axs[2].set_title("seed bearing, 8 bar, load along -y", fontsize=9)
     axs[2].legend(fontsize=7)
-    figures.append((_Save(fig, outDir, "load_attitude.png"),
-                    "Load capacity and attitude angle of the plain self-acting bearing vs eccentricity for several "
-                    "bearing numbers (dashed: Elrod-Burgdorfer Lambda -> inf limit), and the load capacity of the "
-                    "hybrid bearing at 0 and 4000 rpm."))
+    figure = (_Save(fig, outDir, "load_attitude.png"),
+              "Load capacity and attitude angle of the plain self-acting bearing vs eccentricity for several "
+              "bearing numbers (dashed: Elrod-Burgdorfer Lambda -> inf limit), and the load capacity of the "
+              "hybrid bearing at 0 and 4000 rpm.")
     summary["plainLoadMap"] = {"eccentricity": epsList.tolist(), "bearingNumbers": lams, "Wbar": W.tolist(),
                                "attitude_deg": PHI.tolist()}
+    return figure
 
-    # --- figure 3: K(w), D(w) with and without injection --------------------------------------------
+
+def _DynamicCoefficientMaps(st, eqs, eqPlain, summary):
+    """Figure 3: K(w), D(w) with and without injection."""
+    bearing, grid, quick, outDir, plt = st.bearing, st.grid, st.quick, st.outDir, st.plt
+    s0 = eqs[0.0].solution
     fHz = np.linspace(0.0, 1000.0, 11 if quick else 41)
     w = TWO_PI * fHz
     cases = {"hybrid 0 rpm": DynamicCoefficients(s0, w),
@@ -148,13 +211,11 @@ def Run(outDir, quick=False):
     axs[1, 1].set_ylabel("cross D (N s/m)")
     for ax in axs[1]:
         ax.set_xlabel("excitation frequency (Hz)")
-    for ax in axs.ravel():
-        ax.legend(fontsize=6)
-        ax.grid(alpha=0.3)
-    figures.append((_Save(fig, outDir, "dynamic_coefficients.png"),
-                    "Frequency-dependent stiffness and damping (row = force, column = displacement) of the hybrid "
-                    "bearing at 0 and 4000 rpm (8 bar) and of the same bearing without injection at 4000 rpm, all "
-                    "at the 20 N equilibrium. Gas compressibility makes K rise and D fall with frequency."))
+    _LegendAndGrid(axs.ravel(), fontsize=6)
+    figure = (_Save(fig, outDir, "dynamic_coefficients.png"),
+              "Frequency-dependent stiffness and damping (row = force, column = displacement) of the hybrid "
+              "bearing at 0 and 4000 rpm (8 bar) and of the same bearing without injection at 4000 rpm, all "
+              "at the 20 N equilibrium. Gas compressibility makes K rise and D fall with frequency.")
     r0 = cases["hybrid 0 rpm"]
     summary["dynamicCoefficients0rpm"] = {
         "frequencies_Hz": fHz.tolist(),
@@ -164,8 +225,13 @@ def Run(outDir, quick=False):
     rp = cases["no injection 4000 rpm"]
     summary["dynamicCoefficientsNoInjection4000rpm"] = {"K0_N_m": rp.stiffness[0].tolist(),
                                                         "D0_Ns_m": rp.damping[0].tolist()}
+    return w, fHz, cases, figure
 
-    # --- figure 4: active-force coefficients --------------------------------------------------------
+
+def _ActiveForceCoefficients(st, eqs, w, fHz, cases, summary):
+    """Figure 4: active-force coefficients B(w) at the three speeds against the measured values."""
+    bearing, grid, outDir, plt = st.bearing, st.grid, st.outDir, st.plt
+    speedsRpm = list(eqs)
     fig, axs = plt.subplots(1, 2, figsize=(11, 3.8))
     bsum = {}
     for (rpm, ls) in zip(speedsRpm, ("-", "--", ":")):
@@ -187,12 +253,11 @@ def Run(outDir, quick=False):
     axs[1].set_ylabel("phase of B (deg)")
     for ax in axs:
         ax.set_xlabel("input frequency (Hz)")
-        ax.legend(fontsize=6)
-        ax.grid(alpha=0.3)
-    figures.append((_Save(fig, outDir, "active_force.png"),
-                    "Active-force coefficients B(w) (force per volt) from perturbing the injector gaps through the "
-                    "reconstructed actuator map (0.15 um/V, push-pull pairs). Horizontal lines: the seed's measured "
-                    "static values. The model value scales linearly with the assumed um/V sensitivity."))
+    _LegendAndGrid(axs, fontsize=6)
+    figure = (_Save(fig, outDir, "active_force.png"),
+              "Active-force coefficients B(w) (force per volt) from perturbing the injector gaps through the "
+              "reconstructed actuator map (0.15 um/V, push-pull pairs). Horizontal lines: the seed's measured "
+              "static values. The model value scales linearly with the assumed um/V sensitivity.")
     gpi = bearing.gapPerInput
     bxx = bsum["0rpm"]["Bxx_N_V"]
     byy = bsum["0rpm"]["Byy_N_V"]
@@ -201,8 +266,13 @@ def Run(outDir, quick=False):
         "ratioModelToSeed": {"Bxx": bxx / 9.2, "Byy": byy / 11.0},
         "sensitivityThatWouldMatchSeedBxx_um_V": gpi * 9.2 / bxx * 1e6,
         "note": "B is linear in the actuator sensitivity; no calibration to the seed values is applied"}
+    return figure, bxx, byy
 
-    # --- figure 5: rational fit ---------------------------------------------------------------------
+
+def _RationalFitFigure(st, w, fHz, r0, summary):
+    """Figure 5: rational fit of the 0 rpm coefficients for the time domain."""
+    from ..reynolds.rationalfit import RationalFit
+    grid, outDir, plt = st.grid, st.outDir, st.plt
     nPoles = 3
     fit = RationalFit.Fit(w, r0.impedance, nPoles=nPoles)
     wf = np.linspace(0.0, w[-1], 200)
@@ -217,16 +287,19 @@ def Run(outDir, quick=False):
     axs[1].set_ylabel("D (N s/m)")
     for ax in axs:
         ax.set_xlabel("frequency (Hz)")
-        ax.legend(fontsize=7)
-        ax.grid(alpha=0.3)
+    _LegendAndGrid(axs, fontsize=7)
     axs[0].set_title(f"{nPoles}-pole rational fit, max rel. error {fit.fitError:.1e}", fontsize=9)
-    figures.append((_Save(fig, outDir, "rational_fit.png"),
-                    f"Rational fit K0 + sum k_m s/(s + a_m) ({nPoles} stable poles, Maxwell elements) of the 0 rpm "
-                    f"coefficients: realised as {fit.nStates} extra coordinates for the time domain."))
+    figure = (_Save(fig, outDir, "rational_fit.png"),
+              f"Rational fit K0 + sum k_m s/(s + a_m) ({nPoles} stable poles, Maxwell elements) of the 0 rpm "
+              f"coefficients: realised as {fit.nStates} extra coordinates for the time domain.")
     summary["rationalFit"] = {"nPoles": nPoles, "poles_rad_s": fit.poles.tolist(), "fitError": fit.fitError,
                               "nStates": fit.nStates}
+    return figure
 
-    # --- grid convergence of the hybrid case --------------------------------------------------------
+
+def _GridStudy(st, eq0, summary):
+    """Grid convergence of the hybrid case (force, K, D, B at 0 rpm)."""
+    bearing, grid, quick = st.bearing, st.grid, st.quick
     gridsHyb = [Grid(36, 12), Grid(72, 24), Grid(144, 48)] if not quick else [Grid(24, 8), Grid(48, 16)]
     conv = []
     for g in Progress(gridsHyb, desc="grid study"):
@@ -237,24 +310,6 @@ def Run(outDir, quick=False):
                      "Dyy_Ns_m": float(r.damping[0, 1, 1]), "Byy_N_V": float(r.activeForce[0, 1, 1].real),
                      "seconds": time.perf_counter() - t})
     summary["hybridGridStudy"] = conv
-
-    # --- validation (live) --------------------------------------------------------------------------
-    validation = ValidationCases(quick=quick)
-    summary["validation"] = {"passed": int(sum(c.passed for c in validation)), "total": len(validation)}
-
-    notes = (
-        "The geometry of the DTU rig (R, L, C, injector layout, C_d, feed length, actuator sensitivity) is not in "
-        "the seed text and is reconstructed (see provenance). The injection follows the seed's Eq. 2-3 (annular "
-        "Hagen-Poiseuille flow, dp/dx = (p_s - p)/l). With the reconstructed 0.15 um/V sensitivity the model gives "
-        f"B_xx = {bxx:.2f} N/V and B_yy = {byy:.2f} N/V at 0 rpm, 8 bar, i.e. {bxx / 9.2:.2f} and {byy / 11:.2f} "
-        "of the seed's measured 9.2 and 11 N/V; B is linear in the sensitivity, and "
-        f"{gpi * 9.2 / bxx * 1e6:.2f} um/V would reproduce B_xx (not applied). The model gives B_xx ~ B_yy "
-        "because the reconstructed load gives a small eccentricity; the model also predicts a phase lag of B "
-        "with frequency (gas film compressibility), which the seed's constant-B assumption neglects. "
-        "Injected-case damping converges more slowly with the grid than stiffness because the 2 mm orifice "
-        "spans about one cell on 72 x 24 (see hybridGridStudy).")
-    return StudyResult(name=NAME, title=TITLE, summary=summary, figures=figures, validation=validation,
-                       provenance=ReadProvenance(raw.get("provenance"), _MODEL), notes=notes)
 
 
 # --- validation rows (computed live; also for `exurotor validate`) ------------------------------------
