@@ -122,7 +122,7 @@ class TabulatedBearingLaw(LateralLaw):
     Example:
         >>> from exurotor.model.components import LinearBearing
         >>> b = LinearBearing(0, speeds=[0.0, 100.0], kxx=[1e6, 2e6], kyy=[1e6, 1e6])
-        >>> TabulatedBearingLaw(b).Force(1e-3, 0.0, 0.0, 0.0, speed=100.0)[0]
+        >>> float(TabulatedBearingLaw(b).Force(1e-3, 0.0, 0.0, 0.0, speed=100.0)[0])
         -2000.0
     """
     symbolic = False
