@@ -28,12 +28,12 @@ import sys
 import warnings
 
 from .errors import ExurotorError, InputError
+from .units import RPM, TWO_PI
 
 __all__ = ["main", "MAX_RPM"]
 
 from .checks import MAX_SPEED_RPM as MAX_RPM  # noqa: E402 - the highest speed accepted (rpm)
 
-from .units import RPM, TWO_PI  # noqa: E402
 _PLOT_SUFFIXES = (".png", ".pdf", ".svg", ".eps", ".ps")  # = plots.FIGURE_SUFFIXES (no matplotlib import here)
 
 

@@ -11,18 +11,17 @@ diagram with the 1X line, Bode and polar plots at the probes, orbits and mode sh
 """
 
 import io
-import math
 
 import numpy as np
 
 from .checks import CheckPositive
 from .errors import InputError
+from .units import TWO_PI
 
 __all__ = ["PlotCampbell", "PlotModeShape", "PlotBode", "PlotPolar", "PlotOrbit",
            "PlotTimeHistory", "Pyplot", "SaveFigure", "SaveFigureInto", "FinishFigure", "RotorStudyFigures",
            "FIGURE_SUFFIXES", "UNITS", "CheckUnits"]
 
-_TWO_PI = 2.0 * math.pi
 #: file endings a figure can be written as (the format follows the ending)
 FIGURE_SUFFIXES = (".png", ".pdf", ".svg", ".eps", ".ps")
 #: unit conventions of plots, tables and JSON: "rpm" (speeds in rpm, frequencies in Hz) or
@@ -39,7 +38,7 @@ def CheckUnits(units, where=""):
 def _SpeedScale(units):
     """(speed factor from rad/s, speed label, frequency factor from rad/s, frequency label)."""
     if units == "rpm":
-        return 60.0 / _TWO_PI, "rpm", 1.0 / _TWO_PI, "Hz"
+        return 60.0 / TWO_PI, "rpm", 1.0 / TWO_PI, "Hz"
     return 1.0, "rad/s", 1.0, "rad/s"
 _MARKERS = {"forward": ("^", "-"), "backward": ("v", "--"), "mixed": ("o", ":")}
 
@@ -162,7 +161,7 @@ def PlotCampbell(campbellResult, path=None, harmonics=(1,), units="rpm", critica
         criticalSpeeds = CriticalSpeeds(cr, harmonic=float(harmonics[0])) if harmonics else []
     if criticalSpeeds:
         ax.plot([c.speed * sScale for c in criticalSpeeds],
-                [c.frequencyHz * _TWO_PI * fScale for c in criticalSpeeds], "rx", ms=9, mew=2,
+                [c.frequencyHz * TWO_PI * fScale for c in criticalSpeeds], "rx", ms=9, mew=2,
                 label="critical speeds", zorder=3)
     for kind, (marker, ls) in _MARKERS.items():
         ax.plot([], [], marker=marker, ls=ls, color="0.3", label=kind)
