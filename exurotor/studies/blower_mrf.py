@@ -570,8 +570,8 @@ def _StepCampbell(base, quick, outDir, figures, summary):
 
 def _StepCases(base, quick, outDir, figures, summary):
     """Cases A (1X), A_resonance and B in the three conventions (the paper's Figs. 5 and 6)."""
-    nP = 128 if quick else 256
-    cases = {conv: ConventionCases(base, conv, nPieces=nP, nPeriodsHistory=40 if quick else 60)
+    nP = 64 if quick else 256
+    cases = {conv: ConventionCases(base, conv, nPieces=nP, nPeriodsHistory=20 if quick else 60)
              for conv in Progress(["consistent", "paper", "modelFile"], desc="OCT cases")}
     for case in CASE_NAMES:
         summary[f"case{case}"] = _CaseSummary(cases["consistent"][case])
@@ -612,10 +612,12 @@ def _StepAuthority(cases, quick, outDir, figures, summary):
     from .blower_matrix import AuthorityForReduction, ReductionMap
     if quick:
         mp = ReductionMap(0.02, rhos=(0.5, 1.0, 2.0, 8.0), wMaxs=(0.15, 2.0), nPieces=32)
-        kw = {"nGrid": 9, "nPieces": 32}
+        kw = {"nGrid": 7, "nPieces": 32}
     else:
         mp = ReductionMap(0.02, nPieces=128)
-        kw = {"nGrid": 17, "nPieces": 128}
+        kw = {"nGrid": 13, "nPieces": 128}
+    # 100 N s/m to 50 x the default: beyond it the gain falls again (the damper locks the bearing)
+    kw["bounds"] = (100.0, 1e5)
     auth = {conv: {case: AuthorityForReduction(cases[conv]["model"], case, targets=(8.0, 10.0, 20.0, 30.0), **kw)
                    for case in ("A", "B")} for conv in Progress(["consistent", "paper"], desc="authority")}
     out = outDir

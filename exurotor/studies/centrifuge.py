@@ -346,7 +346,7 @@ def _Notes(summary, d, quick, rate):
         f"{hb['mu3Star_chi1']:.4f} at the model's chi = 1 (not reproduced)"
         + (f" and would need chi = {chiB:.2f}" if chiB else "") + ". The paper's 'much greater amplitudes' of the "
         f"non-ideal passage do not discriminate: averaged up-passages at |nu| = 0.00025 give aMax "
-        f"{amp['ideal']:.4f} (ideal) against " + ", ".join(f"{v:.4f} ({k.replace('nonIdeal_', '')})"
+        f"{amp['ideal']:.4f} (ideal) against " + ", ".join(f"{v:.4f} (non-ideal, chi = {k.split('_chi')[1]})"
                                                            for k, v in amp.items() if k != 'ideal')
         + f". Passages at |nu| = {rate:g}{' (quick mode: 4x faster ramp than the paper, 0.00025)' if quick else ''}: "
         f"non-ideal up-passage aMax = {up['aMax']:.4f}, escape at u1 = {up['u1AtJump']:.4f}; the Exudyn multibody "
