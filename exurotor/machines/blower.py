@@ -21,12 +21,13 @@ from ..errors import InputError, ModelFileError
 from ..io import ReadTomlFile
 from ..model.components import LinearBearing
 from ..model.rigidrotor import RigidRotorModel, StationMatrix
+from ..units import RPM as _UNITS_RPM
 from ..modelfiles import ModelsFolder
 
 __all__ = ["BlowerModel", "LoadBlowerModel", "BlowerRotor", "RPM"]
 
 #: rad/s per rpm
-RPM = 2.0 * math.pi / 60.0
+RPM = _UNITS_RPM    # rad/s per rpm: exurotor.units.RPM, kept here for existing imports
 
 _MODELS = ModelsFolder()
 

@@ -28,7 +28,8 @@ from ..analysis.whirl import ForwardRatio, WhirlStations
 from ..checks import CheckNonNegative, CheckPositive
 from ..control.optimal import (NumericalOptimisationBaseline, PassiveEnergy, PeriodicOCT, ReplayControl)
 from ..errors import ConvergenceError, InputError
-from ..machines.blower import RPM, BlowerRotor, LoadBlowerModel
+from ..machines.blower import BlowerRotor, LoadBlowerModel
+from ..units import RPM, TWO_PI, RadPerSToHz, RpmToHz
 
 __all__ = ["CalibrateBlower", "BlowerCampbell", "CampbellWithAndWithoutMrf", "SynchronousCrossings", "ModalCase",
            "CompareControls", "ReductionMap", "ReductionVsAuthority", "AuthorityForReduction", "PaperClaims",
@@ -149,7 +150,7 @@ def BlowerCampbell(model="R2", speedsRpm=None, mrfCoefficient=0.0):
             fwd, bwd = pos[isF], pos[~isF]
             order = np.array([bwd[0], fwd[0], bwd[1], fwd[1]])
         L = lam[s, order]
-        f[:, s] = L.imag / (2 * math.pi)
+        f[:, s] = RadPerSToHz(L.imag)
         d[:, s] = -L.real
         zt[:, s] = -L.real / np.abs(L)
         fr[:, s] = ratio[s, order]
@@ -192,7 +193,7 @@ def SynchronousCrossings(campbell):
     rpm = campbell["speedsRpm"]
     out = {}
     for i, name in enumerate(campbell["names"]):
-        g = campbell["frequencyHz"][i] - rpm / 60.0
+        g = campbell["frequencyHz"][i] - RpmToHz(rpm)
         xs = []
         for k in range(rpm.size - 1):
             if np.isfinite(g[k]) and np.isfinite(g[k + 1]) and g[k] * g[k + 1] < 0.0:
@@ -272,7 +273,7 @@ def CompareControls(model="R2", case="A", nPieces=256, nPeriodsHistory=40, basel
     hist = {"none": ReplayControl(z, r, np.zeros(16), P).tolist(),
             "passive": ReplayControl(z, r, np.full(16, wm), P).tolist(),
             "oct": ReplayControl(z, r, oct_.w, P).tolist()}
-    Tper = 2 * math.pi / mc["frequency"]
+    Tper = TWO_PI / mc["frequency"]
     return {"modal": mc, "zeta": z, "rho": r, "wMax": wm, "energyNone": En, "energyPassive": Ep,
             "energyOCT": Eo, "energyOCTDirect": oct_.energy, "energyNumOpt": num["energy"],
             "energyScale": scale, "energyNoneJ": En * scale, "energyPassiveJ": Ep * scale,

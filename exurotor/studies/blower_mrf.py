@@ -35,7 +35,7 @@ from ..checks import CheckChoice, CheckFinite, CheckInteger, CheckNonNegative, C
 from ..errors import InputError, NumericalError
 from ..plots import Pyplot as _Plt, SaveFigureInto as _Save
 from ..progress import Progress
-from ..units import TWO_PI, RadPerSToHz, RadPerSToRpm, RpmToRadPerS
+from ..units import TWO_PI, RadPerSToHz, RadPerSToRpm, RpmToHz, RpmToRadPerS
 from .base import StudyResult, ValidationCase
 
 NAME = "blower_mrf"
@@ -441,7 +441,7 @@ def _FigCampbell(outDir, cw, ex0, ex1):
         for r, lam in zip(ex.speedsRpm, ex.exudyn):
             axs[0].plot([r] * lam.size, RadPerSToHz(lam.imag), mk, mfc="none", color="k", ms=5)
             axs[1].plot([r] * lam.size, -lam.real, mk, mfc="none", color="k", ms=5)
-    axs[0].plot(rpm, rpm / 60.0, "k:", lw=0.8, label="1x rev")
+    axs[0].plot(rpm, RpmToHz(rpm), "k:", lw=0.8, label="1x rev")
     axs[0].set_ylabel("damped frequency (Hz)")
     axs[1].set_ylabel("modal damping delta = -Re lambda (1/s)")
     for ax in axs:

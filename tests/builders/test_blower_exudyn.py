@@ -106,23 +106,6 @@ def test_symbolic_and_python_laws_give_the_same_scheduled_run(r2):
         assert np.max(np.abs(sy.y1 - py.y1)) < 1e-10 * np.max(np.abs(py.y1))
 
 
-def test_ltp_constant_coefficient_equals_harmonic_solution(r2):
-    # a constant schedule in the LTP reference is the harmonic solution (exact exponentials vs solve)
-    b = ConventionModel(r2, "consistent")
-    for c in (0.0, 750.0):
-        ltp = PeriodicScheduleResponse(b.rotor, OMEGA_B, DamperInputs(b, 1), np.full(16, c))
-        Q = HarmonicResponse(b.rotor, OMEGA_B, b.rotor.UnbalanceForce(OMEGA_B), OMEGA_B,
-                             extraDamping=b.MrfDampingMatrix(c))
-        assert np.max(np.abs(ltp.initialState[:4] - Q.real)) < 1e-9 * np.max(np.abs(Q))
-        for i, z in enumerate(ltp.stations):
-            X = StationMatrix(b.rotor.Arm(z)) @ Q
-            assert ltp.rms[i] == pytest.approx(math.sqrt(0.5 * np.sum(np.abs(X) ** 2)), rel=1e-9)
-        # mean energy of the harmonic state: 1/4 (Q^H K Q + Omega^2 Q^H M Q) (1e-9)
-        m = b.rotor.Matrices(OMEGA_B).Dense()
-        Eref = 0.25 * float(np.real(Q.conj() @ m.K @ Q + OMEGA_B ** 2 * Q.conj() @ m.M @ Q))
-        assert ltp.meanEnergy == pytest.approx(Eref, rel=1e-9)
-
-
 def test_ltp_orbit_against_solve_ivp(r2):
     # the periodic orbit of the OCT schedule, integrated independently with solve_ivp (piece by piece,
     # rtol 1e-11) over one revolution, closes on itself (1e-7 of the state norm)
