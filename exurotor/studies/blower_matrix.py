@@ -26,7 +26,9 @@ from ..analysis.complexmodes import ComplexModes, ModalResponseSum, ModalSdof
 from ..analysis.statespace import StateMatrix
 from ..analysis.whirl import ForwardRatio, WhirlStations
 from ..checks import CheckNonNegative, CheckPositive
-from ..control.optimal import (NumericalOptimisationBaseline, PassiveEnergy, PeriodicOCT, ReplayControl)
+from ..control.oct.baseline import NumericalOptimisationBaseline
+from ..control.oct.model import PassiveEnergy
+from ..control.oct.periodic import PeriodicOCT, ReplayControl
 from ..errors import ConvergenceError, InputError
 from ..machines.blower import BlowerRotor, LoadBlowerModel
 from ..units import RPM, TWO_PI, RadPerSToHz, RpmToHz
@@ -246,9 +248,9 @@ def ModalCase(model="R2", case="A", forceAmplitude=10.0, mrfMax=None):
            if not isinstance(v, (np.ndarray, complex))}
     out.update(case=case, mode=mode, speedRpm=rpm, frequency=nu, forcing=forcing, forceVector=F, uMax=s.controlCoefficient, mrfMax=cmax,
                omegaN=omegaN, zeta=s.damping / (2 * math.sqrt(s.stiffness * s.mass)), rho=nu / omegaN,
-               wMax=s.controlCoefficient / (2 * s.mass * omegaN), shares=ms["shares"].tolist(),
-               names=ms["names"], modalSumError=ms["relativeError"],
-               bearing1Amplitude=float(abs(ms["full"])))
+               wMax=s.controlCoefficient / (2 * s.mass * omegaN), shares=ms.shares.tolist(),
+               names=ms.names, modalSumError=ms.relativeError,
+               bearing1Amplitude=float(abs(ms.full)))
     return out
 
 

@@ -167,7 +167,7 @@ def OctSchedule(caseB, stepsPerPeriod=128, maxCurrent=None, mrfMax=None):
     Returns:
         AngleSchedule.
     """
-    from ..control.optimal import PeriodicOCT
+    from ..control.oct.periodic import PeriodicOCT
     mc = caseB["modal"]
     N = CheckInteger("stepsPerPeriod", stepsPerPeriod, low=4, where="OctSchedule")
     cmax = mc["mrfMax"] if mrfMax is None else CheckNonNegative("mrfMax", mrfMax, where="OctSchedule")
@@ -346,7 +346,7 @@ def ScheduleComparison(model="R2", convention="consistent", caseB=None, stepsPer
     Returns:
         ScheduleComparisonResult.
     """
-    from ..analysis.complexmodes import HarmonicResponse
+    from ..analysis.response import HarmonicResponse
     from ..analysis.periodicresponse import PeriodicScheduleResponse
     from ..builders.schedulerun import ExudynScheduleRun
     from ..model.rigidrotor import StationMatrix
@@ -396,11 +396,11 @@ def ScheduleComparison(model="R2", convention="consistent", caseB=None, stepsPer
 # provenance
 
 def Provenance(model="R2"):
-    """Provenance rows of the model file plus the study's own reconstructed choices (TEAM schema)."""
+    """Provenance rows of the model file plus the study's own reconstructed choices."""
     b = _Model(model)
-    rows = [dict(p) for p in b.provenance]
+    from ..model.provenance import ReadProvenance
     ref = "Szolc et al. 2016, Sec. 2-3"
-    rows += [
+    rows = [
         {"quantity": "impellerPosition", "value": IMPELLER_POSITION, "unit": "m", "source": "reconstructed",
          "reference": ref, "note": "unbalance station of the 'consistent' convention, outboard of the mass centre; "
                                    "the paper puts the unbalance at the mass centre and gives no impeller station"},
@@ -420,7 +420,7 @@ def Provenance(model="R2"):
          "source": "paper", "reference": "Szolc et al. 2016, eq. (2)",
          "note": "separate control forces U(t), V(t); the one-current damper is run beside it"},
     ]
-    return rows
+    return list(b.provenance) + ReadProvenance(rows, __name__)
 
 
 # ------------------------------------------------------------------------------------------------

@@ -51,23 +51,20 @@ def _Model():
 
 def Provenance(model=None):
     """Provenance rows: the model file's table plus the multibody-model choices."""
+    from ..model.provenance import ReadProvenance
     m = model or _Model()
-    rows = []
-    for r in m.provenance:
-        src = "paper" if r.get("reconstructed", "") == "same" else "reconstructed"
-        rows.append({"quantity": r.get("key", ""), "value": r.get("reconstructed", ""), "source": src,
-                     "note": f"paper: {r.get('paper', '')}; {r.get('why', '')}"})
-    rows += [
-        {"quantity": "Exudyn amplitude scale eps", "value": 0.1, "source": "reconstructed",
+    rows = [
+        {"quantity": "Exudyn amplitude scale eps", "value": 0.1, "unit": "-", "source": "reconstructed",
          "note": "e*eps, c3/eps^2, b3/eps^2, R/eps^2: tilt = eps * dimensionless amplitude (<= 0.13 rad); "
                  "motor inertia of the X-equations j/eps^2 (docs/centrifuge.md §6)"},
-        {"quantity": "weight point of application", "value": "disc centre on the axis", "source": "reconstructed",
+        {"quantity": "weight point of application", "value": "disc centre on the axis", "unit": "-",
+         "source": "reconstructed",
          "note": "reproduces -m g L exactly; the moment m g e of the eccentric weight (0.5 % of the forcing) "
                  "is not in the paper's equations"},
-        {"quantity": "support form in the passages", "value": "radial", "source": "reconstructed",
+        {"quantity": "support form in the passages", "value": "radial", "unit": "-", "source": "reconstructed",
          "note": "per-axis whirl loses stability near the peak (docs/centrifuge.md); radial keeps it exact"},
     ]
-    return rows
+    return list(m.provenance) + ReadProvenance(rows, __name__)
 
 
 def _Summ(passage):
@@ -256,11 +253,11 @@ def _AnisotropicFigure(model, rate, criticalSpeeds, outDir):
 
 def _CriticalSpeedFigure(model, quick, outDir):
     """Critical speeds against c12, closed form and Exudyn: (figure, summary)."""
-    from ..analysis.centrifuge import CriticalSpeeds
+    from ..analysis.centrifuge import CentrifugeCriticalSpeeds
     from .centrifuge_mbs import CentrifugeCriticalSpeedsMbs
     plt = _Plt()
     c12s = np.linspace(1.8e4, 3.0e4, 61)
-    cs = np.array([CriticalSpeeds(replace(model, stiffnessY=c)) for c in c12s])
+    cs = np.array([CentrifugeCriticalSpeeds(replace(model, stiffnessY=c)) for c in c12s])
     exPts = [2.0e4, 2.4e4, 2.8e4] if not quick else [2.4e4]
     ex = []
     for c in exPts:
@@ -404,14 +401,14 @@ def Run(outDir, quick=False):
     Exudyn critical-speed point; under a minute. Full run: a few minutes.
     """
     from ..analysis.averaging import IdealInstabilityThreshold, NonIdealInstabilityThreshold
-    from ..analysis.centrifuge import CriticalSpeeds, DimensionlessParameters
+    from ..analysis.centrifuge import CentrifugeCriticalSpeeds, DimensionlessParameters
     from .centrifuge_mbs import DEFAULT_SCALE
     outDir = Path(outDir)
     outDir.mkdir(parents=True, exist_ok=True)
     model = _Model()
     d = DimensionlessParameters(model, isotropic=True)
     base = d.Averaged(je=0.0)          # the paper's dimensionless model (kappa 3/4, chi = 1, je = 0)
-    w1, w2 = CriticalSpeeds(model)
+    w1, w2 = CentrifugeCriticalSpeeds(model)
     summary = {"omega1_rad_s": w1, "omega2_rad_s": w2, "e_over_r": d.q, "JP1": d.j, "timeScale_1_s": d.timeScale,
                "chi": d.chi, "paper": dict(_PAPER)}
     figures = []
@@ -500,14 +497,14 @@ def ValidationCases(quick=False, _sets=None):
 def _Cases(quick, sets):
     from ..analysis.averaging import (IdealInstabilityThreshold, KononenkoThresholdClosedForm,
                                       NonIdealInstabilityThreshold, NonIdealThresholdSensitivity)
-    from ..analysis.centrifuge import CriticalSpeeds, DimensionlessParameters, IdealThresholdConventions, StationaryStart
+    from ..analysis.centrifuge import CentrifugeCriticalSpeeds, DimensionlessParameters, IdealThresholdConventions, StationaryStart
     from .centrifuge_mbs import (CentrifugeCriticalSpeedsMbs, CentrifugeEigenvalues, EquivalentParameters,
                                  SimulateCentrifugeMbs)
     V = ValidationCase
     model = _Model()
     d = DimensionlessParameters(model, isotropic=True)
     base = d.Averaged(je=0.0)
-    w1, w2 = CriticalSpeeds(model)
+    w1, w2 = CentrifugeCriticalSpeeds(model)
     conv = IdealThresholdConventions(model, base)
     rowsA = NonIdealThresholdSensitivity(base)
     bandA = (min(r.mu3Star for r in rowsA), max(r.mu3Star for r in rowsA))

@@ -3,7 +3,7 @@
 import numpy as np
 import pytest
 
-from exurotor.control.optimal import CostateGains, PassiveEnergy
+from exurotor.control.oct.model import CostateGains, PassiveEnergy
 from exurotor.machines.blower import LoadBlowerModel
 from exurotor.studies.blower_matrix import (AuthorityForReduction, CompareControls, ModalCase, ReductionMap,
                                            ReductionVsAuthority)
@@ -73,7 +73,7 @@ def test_authority_for_reduction_inverts_the_curve(r2):
     a = AuthorityForReduction(r2, "B", targets=(5.0, 99.0), bounds=(500.0, 5e4), nGrid=5, nPieces=32)
     c5 = a["cMax_Ns_per_m"]["energy"]["5"]
     assert 500.0 < c5 < 5e4
-    from exurotor.control.optimal import PeriodicOCT
+    from exurotor.control.oct.periodic import PeriodicOCT
     m = ModalCase(r2, "B", mrfMax=c5)                    # the same direct method, 32 pieces, no polish
     e = PeriodicOCT(m["zeta"], m["rho"], m["wMax"], nPieces=32, polish=False).energy
     assert 100 * (1 - e / PassiveEnergy(m["zeta"], m["rho"], m["wMax"])) == pytest.approx(5.0, rel=1e-3)

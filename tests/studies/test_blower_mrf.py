@@ -6,7 +6,8 @@ import math
 import numpy as np
 import pytest
 
-from exurotor.control.optimal import PassiveEnergy, SdofOscillator
+from exurotor.control.oct.dimensional import SdofOscillator
+from exurotor.control.oct.model import PassiveEnergy
 from exurotor.errors import InputError
 from exurotor.io import ToJsonable
 from exurotor.machines.blower import BlowerRotor, LoadBlowerModel
@@ -105,8 +106,8 @@ def test_provenance_rows_from_model_file():
     b = LoadBlowerModel("R2")
     assert len(rows) == len(b.provenance) + 6
     names = [r["quantity"] for r in rows]
-    assert "rotor.mass" in names and all(r["source"] in ("paper", "reconstructed") for r in rows)
-    for r in rows[len(b.provenance):]:                        # the TEAM provenance schema
+    assert "rotor.mass" in names and all(r["source"] in ("paper", "reconstructed", "calibrated") for r in rows)
+    for r in rows[len(b.provenance):]:                        # the provenance schema
         assert set(r) == {"quantity", "value", "unit", "source", "reference", "note"}
 
 
