@@ -5,7 +5,7 @@ import math
 import numpy as np
 import pytest
 
-from exurotor.analysis.complexmodes import HarmonicResponse
+from exurotor.analysis.response import HarmonicResponse
 from exurotor.analysis.periodicresponse import PeriodicScheduleResponse
 from exurotor.model.rigidrotor import StationMatrix
 from exurotor.studies.blower_mrf import ConventionModel, DamperInputs
