@@ -207,19 +207,16 @@ def StaticAnalysis(model, gravity=(0.0, -STANDARD_GRAVITY, 0.0), speed=0.0, poin
         H = elem.ShapeFunctions(xis)
         qe = q[4 * e:4 * e + 8]
         u = H[:, :2, :] @ qe
-        for k, xi in enumerate(xis):
-            if e > 0 and k == 0:
-                continue  # the node was the last station of the previous element
-            part = _PartialWeight(elem, xi, gx, gy)
-            Vk = V + part[0]
-            Mk = Vk * (z0 + xi * L) - (Mz + part[0] * z0 + part[1])
-            stations.append(z0 + xi * L)
-            defl.append(u[k])
-            shear.append(Vk)
-            moment.append(Mk)
-        W, S = _PartialWeight(elem, 1.0, gx, gy)
-        Mz = Mz + W * z0 + S
-        V = V + W
+        Wp, Sp = _PartialWeights(elem, xis, gx, gy)          # (nP, 2) each
+        Vk = V + Wp
+        Mk = Vk * (z0 + xis * L)[:, None] - (Mz + Wp * z0 + Sp)
+        first = 1 if e > 0 else 0          # the node was the last station of the previous element
+        stations.extend((z0 + xis[first:] * L).tolist())
+        defl.extend(u[first:])
+        shear.extend(Vk[first:])
+        moment.extend(Mk[first:])
+        Mz = Mz + Wp[-1] * z0 + Sp[-1]
+        V = V + Wp[-1]
     # the right end node's forces close the balance (shear and moment return to zero there)
     shear[-1] = shear[-1] + nodeForces[-1]
     reactions = _Reactions(model, q, speed)
@@ -228,14 +225,14 @@ def StaticAnalysis(model, gravity=(0.0, -STANDARD_GRAVITY, 0.0), speed=0.0, poin
                         reactions, nodeForces, notes)
 
 
-def _PartialWeight(element, xi, gx, gy):
-    """Weight of the element part [0, xi L] (N) and its first moment about the left node (N m)."""
-    if xi <= 0.0:
-        return np.zeros(2), np.zeros(2)
-    L = element.length * xi
-    s = 0.5 * (_GL_X + 1.0) * xi
-    w = 0.5 * _GL_W * L
-    m = element.MassPerLength(s)
-    W = float(np.sum(w * m))
-    S = float(np.sum(w * m * s * element.length))
-    return np.array([W * gx, W * gy]), np.array([S * gx, S * gy])
+def _PartialWeights(element, xis, gx, gy):
+    """Weight of the element parts [0, xi L] (N) and their first moments about the left node (N m),
+    for an array of xi: two (len(xis), 2) arrays (6-point Gauss: exact for rho A(z) quadratic)."""
+    xis = np.asarray(xis, dtype=float)
+    s = 0.5 * (_GL_X[None, :] + 1.0) * xis[:, None]           # (nP, 6) in units of L
+    w = 0.5 * _GL_W[None, :] * element.length * xis[:, None]
+    m = np.asarray(element.MassPerLength(s.ravel())).reshape(s.shape)
+    W = np.sum(w * m, axis=1)
+    S = np.sum(w * m * s * element.length, axis=1)
+    g = np.array([gx, gy])
+    return W[:, None] * g, S[:, None] * g

@@ -92,11 +92,13 @@ def _Crossings(stiff, freq, ks, speeds):
     inside = (kk >= stiff[0]) & (kk <= stiff[-1])
     f = np.exp(np.interp(np.log(kk), np.log(stiff), np.log(freq)))
     g = np.where(inside, f - ss, np.nan)
-    for j in range(len(g) - 1):
-        if np.isfinite(g[j]) and np.isfinite(g[j + 1]) and g[j] * g[j + 1] <= 0.0 and g[j] != g[j + 1]:
-            a = g[j] / (g[j] - g[j + 1])
-            out.append((float(np.exp(np.log(kk[j]) + a * (np.log(kk[j + 1]) - np.log(kk[j])))),
-                        float(ss[j] + a * (ss[j + 1] - ss[j]))))
+    g0, g1 = g[:-1], g[1:]
+    with np.errstate(invalid="ignore"):
+        hit = np.nonzero(np.isfinite(g0) & np.isfinite(g1) & (g0 * g1 <= 0.0) & (g0 != g1))[0]
+    a = g0[hit] / (g0[hit] - g1[hit])
+    kx = np.exp(np.log(kk[hit]) + a * (np.log(kk[hit + 1]) - np.log(kk[hit])))
+    sx = ss[hit] + a * (ss[hit + 1] - ss[hit])
+    out.extend(zip(kx.tolist(), sx.tolist()))
     return out
 
 
