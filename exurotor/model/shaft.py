@@ -508,6 +508,26 @@ class LayeredShaftElement:
         """True if any layer is tapered."""
         return any(e.isTapered for e in self._layers)
 
+    @property
+    def outerDiameter(self):
+        """Largest left-node outer diameter of the layers (m): the envelope, e.g. for drawing."""
+        return max(e.outerDiameter for e in self._layers)
+
+    @property
+    def innerDiameter(self):
+        """Smallest left-node inner diameter of the layers (m)."""
+        return min(e.innerDiameter for e in self._layers)
+
+    @property
+    def outerDiameterRight(self):
+        """Largest right-node outer diameter of the layers (m)."""
+        return max(e.outerDiameterRight for e in self._layers)
+
+    @property
+    def innerDiameterRight(self):
+        """Smallest right-node inner diameter of the layers (m)."""
+        return min(e.innerDiameterRight for e in self._layers)
+
     def MassPerLength(self, xi):
         """Sum of rho A(xi) of the layers (kg/m)."""
         return sum(e.MassPerLength(xi) for e in self._layers)
