@@ -289,13 +289,15 @@ def test_campbell_to_dict_layout():
     r = _AnisotropicRigidRotor()
     cr = Campbell(r, [0.0, 500.0, 1000.0], nModes=4)
     d = cr.ToDict()
-    assert list(d) == ["speeds_rpm", "naturalFrequencies_Hz", "dampedFrequencies_Hz", "dampingRatios", "whirl"]
+    assert list(d) == ["speeds_rpm", "naturalFrequencies_Hz", "dampedFrequencies_Hz", "dampingRatios",
+                       "logDecrements", "whirl"]
     np.testing.assert_allclose(d["speeds_rpm"], np.array([0.0, 500.0, 1000.0]) * 30 / math.pi, rtol=1e-15)
     for i, s in enumerate([0.0, 500.0, 1000.0]):
         res = ModalAnalysis(r, s)
         # per speed sorted by damped frequency, equal to the single-speed dense analysis
         np.testing.assert_allclose(d["dampedFrequencies_Hz"][i], res.dampedFrequenciesHz, rtol=1e-8)
         np.testing.assert_allclose(d["naturalFrequencies_Hz"][i], res.naturalFrequenciesHz, rtol=1e-8)
+        np.testing.assert_allclose(d["logDecrements"][i], res.logDecrements, rtol=1e-6, atol=1e-12)
         assert d["whirl"][i] == res.whirl or s == 0.0
     assert all(w in ("forward", "backward", "mixed") for row in d["whirl"] for w in row)
 
