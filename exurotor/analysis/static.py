@@ -148,8 +148,9 @@ def _Reactions(model, q, speed):
             p = q[model.ExtraDofs(b)[:2]]
             K, _ = b.bearing.Coefficients(speed)
             ground = sum((-s.Coefficients(speed)[0] @ p for s in b.supports), np.zeros(2))
-            out.append({"name": name, "node": node, "force_N": (-K @ (xy - p)).tolist(),
-                        "groundForce_N": np.asarray(ground).tolist()})
+            inner = getattr(b.bearing, "name", None) or name
+            out.append({"name": f"{inner} (pedestal {name})", "node": node,
+                        "force_N": (-K @ (xy - p)).tolist(), "groundForce_N": np.asarray(ground).tolist()})
     return out
 
 

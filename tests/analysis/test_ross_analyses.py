@@ -175,3 +175,18 @@ def test_unstable_rotor_is_flagged():
     with warnings.catch_warnings():
         warnings.simplefilter("error")
         assert WarnIfUnstable(rotor, [100.0]) == []
+
+
+def test_static_with_pedestal_balances_the_whole_weight():
+    # ROSS compressor-like rotor: ground carries shaft, discs and the 35 kg pedestal (equilibrium);
+    # the NDE journal bearing carries what the pedestal's supports carry minus the pedestal weight
+    from pathlib import Path
+    from exurotor.model.rossio import LoadRossRotor, RossImportWarning
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", RossImportWarning)
+        rotor = LoadRossRotor(Path(__file__).resolve().parents[1] / "model" / "data" / "ross_compressor.toml")
+    res = StaticAnalysis(rotor)
+    ground = sum(r.get("groundForce_N", r["force_N"])[1] for r in res.reactions)
+    assert ground == pytest.approx((rotor.mass + 35.0) * G, rel=1e-10)
+    ped = res.reactions[-1]
+    assert ped["groundForce_N"][1] - ped["force_N"][1] == pytest.approx(35.0 * G, rel=1e-10)

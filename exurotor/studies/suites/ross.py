@@ -169,9 +169,14 @@ def LevelOneJeffcott(mass=10.0, stiffness=1e6, damping=200.0):
 
 
 def _RossCases():
+    """Rows against ROSS's own modes; they read tests/model/data, so they run from a checkout
+    (an installed package without the tests has no ROSS reference files and leaves them out)."""
     from ...analysis.modal import ModalAnalysis
     from ...model.rossio import LoadRossRotor, RossImportWarning
-    ref = json.loads((_DATA / "ross_compressor_modes.json").read_text())
+    refFile = _DATA / "ross_compressor_modes.json"
+    if not refFile.is_file():
+        return []
+    ref = json.loads(refFile.read_text())
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", RossImportWarning)
         rotor = LoadRossRotor(_DATA / ref["file"])
