@@ -304,9 +304,16 @@ def _CmdConvert(a):
     from pathlib import Path
     from .model.modelio import SaveRotorModel
     from .model.rossio import LoadRossRotor
+    if Path(a.output).suffix.lower() != ".toml":
+        raise InputError(f"convert: OUT.toml = {a.output!r}: must end in .toml")
     if Path(a.output).resolve() == Path(a.ross).resolve():
         raise InputError(f"convert: OUT.toml = {a.output!r} is the input file: give another path")
+    from .model.rossio import RossPedestal
     model = LoadRossRotor(a.ross)
+    pedestals = [b.name for b in model.bearings if isinstance(b, RossPedestal)]
+    if pedestals:
+        raise InputError(f"convert: {a.ross}: pedestals (n_link) {pedestals} cannot be written: exurotor's "
+                         f"model files have no pedestal table on this version (LoadRossRotor reads them)")
     SaveRotorModel(model, a.output)
     _Log(f"exurotor: wrote {a.output} ({model.nElements} shaft spans, {len(model.discs)} discs, "
          f"{len(model.bearings)} bearings and seals)")

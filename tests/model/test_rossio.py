@@ -183,3 +183,14 @@ def test_bad_ross_files_are_named(tmp_path):
     p.write_text('name = "not ross"\n')
     with pytest.raises(ModelFileError, match="not a ROSS rotor file"):
         LoadRossRotor(p)
+
+
+def test_ross1_file_without_version_is_detected_and_read(tmp_path):
+    # ROSS 1.x wrote no ross_version; its bearing "frequency" table is the rotor speed
+    p = tmp_path / "r1.toml"
+    p.write_text(_ROSS2.format(n0=0, method="cowper").replace('ross_version = "2.0.0"\n', ""))
+    rotor = _Load(p)
+    assert rotor.bearings[0].isSpeedDependent
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", RossImportWarning)
+        assert LoadRotorFile(p).nElements == 2
