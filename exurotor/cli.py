@@ -2,7 +2,7 @@
 
     exurotor campbell MODEL.toml --rpm START STOP N [--modes K] [--json FILE] [--plot FILE.png]
     exurotor unbalance MODEL.toml --rpm START STOP N --nodes I [J ...] [--json FILE] [--plot FILE.png]
-    exurotor static MODEL.toml [--gravity GX GY GZ] [--speed-rpm RPM] [--json FILE] [--plot FILE.png]
+    exurotor static MODEL.toml [--gravity GX GY GZ] [--speed-rpm RPM] [--supports I ...] [--json FILE] [--plot FILE.png]
     exurotor ucs MODEL.toml [--stiffness KMIN KMAX N] [--modes K] [--bearings I ...] [--json FILE] [--plot FILE.png]
     exurotor level1 MODEL.toml --rpm MCS --stations I [J ...] [--qa Q | --stage P DC HC [RATIO] ...] [--json FILE] [--plot FILE.png]
     exurotor convert ROSS.toml OUT.toml
@@ -197,7 +197,7 @@ def _CmdStatic(a):
     if not math.isfinite(a.speed_rpm) or a.speed_rpm < 0:
         raise InputError(f"--speed-rpm = {a.speed_rpm!r}: allowed range [0, inf) rpm")
     model = LoadRotorFile(a.model)
-    res = StaticAnalysis(model, gravity=a.gravity, speed=a.speed_rpm * RPM)
+    res = StaticAnalysis(model, gravity=a.gravity, speed=a.speed_rpm * RPM, supports=a.supports)
 
     def Plot(path):
         from .apiplots import PlotStatic
@@ -382,6 +382,8 @@ def _AddRossCommands(sub):
     st.add_argument("--gravity", nargs=3, type=float, default=[0.0, -9.80665, 0.0],
                     metavar=("GX", "GY", "GZ"), help="gravity (m/s^2), default 0 -9.80665 0")
     st.add_argument("--speed-rpm", type=float, default=0.0, help="speed of the bearing stiffness (rpm)")
+    st.add_argument("--supports", nargs="+", type=int, metavar="I",
+                    help="indices of the bearings that carry the load (default all, seals included)")
     Outputs(st)
     st.set_defaults(func=_CmdStatic)
 

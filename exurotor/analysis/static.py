@@ -154,7 +154,8 @@ def _Reactions(model, q, speed):
     return out
 
 
-def StaticAnalysis(model, gravity=(0.0, -STANDARD_GRAVITY, 0.0), speed=0.0, pointsPerElement=9):
+def StaticAnalysis(model, gravity=(0.0, -STANDARD_GRAVITY, 0.0), speed=0.0, pointsPerElement=9,
+                   supports=None):
     """Static sag, reactions, shear force and bending moment of a FE rotor under gravity.
 
     Args:
@@ -163,6 +164,8 @@ def StaticAnalysis(model, gravity=(0.0, -STANDARD_GRAVITY, 0.0), speed=0.0, poin
             gz (along the rotor axis) does not load the lateral model and is noted.
         speed: speed (rad/s) at which speed-dependent bearing stiffness is taken (default 0).
         pointsPerElement: stations per element for the diagrams (int >= 2, both ends included).
+        supports: indices into ``model.bearings`` of the elements that carry the static load
+            (default all; ROSS's ``run_static`` uses the bearings only, not the seals).
 
     Returns:
         :class:`StaticResult`.
@@ -181,6 +184,17 @@ def StaticAnalysis(model, gravity=(0.0, -STANDARD_GRAVITY, 0.0), speed=0.0, poin
     nP = CheckInteger("pointsPerElement", pointsPerElement, low=2, high=1000, where=w)
     gx, gy, gz = (float(v) for v in g)
     notes = []
+    if supports is not None:
+        idx = list(supports)
+        for i in idx:
+            if isinstance(i, bool) or not isinstance(i, (int, np.integer)) or not 0 <= i < len(model.bearings):
+                raise InputError(f"{w}: supports: index {i!r}: allowed range [0, {len(model.bearings) - 1}]")
+        left = [getattr(b, "name", None) or f"bearing[{i}]" for i, b in enumerate(model.bearings) if i not in idx]
+        model = RotorModel(model.shaft, discs=model.discs, bearings=[model.bearings[i] for i in idx],
+                           pointMasses=model.pointMasses, name=model.name, materials=model.materials,
+                           axialOffset=model.axialOffset)
+        if left:
+            notes.append(f"not carrying static load: {', '.join(left)}")
     if gz != 0.0:
         notes.append(f"axial gravity component gz = {gz:g} m/s^2 not applied (lateral model)")
     mats = model.Matrices(speed)

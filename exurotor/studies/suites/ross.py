@@ -196,6 +196,38 @@ def _RossCases():
                                     worstF, 0.0, 1e-7, "second method (ROSS)", "-", note))
         cases.append(ValidationCase(f"ROSS rotor file: log dec of lightly damped modes at {s:.0f} rad/s "
                                     f"(max abs. error)", worstD, 0.0, 1e-6, "second method (ROSS)", "-", note))
+    return cases + _RossAnalysisCases()
+
+
+def _RossAnalysisCases():
+    """Static, UCS and level I of the rotor without pedestal against ROSS's run_static, run_ucs,
+    run_level1 on the same file."""
+    from ...analysis.stability import LevelOneStability
+    from ...analysis.static import StaticAnalysis
+    from ...analysis.ucs import UndampedCriticalSpeedMap
+    from ...model.rossio import LoadRossRotor, RossImportWarning
+    refFile = _DATA / "ross_rotor_no_pedestal_analyses.json"
+    if not refFile.is_file():
+        return []
+    ref = json.loads(refFile.read_text())
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", RossImportWarning)
+        rotor = LoadRossRotor(_DATA / ref["file"])
+    kind = "second method (ROSS)"
+    st = StaticAnalysis(rotor, gravity=(0.0, ref["static"]["gravity_m_s2"], 0.0), supports=[0, 1])
+    rs = list(ref["static"]["bearingForces_N"].values())
+    err = max(abs(r["force_N"][1] - f) / abs(f) for r, f in zip(st.reactions, rs))
+    cases = [ValidationCase("ROSS rotor file: static bearing forces vs ROSS run_static (max rel. error)", err,
+                            0.0, 1e-9, kind, "-", ref["static"]["method"])]
+    u = UndampedCriticalSpeedMap(rotor, ref["ucs"]["stiffnesses_N_m"], nModes=4, bearings=[0, 1])
+    err = float(np.max(np.abs(u.frequencies / np.array(ref["ucs"]["naturalFrequencies_rad_s"]) - 1.0)))
+    cases.append(ValidationCase("ROSS rotor file: UCS, 9 stiffnesses x 4 modes vs ROSS run_ucs (max rel. error)",
+                                err, 0.0, 1e-8, kind, "-", ref["ucs"]["method"]))
+    l1 = ref["level1"]
+    res = LevelOneStability(rotor, l1["speed_rad_s"], [l1["node"]], crossCouplings=l1["crossCouplings_N_m"])
+    err = float(np.max(np.abs(res.logDecrements - np.array(l1["logDecrements"]))))
+    cases.append(ValidationCase("ROSS rotor file: level I log dec, 9 Q values vs ROSS run_level1 (max abs. error)",
+                                err, 0.0, 1e-8, kind, "-", l1["method"]))
     return cases
 
 

@@ -10,7 +10,11 @@ It writes ``ross_compressor.toml`` (saved by ``ross.Rotor.save``), ``ross_rotor_
 ``ross_compressor_modes.json``: ROSS's damped natural frequencies (rad/s) and log decrements of
 the lowest lateral modes at two speeds that are points of the bearing and seal speed tables (so
 that interpolation of the tables plays no part), from ``Rotor.run_modal(speed, num_modes=24,
-sparse=False)`` on the 4-DOF (lateral) conversion of the rotor.
+sparse=False)`` on the 4-DOF (lateral) conversion of the rotor; and
+``ross_rotor_no_pedestal_analyses.json``: ROSS's ``run_static`` bearing forces (gravity 9.8065 m/s^2
+in -y, ROSS's value), ``run_ucs`` natural frequencies over a stiffness grid (bearings only, seals
+left out) and ``run_level1`` log decrements (cross-coupling at node 10, at 1000 rad/s) of the
+rotor without pedestal.
 """
 
 import json
@@ -82,6 +86,28 @@ def LateralModes(rotor, speed, nModes=10):
             "logDecrements": modal.log_dec[keep].tolist()}
 
 
+def OtherAnalyses(path):
+    """ROSS's static, UCS and level I results on the rotor in ``path``."""
+    rotor = rs.Rotor.load(path)
+    static = rotor.run_static()
+    forces = {str(k): float(v) for k, v in rotor.bearing_forces_tag.items()}
+    ucs = rotor.run_ucs(stiffness_range=(6, 10), num=9, num_modes=16)
+    rotor.rated_w = 1000.0
+    level1 = rotor.run_level1(n=10, stiffness_range=(0.0, 4.0e7), num=9)
+    return {"ross_version": rs.__version__, "file": path.name,
+            "static": {"method": "Rotor.run_static(); bearing_forces_tag (N, +y up)",
+                       "gravity_m_s2": -9.8065, "bearingForces_N": forces},
+            "ucs": {"method": "Rotor.run_ucs(stiffness_range=(6, 10), num=9, num_modes=16): wn (rad/s) "
+                              "per stiffness, 4 lowest, bearings only (seals left out)",
+                    "stiffnesses_N_m": np.logspace(6, 10, 9).tolist(),
+                    "naturalFrequencies_rad_s": np.asarray(ucs.wn).T.tolist()},
+            "level1": {"method": "rotor.rated_w = 1000; Rotor.run_level1(n=10, stiffness_range=(0, 4e7), "
+                                 "num=9): log dec of the first non-backward mode",
+                       "speed_rad_s": 1000.0, "node": 10,
+                       "crossCouplings_N_m": np.asarray(level1.stiffness_range).tolist(),
+                       "logDecrements": np.asarray(level1.log_dec).tolist()}}
+
+
 def main():
     for name, pedestal in (("ross_rotor_no_pedestal.toml", False), ("ross_compressor.toml", True)):
         path = HERE / name
@@ -93,6 +119,8 @@ def main():
                        "convert_6dof_to_4dof(Rotor.load(file)); lowest modes by damped frequency",
              "modes": [LateralModes(rs.Rotor.load(path), s) for s in MODAL_SPEEDS]}
     (HERE / "ross_compressor_modes.json").write_text(json.dumps(modes, indent=1) + "\n")
+    other = OtherAnalyses(HERE / "ross_rotor_no_pedestal.toml")
+    (HERE / "ross_rotor_no_pedestal_analyses.json").write_text(json.dumps(other, indent=1) + "\n")
     print(json.dumps(modes, indent=1))
 
 
