@@ -158,8 +158,10 @@ def _WarnUnstableUnbalance(model, speeds):
     """Warn if the rotor has a mode with negative damping at a speed of the unbalance response."""
     import numpy as np
     from .analysis.modal import Campbell
+    from .sweeps.blasthreads import BlasThreadLimit
     check = speeds if len(speeds) <= 60 else np.linspace(speeds[0], speeds[-1], 60)
-    cr = Campbell(model, check, nModes=min(12, max(1, model.ndof // 2)), track=False, keepShapes=False)
+    with BlasThreadLimit(1):   # many small eigen-problems: threads only oversubscribe the cores
+        cr = Campbell(model, check, nModes=min(12, max(1, model.ndof // 2)), track=False, keepShapes=False)
     from .analysis.stability import UnstableModes
     bad = UnstableModes(cr)
     if bad:
@@ -234,8 +236,10 @@ def _CmdUcs(a):
     if a.modes < 1:
         raise InputError(f"--modes = {a.modes}: allowed range [1, inf)")
     model = LoadRotorFile(a.model)
-    res = UndampedCriticalSpeedMap(model, np.logspace(math.log10(kmin), math.log10(kmax), n),
-                                   nModes=a.modes, bearings=a.bearings)
+    from .sweeps.blasthreads import BlasThreadLimit
+    with BlasThreadLimit(1):   # many small eigen-problems: threads only oversubscribe the cores
+        res = UndampedCriticalSpeedMap(model, np.logspace(math.log10(kmin), math.log10(kmax), n),
+                                       nModes=a.modes, bearings=a.bearings)
 
     def Plot(path):
         from .apiplots import PlotUcs
@@ -277,7 +281,9 @@ def _CmdLevel1(a):
             rows.append(list(st) + [1.0] * (4 - len(st)))
         qA = AnticipatedCrossCoupling([r[0] for r in rows], a.rpm * RPM, [r[1] for r in rows],
                                       [r[2] for r in rows], [r[3] for r in rows])
-    res = LevelOneStability(model, a.rpm * RPM, a.stations, qA=qA)
+    from .sweeps.blasthreads import BlasThreadLimit
+    with BlasThreadLimit(1):   # many small eigen-problems: threads only oversubscribe the cores
+        res = LevelOneStability(model, a.rpm * RPM, a.stations, qA=qA)
 
     def Plot(path):
         from .apiplots import PlotLevelOne
