@@ -152,8 +152,10 @@ class _Reader:
                 continue
             m = _ELEMENT_KEY.match(str(key))
             if not m or not isinstance(value, dict):
-                raise ModelFileError(source, str(key), "not a ROSS element table: expected one of "
-                                     + ", ".join(f"{k}_<tag>" for k in _KINDS))
+                kind = str(key).split("_", 1)[0]
+                raise ModelFileError(source, str(key), f"element type {kind!r} is not read (supported: "
+                                     + ", ".join(f"{k}_<tag>" for k in _KINDS) + "; e.g. ball, "
+                                     "magnetic and coupling elements store parameters, not coefficients)")
             self.elements[m.group(1)].append((str(key), value))
 
     def Error(self, key, message):

@@ -194,3 +194,10 @@ def test_ross1_file_without_version_is_detected_and_read(tmp_path):
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", RossImportWarning)
         assert LoadRotorFile(p).nElements == 2
+
+
+def test_unsupported_ross_element_is_named(tmp_path):
+    p = tmp_path / "ball.toml"
+    p.write_text(_ROSS2.format(n0=0, method="cowper") + '["BallBearingElement_x"]\nn = 1\nn_balls = 8\n')
+    with pytest.raises(ModelFileError, match=r"BallBearingElement_x.*element type 'BallBearingElement' is not read"):
+        _Load(p)
