@@ -2,7 +2,7 @@
 
     exurotor campbell MODEL.toml --rpm START STOP N [--modes K] [--units rpm|rad/s] [--json FILE] [--plot FILE]
     exurotor unbalance MODEL.toml --rpm START STOP N --nodes I [J ...] [--units rpm|rad/s] [--operating-range MIN MAX] [--json FILE] [--plot FILE]
-    exurotor static MODEL.toml [--gravity GX GY GZ] [--speed-rpm RPM] [--json FILE] [--plot FILE]
+    exurotor static MODEL.toml [--gravity GX GY GZ] [--speed-rpm RPM] [--supports I ...] [--json FILE] [--plot FILE]
     exurotor ucs MODEL.toml [--stiffness KMIN KMAX N] [--modes K] [--bearings I ...] [--json FILE] [--plot FILE]
     exurotor level1 MODEL.toml --rpm MCS --stations I [J ...] [--qa Q | --stage P DC HC [RATIO] ...] [--json FILE] [--plot FILE]
     exurotor convert ROSS.toml OUT.toml
@@ -244,8 +244,10 @@ def _WarnUnstableUnbalance(model, speeds):
     """Warn if the rotor has a mode with negative damping at a speed of the unbalance response."""
     import numpy as np
     from .analysis.campbell import Campbell
+    from .sweeps.blasthreads import BlasThreadLimit
     check = speeds if len(speeds) <= 60 else np.linspace(speeds[0], speeds[-1], 60)
-    cr = Campbell(model, check, nModes=min(12, max(1, model.ndof // 2)), track=False, keepShapes=False)
+    with BlasThreadLimit(1):   # many small eigen-problems: threads only oversubscribe the cores
+        cr = Campbell(model, check, nModes=min(12, max(1, model.ndof // 2)), track=False, keepShapes=False)
     from .analysis.stability import UnstableModes
     bad = UnstableModes(cr)
     if bad:
@@ -284,7 +286,7 @@ def _CmdStatic(a):
         raise InputError(f"--speed-rpm = {a.speed_rpm!r}: allowed range [0, inf) rpm")
     _CheckOutputs(a)
     model = LoadRotorFile(a.model)
-    res = StaticAnalysis(model, gravity=a.gravity, speed=a.speed_rpm * RPM)
+    res = StaticAnalysis(model, gravity=a.gravity, speed=a.speed_rpm * RPM, supports=a.supports)
 
     def Plot(path):
         from .apiplots import PlotStatic
@@ -322,8 +324,10 @@ def _CmdUcs(a):
         raise InputError(f"--modes = {a.modes}: allowed range [1, inf)")
     _CheckOutputs(a)
     model = LoadRotorFile(a.model)
-    res = UndampedCriticalSpeedMap(model, np.logspace(math.log10(kmin), math.log10(kmax), n),
-                                   nModes=a.modes, bearings=a.bearings)
+    from .sweeps.blasthreads import BlasThreadLimit
+    with BlasThreadLimit(1):   # many small eigen-problems: threads only oversubscribe the cores
+        res = UndampedCriticalSpeedMap(model, np.logspace(math.log10(kmin), math.log10(kmax), n),
+                                       nModes=a.modes, bearings=a.bearings)
 
     def Plot(path):
         from .apiplots import PlotUcs
@@ -366,7 +370,9 @@ def _CmdLevel1(a):
             rows.append(list(st) + [1.0] * (4 - len(st)))
         qA = AnticipatedCrossCoupling([r[0] for r in rows], a.rpm * RPM, [r[1] for r in rows],
                                       [r[2] for r in rows], [r[3] for r in rows])
-    res = LevelOneStability(model, a.rpm * RPM, a.stations, qA=qA)
+    from .sweeps.blasthreads import BlasThreadLimit
+    with BlasThreadLimit(1):   # many small eigen-problems: threads only oversubscribe the cores
+        res = LevelOneStability(model, a.rpm * RPM, a.stations, qA=qA)
 
     def Plot(path):
         from .apiplots import PlotLevelOne
@@ -393,11 +399,18 @@ def _CmdConvert(a):
     from pathlib import Path
     from .model.modelio import SaveRotorModel
     from .model.rossio import LoadRossRotor
+    if Path(a.output).suffix.lower() != ".toml":
+        raise InputError(f"convert: OUT.toml = {a.output!r}: must end in .toml")
     if Path(a.output).resolve() == Path(a.ross).resolve():
         raise InputError(f"convert: OUT.toml = {a.output!r} is the input file: give another path")
     from .checks import CheckOutputFile
     CheckOutputFile("OUT.toml", a.output)
+    from .model.rossio import RossPedestal
     model = LoadRossRotor(a.ross)
+    pedestals = [b.name for b in model.bearings if isinstance(b, RossPedestal)]
+    if pedestals:
+        raise InputError(f"convert: {a.ross}: pedestals (n_link) {pedestals} cannot be written: exurotor's "
+                         f"model files have no pedestal table on this version (LoadRossRotor reads them)")
     SaveRotorModel(model, a.output)
     _Log(f"exurotor: wrote {a.output} ({model.nElements} shaft spans, {len(model.discs)} discs, "
          f"{len(model.bearings)} bearings and seals)")
@@ -486,6 +499,8 @@ def _AddRossCommands(sub):
     st.add_argument("--gravity", nargs=3, type=float, default=[0.0, -9.80665, 0.0],
                     metavar=("GX", "GY", "GZ"), help="gravity (m/s^2), default 0 -9.80665 0")
     st.add_argument("--speed-rpm", type=float, default=0.0, help="speed of the bearing stiffness (rpm)")
+    st.add_argument("--supports", nargs="+", type=int, metavar="I",
+                    help="indices of the bearings that carry the load (default all, seals included)")
     Outputs(st)
     st.set_defaults(func=_CmdStatic)
 
