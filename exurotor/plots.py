@@ -338,3 +338,140 @@ def PlotTimeHistory(t, signals, path=None, ylabel="", title="time history"):
     ax.grid(True, alpha=0.3)
     ax.legend(fontsize=8)
     return _Finish(fig, path)
+
+
+def _HasUnbalance(system, speed):
+    try:
+        F = np.asarray(system.UnbalanceForce(speed))
+    except (AttributeError, TypeError):
+        return False
+    return bool(np.any(F != 0))
+
+
+class _ReferenceUnbalance:
+    """A rotor with a reference unbalance U (kg m) at one station instead of its own (if any):
+    force ``U speed^2 (cos, sin)(speed t)`` on the station's x and y (forward, phase 0)."""
+
+    def __init__(self, system, station, magnitude):
+        self._system = system
+        self._dofs = np.asarray(system.lateralDofs, dtype=int).reshape(-1, 2)[int(station)]
+        self._magnitude = float(magnitude)
+
+    def __getattr__(self, name):
+        return getattr(self._system, name)
+
+    def UnbalanceForce(self, speed):
+        F = np.zeros(self._system.ndof, dtype=complex)
+        F[self._dofs[0]] = self._magnitude * speed ** 2
+        F[self._dofs[1]] = -1j * self._magnitude * speed ** 2
+        return F
+
+
+def _LightlyDamped(cr, maxDampingRatio, nModes):
+    """The Campbell columns that are vibration modes (median damping ratio over the speeds where
+    the branch exists below the limit), at most ``nModes`` of them, lowest first."""
+    from .analysis.modal import CampbellResult
+    z = cr.dampingRatios
+    keep = [j for j in range(cr.nModes)
+            if np.isfinite(z[:, j]).any() and np.nanmedian(z[:, j]) < maxDampingRatio]
+    keep.sort(key=lambda j: np.nanmin(cr.dampedFrequencies[:, j]))
+    keep = keep[:nModes]
+    return CampbellResult(cr.speeds, cr.eigenvalues[:, keep], cr.naturalFrequencies[:, keep],
+                          cr.dampedFrequencies[:, keep], cr.dampingRatios[:, keep], cr.logDecrements[:, keep],
+                          [[row[j] for j in keep] for row in cr.whirl],
+                          None if cr.modeShapes is None else cr.modeShapes[:, :, keep],
+                          None if cr.trackingMac is None else cr.trackingMac[:, keep], cr.method, dict(cr.info))
+
+
+def RotorStudyFigures(folder, system, speeds, probes, nModes=6, prefix="rotor", label="", units="rpm",
+                      nShapes=2, modeSpeed=None, maxDampingRatio=None, referenceUnbalance=None):
+    """The standard figures of a rotor study, written into ``folder``; returns ``[(file, caption)]``.
+
+    * Campbell diagram with the 1X line and the critical speeds, coloured by log decrement, the
+      frequency axis focused on the region the 1X line crosses;
+    * Bode plot (amplitude, unwrapped phase) and polar plot of the unbalance response at the probes;
+    * the orbit at each probe at the speed of the largest response (one revolution of the steady
+      state, starting at t = 0, the phase reference of the unbalance);
+    * the shapes of the ``nShapes`` lowest modes at ``modeSpeed``.
+
+    The unbalance figures use the system's own unbalance; for a system without one give
+    ``referenceUnbalance``, else they are left out.
+
+    Args:
+        folder: where the PNG files go (created).
+        system: a LinearRotorSystem (RotorModel, RigidRotorModel, ...).
+        speeds: speed grid (rad/s).
+        probes: stations (rows of ``system.lateralDofs``) for Bode, polar and orbit.
+        nModes: modes in the Campbell diagram.
+        prefix: start of the file names (``<prefix>_campbell.png``, ...).
+        label: name of the configuration in the captions (e.g. "MRF damper off").
+        units: "rpm" or "rad/s" on the speed axes.
+        nShapes: number of mode shapes drawn.
+        modeSpeed: speed (rad/s) of the mode shapes (default: the top of the grid).
+        maxDampingRatio: leave out branches whose median damping ratio exceeds this (e.g. 0.3:
+            the poles of a frequency-dependent bearing's extra coordinates are not vibration modes).
+        referenceUnbalance: (station, magnitude in kg m) of a reference unbalance for the response
+            figures of a system that has none (the captions say so).
+    """
+    from pathlib import Path
+    from .analysis.modal import Campbell, CriticalSpeeds, ModalAnalysis
+    from .analysis.response import UnbalanceResponse
+    CheckUnits(units, where="RotorStudyFigures")
+    folder = Path(folder)
+    folder.mkdir(parents=True, exist_ok=True)
+    speeds = np.asarray(speeds, dtype=float)
+    probes = _Nodes(probes)
+    sScale, sLabel, _, _ = _SpeedScale(units)
+    tag = f" ({label})" if label else ""
+    out = []
+    method = "dense" if system.ndof <= 200 else "reduced"
+    extra = 0 if maxDampingRatio is None else 3 * nModes
+    cr = Campbell(system, speeds, nModes=nModes + extra, method=method)
+    if maxDampingRatio is not None:
+        cr = _LightlyDamped(cr, float(maxDampingRatio), nModes)
+    crit = CriticalSpeeds(cr)
+    name = f"{prefix}_campbell.png"
+    PlotCampbell(cr, path=folder / name, units=units, criticalSpeeds=crit, damping="logdec",
+                 title=f"Campbell diagram{tag}")
+    where = ", ".join(f"{c['speed'] * sScale:.0f} {sLabel} ({c['whirl']})" for c in crit[:4]) or "none in the range"
+    out.append((name, f"Campbell diagram{tag}: damped natural frequencies of the {nModes} lowest modes against "
+                      f"speed, colour = log decrement, markers = whirl direction, with the 1X line; 1X critical "
+                      f"speeds: {where}."))
+    excited = system
+    if not _HasUnbalance(system, float(speeds[-1]) or 1.0) and referenceUnbalance is not None:
+        excited = _ReferenceUnbalance(system, *referenceUnbalance)
+        tag = f" ({label + ', ' if label else ''}reference unbalance {referenceUnbalance[1]:g} kg m at station " \
+              f"{int(referenceUnbalance[0])})"
+    if _HasUnbalance(excited, float(speeds[-1]) or 1.0):
+        ur = UnbalanceResponse(excited, speeds[speeds > 0], nodes=probes)  # no response at rest
+        where = ", ".join(map(str, probes))
+        name = f"{prefix}_bode.png"
+        PlotBode(ur, probes, path=folder / name, units=units)
+        out.append((name, f"Unbalance response{tag} at station{'s' if len(probes) > 1 else ''} {where}: "
+                          f"amplitude (um, 0-peak) and unwrapped phase (deg) of x and y against speed."))
+        name = f"{prefix}_polar.png"
+        PlotPolar(ur, probes, path=folder / name)
+        out.append((name, f"Polar plot of the unbalance response{tag} at station{'s' if len(probes) > 1 else ''} "
+                          f"{where} (um, 0-peak) over the speed range."))
+        for p in probes:
+            amp = np.maximum(ur.AmplitudeX(p), ur.AmplitudeY(p))
+            k = int(np.argmax(amp))
+            x, y = ur.Orbit(p, k, 121)
+            name = f"{prefix}_orbit_{p}.png"
+            PlotOrbit(x, y, path=folder / name, startTime=0.0,
+                      title=f"orbit at station {p}, {ur.speeds[k] * sScale:.0f} {sLabel}{tag}")
+            out.append((name, f"Steady-state orbit{tag} at station {p} over one revolution at "
+                              f"{ur.speeds[k] * sScale:.0f} {sLabel} (the speed of its largest response); the dot "
+                              f"is t = 0 s, the phase reference of the unbalance."))
+    tag = f" ({label})" if label else ""
+    s0 = float(speeds[-1]) if modeSpeed is None else float(modeSpeed)
+    modal = ModalAnalysis(system, s0, nModes=nShapes + extra)
+    shown = [j for j in range(modal.nModes)
+             if maxDampingRatio is None or modal.dampingRatios[j] < maxDampingRatio][:nShapes]
+    for n, j in enumerate(shown):
+        name = f"{prefix}_mode_{n + 1}.png"
+        PlotModeShape(system, modal, j, path=folder / name)
+        out.append((name, f"Mode {n + 1}{tag} at {s0 * sScale:.0f} {sLabel}: {modal.dampedFrequenciesHz[j]:.2f} Hz, "
+                          f"damping ratio {modal.dampingRatios[j]:.4f}, log decrement "
+                          f"{modal.logDecrements[j]:.4f}, {modal.whirl[j]} whirl."))
+    return out

@@ -1,5 +1,12 @@
 """The results report: ``report.md`` (links to the study folders) and ``report.html``
-(self-contained: figures embedded as base64 PNG), built from the studies' outcomes."""
+(self-contained: figures embedded as base64 PNG), built from the studies' outcomes.
+
+The report is written for the engineer who signs it: one unit convention (SI; speeds in rpm and
+frequencies in Hz in figures), provenance values with their units (dimensionless ones said so),
+one damping vocabulary (damping ratio, log decrement), and papers named by their authors. Text
+coming from the studies passes :func:`PublicText`, which names the papers instead of internal
+labels and drops paths to files that are not part of the repository.
+"""
 
 import base64
 import datetime
@@ -9,7 +16,44 @@ from pathlib import Path
 
 from .io import WriteTextAtomic
 
-__all__ = ["WriteReport", "ValidationTableMarkdown", "ProvenanceTableMarkdown"]
+__all__ = ["WriteReport", "ValidationTableMarkdown", "ProvenanceTableMarkdown", "PublicText", "PAPERS"]
+
+#: the papers behind the studies, as an engineer cites them (internal source labels -> authors, year)
+PAPERS = {"000": "Szolc et al.", "001": "Iskakov et al. 2022", "002": "Pierart & Santos"}
+
+_PUBLIC = [
+    # a numbered source: the paper's authors
+    (re.compile(r"\(?\b[Ss]eeds?[ -_]?(0\d\d)\b\)?"), lambda m: _Paper(m.group(1), m.group(0))),
+    # paths to files outside the repository (source texts, a developer's machine)
+    (re.compile(r"(?:\.\./)*(?:/work/)?shared/seeds/(0\d\d)_[0-9a-f]+\.txt"), lambda m: PAPERS.get(m.group(1), "the paper")),
+    (re.compile(r"(?:/work|/tmp|/home|/root)/[^\s,;)]+"), lambda m: "(file not in the repository)"),
+    # confidence tags of the reconstruction notes
+    (re.compile(r"\bpaper \(TEXT\)"), lambda m: "paper"),
+    (re.compile(r"\s*\b(?:TEXT|RECON)\b"), lambda m: ""),
+    # the remaining word: the paper (not a random-number seed)
+    (re.compile(r"\b[Tt]he seed's\b"), lambda m: m.group(0)[0] + "he paper's"),
+    (re.compile(r"\b[Tt]he seed\b"), lambda m: m.group(0)[0] + "he paper"),
+    (re.compile(r"\b[Ss]eed(?= text| Fig| Table| Sec| Eq|:| value| bearing| rig| measured| data|'s)"), lambda m: "paper" if m.group(0)[0] == "s" else "Paper"),
+]
+
+
+def _Paper(number, text):
+    name = PAPERS.get(number, "the paper")
+    return f"({name})" if text.startswith("(") and text.endswith(")") else name
+
+
+def PublicText(text):
+    """Text for the report: papers named by their authors instead of internal source labels, no paths
+    to files outside the repository.
+
+    Example:
+        >>> PublicText("Centrifuge (seed 001): the seed's Table 2, see shared/seeds/001_c4f1b4ba64269e8c.txt")
+        "Centrifuge (Iskakov et al. 2022): the paper's Table 2, see Iskakov et al. 2022"
+    """
+    out = str(text)
+    for pattern, repl in _PUBLIC:
+        out = pattern.sub(repl, out)
+    return out
 
 
 def _Fmt(v):
@@ -28,20 +72,32 @@ def ValidationTableMarkdown(cases):
     lines = ["| case | computed | reference | rel. error | tolerance | reference kind | pass |",
              "|---|---|---|---|---|---|---|"]
     for c in cases:
-        lines.append(f"| {_Cell(c.name)} | {_Fmt(float(c.computed))} {c.unit} | {_Fmt(float(c.reference))} {c.unit} | "
-                     f"{c.relError:.2e} | {c.tolerance:.1e} | {_Cell(c.referenceKind)} | "
+        lines.append(f"| {_Cell(PublicText(c.name))} | {_Fmt(float(c.computed))} {c.unit} | "
+                     f"{_Fmt(float(c.reference))} {c.unit} | {c.relError:.2e} | {c.tolerance:.1e} | "
+                     f"{_Cell(PublicText(c.referenceKind))} | "
                      f"{'yes' if c.passed else '**NO**'} |")
     return "\n".join(lines) + "\n"
 
 
+def _Unit(row):
+    """The unit cell of a provenance row: 'dimensionless' for '-', '' if not given."""
+    u = str(row.get("unit", "") or "")
+    return "dimensionless" if u.strip() in ("-", "1") else u
+
+
+def _ProvenanceCells(r):
+    """(quantity, value, unit, source, reference, note) of one provenance row, as text."""
+    return (PublicText(r.get("quantity", r.get("key", ""))), PublicText(_Fmt(r.get("value", ""))), _Unit(r),
+            PublicText(r.get("source", "")), PublicText(r.get("reference", "")), PublicText(r.get("note", "")))
+
+
 def ProvenanceTableMarkdown(rows):
-    """Markdown table of provenance rows (dicts with quantity, value, source, note)."""
+    """Markdown table of provenance rows (dicts with quantity, value, unit, source, reference, note)."""
     if not rows:
         return "(no parameters)\n"
-    lines = ["| quantity | value | source | note |", "|---|---|---|---|"]
+    lines = ["| quantity | value | unit | source | reference | note |", "|---|---|---|---|---|---|"]
     for r in rows:
-        lines.append(f"| {_Cell(r.get('quantity', ''))} | {_Fmt(r.get('value', ''))} | {_Cell(r.get('source', ''))} | "
-                     f"{_Cell(r.get('note', ''))} |")
+        lines.append("| " + " | ".join(_Cell(c) for c in _ProvenanceCells(r)) + " |")
     return "\n".join(lines) + "\n"
 
 
@@ -57,12 +113,13 @@ def _MdStudy(name, res, err):
                    f"{err.strip().splitlines()[-1] if err else ''}\n```\n")
         return "\n".join(out)
     nPass = sum(c.passed for c in res.validation)
-    out.append(f"<a id=\"{name}\"></a>\n\n## {res.title}\n\nStudy `{name}` — folder [`{name}/`]({name}/), "
+    out.append(f"<a id=\"{name}\"></a>\n\n## {PublicText(res.title)}\n\nStudy `{name}` — folder [`{name}/`]({name}/), "
                f"validation {nPass}/{len(res.validation)} pass, key numbers in "
                f"[`{name}/summary.json`]({name}/summary.json).\n")
     if res.notes:
-        out.append(res.notes.strip() + "\n")
+        out.append(PublicText(res.notes).strip() + "\n")
     for fname, caption in res.figures:
+        caption = PublicText(caption)
         out.append(f"![{caption}]({name}/{fname})\n\n*{caption}*\n")
     out.append("### Validation\n")
     out.append(ValidationTableMarkdown(res.validation) if res.validation else "(no validation cases)\n")
@@ -97,28 +154,28 @@ def _HtmlStudy(outDir, name, res, err):
         last = err.strip().splitlines()[-1] if err else ""
         return (f"<h2>{html.escape(name)}: FAILED</h2><p>The study raised an error "
                 f"(see <code>{name}/error.txt</code>):</p><pre>{html.escape(last)}</pre>")
-    parts = [f"<h2 id='{name}'>{html.escape(res.title)}</h2>"]
+    parts = [f"<h2 id='{name}'>{html.escape(PublicText(res.title))}</h2>"]
     nPass = sum(c.passed for c in res.validation)
     parts.append(f"<p>Study <code>{name}</code>: validation {nPass}/{len(res.validation)} pass.</p>")
     if res.notes:
-        parts.append(_InlineMd(res.notes))
+        parts.append(_InlineMd(PublicText(res.notes)))
     for fname, caption in res.figures:
+        caption = PublicText(caption)
         p = Path(outDir) / name / fname
         if p.exists():
             b64 = base64.b64encode(p.read_bytes()).decode("ascii")
             parts.append(f"<figure><img src='data:image/png;base64,{b64}' alt='{html.escape(caption)}'>"
                          f"<figcaption>{html.escape(caption)}</figcaption></figure>")
-    rows = [[html.escape(c.name), f"{_Plain(float(c.computed))} {html.escape(c.unit)}",
+    rows = [[html.escape(PublicText(c.name)), f"{_Plain(float(c.computed))} {html.escape(c.unit)}",
              f"{_Plain(float(c.reference))} {html.escape(c.unit)}", f"{c.relError:.2e}", f"{c.tolerance:.1e}",
-             html.escape(c.referenceKind), "yes" if c.passed else "<b class='fail'>NO</b>"]
+             html.escape(PublicText(c.referenceKind)), "yes" if c.passed else "<b class='fail'>NO</b>"]
             for c in res.validation]
     parts.append("<h3>Validation</h3>" + _HtmlTable(
         ["case", "computed", "reference", "rel. error", "tolerance", "reference kind", "pass"], rows))
-    prow = [[html.escape(str(r.get("quantity", ""))), html.escape(_Plain(r.get("value", ""))),
-             html.escape(str(r.get("source", ""))), html.escape(str(r.get("note", "")))]
-            for r in res.provenance]
+    prow = [[html.escape(c) for c in _ProvenanceCells(r)] for r in res.provenance]
     parts.append("<h3>Provenance of the parameters</h3>" +
-                 (_HtmlTable(["quantity", "value", "source", "note"], prow) if prow else "<p>(none)</p>"))
+                 (_HtmlTable(["quantity", "value", "unit", "source", "reference", "note"], prow)
+                  if prow else "<p>(none)</p>"))
     return "\n".join(parts)
 
 

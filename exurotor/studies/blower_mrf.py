@@ -716,6 +716,9 @@ def Run(outDir, quick=False):
         "whirl at the bearing is nearly circular (the dissipation c(t)|v|^2 hardly depends on the switching "
         "phase, so a duty below 1 just lowers the mean damping), and the 1F SDOF carries only part of the "
         "bearing response at 6600 rpm.")
+    from ..plots import RotorStudyFigures  # the standard rotor figures (Campbell, Bode, polar, orbit, modes)
+    figures += RotorStudyFigures(outDir, base.Rotor(base.mrf.minCoefficient), rpm * np.pi / 30.0, probes=[0],
+                                 nModes=4, prefix="rotor", label="MRF damper at zero current")
     return StudyResult(name=NAME, title=TITLE, summary=summary, figures=figures, validation=validation,
                        provenance=Provenance(base), notes=notes)
 

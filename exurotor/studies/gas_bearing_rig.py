@@ -572,6 +572,10 @@ def Run(outDir, quick=False):
            "is much stiffer relative to the actuator (B Kp ~ 1e6 N/m) than the seed's appears to be. ")
         + f"The Reynolds model's B ({rig0.reynoldsB[0, 0]:.2f}, {rig0.reynoldsB[1, 1]:.2f} N/V) is 5-6 times smaller "
         "than the measured one, and shrinks the control effect further.")
+    from ..plots import RotorStudyFigures  # the standard rotor figures (Campbell, Bode, polar, orbit, modes)
+    figures += RotorStudyFigures(outDir, rig.rotor, np.linspace(0.0, rpmTable[-1], 7 if quick else 19) * _TWO_PI / 60,
+                                 probes=[rig.sensorNode, rig.gasNode], nModes=4, prefix="rotor", label="no control",
+                                 maxDampingRatio=0.3, referenceUnbalance=(0, 1e-5))
     return StudyResult(name=NAME, title=TITLE, summary=summary, figures=figures, validation=validation,
                        provenance=PROVENANCE, notes=notes)
 
