@@ -389,7 +389,8 @@ def RotorStudyFigures(folder, system, speeds, probes, nModes=6, prefix="rotor", 
 
     * Campbell diagram with the 1X line and the critical speeds, coloured by log decrement, the
       frequency axis focused on the region the 1X line crosses;
-    * Bode plot (amplitude, unwrapped phase) and polar plot of the unbalance response at the probes;
+    * Bode plot (amplitude, unwrapped phase) and polar plot of the unbalance response at the probes
+      (on a grid four times finer than ``speeds``, at least 200 points);
     * the orbit at each probe at the speed of the largest response (one revolution of the steady
       state, starting at t = 0, the phase reference of the unbalance);
     * the shapes of the ``nShapes`` lowest modes at ``modeSpeed``.
@@ -443,7 +444,9 @@ def RotorStudyFigures(folder, system, speeds, probes, nModes=6, prefix="rotor", 
         tag = f" ({label + ', ' if label else ''}reference unbalance {referenceUnbalance[1]:g} kg m at station " \
               f"{int(referenceUnbalance[0])})"
     if _HasUnbalance(excited, float(speeds[-1]) or 1.0):
-        ur = UnbalanceResponse(excited, speeds[speeds > 0], nodes=probes)  # no response at rest
+        # a fine grid for the response (cheap: one banded solve per speed); none at rest
+        fine = np.linspace(float(speeds.min()), float(speeds.max()), max(4 * speeds.size, 200))
+        ur = UnbalanceResponse(excited, fine[fine > 0], nodes=probes)
         where = ", ".join(map(str, probes))
         name = f"{prefix}_bode.png"
         PlotBode(ur, probes, path=folder / name, units=units)

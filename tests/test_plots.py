@@ -102,3 +102,54 @@ def test_no_figures_accumulate(tmp_path):
     for i in range(5):
         PlotBode(ur, 0, tmp_path / f"b{i}.png")
     assert len(plt.get_fignums()) == before
+
+
+def test_figure_format_from_the_ending(tmp_path):
+    cr = Campbell(_Rotor(), np.linspace(0, 1500, 6), nModes=2)
+    PlotCampbell(cr, tmp_path / "c.pdf")
+    PlotCampbell(cr, tmp_path / "c.svg")
+    assert (tmp_path / "c.pdf").read_bytes()[:4] == b"%PDF"
+    assert b"<svg" in (tmp_path / "c.svg").read_bytes()[:500]
+    before = len(plt.get_fignums())
+    with pytest.raises(InputError, match="file type '.gif' is not supported"):
+        PlotCampbell(cr, tmp_path / "c.gif")
+    assert len(plt.get_fignums()) == before and not (tmp_path / "c.gif").exists()
+
+
+def test_campbell_focuses_on_the_1x_region_and_shows_log_decrement():
+    r = _Rotor()
+    cr = Campbell(r, np.linspace(0, 300, 16), nModes=4)  # 1X reaches 300/(2 pi) = 47.7 Hz; modes up to ~200 Hz
+    fig = PlotCampbell(cr, damping="logdec")
+    top = fig.axes[0].get_ylim()[1]
+    lowest = np.nanmin(cr.dampedFrequenciesHz)
+    assert top == pytest.approx(max(1.2 * 300 / (2 * math.pi), 1.1 * lowest))
+    assert top < np.nanmax(cr.dampedFrequenciesHz)
+    assert fig.axes[1].get_ylabel() == "log decrement (-)"
+    full = PlotCampbell(cr, focus=False).axes[0].get_ylim()[1]
+    assert full == pytest.approx(1.05 * np.nanmax(cr.dampedFrequenciesHz))
+
+
+def test_bode_phase_is_unwrapped_through_the_resonance():
+    r = _Rotor()
+    ur = UnbalanceResponse(r, np.linspace(50, 3000, 300))
+    fig = PlotBode(ur, [0], units="rad/s")
+    phase = fig.axes[1].get_lines()[0].get_ydata()
+    assert np.max(np.abs(np.diff(phase))) < 90.0  # no jumps of 360 deg
+    np.testing.assert_allclose(np.mod(phase + 180, 360) - 180, np.mod(ur.PhaseX(0) + 180, 360) - 180, atol=1e-9)
+    assert fig.axes[1].get_xlabel() == "speed (rad/s)"
+
+
+def test_orbit_labels_its_start_time():
+    fig = PlotOrbit([0.0, 1e-6, 0.0], [1e-6, 0.0, -1e-6], startTime=0.8)
+    assert [l.get_label() for l in fig.axes[0].get_lines()][1] == "t = 0.8 s"
+
+
+def test_rotor_study_figures(tmp_path):
+    from exurotor.plots import RotorStudyFigures
+    figs = RotorStudyFigures(tmp_path, _Rotor(), np.linspace(0, 1500, 16), probes=[0], nModes=4, prefix="r")
+    names = [f for f, _ in figs]
+    assert names == ["r_campbell.png", "r_bode.png", "r_polar.png", "r_orbit_0.png", "r_mode_1.png", "r_mode_2.png"]
+    for f in names:
+        _CheckPng(tmp_path / f)
+    crit = CriticalSpeeds(Campbell(_Rotor(), np.linspace(0, 1500, 16), nModes=4, method="dense"))
+    assert f"{crit[0]['rpm']:.0f} rpm" in figs[0][1]  # the caption gives the 1X critical speeds

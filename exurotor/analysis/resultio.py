@@ -123,7 +123,11 @@ def _FromReal(v):
 def _FromComplex(v):
     if v is None:
         return None
-    return np.asarray(_FromReal(v["real"]), dtype=float) + 1j * np.asarray(_FromReal(v["imag"]), dtype=float)
+    re = np.asarray(_FromReal(v["real"]), dtype=float)
+    out = np.empty(re.shape, dtype=complex)
+    out.real = re  # assigned, not added: re + 1j*im would turn -0.0 into 0.0
+    out.imag = np.asarray(_FromReal(v["imag"]), dtype=float)
+    return out
 
 
 # --------------------------------------------------------------------------- results -> dict
