@@ -51,6 +51,7 @@ _DAMPING = 1e10                 # N s/m: |c|
 _BEARING_SPEED = 1e7            # rad/s: |table speed|
 _UNBALANCE = 1e4                # kg m
 _PHASE = 1e6                    # rad
+_COUNT = 100000                 # equal elements of one [[shaft]] table (400 004 coordinates)
 
 
 def _Range(low, high, lowOpen, highOpen, unit):
@@ -207,7 +208,7 @@ def _ReadShaft(path, data, materials, flags):
         Do = r.Float("outerDiameter", low=_DIAMETER[0], high=_DIAMETER[1], unit="m")
         Di = r.Float("innerDiameter", 0.0, low=0.0, high=Do, highOpen=True, unit="m")
         mat = _MaterialRef(path, r, materials)
-        count = r.Int("count", 1, low=1)
+        count = r.Int("count", 1, low=1, high=_COUNT)
         f = {k: r.Bool(k, flags[k]) for k in _FLAGS}
         kappa = r.Float("shearCoefficient", low=0.0, high=1.0, lowOpen=True, required=False)
         e = _Build(path, f"shaft[{i}]", lambda: ShaftElement(L, Do, mat, innerDiameter=Di,

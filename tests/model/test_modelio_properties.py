@@ -66,10 +66,10 @@ def test_any_value_gives_a_model_or_a_model_file_error(changes):
     except ModelFileError as e:
         assert str(e).startswith("m.toml") and "\n" not in str(e)
         return
-    # a model that loads has finite matrices
-    S = model.Matrices(0.0).Dense()
+    # a model that loads has finite matrices (their stored entries; large models are not densified)
+    S = model.Matrices(0.0)
     for A in (S.M, S.K, S.C, S.G):
-        assert np.all(np.isfinite(A))
+        assert np.all(np.isfinite(A.data if hasattr(A, "data") else A))
 
 
 @settings(max_examples=40, deadline=None)
