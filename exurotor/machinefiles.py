@@ -1,6 +1,8 @@
 """Any shipped model file as a linear rotor for the command line's Campbell and unbalance commands.
 
-A rotor model file (docs/models.md) loads with :func:`exurotor.model.modelio.LoadRotorModel`. The
+A rotor model file (docs/models.md) loads with :func:`exurotor.model.modelio.LoadRotorModel`; its
+nonlinear laws (``[[law]]``) are linearised at their operating point
+(:func:`exurotor.machines.modellaws.LinearisedRotor`). The
 machine files of the studies have layouts of their own; this module recognises them by their
 tables and either builds the linear rotor at its operating point or says in one line which
 loader the file needs:
@@ -74,8 +76,13 @@ def LoadLinearModel(path, speedRangeRpm=(0.0, 0.0), log=None):
     kind = FileKind(data)
     say = log or (lambda msg: None)
     if kind == "rotor":
+        from .machines.modellaws import LinearisedRotor
         from .model.modelio import RotorModelFromDict
-        return RotorModelFromDict(data, source=str(p))
+        model = RotorModelFromDict(data, source=str(p))
+        for e in getattr(model, "laws", None) or []:
+            op = ", ".join(f"{k} = {v:g}" for k, v in e["operatingPoint"].items()) or "centred, zero input"
+            say(f"{p}: {e['key']} ({e['kind']}, node {e['node']}) linearised at its operating point ({op})")
+        return LinearisedRotor(model, source=str(p))
     if kind == "blower":
         from .machines.blower import LoadBlowerModel
         blower = LoadBlowerModel(p)

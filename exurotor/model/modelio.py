@@ -20,10 +20,10 @@ from .material import Material
 from .rotor import RotorModel
 from .shaft import ShaftElement
 
-__all__ = ["LoadRotorModel", "RotorModelFromDict", "SaveRotorModel", "RotorModelToDict"]
+__all__ = ["LoadRotorModel", "RotorModelFromDict", "SaveRotorModel", "RotorModelToDict", "LAW_KINDS"]
 
 _TOP_KEYS = ("name", "axialOffset", "provenance", "shearDeformation", "rotaryInertia", "gyroscopic",
-             "materials", "shaft", "disc", "pointMass", "bearing", "unbalance")
+             "materials", "shaft", "disc", "pointMass", "bearing", "unbalance") + ("law", "motor", "gasBearing")
 _MATERIAL_KEYS = ("density", "youngsModulus", "shearModulus", "poissonRatio")
 _SHAFT_KEYS = ("length", "outerDiameter", "innerDiameter", "material", "count", "shearDeformation",
                "rotaryInertia", "gyroscopic", "shearCoefficient")
@@ -162,6 +162,8 @@ def _WarnIfNotSupported(path, bearings):
         return
     direct = 0.0
     for b in bearings:
+        if isinstance(b, dict):  # a law or a gas bearing holds the rotor
+            return
         d = b.AsDict() if hasattr(b, "AsDict") else {}
         direct += sum(float(np.max(np.abs(d.get(k, 0.0)))) for k in ("kxx", "kyy"))
     if direct == 0.0:
@@ -308,6 +310,91 @@ def _ReadUnbalances(path, data, nNodes):
     return out
 
 
+# --------------------------------------------------------------------------- nonlinear laws, motor, gas bearing
+# The model layer knows the schema of these entries, not the law classes (exurotor.laws sits above
+# it): they are read into plain, checked records (model.laws, model.motor, model.gasBearings).
+# exurotor.machines.modellaws builds the law objects and the linearised matrix-path rotor; the
+# builders build them as Exudyn connectors.
+
+#: law kinds of [[law]] -> (numeric parameters, text parameters, integer parameters, required)
+LAW_KINDS = {
+    "cubicSupport": (("stiffnessX", "stiffnessY", "cubicStiffness", "damping", "cubicDamping"), ("form",), (),
+                     ("stiffnessX",)),
+    "mrf": (("maxCurrent", "coefficientSlope", "zeroCurrentCoefficient", "saturationCurrent"), (), (),
+            ("maxCurrent", "coefficientSlope")),
+    "sfd": (("radius", "length", "clearance", "viscosity", "centeringStiffness"), ("film",), ("nPoints",),
+            ("radius", "length", "clearance", "viscosity")),
+}
+#: operating point of the linearisation: displacement (m), and the control input (A, mrf)
+_LAW_POINT = ("x0", "y0", "current")
+_MOTOR_KINDS = {"dc": ("torqueConstant", "backEmfConstant", "resistance", "voltage", "lossTorque", "viscousLoss")}
+_LAW_VALUE = 1e15        # |numeric law parameter| (SI); the law classes check their own ranges
+
+
+def _ReadLaws(path, data, nNodes):
+    """[[law]] -> list of dicts {node, kind, parameters, operatingPoint, key}."""
+    out = []
+    for i, tab in enumerate(_Tables(path, data, "law")):
+        key = f"law[{i}]"
+        if not isinstance(tab, dict):
+            raise ModelFileError(path, key, f"must be a table, got {type(tab).__name__} {tab!r}")
+        kind = tab.get("kind")
+        if kind not in LAW_KINDS:
+            raise ModelFileError(path, f"{key}.kind", f"= {kind!r}: must be one of {sorted(LAW_KINDS)}")
+        nums, texts, ints, required = LAW_KINDS[kind]
+        point = _LAW_POINT if kind == "mrf" else _LAW_POINT[:2]
+        r = _Reader(path, tab, key, ("node", "kind") + nums + texts + ints + point)
+        node = _Node(r, nNodes)
+        params = {}
+        for k in nums:
+            if r.Has(k) or k in required:
+                params[k] = r.Float(k, low=-_LAW_VALUE, high=_LAW_VALUE)
+        for k in texts:
+            if r.Has(k):
+                params[k] = r.Str(k)
+        for k in ints:
+            if r.Has(k):
+                params[k] = r.Int(k, low=1, high=100000)
+        op = {k: r.Float(k, low=-_LAW_VALUE, high=_LAW_VALUE) for k in point if r.Has(k)}
+        out.append({"node": node, "kind": kind, "parameters": params, "operatingPoint": op, "key": key})
+    return out
+
+
+def _ReadMotor(path, data):
+    """[motor] -> dict {kind, parameters} or None."""
+    if "motor" not in data:
+        return None
+    tab = data["motor"]
+    if not isinstance(tab, dict):
+        raise ModelFileError(path, "motor", f"must be a table [motor], got {type(tab).__name__}")
+    kind = tab.get("kind")
+    if kind not in _MOTOR_KINDS:
+        raise ModelFileError(path, "motor.kind", f"= {kind!r}: must be one of {sorted(_MOTOR_KINDS)}")
+    r = _Reader(path, tab, "motor", ("kind",) + _MOTOR_KINDS[kind])
+    params = {k: r.Float(k, low=0.0, high=_LAW_VALUE, required=k not in ("lossTorque", "viscousLoss"))
+              for k in _MOTOR_KINDS[kind]}
+    return {"kind": kind, "parameters": {k: v for k, v in params.items() if v is not None}}
+
+
+def _ReadGasBearings(path, data, nNodes):
+    """[[gasBearing]] -> list of dicts {node, file (absolute), model}; the bearing file must exist."""
+    out = []
+    here = Path(str(path)).resolve().parent
+    for i, tab in enumerate(_Tables(path, data, "gasBearing")):
+        key = f"gasBearing[{i}]"
+        r = _Reader(path, tab, key, ("node", "file", "model"))
+        node = _Node(r, nNodes)
+        f = Path(r.Str("file"))
+        f = f if f.is_absolute() else here / f
+        if not f.is_file():
+            raise r.Error("file", f"= {tab['file']!r}: no such bearing file (paths are relative to the model file)")
+        model = r.Str("model", "frequency")
+        if model not in ("frequency", "synchronous"):
+            raise r.Error("model", f"= {model!r}: must be one of ['frequency', 'synchronous']")
+        out.append({"node": node, "file": str(f), "model": model})
+    return out
+
+
 def RotorModelFromDict(data, source="<dict>"):
     """Build a :class:`~exurotor.model.rotor.RotorModel` from the parsed TOML data (a dict).
 
@@ -340,11 +427,17 @@ def RotorModelFromDict(data, source="<dict>"):
     pointMasses = _ReadPointMasses(path, data, nNodes)
     bearings = _ReadBearings(path, data, nNodes)
     unbalances = _ReadUnbalances(path, data, nNodes)
-    _WarnIfNotSupported(path, bearings)
-    return _Build(path, "", lambda: RotorModel(shaft, discs=discs, bearings=bearings,
-                                               unbalances=unbalances, pointMasses=pointMasses,
-                                               name=name, materials=materials, axialOffset=offset,
-                                               provenance=provenance))
+    laws = _ReadLaws(path, data, nNodes)
+    motor = _ReadMotor(path, data)
+    gasBearings = _ReadGasBearings(path, data, nNodes)
+    _WarnIfNotSupported(path, bearings + laws + gasBearings)
+    model = _Build(path, "", lambda: RotorModel(shaft, discs=discs, bearings=bearings,
+                                                unbalances=unbalances, pointMasses=pointMasses,
+                                                name=name, materials=materials, axialOffset=offset,
+                                                provenance=provenance))
+    # plain records of the nonlinear parts (see exurotor.machines.modellaws), kept for saving too
+    model.laws, model.motor, model.gasBearings = laws, motor, gasBearings
+    return model
 
 
 def LoadRotorModel(path):
@@ -411,6 +504,13 @@ def RotorModelToDict(model):
     if model.unbalances:
         d["unbalance"] = [{"node": u.node, "magnitude": u.magnitude, "phase": u.phase}
                           for u in model.unbalances]
+    for e in getattr(model, "laws", None) or []:
+        d.setdefault("law", []).append({"node": e["node"], "kind": e["kind"], **e["parameters"],
+                                        **e["operatingPoint"]})
+    if getattr(model, "motor", None):
+        d["motor"] = {"kind": model.motor["kind"], **model.motor["parameters"]}
+    for g in getattr(model, "gasBearings", None) or []:
+        d.setdefault("gasBearing", []).append(dict(g))
     return d
 
 
