@@ -132,3 +132,43 @@ def test_cli_runs_a_file_with_laws(tmp_path, capsys):
     assert main(["campbell", str(_Write(tmp_path, BASE + LAWS)), "--rpm", "0", "3000", "2", "--modes", "2"]) == 0
     err = capsys.readouterr().err
     assert "law[0] (cubicSupport, node 0) linearised at its operating point (x0 = 0.0001)" in err
+
+
+hypothesis = pytest.importorskip("hypothesis")
+from hypothesis import HealthCheck, given, settings, strategies as st  # noqa: E402
+
+
+def _LawData():
+    import tomllib
+    return tomllib.loads(BASE + LAWS)
+
+
+_SCALARS = st.one_of(st.floats(allow_nan=True, allow_infinity=True), st.integers(-10 ** 6, 10 ** 6),
+                     st.booleans(), st.text(max_size=6), st.sampled_from(["perAxis", "radial", "pi", "2pi"]))
+_FIELDS = [("law", 0, k) for k in ("stiffnessX", "stiffnessY", "cubicStiffness", "damping", "form", "x0", "kind",
+                                   "node", "current")] + \
+          [("law", 1, k) for k in ("maxCurrent", "coefficientSlope", "saturationCurrent", "current", "kind")] + \
+          [("motor", k) for k in ("torqueConstant", "voltage", "kind", "lossTorque")]
+
+
+@settings(max_examples=60, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(st.lists(st.tuples(st.sampled_from(_FIELDS), _SCALARS), min_size=1, max_size=3))
+def test_any_law_value_gives_a_rotor_or_a_model_file_error(changes):
+    import warnings
+    data = _LawData()
+    for path, value in changes:
+        d = data
+        for k in path[:-1]:
+            d = d[k]
+        d[path[-1]] = value
+    try:
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore")
+            model = RotorModelFromDict(data, source="m.toml")
+            rotor = LinearisedRotor(model, source="m.toml")
+            BuildMotor(model.motor, source="m.toml")
+    except ModelFileError as e:
+        assert str(e).startswith("m.toml") and "\n" not in str(e)
+        return
+    S = rotor.Matrices(0.0).Dense()
+    assert np.all(np.isfinite(S.K)) and np.all(np.isfinite(S.C))
