@@ -8,7 +8,7 @@ from exurotor.analysis.modal import Campbell
 from exurotor.cli import main
 from exurotor.errors import InputError, ModelFileError
 from exurotor.machines.modellaws import BuildMotor, LinearisedRotor
-from exurotor.model.modelio import LoadRotorModel, RotorModelFromDict, RotorModelToDict, SaveRotorModel
+from exurotor.model.modelio import LoadRotorModel, RotorModelFromDict, SaveRotorModel
 
 BASE = """
 name = "rotor with laws"

@@ -2,15 +2,13 @@
 that becomes unwritable during a run does not lose the computed cases."""
 
 import csv
-import sys
 from pathlib import Path
 
-import numpy as np
 import pytest
 
 from exurotor.errors import ExurotorError, InputError
 from exurotor.sweeps import GridCases, RunSweep
-from exurotor.sweeps.spec import LoadSweepSpec, SweepMain
+from exurotor.sweeps.spec import SweepMain
 from exurotor.sweeps.tasks import LogDecTask
 
 FE17 = str(Path(__file__).resolve().parents[2] / "models" / "fe17_benchmark.toml")
