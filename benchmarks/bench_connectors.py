@@ -1,0 +1,114 @@
+"""Machine components as connectors on an FE station vs the same law inside the rotor object.
+
+The 17-element benchmark rotor (models/fe17_benchmark.toml) at a prescribed 100 Hz spin, generalized-
+alpha at the validation step h = 2.5e-5 s (amplitude error ~1e-4), started on the harmonic solution.
+Printed per variant: wall and CPU time (this process; robust when the machine is shared) per
+simulated second and the CPU-time ratio to the baseline measured in the same run (today's fast form: both bearings in the C++ matrices, symbolic unbalance loads, no Python
+in the loop). Per component the ratio Python / symbolic connector is printed as well.
+
+Variants:
+* bearings as connectors (node 0 built-in diagonal, node 17 cross-coupled: Python or symbolic UF);
+* at node 17 an MRF damper, a cubic rubber support, a squeeze-film damper (Python only: the law
+  branches on the state) added to the bearings: in the rotor's force user function ('object'),
+  or as a connector (Python / symbolic);
+* a frequency-dependent gas bearing at node 17 (2-pole rational fit): its states in the rotor object
+  ('matrix') or in a connector object of its own; both all-C++.
+
+Run: .venv/bin/python benchmarks/bench_connectors.py [simulatedSeconds]
+"""
+
+import math
+import os
+import sys
+import time
+from pathlib import Path
+
+os.environ.setdefault("EXUDYN_SUPPRESS_UI_WINDOW_OPEN", "1")
+os.environ.setdefault("EXUDYN_NO_USER_SETTINGS", "1")
+os.environ.setdefault("EXUROTOR_NO_PROGRESS", "1")
+
+import numpy as np  # noqa: E402
+import scipy.sparse.linalg as spl  # noqa: E402
+
+import exudyn as exu  # noqa: E402
+
+from exurotor.builders.controls import AddControlInput  # noqa: E402
+from exurotor.builders.flexible import CreateFlexibleRotor  # noqa: E402
+from exurotor.builders.simulate import SimulateTime  # noqa: E402
+from exurotor.laws.cubic import CubicSupport  # noqa: E402
+from exurotor.laws.mrf import MRFDamper  # noqa: E402
+from exurotor.laws.sfd import SqueezeFilmDamper  # noqa: E402
+from exurotor.machines.gasbearingelement import FrequencyDependentBearing  # noqa: E402
+from exurotor.model.modelio import LoadRotorModel  # noqa: E402
+from exurotor.model.rotor import RotorModel  # noqa: E402
+from exurotor.reynolds.rationalfit import RationalFit  # noqa: E402
+
+MODEL = Path(__file__).resolve().parents[1] / "models" / "fe17_benchmark.toml"
+SPEED = 2 * math.pi * 100.0
+H = 2.5e-5
+
+
+def Harmonic(model):
+    S = model.Matrices(SPEED)
+    return spl.spsolve((S.K - SPEED ** 2 * S.M + 1j * SPEED * (S.C + SPEED * S.G)).tocsc(),
+                       model.UnbalanceForce(SPEED))
+
+
+def Run(model, endTime, laws=(), **kwargs):
+    X = Harmonic(model)
+    mbs = exu.SystemContainer().AddSystem()
+    CreateFlexibleRotor(mbs, model, speed=SPEED, stationLaws=laws, initialDisplacement=X.real,
+                        initialVelocity=(1j * SPEED * X).real, **kwargs)
+    if any(getattr(law, "usesControl", False) for _, law in laws):
+        AddControlInput(mbs, "u", lambda mbs, t: 1.0)
+    mbs.Assemble()
+    cpu = time.process_time()
+    res = SimulateTime(mbs, endTime, stepSize=H, solver="GeneralizedAlpha", progress=False)
+    return res.wallTimePerSimulatedSecond, (time.process_time() - cpu) / endTime
+
+
+def GasBearingModel(rotor):
+    w = np.linspace(0.0, 2e4, 40)
+    s = 1j * w
+    Z = np.zeros((w.size, 2, 2), dtype=complex)
+    Z[:, 0, 0] = Z[:, 1, 1] = 1e6 + 5e5 * s / (s + 3e3) + 2e5 * s / (s + 1.2e4)
+    Z[:, 0, 1], Z[:, 1, 0] = 1e5, -1e5
+    gb = FrequencyDependentBearing(17, RationalFit.Fit(w, Z, nPoles=2))
+    return RotorModel(rotor.shaft, discs=rotor.discs, bearings=[rotor.bearings[0], gb], unbalances=rotor.unbalances)
+
+
+def main():
+    endTime = float(sys.argv[1]) if len(sys.argv) > 1 else 0.2
+    rotor = LoadRotorModel(MODEL)
+    print(f"fe17 rotor, spin 100 Hz, GA h = {H:g} s, {endTime:g} s simulated per variant (one run each)")
+    base = Run(rotor, endTime, bearingForm="matrix")
+    rows = [("baseline: bearings in K (bearingForm='matrix')", base)]
+    py = Run(rotor, endTime, bearingForm="connector")
+    sy = Run(rotor, endTime, bearingForm="connector", symbolic=True)
+    rows += [("bearings as connectors, Python UF (node 17)", py), ("bearings as connectors, symbolic UF", sy)]
+    ratios = [("linear cross-coupled bearing", py[1] / sy[1])]
+    laws = {"MRF damper": MRFDamper(maxCurrent=2.0, coefficientSlope=800.0, zeroCurrentCoefficient=50.0),
+            "cubic support": CubicSupport(1e5, 1e5, cubicStiffness=5e11, damping=30.0, cubicDamping=1e3),
+            "squeeze-film damper": SqueezeFilmDamper(0.03, 0.01, 1e-4, 0.01, nPoints=32)}
+    for label, law in laws.items():
+        obj = Run(rotor, endTime, laws=[(17, law)], stationLawForm="object", bearingForm="matrix")
+        con = Run(rotor, endTime, laws=[(17, law)], stationLawForm="connector", bearingForm="matrix")
+        rows += [(f"{label}: in the rotor object (Python force UF)", obj), (f"{label}: connector, Python UF", con)]
+        if law.symbolic:
+            sym = Run(rotor, endTime, laws=[(17, law)], stationLawForm="connector", bearingForm="matrix", symbolic=True)
+            rows.append((f"{label}: connector, symbolic UF", sym))
+            ratios.append((label, con[1] / sym[1]))
+    gbModel = GasBearingModel(rotor)
+    rows += [("gas bearing: fit states in the rotor object", Run(gbModel, endTime, bearingForm="matrix")),
+             ("gas bearing: connector object with its own states", Run(gbModel, endTime, bearingForm="connector"))]
+    print(f"{'variant':62s} {'wall/sim s':>10s} {'CPU/sim s':>10s} {'/ baseline':>10s}")
+    for label, (wall, cpu) in rows:
+        print(f"{label:62s} {wall:10.3f} {cpu:10.3f} {cpu / base[1]:10.2f}")
+    print("Python / symbolic connector, CPU time (same run):")
+    for label, r in ratios:
+        print(f"  {label:40s} {r:6.2f}")
+    print("target: FE rotor with station connectors <= 0.3 s per simulated second (GA, h = 2.5e-5 s)")
+
+
+if __name__ == "__main__":
+    main()
