@@ -55,7 +55,7 @@ def ExudynEigenvalues(mbs, dropRigid=True, returnVectors=False, positiveOnly=Tru
         # usable eigenvectors (and fails with constrainedCoordinates in complex mode); remove the
         # registered spin/axial coordinates from the linearised system instead (they are
         # decoupled from the lateral ones at the operating point). The ideal-joint constraint
-        # itself is ignored here: use a penalty joint (sphericalJointStiffness) for eigen-analyses.
+        # itself is ignored here: use a penalty joint (jointStiffness) for eigen-analyses.
         import scipy.linalg as sl
         M, K, D = mbs.ComputeLinearizedSystem()[:3]
         free = np.setdiff1d(np.arange(M.shape[0]), nl)

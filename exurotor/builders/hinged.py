@@ -31,11 +31,26 @@ import math
 
 import numpy as np
 
-from ..checks import CheckChoice, CheckFinite, CheckNonNegative, CheckPositive
+from ..checks import CheckChoice, CheckFinite, CheckPositive
 from ..errors import InputError
 from .rigid import CreateRigidRotor
 
 __all__ = ["CreateHingedRotor", "HingedRotorEigenvalues"]
+
+
+def _GravityVector(gravity, where):
+    """Checked gravity vector (3 finite values, m/s^2); None: zero. Lateral parts are refused: the
+    prestress of the penalty joint and the 'axis' weight assume gravity along the rotor axis."""
+    if gravity is None:
+        return [0.0, 0.0, 0.0]
+    v = list(gravity) if isinstance(gravity, (list, tuple)) or hasattr(gravity, "__len__") else None
+    if v is None or len(v) != 3:
+        raise InputError(f"{where}: gravity = {gravity!r}: must be a vector [gx, gy, gz] (m/s^2) or None")
+    v = [CheckFinite(f"gravity[{i}]", x, where=where) for i, x in enumerate(v)]
+    if v[0] != 0.0 or v[1] != 0.0:
+        raise InputError(f"{where}: gravity = {gravity!r}: a hinged vertical rotor takes gravity along its "
+                         "axis only: [0, 0, gz]")
+    return v
 
 
 def _Pair(name, value, where):
@@ -47,7 +62,7 @@ def _Pair(name, value, where):
 
 
 def CreateHingedRotor(mbs, mass, polarInertia, diametralInertia, centerOfMass, supportPosition, support,
-                      hingePosition=0.0, speed=0.0, driveTorque=None, unbalanceMagnitude=0.0, gravity=0.0,
+                      hingePosition=0.0, speed=0.0, driveTorque=None, unbalanceMagnitude=0.0, gravity=None,
                       gravityAt="axis", jointStiffness=None, initialTilt=None, initialTiltRate=None,
                       sensorPositions=(), symbolic=False, driveBandwidth=1e4, name="hinged"):
     """Add a hinged vertical rigid rotor (module docstring) to ``mbs``; the caller assembles.
@@ -65,7 +80,7 @@ def CreateHingedRotor(mbs, mass, polarInertia, diametralInertia, centerOfMass, s
             initial speed.
         driveTorque: None (prescribed spin) or a TorqueLaw (free spin).
         unbalanceMagnitude: U = m e (kg m), >= 0, at the centre of mass, phase 0 along body x.
-        gravity: g (m/s^2) along -z, >= 0 (0: no gravity).
+        gravity: gravity vector (m/s^2), e.g. [0, 0, -9.81]; None: no gravity.
         gravityAt: 'axis' (weight at the disc centre on the geometric axis) or 'centerOfMass'.
         jointStiffness: None (ideal spherical joint) or the penalty stiffness kj (N/m), > 0.
         initialTilt: (alpha, beta) at t = 0 (rad); default upright.
@@ -88,7 +103,7 @@ def CreateHingedRotor(mbs, mass, polarInertia, diametralInertia, centerOfMass, s
         >>> mbs = exu.SystemContainer().AddSystem()
         >>> law = LinearBearingLaw(kxx=2e4, kyy=2e4)
         >>> items = CreateHingedRotor(mbs, 10.0, 0.02, 0.1, centerOfMass=0.5, supportPosition=0.3,
-        ...                           support=law, gravity=9.81, jointStiffness=1e9)
+        ...                           support=law, gravity=[0, 0, -9.81], jointStiffness=1e9)
         >>> mbs.Assemble()
         >>> round(float(ExudynEigenvalues(mbs)[0].imag), 2)    # sqrt((2e4 0.09 - 49.05) / 2.6)
         25.95
@@ -101,7 +116,8 @@ def CreateHingedRotor(mbs, mass, polarInertia, diametralInertia, centerOfMass, s
     for arg, z in (("centerOfMass", zc), ("supportPosition", zs)):
         if z == zh:
             raise InputError(f"{w}: {arg} = {z!r} m equals hingePosition: allowed any other axial position")
-    g = CheckNonNegative("gravity", gravity, where=w)
+    gvec = _GravityVector(gravity, w)
+    g = math.sqrt(sum(v * v for v in gvec))
     gravityAt = CheckChoice("gravityAt", gravityAt, ("axis", "centerOfMass"), where=w)
     kj = None if jointStiffness is None else CheckPositive("jointStiffness", jointStiffness, where=w)
     alpha, beta = _Pair("initialTilt", initialTilt, w)
@@ -113,22 +129,22 @@ def CreateHingedRotor(mbs, mass, polarInertia, diametralInertia, centerOfMass, s
     items = CreateRigidRotor(mbs, mass=m, polarInertia=polarInertia, diametralInertia=diametralInertia,
                              centerOfMass=zc, bearings=[(zs, support)], speed=speed, driveTorque=driveTorque,
                              unbalanceMagnitude=unbalanceMagnitude, sphericalJoint=zh,
-                             sphericalJointStiffness=kj,
-                             gravity=[0.0, 0.0, -g] if g > 0.0 and gravityAt == "centerOfMass" else None,
+                             jointStiffness=kj,
+                             gravity=gvec if g > 0.0 and gravityAt == "centerOfMass" else None,
                              sensorPositions=sensorPositions, initialDisplacement=disp, initialVelocity=vel,
                              symbolic=symbolic, driveBandwidth=driveBandwidth, name=name)
     if g > 0.0 and gravityAt == "axis":   # at the body reference point: the disc centre on the axis
         mbs.CreateForce(name=f"{name}:weight", itemNumber=items.body, localPosition=[0.0, 0.0, 0.0],
-                        loadVector=[0.0, 0.0, -m * g], show=False)
-    if g > 0.0 and kj is not None:   # penalty joint compressed by its static load m g / kj
+                        loadVector=[m * v for v in gvec], show=False)
+    if g > 0.0 and kj is not None:   # penalty joint deflected by its static load m g / kj
         q0 = list(mbs.GetNodeParameter(items.node, "initialCoordinates"))
-        q0[2] = -m * g / kj
+        q0[2] = m * gvec[2] / kj
         mbs.SetNodeParameter(items.node, "initialCoordinates", q0)
     return items
 
 
 def HingedRotorEigenvalues(mass, polarInertia, diametralInertia, centerOfMass, supportPosition, support,
-                           speed=0.0, hingePosition=0.0, gravity=0.0, jointStiffness=1e9):
+                           speed=0.0, hingePosition=0.0, gravity=None, jointStiffness=1e9):
     """The two tilt eigenvalues (1/s) of a hinged rotor linearised upright at spin ``speed`` (rad/s).
 
     Built in a new system with a penalty joint (prestressed by m g, module docstring) and no
@@ -142,7 +158,7 @@ def HingedRotorEigenvalues(mass, polarInertia, diametralInertia, centerOfMass, s
     Example:
         >>> from exurotor.laws.linear import LinearBearingLaw
         >>> lam = HingedRotorEigenvalues(10.0, 0.02, 0.1, 0.5, 0.3, LinearBearingLaw(kxx=2e4, kyy=2e4),
-        ...                              gravity=9.81)
+        ...                              gravity=[0, 0, -9.81])
         >>> [round(float(v.imag), 2) for v in lam]
         [25.95, 25.95]
     """

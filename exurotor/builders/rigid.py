@@ -269,7 +269,7 @@ class RigidRotorItems:
 def CreateRigidRotor(mbs, rotorModel=None, mass=None, polarInertia=None, diametralInertia=None,
                      centerOfMass=None, bearings=None, speed=0.0, driveTorque=None,
                      unbalanceMagnitude=None, unbalancePhase=None, unbalancePosition=None, axialStiffness=None,
-                     axialDamping=None, sphericalJoint=None, sphericalJointStiffness=None,
+                     axialDamping=None, sphericalJoint=None, jointStiffness=None,
                      gravity=None, sensorPositions=(), initialDisplacement=None,
                      initialVelocity=None, prescribedSpin="pd", driveBandwidth=1e4,
                      symbolic=False, name="rotor", bearingSupports=None):
@@ -294,7 +294,7 @@ def CreateRigidRotor(mbs, rotorModel=None, mass=None, polarInertia=None, diametr
         axialStiffness, axialDamping: axial spring of the first bearing (N/m, N s/m); default the
             largest lateral stiffness of that bearing and 5 % damping.
         sphericalJoint: axial position (m) of a spherical joint to ground, or None.
-        sphericalJointStiffness: None for an ideal joint (implicit solvers only) or a penalty
+        jointStiffness: None for an ideal joint (implicit solvers only) or a penalty
             stiffness (N/m, with 1 % damping) that explicit solvers can integrate.
         gravity: gravity vector (m/s^2), e.g. [0, 0, -9.81] for a vertical rotor; None: none.
         sensorPositions: axial positions (m) of stored displacement sensors.
@@ -367,8 +367,7 @@ def CreateRigidRotor(mbs, rotorModel=None, mass=None, polarInertia=None, diametr
     if len(x0) != 4 or len(v0) != 4:
         raise InputError(f"{w}: initialDisplacement/initialVelocity must have 4 values [x, y, thetaX, thetaY]")
     zj = None if sphericalJoint is None else CheckFinite("sphericalJoint", sphericalJoint, where=w)
-    kj = (None if sphericalJointStiffness is None
-          else CheckPositive("sphericalJointStiffness", sphericalJointStiffness, where=w))
+    kj = None if jointStiffness is None else CheckPositive("jointStiffness", jointStiffness, where=w)
     kzGiven = None if axialStiffness is None else CheckNonNegative("axialStiffness", axialStiffness, where=w)
     dzGiven = None if axialDamping is None else CheckNonNegative("axialDamping", axialDamping, where=w)
     sensorPositions = [CheckFinite(f"sensorPositions[{i}]", z, where=w) for i, z in enumerate(sensorPositions)]

@@ -382,7 +382,8 @@ def ExudynScheduleRun(model, speed, coefficients, nPeriods, windowPeriods=None, 
     mbs = _NewSystem()
     items = _BuildRotor(mbs, b, Om, initialState=initialState, sensorPositions=zs, symbolic=bool(symbolic))
     mbs.Assemble()
-    iSpin = int(mbs.GetNodeODE2Index(items.node)) + 5
+    spinNode, spinLocal = items.spinCoordinate
+    iSpin = int(mbs.GetNodeODE2Index(spinNode)) + spinLocal
     applied = []
 
     def Current(mbs, t):

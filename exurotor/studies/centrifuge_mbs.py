@@ -1,7 +1,8 @@
 """Exudyn multibody model of the seed-001 centrifuge, and its comparison in dimensionless variables.
 
-The model (:func:`CreateCentrifugeMbs`) is the scaled seed rig built with the generic hinged-rotor
-builder (:func:`exurotor.builders.hinged.CreateHingedRotor`):
+The model (:func:`CreateCentrifugeMbs`) is the scaled seed rig built with the centrifuge builder
+(:func:`exurotor.builders.centrifuge.CreateCentrifugeRotor`, on the generic hinged-rotor builder);
+this module maps the dimensionless ramps and initial whirl onto it:
 
 * one rigid body (``NodeRigidBodyRxyz``, spin = body z) with mass m, transverse inertia JT about the
   disc centre, polar inertia JP, its node at the disc height L; the unbalance is the centre-of-mass
@@ -141,7 +142,7 @@ def CreateCentrifugeMbs(mbs, model, scale=DEFAULT_SCALE, source="nonIdeal", u1St
             one for an isotropic support, the lower one otherwise).
     """
     from ..analysis.centrifuge import CriticalSpeeds, StationaryStart, WhirlState
-    from ..builders.hinged import CreateHingedRotor
+    from ..builders.centrifuge import CreateCentrifugeRotor
     from ..laws.dcmotor import CheckRampReachesSpeed, IdealSource, Schedule
     w = "CreateCentrifugeMbs"
     CheckChoice("source", source, ("ideal", "nonIdeal"), where=w)
@@ -155,7 +156,7 @@ def CreateCentrifugeMbs(mbs, model, scale=DEFAULT_SCALE, source="nonIdeal", u1St
     rig = ScaledCentrifugeModel(model, scale)
     if form is not None:
         rig = replace(rig, supportForm=CheckChoice("form", form, ("perAxis", "radial"), where=w))
-    support = rig.Support(isotropic=isotropic)   # checks stiffness > 0, damping >= 0 before any work
+    rig.Support(isotropic=isotropic)             # checks stiffness > 0, damping >= 0 before any work
     rig.Motor(1.0)                                # checks the motor constants
     par, d = EquivalentParameters(model, scale, form=rig.supportForm, isotropic=isotropic)
     p = d.timeScale
@@ -189,12 +190,9 @@ def CreateCentrifugeMbs(mbs, model, scale=DEFAULT_SCALE, source="nonIdeal", u1St
     if len(initial) != 4:
         raise InputError(f"{w}: initial = {initial!r}: must be [x, x', y, y'] (dimensionless)")
     x, vx, y, vy = (CheckFinite("initial[]", v, where=w) * eps for v in initial)
-    items = CreateHingedRotor(mbs, rig.mass, rig.polarInertia, rig.transverseInertia, centerOfMass=rig.diskHeight,
-                              supportPosition=rig.supportHeight, support=support, speed=speed,
-                              driveTorque=driveTorque, unbalanceMagnitude=rig.mass * rig.eccentricity,
-                              gravity=rig.gravity, gravityAt=gravityAt, jointStiffness=kj, initialTilt=[x, y],
-                              initialTiltRate=[vx * p, vy * p], sensorPositions=[rig.supportHeight],
-                              symbolic=symbolic, driveBandwidth=driveBandwidth, name="centrifuge")
+    items = CreateCentrifugeRotor(mbs, rig, speed=speed, driveTorque=driveTorque, isotropic=isotropic,
+                                  initialTilt=[x, y], initialTiltRate=[vx * p, vy * p], jointStiffness=kj,
+                                  symbolic=symbolic, driveBandwidth=driveBandwidth, gravityAt=gravityAt)
     mbs.Assemble()
     return CentrifugeMbs(mbs=mbs, items=items, model=rig, scale=eps, timeScale=p, source=source,
                          u1Start=float(u1Start) if u1Start is not None else math.nan, rate=rate,
@@ -301,7 +299,7 @@ def CentrifugeEigenvalues(model, speed=0.0, isotropic=False, jointStiffness=1e9)
     kj = CheckPositive("jointStiffness", jointStiffness, where=w)
     m = model
     return HingedRotorEigenvalues(m.mass, m.polarInertia, m.transverseInertia, m.diskHeight, m.supportHeight,
-                                  m.Support(isotropic=isotropic), speed=speed, gravity=m.gravity,
+                                  m.Support(isotropic=isotropic), speed=speed, gravity=[0.0, 0.0, -m.gravity],
                                   jointStiffness=kj)
 
 

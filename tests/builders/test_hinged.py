@@ -30,7 +30,7 @@ def test_tilt_frequencies_at_rest_vs_closed_form():
     # (1e10 N/m, scales as 1/kj), so 1e-6 discriminates both
     kx, ky = 2e4, 3e4
     lam = HingedRotorEigenvalues(M, JP, JD, ZC, ZS, LinearBearingLaw(kxx=kx, kyy=ky), hingePosition=ZH,
-                                 gravity=G, jointStiffness=1e10)
+                                 gravity=[0.0, 0.0, -G], jointStiffness=1e10)
     ref = np.array([math.sqrt(TiltStiffness(k) / JH) for k in (kx, ky)])
     assert len(lam) == 2
     assert np.max(np.abs(lam.imag / ref - 1)) < 1e-6
@@ -44,7 +44,7 @@ def test_gyroscopic_split_vs_closed_form(speed):
     # Measured <= 2.3e-7 (joint compliance as at rest)
     k = 2e4
     lam = HingedRotorEigenvalues(M, JP, JD, ZC, ZS, LinearBearingLaw(kxx=k, kyy=k), speed=speed,
-                                 hingePosition=ZH, gravity=G, jointStiffness=1e10)
+                                 hingePosition=ZH, gravity=[0.0, 0.0, -G], jointStiffness=1e10)
     d = math.sqrt((JP * speed) ** 2 + 4 * JH * TiltStiffness(k))
     ref = np.array([d - JP * speed, d + JP * speed]) / (2 * JH)
     assert np.max(np.abs(lam.imag / ref - 1)) < 1e-6
@@ -57,7 +57,7 @@ def test_free_tilt_oscillation_weight_on_axis():
     omega = math.sqrt(TiltStiffness(k) / JH)
     SC, mbs = NewSystem()
     items = CreateHingedRotor(mbs, M, JP, JD, ZC, ZS, LinearBearingLaw(kxx=k, kyy=k), hingePosition=ZH,
-                              gravity=G, gravityAt="axis", initialTilt=[theta, 0.0], sensorPositions=[ZS])
+                              gravity=[0.0, 0.0, -G], gravityAt="axis", initialTilt=[theta, 0.0], sensorPositions=[ZS])
     mbs.Assemble()
     SimulateTime(mbs, 0.8, stepSize=1e-4, solver="GeneralizedAlpha", spectralRadius=1.0, progress=False)
     t, x, y = items.Displacement(ZS)
@@ -79,7 +79,7 @@ def test_bad_arguments_raise_before_building():
     with pytest.raises(InputError, match="supportPosition"):
         CreateHingedRotor(mbs, M, JP, JD, ZC, ZH, law, hingePosition=ZH)
     with pytest.raises(InputError, match="gravityAt"):
-        CreateHingedRotor(mbs, M, JP, JD, ZC, ZS, law, gravity=G, gravityAt="below")
+        CreateHingedRotor(mbs, M, JP, JD, ZC, ZS, law, gravity=[0.0, 0.0, -G], gravityAt="below")
     with pytest.raises(InputError, match="initialTilt"):
         CreateHingedRotor(mbs, M, JP, JD, ZC, ZS, law, initialTilt=[0.1])
     assert mbs.systemData.NumberOfObjects() == 0

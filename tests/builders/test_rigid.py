@@ -167,7 +167,7 @@ def test_hinged_vertical_rotor_with_gravity(joint):
     items = CreateRigidRotor(mbs, mass=m, polarInertia=0.02, diametralInertia=Jd, centerOfMass=a,
                              bearings=[(L, LinearBearingLaw(kxx=k, kyy=k))], speed=0.0,
                              sphericalJoint=0.0, gravity=[0.0, 0.0, -g],
-                             sphericalJointStiffness=None if joint == "ideal" else 1e9,
+                             jointStiffness=None if joint == "ideal" else 1e9,
                              initialDisplacement=[a * theta, 0.0, 0.0, theta], sensorPositions=[L])
     mbs.Assemble()
     if joint == "ideal":  # a constraint: implicit solver
