@@ -136,7 +136,7 @@ class TabulatedBearingLaw(LateralLaw):
 
     def Force(self, x, y, vx, vy, speed=0.0, u=0.0, ops=FLOAT_OPS):
         """(fx, fy) (N) on the rotor at the tabulated coefficients of ``speed`` (rad/s)."""
-        v = SpeedBearingCorrection.Coefficients8(self._x, self._c, float(speed))
+        v = SpeedBearingCorrection.Coefficients8(self._x, self._c, float(speed)).tolist()
         return (-(v[0] * x + v[1] * y + v[4] * vx + v[5] * vy),
                 -(v[2] * x + v[3] * y + v[6] * vx + v[7] * vy))
 
