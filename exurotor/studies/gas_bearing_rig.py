@@ -281,7 +281,7 @@ def SimulateImpulse(rig, Kp=None, Kd=0.0, N=1e4, speedRpm=0.0, impulse=(1e-3, 1e
     laws = [] if Kp is None else [(rig.gasNode, _ActuatorLaw(float(Bm[0, 0]), 0), "ux"),
                                   (rig.gasNode, _ActuatorLaw(float(Bm[1, 1]), 1), "uy")]
     items = CreateFlexibleRotor(mbs, rotor, speed=speedRpm * _TWO_PI / 60.0, stationLaws=laws,
-                                sensorNodes=[rig.sensorNode], initialVelocity=v0)
+                                sensorNodes=[rig.sensorNode], initialVelocity=v0, bearingForm="connector")
     log = {"t": [], "ux": [], "uy": [], "sat": False}
     if Kp is not None:
         nd, (ix, iy) = items.NodeCoordinates(rig.sensorNode)
@@ -597,7 +597,7 @@ def ValidationCases(quick=False, rig=None, table=None, ident=None, acc=None):
     from ..builders.flexible import CreateFlexibleRotor
     from ..builders.system import NewSystem
     SC, mbs = NewSystem()
-    CreateFlexibleRotor(mbs, rig.rotor, speed=0.0)
+    CreateFlexibleRotor(mbs, rig.rotor, speed=0.0, bearingForm="connector")
     mbs.Assemble()
     le = ExudynEigenvalues(mbs)
     le = le[np.abs(le) > 1.0][:4]     # the extra coordinates' integration constants are zeros
