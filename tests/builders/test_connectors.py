@@ -173,3 +173,24 @@ def test_rigid_rotor_on_pedestals_eigenvalues_vs_matrix_path(symbolic):
     # Rxyz body about z linearises exactly; the prescribed-speed PD drive and the axial spring are
     # dropped as registered non-lateral coordinates; numerical Jacobians of the linear UF forces
     assert np.max(np.abs(lam - ref) / np.abs(ref)) < 1e-8
+
+
+def test_rigid_rotor_bearings_in_user_housing_bodies():
+    # the same pedestals as rigid housing bodies of the user's (6-DOF springs, bearing at the centre
+    # of mass), attached with bearingSupports: every matrix-path eigenvalue is an Exudyn eigenvalue
+    # (the housings' own axial and tilt modes come on top)
+    from exurotor.builders.connectors import CreateHousingBody
+    from exurotor.builders.rigid import CreateRigidRotor
+    from exurotor.laws.linear import LinearBearingLaw
+    model = _RigidOnPedestals()
+    mbs = exu.SystemContainer().AddSystem()
+    housings = [CreateHousingBody(mbs, s, position=(0.0, 0.0, b.axialPosition), name=s.name)
+                for s, b in zip(model.supports, model.bearings)]
+    bearings = [(b.axialPosition, LinearBearingLaw.FromBearing(b)) for b in model.bearings]
+    CreateRigidRotor(mbs, mass=model.mass, polarInertia=model.polarInertia, diametralInertia=model.diametralInertia,
+                     bearings=bearings, speed=SPEED, bearingSupports={0: housings[0].body, 1: housings[1].markerPosition})
+    mbs.Assemble()
+    lam = ExudynEigenvalues(mbs)
+    ref = _Reference(model, SPEED)
+    nearest = np.array([np.min(np.abs(lam - r) / np.abs(r)) for r in ref])
+    assert np.max(nearest) < 1e-8
