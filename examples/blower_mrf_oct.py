@@ -58,7 +58,8 @@ def BearingRms(scheduled, nRev=12, window=6):
     items = CreateRigidRotor(mbs, rotorModel=blower.rotor, bearings=bearings, speed=speed,
                              initialDisplacement=q0, initialVelocity=v0, sensorPositions=[z1])
     mbs.Assemble()
-    iSpin = mbs.GetNodeODE2Index(items.node) + 5                       # third Rxyz angle = spin
+    spinNode, spinLocal = items.spinCoordinate                          # third Rxyz angle = spin
+    iSpin = mbs.GetNodeODE2Index(spinNode) + spinLocal
 
     def UFcurrent(mbs, t):
         theta = mbs.systemData.GetODE2Coordinates()[iSpin] + 0.5 * speed * h   # step midpoint
