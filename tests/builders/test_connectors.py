@@ -194,3 +194,35 @@ def test_rigid_rotor_bearings_in_user_housing_bodies():
     ref = _Reference(model, SPEED)
     nearest = np.array([np.min(np.abs(lam - r) / np.abs(r)) for r in ref])
     assert np.max(nearest) < 1e-8
+
+
+def _SpeedLaw(k0, a, c):
+    """A symbolic, speed-dependent law of the user's: kxx = kyy = k0 + a * speed (N/m)."""
+    from exurotor.laws.base import FLOAT_OPS, LateralLaw
+
+    class SpeedStiffened(LateralLaw):
+        symbolic = True
+        usesControl = False
+        isSpeedDependent = True
+
+        def Force(self, x, y, vx, vy, speed=0.0, u=0.0, ops=FLOAT_OPS):
+            k = k0 + a * speed
+            return -k * x - c * vx, -k * y - c * vy
+    return SpeedStiffened()
+
+
+@pytest.mark.parametrize("symbolic", [False, True])
+def test_speed_dependent_connector_law_follows_set_rotor_speed(rotor, symbolic):
+    # Python form reads the reference speed per call, symbolic form a named variable that
+    # SetRotorSpeed sets: both must give the matrix path with the bearing at that speed
+    k0, a, c = 1e6, 2e3, 600.0
+    reduced = RotorModel(rotor.shaft, discs=rotor.discs, bearings=[rotor.bearings[0]], unbalances=rotor.unbalances)
+    mbs = exu.SystemContainer().AddSystem()
+    items = CreateFlexibleRotor(mbs, reduced, speed=0.0, stationLaws=[(17, _SpeedLaw(k0, a, c))], symbolic=symbolic)
+    mbs.Assemble()
+    for W in (0.5 * SPEED, SPEED):
+        SetRotorSpeed(mbs, items, W)
+        ref = RotorModel(rotor.shaft, discs=rotor.discs, unbalances=rotor.unbalances,
+                         bearings=[rotor.bearings[0], LinearBearing(17, kxx=k0 + a * W, kyy=k0 + a * W, cxx=c, cyy=c)])
+        lam = ExudynEigenvalues(mbs)
+        assert np.max(np.abs(lam - _Reference(ref, W)) / np.abs(_Reference(ref, W))) < 1e-8
