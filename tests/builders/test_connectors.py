@@ -226,3 +226,29 @@ def test_speed_dependent_connector_law_follows_set_rotor_speed(rotor, symbolic):
                          bearings=[rotor.bearings[0], LinearBearing(17, kxx=k0 + a * W, kyy=k0 + a * W, cxx=c, cyy=c)])
         lam = ExudynEigenvalues(mbs)
         assert np.max(np.abs(lam - _Reference(ref, W)) / np.abs(_Reference(ref, W))) < 1e-8
+
+
+def test_free_run_up_connector_form_equals_matrix_form():
+    # a DC-motor run-up of the pedestal rotor with a speed-tabulated cross-coupled bearing on
+    # pedestal B: in 'connector' form the bearing reads the spin speed per call, in 'matrix' form the
+    # rotor object corrects K(s), C(s) in its force function; same equations, same RK44 steps
+    from exurotor.laws.dcmotor import DCMotor
+    model = LoadRotorModel(MODEL.parent / "rotor_on_pedestals.toml")
+    b0, b1 = model.bearings
+    tab = LinearBearing(b1.node, speeds=[0.0, 100.0, 400.0], support=b1.support,
+                        **{k: [b1.Value(k, 0) * f for f in (1.0, 1.3, 1.8)] for k in ("kxx", "kxy", "kyx", "kyy")},
+                        cxx=b1.Value("cxx", 0), cyy=b1.Value("cyy", 0))
+    model = RotorModel(model.shaft, discs=model.discs, bearings=[b0, tab], unbalances=model.unbalances,
+                       supports=model.supports)
+    motor = DCMotor(torqueConstant=0.5, backEmfConstant=0.5, resistance=2.0, voltage=150.0)
+    out = {}
+    for form in ("connector", "matrix"):
+        mbs = exu.SystemContainer().AddSystem()
+        items = CreateFlexibleRotor(mbs, model, speed=150.0, driveTorque=motor, sensorNodes=[4], bearingForm=form)
+        mbs.Assemble()
+        SimulateTime(mbs, 0.005, stepSize=5e-6, solver="RK44")   # explicit: h < 2.8 / omega_max
+        out[form] = (items.Displacement(4)[1], items.Spin()[2])
+    (xc, wc), (xm, wm) = out["connector"], out["matrix"]
+    assert wc[-1] > 151.0 and np.max(np.abs(xm)) > 0.0   # it runs up through the table
+    assert np.max(np.abs(wc - wm)) < 1e-10 * np.max(wm)
+    assert np.max(np.abs(xc - xm)) < 1e-8 * np.max(np.abs(xm))
