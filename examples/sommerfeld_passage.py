@@ -1,8 +1,8 @@
 """Sommerfeld effect: a DC motor runs a hinged centrifuge rotor up through its resonance (Exudyn).
 
 The seed-001 rig (models/centrifuge.toml: rigid rotor on a lower spherical joint, cubic rubber
-support at 0.33 m, gravity, unbalance as a centre-of-mass offset) is built with CreateHingedRotor,
-a CubicSupport and a DCMotor whose voltage ramps slowly. Near the critical speed the whirl absorbs
+support at 0.33 m, gravity, unbalance as a centre-of-mass offset) is built with
+CreateCentrifugeRotor (on CreateHingedRotor), a CubicSupport and a DCMotor whose voltage ramps slowly. Near the critical speed the whirl absorbs
 the motor's extra power: the spin stays "captured" below the no-load speed U/c_e, then escapes
 with a jump. Tilts are scaled by eps = 0.1 (ScaledCentrifugeModel, docs/centrifuge.md section 6)
 so they stay below 0.13 rad. Headless, about 2 s.
@@ -14,7 +14,8 @@ import numpy as np
 
 from exurotor.analysis.averaging import JumpPoints
 from exurotor.analysis.centrifuge import CriticalSpeeds, EquivalentParameters, StationaryStart, WhirlState
-from exurotor.builders import CreateHingedRotor, NewSystem, SimulateTime
+from exurotor.builders import NewSystem, SimulateTime
+from exurotor.builders.centrifuge import CreateCentrifugeRotor
 from exurotor.laws.dcmotor import Schedule
 from exurotor.machines.centrifuge import LoadCentrifugeModel, ScaledCentrifugeModel
 
@@ -30,12 +31,9 @@ voltage = Schedule([0.0, endTime], [ce * p * u1Start, ce * p * (u1Start + nu * t
 a, psi, W = StationaryStart(par, u1=u1Start)               # start on the stationary whirl at u1Start
 x, vx, y, vy = WhirlState(a, psi, W)
 SC, mbs = NewSystem()
-items = CreateHingedRotor(mbs, rig.mass, rig.polarInertia, rig.transverseInertia, centerOfMass=rig.diskHeight,
-                          supportPosition=rig.supportHeight, support=rig.Support(isotropic=True),
-                          speed=W * p, driveTorque=rig.Motor(voltage), unbalanceMagnitude=rig.mass * rig.eccentricity,
-                          gravity=rig.gravity, initialTilt=[eps * x, eps * y],
-                          initialTiltRate=[eps * p * vx, eps * p * vy],
-                          sensorPositions=[rig.supportHeight], symbolic=True)
+items = CreateCentrifugeRotor(mbs, rig, speed=W * p, driveTorque=rig.Motor(voltage), isotropic=True,
+                              initialTilt=[eps * x, eps * y], initialTiltRate=[eps * p * vx, eps * p * vy],
+                              symbolic=True)
 mbs.Assemble()
 res = SimulateTime(mbs, endTime, stepSize=5e-4, solver="GeneralizedAlpha", progress=False)
 wCrit = CriticalSpeeds(rig, isotropic=True)[1]

@@ -64,6 +64,8 @@ class FlexibleRotorItems:
     """Item indices created by :func:`CreateFlexibleRotor`.
 
     Attributes:
+        rotorModel: the model the rotor object holds: the given one, or with bearings as connectors
+            a :class:`~exurotor.builders.rotorview.RotorWithoutConnectors` view of it (``.model``).
         nodes: the Exudyn nodes of the model coordinates in object order: per FE node a 4-coordinate
             NodeGenericODE2, or for a station its NodePoint2D (x, y) and slope node (thetaX, thetaY);
             or one node for all coordinates (models without the per-node layout).
@@ -75,7 +77,10 @@ class FlexibleRotorItems:
             of the station nodes.
         stations: dict FE node -> :class:`~exurotor.builders.stations.StationItems` (position node,
             coordinate markers, multi-coordinate marker, position marker).
-        coordinateLocations: per model coordinate i, (nodeIndex, local coordinate).
+        coordinateLocations: per coordinate i of the rotor object, (nodeIndex, local coordinate).
+        connectors: (component, ObjectIndex) of the bearings, gas bearings and station laws made as
+            connectors (:mod:`exurotor.builders.connectors`).
+        supports: dict support name -> SupportItems of the pedestals made as mass points.
         sensors: dict node -> SensorNode (node coordinates, stored internally).
         spinSensors: (angle sensor, speed sensor).
         speed: reference (prescribed) speed (rad/s).

@@ -402,9 +402,11 @@ def CreateRigidRotor(mbs, rotorModel=None, mass=None, polarInertia=None, diametr
                 speedSymbol.SetValue(SpinSpeed() if source is None else source.Speed(t))
             PreStepTasks(mbs).append(UpdateSpeed)
 
-    # pedestals of the model: a mass point each, on its connector to ground
+    # pedestals of the model that carry a bearing: a mass point each, on its connector to ground
+    used = {getattr(table, "support", None) for _, _, _, table in entries}
     for sup in getattr(rotorModel, "supports", []) if rotorModel is not None else []:
-        items.supports[sup.name] = CreateSupport(mbs, sup, symbolic=symbolic, name=f"{name}:{sup.name}")
+        if sup.name in used:
+            items.supports[sup.name] = CreateSupport(mbs, sup, symbolic=symbolic, name=f"{name}:{sup.name}")
     bearingSupports = dict(bearingSupports or {})
     for k in bearingSupports:
         if not isinstance(k, int) or not 0 <= k < len(entries):
