@@ -252,3 +252,21 @@ def test_free_run_up_connector_form_equals_matrix_form():
     assert wc[-1] > 151.0 and np.max(np.abs(xm)) > 0.0   # it runs up through the table
     assert np.max(np.abs(wc - wm)) < 1e-10 * np.max(wm)
     assert np.max(np.abs(xc - xm)) < 1e-8 * np.max(np.abs(xm))
+
+
+def test_bad_connector_arguments_are_named(rotor):
+    from exurotor.errors import InputError
+    from exurotor.builders.connectors import CreateStationConnector
+    from exurotor.model.rigidrotor import RigidRotorModel
+    mbs = exu.SystemContainer().AddSystem()
+    with pytest.raises(InputError, match="bearingForm"):
+        CreateFlexibleRotor(mbs, rotor, bearingForm="inside")
+    r = RigidRotorModel(10.0, 0.05, 0.025, [LinearBearing(axialPosition=0.0, kxx=1e6, kyy=1e6)])
+    with pytest.raises(InputError, match="bearingForm = 'connector'.*RigidRotorModel"):
+        CreateFlexibleRotor(mbs, r, bearingForm="connector")
+    with pytest.raises(InputError, match="station = 3"):
+        CreateStationConnector(mbs, 3, MRFDamper(maxCurrent=1.0, coefficientSlope=1.0))
+    items = CreateFlexibleRotor(mbs, rotor, stations=[2])
+    with pytest.raises(InputError, match="cannot be recorded symbolically"):
+        from exurotor.laws.sfd import SqueezeFilmDamper
+        CreateStationConnector(mbs, items.Station(2), SqueezeFilmDamper(0.03, 0.01, 1e-4, 0.01), symbolic=True)
