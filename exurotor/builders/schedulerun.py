@@ -144,7 +144,8 @@ def ExudynScheduleRun(rotor, damper, damperPosition, speed, coefficients, nPerio
                                      outputVariableType=v))
             for v in (exu.OutputVariableType.Coordinates, exu.OutputVariableType.Coordinates_t)]
     mbs.Assemble()
-    iSpin = int(mbs.GetNodeODE2Index(items.node)) + 5
+    spinNode, spinLocal = items.spinCoordinate
+    iSpin = int(mbs.GetNodeODE2Index(spinNode)) + spinLocal
     applied = []
     step = {"k": 0}
 

@@ -173,3 +173,100 @@ def test_rigid_rotor_on_pedestals_eigenvalues_vs_matrix_path(symbolic):
     # Rxyz body about z linearises exactly; the prescribed-speed PD drive and the axial spring are
     # dropped as registered non-lateral coordinates; numerical Jacobians of the linear UF forces
     assert np.max(np.abs(lam - ref) / np.abs(ref)) < 1e-8
+
+
+def test_rigid_rotor_bearings_in_user_housing_bodies():
+    # the same pedestals as rigid housing bodies of the user's (6-DOF springs, bearing at the centre
+    # of mass), attached with bearingSupports: every matrix-path eigenvalue is an Exudyn eigenvalue
+    # (the housings' own axial and tilt modes come on top)
+    from exurotor.builders.connectors import CreateHousingBody
+    from exurotor.builders.rigid import CreateRigidRotor
+    from exurotor.laws.linear import LinearBearingLaw
+    model = _RigidOnPedestals()
+    mbs = exu.SystemContainer().AddSystem()
+    housings = [CreateHousingBody(mbs, s, position=(0.0, 0.0, b.axialPosition), name=s.name)
+                for s, b in zip(model.supports, model.bearings)]
+    bearings = [(b.axialPosition, LinearBearingLaw.FromBearing(b)) for b in model.bearings]
+    CreateRigidRotor(mbs, mass=model.mass, polarInertia=model.polarInertia, diametralInertia=model.diametralInertia,
+                     bearings=bearings, speed=SPEED, bearingSupports={0: housings[0].body, 1: housings[1].markerPosition})
+    mbs.Assemble()
+    lam = ExudynEigenvalues(mbs)
+    ref = _Reference(model, SPEED)
+    nearest = np.array([np.min(np.abs(lam - r) / np.abs(r)) for r in ref])
+    assert np.max(nearest) < 1e-8
+
+
+def _SpeedLaw(k0, a, c):
+    """A symbolic, speed-dependent law of the user's: kxx = kyy = k0 + a * speed (N/m)."""
+    from exurotor.laws.base import FLOAT_OPS, LateralLaw
+
+    class SpeedStiffened(LateralLaw):
+        symbolic = True
+        usesControl = False
+        isSpeedDependent = True
+
+        def Force(self, x, y, vx, vy, speed=0.0, u=0.0, ops=FLOAT_OPS):
+            k = k0 + a * speed
+            return -k * x - c * vx, -k * y - c * vy
+    return SpeedStiffened()
+
+
+@pytest.mark.parametrize("symbolic", [False, True])
+def test_speed_dependent_connector_law_follows_set_rotor_speed(rotor, symbolic):
+    # Python form reads the reference speed per call, symbolic form a named variable that
+    # SetRotorSpeed sets: both must give the matrix path with the bearing at that speed
+    k0, a, c = 1e6, 2e3, 600.0
+    reduced = RotorModel(rotor.shaft, discs=rotor.discs, bearings=[rotor.bearings[0]], unbalances=rotor.unbalances)
+    mbs = exu.SystemContainer().AddSystem()
+    items = CreateFlexibleRotor(mbs, reduced, speed=0.0, stationLaws=[(17, _SpeedLaw(k0, a, c))], symbolic=symbolic)
+    mbs.Assemble()
+    for W in (0.5 * SPEED, SPEED):
+        SetRotorSpeed(mbs, items, W)
+        ref = RotorModel(rotor.shaft, discs=rotor.discs, unbalances=rotor.unbalances,
+                         bearings=[rotor.bearings[0], LinearBearing(17, kxx=k0 + a * W, kyy=k0 + a * W, cxx=c, cyy=c)])
+        lam = ExudynEigenvalues(mbs)
+        assert np.max(np.abs(lam - _Reference(ref, W)) / np.abs(_Reference(ref, W))) < 1e-8
+
+
+def test_free_run_up_connector_form_equals_matrix_form():
+    # a DC-motor run-up of the pedestal rotor with a speed-tabulated cross-coupled bearing on
+    # pedestal B: in 'connector' form the bearing reads the spin speed per call, in 'matrix' form the
+    # rotor object corrects K(s), C(s) in its force function; same equations, same RK44 steps
+    from exurotor.laws.dcmotor import DCMotor
+    model = LoadRotorModel(MODEL.parent / "rotor_on_pedestals.toml")
+    b0, b1 = model.bearings
+    tab = LinearBearing(b1.node, speeds=[0.0, 100.0, 400.0], support=b1.support,
+                        **{k: [b1.Value(k, 0) * f for f in (1.0, 1.3, 1.8)] for k in ("kxx", "kxy", "kyx", "kyy")},
+                        cxx=b1.Value("cxx", 0), cyy=b1.Value("cyy", 0))
+    model = RotorModel(model.shaft, discs=model.discs, bearings=[b0, tab], unbalances=model.unbalances,
+                       supports=model.supports)
+    motor = DCMotor(torqueConstant=0.5, backEmfConstant=0.5, resistance=2.0, voltage=150.0)
+    out = {}
+    for form in ("connector", "matrix"):
+        mbs = exu.SystemContainer().AddSystem()
+        items = CreateFlexibleRotor(mbs, model, speed=150.0, driveTorque=motor, sensorNodes=[4], bearingForm=form)
+        mbs.Assemble()
+        SimulateTime(mbs, 0.005, stepSize=5e-6, solver="RK44")   # explicit: h < 2.8 / omega_max
+        out[form] = (items.Displacement(4)[1], items.Spin()[2])
+    (xc, wc), (xm, wm) = out["connector"], out["matrix"]
+    assert wc[-1] > 151.0 and np.max(np.abs(xm)) > 0.0   # it runs up through the table
+    assert np.max(np.abs(wc - wm)) < 1e-10 * np.max(wm)
+    assert np.max(np.abs(xc - xm)) < 1e-8 * np.max(np.abs(xm))
+
+
+def test_bad_connector_arguments_are_named(rotor):
+    from exurotor.errors import InputError
+    from exurotor.builders.connectors import CreateStationConnector
+    from exurotor.model.rigidrotor import RigidRotorModel
+    mbs = exu.SystemContainer().AddSystem()
+    with pytest.raises(InputError, match="bearingForm"):
+        CreateFlexibleRotor(mbs, rotor, bearingForm="inside")
+    r = RigidRotorModel(10.0, 0.05, 0.025, [LinearBearing(axialPosition=0.0, kxx=1e6, kyy=1e6)])
+    with pytest.raises(InputError, match="bearingForm = 'connector'.*RigidRotorModel"):
+        CreateFlexibleRotor(mbs, r, bearingForm="connector")
+    with pytest.raises(InputError, match="station = 3"):
+        CreateStationConnector(mbs, 3, MRFDamper(maxCurrent=1.0, coefficientSlope=1.0))
+    items = CreateFlexibleRotor(mbs, rotor, stations=[2])
+    with pytest.raises(InputError, match="cannot be recorded symbolically"):
+        from exurotor.laws.sfd import SqueezeFilmDamper
+        CreateStationConnector(mbs, items.Station(2), SqueezeFilmDamper(0.03, 0.01, 1e-4, 0.01), symbolic=True)
