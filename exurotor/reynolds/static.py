@@ -5,10 +5,21 @@ Dimensionless form (P = p/p_a, H = h/C, zeta = z/R), see docs/gas_bearing.md:
     d/dtheta(P H^3 dP/dtheta) + d/dzeta(P H^3 dP/dzeta) - Lambda d(PH)/dtheta + Gamma P (P_s - P) = 0
 
 Finite volumes with the diffusive fluxes written in P^2, so that they are linear in P^2 and exactly
-conservative. The Couette flux uses the face value P_f = w P_left + (1-w) P_right: central (w = 1/2),
-first-order upwind, or "auto" (upwind only on faces whose cell Peclet number Lambda*dtheta/H_f^2
-exceeds 2, central elsewhere). Newton on P with the analytic sparse Jacobian and a step limiter that
-keeps P > 0, plus backtracking on the residual norm.
+conservative. The Couette flux uses the face value P_f = w P_left + (1-w) P_right:
+
+* "auto" (the default): central (w = 1/2, second order), and the solution is checked for the
+  node-to-node oscillation that central convection produces when it is under-resolved (then
+  :class:`~exurotor.errors.NumericalError`, never a silently wrong field). Measured against
+  grid-converged solutions, it stays monotone and within 0.5 % in load and 0.25 deg in attitude for
+  L/D in [0.5, 2], eps <= 0.8, Lambda <= 100 on the default grid (docs/gas_bearing.md);
+* "central": the same without the check;
+* "hybrid": upwind only on faces whose cell Peclet number Lambda dtheta / H_f^2 exceeds 2 (the
+  criterion ignores that P H, not P, is convected, so it upwinds far too early: errors of a few
+  percent and ~2 deg at Lambda >= 10 on 72 x 24);
+* "upwind": first-order upwind everywhere.
+
+Newton on P with the analytic sparse Jacobian and a step limiter that keeps P > 0, plus
+backtracking on the residual norm.
 """
 
 import math
@@ -19,12 +30,15 @@ import scipy.sparse as sp
 import scipy.sparse.linalg as spla
 
 from ..checks import CheckChoice, CheckFinite, CheckInteger, CheckPositive
-from ..errors import ConvergenceError, InputError
+from ..errors import ConvergenceError, InputError, NumericalError
 from .geometry import GasBearing
 from .grid import FilmGrid, Grid
 
 __all__ = ["StaticSolution", "SolveStatic", "EquilibriumPosition", "EquilibriumResult", "StaticStiffness",
-           "FilmGridFor"]
+           "FilmGridFor", "SCHEMES", "OscillationCount"]
+
+#: Couette face-value schemes (module docstring); "auto" is the default
+SCHEMES = ("auto", "central", "hybrid", "upwind")
 
 _FILMGRID_CACHE = {}
 _PERMC = "MMD_AT_PLUS_A"  # fastest SuperLU ordering on these periodic 5-point matrices (measured)
@@ -51,7 +65,7 @@ class FilmOperator:
         bearingNumber: Lambda.
         x, y: journal position / C.
         gaps: injector gaps (m).
-        scheme: 'central', 'upwind' or 'auto'.
+        scheme: one of :data:`SCHEMES`.
     """
 
     def __init__(self, bearing, fg, bearingNumber, x, y, gaps, scheme="auto"):
@@ -72,7 +86,7 @@ class FilmOperator:
         bl = np.where(fg.isTheta, fg.faceCoef * self.lam, 0.0)
         self.Bx, self.By = -bl * fg.faceCos, -bl * fg.faceSin
         wUp = 1.0 if self.lam >= 0 else 0.0
-        if scheme == "central":
+        if scheme in ("auto", "central"):
             w = np.full(self.hFace.size, 0.5)
         elif scheme == "upwind":
             w = np.full(self.hFace.size, wUp)
@@ -264,6 +278,29 @@ class StaticSolution:
         return float(np.max(np.abs(np.sum(h ** 3 * (self.pressure ** 2 - 1.0), axis=1) * op.fg.dTheta)))
 
 
+def OscillationCount(pressure, exclude=None):
+    """Number of node-to-node wiggles of a pressure field (nZ, nTheta): places where three consecutive
+    circumferential differences alternate in sign (two neighbouring extrema). A resolved field has none:
+    its extrema (the film's maximum and minimum) are separated by monotone runs. ``exclude`` (nZ, nTheta
+    bool) marks nodes not checked (an orifice footprint spread over a few cells has extrema of its own).
+
+    Example:
+        >>> th = np.linspace(0, 2 * np.pi, 72, endpoint=False)
+        >>> OscillationCount(np.array([1 + 0.3 * np.cos(th)])), OscillationCount(np.array([1 + 0.01 * (-1.0) ** np.arange(72)]))
+        (0, 72)
+    """
+    d = np.diff(np.asarray(pressure, float), axis=1, append=np.asarray(pressure, float)[:, :1])
+    scale = np.max(np.abs(d)) if d.size else 0.0
+    sgn = np.sign(np.where(np.abs(d) > max(1e-6 * scale, 1e-9), d, 0.0))   # round-off is not a wiggle
+    a, b, c = sgn, np.roll(sgn, -1, axis=1), np.roll(sgn, -2, axis=1)
+    hit = (a * b < 0) & (b * c < 0)
+    if exclude is not None:
+        ex = np.asarray(exclude, bool)
+        near = ex | np.roll(ex, -1, axis=1) | np.roll(ex, -2, axis=1) | np.roll(ex, -3, axis=1)
+        hit &= ~near
+    return int(np.sum(hit))
+
+
 def _ForceFromField(bearing, fg, p):
     pa = bearing.gas.ambientPressure
     q = fg.areaFlat * (p - 1.0)
@@ -293,7 +330,8 @@ def SolveStatic(bearing, position=(0.0, 0.0), speed=0.0, grid=None, inputs=None,
         speed: spin Omega (rad/s) about +z; the journal surface moves toward +theta.
         grid: :class:`Grid` (default 72 x 24).
         inputs: actuator inputs u (length bearing.nInputs), default zeros.
-        scheme: Couette face value: 'auto' (hybrid), 'central' or 'upwind'.
+        scheme: Couette face value (module docstring): 'auto' (central, checked for oscillation; the
+            default), 'central', 'hybrid' or 'upwind'.
         initial: starting field (nZ, nTheta) P, e.g. a previous solution's pressure (warm start).
         tolerance: Newton step tolerance on max |dP|.
         maxIterations: Newton iterations before :class:`ConvergenceError`.
@@ -305,6 +343,7 @@ def SolveStatic(bearing, position=(0.0, 0.0), speed=0.0, grid=None, inputs=None,
     Raises:
         InputError: eccentricity >= 1, bad grid/scheme/inputs.
         ConvergenceError: Newton did not converge (with the residual history).
+        NumericalError: scheme 'auto' and the central solution oscillates (under-resolved convection).
 
     Example:
         >>> from exurotor.reynolds.geometry import GasBearing, Gas
@@ -319,7 +358,7 @@ def SolveStatic(bearing, position=(0.0, 0.0), speed=0.0, grid=None, inputs=None,
     grid = grid or Grid()
     if not isinstance(grid, Grid):
         raise InputError(f"grid = {grid!r}: must be a Grid")
-    CheckChoice("scheme", scheme, ("auto", "central", "upwind"), "SolveStatic")
+    CheckChoice("scheme", scheme, SCHEMES, "SolveStatic")
     CheckPositive("tolerance", tolerance, "SolveStatic")
     CheckInteger("maxIterations", maxIterations, low=1, where="SolveStatic")
     if bearingNumber is None:
@@ -350,6 +389,15 @@ def SolveStatic(bearing, position=(0.0, 0.0), speed=0.0, grid=None, inputs=None,
             lamK *= math.sqrt(10.0)
     pInt, hist, it, jac = _Newton(op, pInt, tolerance, maxIterations)
     p = op.Full(pInt)
+    if scheme == "auto" and lam != 0.0:   # without convection there is no wiggle mechanism
+        src = (op.gamma > 0).reshape(fg.nZ, fg.nT)
+        src = src | np.roll(src, 1, axis=1) | np.roll(src, -1, axis=1)
+        nOsc = OscillationCount(p.reshape(fg.nZ, fg.nT), exclude=src)
+        if nOsc:
+            pe = float(np.max(abs(lam) * fg.faceSpacing[fg.isTheta] / op.hFace[fg.isTheta] ** 2))
+            raise NumericalError(f"SolveStatic: the central Couette scheme oscillates at {nOsc} nodes (bearing number "
+                                 f"{lam:g}, largest cell Peclet number {pe:.3g} on grid {grid.nTheta} x {grid.nZ}): "
+                                 "refine the grid, or choose scheme='upwind' (first order) knowingly")
     force = _ForceFromField(bearing, fg, p)
     m0 = bearing.MassFlowScale()
     inj = op.Injection(p) * m0

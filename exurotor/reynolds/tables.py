@@ -20,12 +20,12 @@ from ..errors import InputError
 from ..io import WriteBytesAtomic
 from .grid import Grid
 from .perturbation import DynamicCoefficients
-from .static import EquilibriumPosition, SolveStatic
+from .static import SCHEMES, EquilibriumPosition, SolveStatic
 
 __all__ = ["CoefficientTable", "CacheDirectory", "TABLE_VERSION"]
 
 #: bump when the discretisation changes, so that old cache files are not reused
-TABLE_VERSION = "reynolds-1"
+TABLE_VERSION = "reynolds-2"   # 2: default scheme 'auto' is central (was hybrid)
 
 
 def CacheDirectory(cacheDir=None):
@@ -97,7 +97,7 @@ class CoefficientTable:
         if (position is None) == (load is None):
             raise InputError("CoefficientTable.Compute: give exactly one of position (m) or load (N)")
         grid = grid or Grid()
-        CheckChoice("scheme", scheme, ("auto", "central", "upwind"), "CoefficientTable.Compute")
+        CheckChoice("scheme", scheme, SCHEMES, "CoefficientTable.Compute")
         desc = {"version": TABLE_VERSION, "bearing": bearing.Describe(), "grid": grid.Describe(), "scheme": scheme,
                 "frequencies": w.tolist(), "speeds": om.tolist(),
                 "position": None if position is None else [float(v) for v in position],
