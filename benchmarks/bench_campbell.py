@@ -49,7 +49,7 @@ def main():
     print(f"max abs error damping ratio:         {errZ:.2e}")
     info = red.info
     print(f"reduced solver: basis {info['basisSize']}, enrichments {info['enrichments']}, "
-          f"dense fallbacks {info['denseFallbacks']}, max error estimate {info['maxErrorEstimate']:.2e}")
+          f"full-model fallbacks {info['fullFallbacks']}, max error estimate {info['maxErrorEstimate']:.2e}")
     crit = CriticalSpeeds(red)
     print("critical speeds (1X): " + ", ".join(f"{c['rpm']:.0f} rpm ({c['whirl']})" for c in crit))
     ok = errD < 1e-4 and errN < 1e-4

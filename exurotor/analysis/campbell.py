@@ -2,7 +2,10 @@
 
 Two solvers: ``dense`` (:func:`exurotor.analysis.statespace.DampedEigenvalues` at every speed,
 the reference) and ``reduced`` (a modal Galerkin basis with per-mode a-posteriori error control
-that enriches itself or falls back to dense, :mod:`exurotor.analysis.reducedbasis`). Mode
+that enriches itself or falls back to the full model, :mod:`exurotor.analysis.reducedbasis`).
+On large models the reduced solver's basis and fallback are sparse (cost linear in the model
+size); the dense reference is refused up front where it would not fit in memory
+(:mod:`exurotor.model.size`). Mode
 branches are followed from speed to speed by an assignment on the MAC of consecutive shapes.
 Critical speeds from the diagram: :mod:`exurotor.analysis.criticalspeeds`.
 """
@@ -15,15 +18,20 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from ..checks import CheckChoice, CheckInteger, CheckPositive
+from ..model.size import CheckModelSize
+from ..progress import Progress
 from .modalanalysis import ModalAssuranceCriterion, _FrequenciesInHz, _ModalQuantities, _NormaliseShapes
 from .reducedbasis import _NotReducible, _ReducedSolver
 from .speedgrid import _CheckShapes, _CheckSpeeds, _CheckSystem, _MatrixFeed
-from .statespace import DampedEigenvalues, _SelectOscillatory, _ZeroLevel
+from .sparseeigen import DENSE_MODAL_MAX_DOF, FullDampedModes
+from .statespace import _SelectOscillatory, _ZeroLevel
 from .whirl import TiltDofs, WhirlLabels
 
 __all__ = ["CampbellResult", "Campbell"]
 
 _TWO_PI = 2.0 * math.pi
+#: seconds before a progress bar appears (short analyses stay silent)
+_PROGRESS_DELAY = 2.0
 
 
 @dataclass
@@ -45,8 +53,10 @@ class CampbellResult(_FrequenciesInHz):
         modeShapes: (nSpeeds, ndof, nModes) complex, or None if not kept.
         trackingMac: (nSpeeds, nColumns) MAC of each branch with its predecessor (1 at the first
             speed, 0 where a branch starts, NaN where absent or untracked).
-        method: "reduced" or "dense".
-        info: solver statistics (basis size, enrichments, dense fallbacks, max error estimate, time).
+        method: "reduced", "dense" or "sparse" (full-model Arnoldi at every speed, where the
+            reduced method did not apply to a large model).
+        info: solver statistics (basis size, enrichments, full-model fallbacks, max error
+            estimate, time).
     """
     speeds: np.ndarray
     eigenvalues: np.ndarray
@@ -147,6 +157,11 @@ def _Track(lams, shapes):
     return order, macs
 
 
+def _FullName(n):
+    """What the full-model solver of ``FullDampedModes(method="auto")`` is at this size."""
+    return "dense" if n <= DENSE_MODAL_MAX_DOF else "sparse"
+
+
 def Campbell(system, speeds, nModes=12, method="reduced", track=True, tolerance=1e-5,
              basisSize=None, maxEnrichments=3, keepShapes=True, speedDependent=None):
     """Campbell diagram: damped modes at each speed of a grid, optionally tracked by MAC.
@@ -155,7 +170,9 @@ def Campbell(system, speeds, nModes=12, method="reduced", track=True, tolerance=
         system: a LinearRotorSystem.
         speeds: spin speeds (rad/s), finite, at least one.
         nModes: lowest oscillatory modes kept per speed (int >= 1).
-        method: "reduced" (modal basis with per-mode error control, fast) or "dense" (reference).
+        method: "reduced" (modal basis with per-mode error control, fast; sparse on large models)
+            or "dense" (state-space reference; up to DENSE_MODAL_MAX_DOF coordinates it is also
+            what the reduced method falls back to).
         track: order columns so that each follows one mode (MAC of consecutive mode shapes,
             frequency as tie-break); else column j is the j-th lowest at each speed.
         tolerance: largest accepted estimated relative eigenvalue error of the reduced path.
@@ -191,20 +208,25 @@ def Campbell(system, speeds, nModes=12, method="reduced", track=True, tolerance=
     if speedDependent is None:
         speedDependent = bool(getattr(system, "isSpeedDependent", True))
 
+    CheckModelSize(n, "campbell", where=w, nModes=nModes, nSpeeds=len(speeds),
+                   dense=method == "dense" and n > DENSE_MODAL_MAX_DOF, keepShapes=keepShapes)
     t0 = time.perf_counter()
     lams, shapes = [], []
     info = {"method": method, "tolerance": tolerance}
     feed = _MatrixFeed(system, speedDependent, speeds[0])
     _CheckShapes(feed.first, speeds[0], n, w)
     solver = None
+    fullMethod = "dense" if method == "dense" else "auto"
     if method == "reduced":
         try:
             solver = _ReducedSolver(system, speeds, nModes, tolerance, basisSize, maxEnrichments,
                                     feed.first)
         except _NotReducible as e:
-            warnings.warn(f"Campbell: reduced method not applicable ({e}); using dense", stacklevel=2)
-            method = "dense"
+            method = _FullName(n)
+            warnings.warn(f"Campbell: reduced method not applicable ({e}); using {method}", stacklevel=2)
     zero = None
+    # the bar appears only if the diagram takes more than a few seconds
+    bar = Progress(total=len(speeds), desc="Campbell: speeds", delay=_PROGRESS_DELAY)
     for i, s in enumerate(speeds):
         mats = feed.first if i == 0 else _CheckShapes(feed.At(s), s, n, w)
         if zero is None:
@@ -213,16 +235,19 @@ def Campbell(system, speeds, nModes=12, method="reduced", track=True, tolerance=
             try:
                 lam, Phi = solver.Solve(s, mats)
             except _NotReducible as e:
-                warnings.warn(f"Campbell: reduced method failed at {s:g} rad/s ({e}); dense",
+                method = _FullName(n)
+                warnings.warn(f"Campbell: reduced method failed at {s:g} rad/s ({e}); {method}",
                               stacklevel=2)
                 solver = None
         if solver is None:
-            d = mats.Dense()
-            lamAll, PhiAll = DampedEigenvalues(d.M, d.K, d.C + s * d.G)
+            # the dense reference where asked for; otherwise dense or sparse by size
+            lamAll, PhiAll = FullDampedModes(mats, s, nModes, zero, w, method=fullMethod)
             idx = _SelectOscillatory(lamAll, zero)[:nModes]
             lam, Phi = lamAll[idx], PhiAll[:, idx]
         lams.append(lam)
         shapes.append(_NormaliseShapes(Phi))
+        bar.update(1)
+    bar.close()
     if solver is not None:
         info.update(solver.stats)
     if track and len(speeds) > 1:

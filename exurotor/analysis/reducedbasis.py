@@ -1,7 +1,10 @@
 """Reduced-basis damped eigen-solver of the Campbell diagram, with per-mode error control.
 
 Used by :func:`exurotor.analysis.campbell.Campbell` (``method="reduced"``); the dense reference
-is :func:`exurotor.analysis.statespace.DampedEigenvalues` at every speed.
+is :func:`exurotor.analysis.statespace.DampedEigenvalues` at every speed. The undamped modes of
+the basis come from one dense symmetric eigen-solve up to :data:`DENSE_BASIS_MAX_DOF`
+coordinates and from sparse shift-invert Lanczos above (:mod:`exurotor.analysis.sparseeigen`);
+all other work is sparse products and one sparse LU, so the cost grows like the model.
 
 At every speed the matrices are projected onto a Galerkin basis ``V`` of the lowest undamped
 modes of the non-rotating system and a small dense eigen-problem is solved. Every mode is checked against the
@@ -15,8 +18,9 @@ above the highest requested frequency, and the estimate is scaled by the resulti
 undamped modes plus residual vectors, the static response ``F [C V, speedMax G V]`` to the
 damping and gyroscopic loads of those modes. Where the estimate exceeds ``tolerance``
 the basis is enriched with the correction vectors ``F rR`` (and ``F^H rL``) and the speed is
-solved again; after ``maxEnrichments`` rounds the speed falls back to the dense solver. So the
-fast path is never silently inaccurate.
+solved again; after ``maxEnrichments`` rounds the speed falls back to the full-model solver
+(dense state space for small models, sparse Arnoldi above, ``sparseeigen.FullDampedModes``). So
+the fast path is never silently inaccurate.
 """
 
 import math
@@ -26,13 +30,95 @@ import scipy.linalg as sla
 import scipy.sparse as sps
 
 from ..errors import NumericalError
-from .statespace import DampedEigenvalues, _Dense, _SelectOscillatory, _ZeroLevel
+from .sparseeigen import FullDampedModes, UndampedModes
+from .sparselinalg import FactorSparse
+from .statespace import _Dense, _SelectOscillatory, _ZeroLevel
 
-__all__ = []
+__all__ = ["DENSE_BASIS_MAX_DOF"]
 
 
 class _NotReducible(Exception):
     """The reduced method does not apply (mass matrix not positive definite); use dense."""
+
+
+#: up to this many coordinates the undamped modes come from one dense symmetric eigen-solve (all
+#: modes at once); above it from sparse shift-invert Lanczos (crossover measured by
+#: benchmarks/bench_scaling.py: about 250-300 coordinates on the project's machine)
+DENSE_BASIS_MAX_DOF = 256
+
+
+def _RealTimesComplex(A, Z):
+    """A @ Z for a real (n x N) A and a complex (N x m) Z: one pass over A, no complex copy of it."""
+    m = Z.shape[1]
+    P = A @ np.hstack([Z.real, Z.imag])
+    return P[:, :m] + 1j * P[:, m:]
+
+
+def _Symmetry(A):
+    """1 if the matrix is symmetric, -1 if skew-symmetric, else 0 (exact comparison)."""
+    if sps.issparse(A):
+        if abs(A - A.T).max() == 0:
+            return 1
+        return -1 if abs(A + A.T).max() == 0 else 0
+    A = np.asarray(A)
+    if np.array_equal(A, A.T):
+        return 1
+    return -1 if np.array_equal(A, -A.T) else 0
+
+
+def _Residuals(terms):
+    """Sums of A V Y_right and A^T V Y_left over terms (projection of ``_Project``, Yr, Yl).
+
+    A (skew-)symmetric A is read once for both sums; a zero A is skipped.
+    """
+    rR = rL = 0.0
+    for (_, AV, AtV, symmetry, isZero), YR, YL in terms:
+        if isZero:
+            continue
+        if symmetry:
+            P = _RealTimesComplex(AV, np.hstack([YR, symmetry * YL]))
+            m = YR.shape[1]
+            rR, rL = rR + P[:, :m], rL + P[:, m:]
+        else:
+            rR, rL = rR + _RealTimesComplex(AV, YR), rL + _RealTimesComplex(AtV, YL)
+    return rR, rL
+
+
+class _UndampedModeSource:
+    """Lowest undamped modes of the non-rotating system, computed as far as they are needed.
+
+    Dense (all modes, ``scipy.linalg.eigh``) up to :data:`DENSE_BASIS_MAX_DOF` coordinates, else
+    sparse Lanczos (:func:`exurotor.analysis.sparseeigen.UndampedModes`), asked again for more
+    modes when the basis has to grow.
+    """
+
+    def __init__(self, M, K, n):
+        self.M, self.K, self.n = M, K, n
+        self.isDense = n <= DENSE_BASIS_MAX_DOF
+        self.w2 = np.zeros(0)
+        self.phi = np.zeros((n, 0))
+        if self.isDense:
+            Md = _Dense(M)
+            Ks = _Dense(K)
+            Ks = 0.5 * (Ks + Ks.T)
+            try:
+                self.w2, self.phi = sla.eigh(Ks, Md, check_finite=False)
+            except np.linalg.LinAlgError:
+                raise _NotReducible("M is not positive definite") from None
+        elif np.any(np.asarray(M.diagonal()) <= 0.0):
+            raise _NotReducible("M has coordinates without mass (M is not positive definite)")
+
+    def Need(self, k):
+        """Squared frequencies of at least the lowest min(k, n) modes (rad^2/s^2)."""
+        k = min(k, self.n)
+        if len(self.w2) < k:
+            # ARPACK needs k < n: ask for a few more than needed now, the basis tends to grow
+            kk = min(self.n - 1, max(k + 4, int(1.25 * k)))
+            try:
+                self.w2, self.phi = UndampedModes(self.M, self.K, kk, "Campbell (undamped basis)")
+            except NumericalError as e:
+                raise _NotReducible(str(e)) from None
+        return self.w2
 
 
 class _ReducedSolver:
@@ -47,23 +133,16 @@ class _ReducedSolver:
         self.residualRank = 1e-4
         self.separation = 1.25   # lowest left-out mode at least this factor above the highest kept
         self.maxResidual = nModes // 2 + 2
-        self.stats = {"basisSize": 0, "enrichments": 0, "denseFallbacks": 0,
+        self.stats = {"basisSize": 0, "enrichments": 0, "fullFallbacks": 0,
                       "maxErrorEstimate": 0.0, "basisRebuilds": 0}
         self._prev = {}
         self._fact = None
         self.zero = _ZeroLevel(mats)
-        M = _Dense(mats.M)
-        Ks = _Dense(mats.K)
-        Ks = 0.5 * (Ks + Ks.T)
-        try:
-            w2, Phi = sla.eigh(Ks, M, check_finite=False)
-        except np.linalg.LinAlgError:
-            raise _NotReducible("M is not positive definite") from None
-        self.allW2 = w2
-        self.allPhi = Phi
         nb = basisSize if basisSize is not None else nModes + 4
         self.nb = min(self.n, nb)
-        self.V = Phi[:, :self.nb].copy()
+        self.modes = _UndampedModeSource(mats.M, mats.K, self.n)
+        self.modes.Need(self.nb + 1)
+        self.V = self.modes.phi[:, :self.nb].copy()
         self.Vcorr = np.zeros((self.n, 0))
         self.maxSpeed = float(np.max(np.abs(speeds)))
         self._mats0 = mats
@@ -82,9 +161,9 @@ class _ReducedSolver:
         if not np.any(D):
             return 0
         sigma = 0.1 * self._TopFrequency2() if self._TopFrequency2() > 0 else 1.0
-        Ks = _Dense(mats.K)
-        Ks = 0.5 * (Ks + Ks.T) + sigma * _Dense(M)
-        R = sla.solve(Ks, D, assume_a="sym", check_finite=False)
+        Ks = 0.5 * (mats.K + mats.K.T) + sigma * M
+        R = FactorSparse(Ks if sps.issparse(Ks) and self.n > 400 else _Dense(Ks),
+                         "Campbell (residual vectors)").Solve(D)
         V = self.V
         for _ in range(2):
             R = R - V @ (V.T @ np.asarray(M @ R))
@@ -106,20 +185,22 @@ class _ReducedSolver:
         return np.hstack([self.V, self.Vcorr]) if self.Vcorr.shape[1] else self.V
 
     def _TopFrequency2(self):
-        return self.allW2[self.nb - 1]
+        return self.modes.w2[self.nb - 1]
 
     def _FirstLeftOut2(self):
         """Squared frequency of the lowest undamped mode not in the basis (inf if none)."""
-        return self.allW2[self.nb] if self.nb < self.n else np.inf
+        w2 = self.modes.Need(self.nb + 1) if self.nb < self.n else ()
+        return w2[self.nb] if len(w2) > self.nb else np.inf
 
     def _GrowModal(self, wantedW2):
         """Take more undamped modes until the basis reaches wantedW2 (or all modes)."""
         nb = self.nb
-        while nb < self.n and self.allW2[nb - 1] < wantedW2:
+        while nb < self.n and self.modes.Need(nb)[nb - 1] < wantedW2:
             nb = min(self.n, nb + max(4, nb // 4))
         if nb != self.nb:
             self.nb = nb
-            self.V = self.allPhi[:, :nb].copy()
+            self.modes.Need(nb + 1)
+            self.V = self.modes.phi[:, :nb].copy()
             self.Vcorr = np.zeros((self.n, 0))
             self._prev = {}
             self._fact = None
@@ -175,38 +256,36 @@ class _ReducedSolver:
             self.stats["enrichments"] += 1
             if added == 0:
                 break
-        self.stats["denseFallbacks"] += 1
-        d = mats.Dense()
-        lam, Phi = DampedEigenvalues(d.M, d.K, d.C + speed * d.G)
+        self.stats["fullFallbacks"] += 1
+        lam, Phi = FullDampedModes(mats, speed, self.nModes, self.zero, "Campbell")
         idx = _SelectOscillatory(lam, self.zero)[:self.nModes]
         return lam[idx], Phi[:, idx]
 
     def _Project(self, key, A, B):
-        """B^T A B, reused when A did not change since the previous speed."""
+        """(B^T A B, A B, A^T B, symmetry, A == 0), reused when A did not change since the previous speed.
+
+        symmetry is 1 if A is symmetric (A^T B is A B), -1 if skew (A^T B = -A B), 0 otherwise:
+        the residuals then read A B once per speed instead of twice.
+        """
         if self._Same(key, A) and key + "r" in self._prev:
-            return self._prev[key + "r"], self._prev[key + "B"], self._prev[key + "T"]
+            return self._prev[key + "r"]
         AB = np.asarray(A @ B)
-        ATB = np.asarray(A.T @ B)
-        Ar = B.T @ AB
+        symmetry = _Symmetry(A)
+        ATB = symmetry * AB if symmetry else np.asarray(A.T @ B)
+        isZero = (A.count_nonzero() == 0) if sps.issparse(A) else not np.any(A)
+        out = (B.T @ AB, AB, ATB, symmetry, isZero)
         self._prev[key] = A.copy()
-        self._prev[key + "r"] = Ar
-        self._prev[key + "B"] = AB
-        self._prev[key + "T"] = ATB
-        return Ar, AB, ATB
+        self._prev[key + "r"] = out
+        return out
 
     def _Factor(self, K, M, sigma):
         """LU of K + sigma M (the flexibility standing in for the left-out modes), reused."""
         if self._fact is not None and self._Same("Kf", K) and self._fact[1] == sigma:
             return self._fact[0]
         Ks = K + sigma * M
-        if sps.issparse(Ks) and self.n > 400:
-            import scipy.sparse.linalg as spla
-            lu = spla.splu(sps.csc_matrix(Ks))
-            solve = (lambda b, lu=lu: lu.solve(b), lambda b, lu=lu: lu.solve(b, trans="T"))
-        else:
-            f = sla.lu_factor(_Dense(Ks), check_finite=False)
-            solve = (lambda b, f=f: sla.lu_solve(f, b, check_finite=False),
-                     lambda b, f=f: sla.lu_solve(f, b, trans=1, check_finite=False))
+        f = FactorSparse(Ks if sps.issparse(Ks) and self.n > 400 else _Dense(Ks),
+                         "Campbell (error estimate)")
+        solve = (f.Solve, f.SolveTransposed)
         self._prev["Kf"] = K.copy()
         self._fact = (solve, sigma)
         return solve
@@ -214,10 +293,11 @@ class _ReducedSolver:
     def _SolveWithBasis(self, speed, M, K, C, G):
         V = self._Basis()
         N = V.shape[1]
-        Mr, MV, MtV = self._Project("M", M, V)
-        Kr, KV, KtV = self._Project("K", K, V)
-        Cr, CV, CtV = self._Project("C", C, V)
-        Gr, GV, GtV = self._Project("G", G, V)
+        pM = self._Project("M", M, V)
+        pK = self._Project("K", K, V)
+        pC = self._Project("C", C, V)
+        pG = self._Project("G", G, V)
+        Mr, Kr, Cr, Gr = pM[0], pK[0], pC[0], pG[0]
         Dr = Cr + speed * Gr
         try:
             cf = sla.cho_factor(Mr, check_finite=False)
@@ -248,18 +328,17 @@ class _ReducedSolver:
         L2 = sla.lu_solve(sla.lu_factor(Z, check_finite=False), E, trans=1,
                           check_finite=False)[N:].T            # rows l2 of Z^-1 (m, N)
         U = sla.cho_solve(cf, L2.T, check_finite=False).conj()  # columns u with u^H = l2 Mr^-1
-        Phi = V @ Y
+        Phi = _RealTimesComplex(V, Y)
         lam2 = lam ** 2
-        rR = KV @ Y + (CV + speed * GV) @ Y * lam + MV @ Y * lam2
-        # Q(lambda)^H psi with psi = V u: K^T V u + conj(lambda) D^T V u + conj(lambda)^2 M V u
-        rL = KtV @ U + (CtV + speed * GtV) @ U * lam.conj() + MtV @ U * lam2.conj()
+        Yl, Ul = Y * lam, U * lam.conj()
+        # rR = Q(lambda) phi and rL = Q(lambda)^H psi with psi = V u:
+        # K^T V u + conj(lambda) D^T V u + conj(lambda)^2 M^T V u
+        rR, rL = _Residuals(((pK, Y, U), (pC, Yl, Ul), (pG, speed * Yl, speed * Ul),
+                             (pM, Y * lam2, U * lam2.conj())))
         den = np.einsum("ij,ij->j", U.conj(), (2.0 * Mr) @ Y * lam + Dr @ Y)
         sigma = 0.1 * self._TopFrequency2() if self._TopFrequency2() > 0 else 1.0
         solve, solveT = self._Factor(K, M, sigma)
-        zz = solve(np.hstack([rR.real, rR.imag]))
-        zR = zz[:, :m] + 1j * zz[:, m:]
-        zz = solveT(np.hstack([rL.real, rL.imag]))
-        corrL = zz[:, :m] + 1j * zz[:, m:]                  # (K + sigma M)^-H rL (real factor)
+        zR = solve(rR)
         a = np.einsum("ij,ij->j", rL.conj(), zR)
         with np.errstate(invalid="ignore", divide="ignore"):
             est = np.abs(a) / (np.abs(den) * np.maximum(np.abs(lam), 1e-300))
@@ -270,7 +349,9 @@ class _ReducedSolver:
             est = est * (wc2 + sigma) / np.maximum(wc2 - np.abs(lam) ** 2, 1e-300 * wc2)
         est = np.where(np.isfinite(est), est, np.inf)
         bad = est > self.tolerance
-        # correction vectors (right and left) of the modes that failed the check
-        corr = np.hstack([zR.real[:, bad], zR.imag[:, bad], corrL.real[:, bad], corrL.imag[:, bad]])
+        # correction vectors (right and left) of the modes that failed the check; the left ones
+        # (K + sigma M)^-H rL only for those modes (one solve fewer per speed on the fast path)
+        corrL = solveT(rL[:, bad]) if np.any(bad) else rL[:, :0]
+        corr = np.hstack([zR.real[:, bad], zR.imag[:, bad], corrL.real, corrL.imag])
         self.stats["basisSize"] = max(self.stats["basisSize"], N)
         return lam, Phi, est, corr

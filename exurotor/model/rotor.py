@@ -39,6 +39,7 @@ from .base import SystemMatrices
 from .components import Disc, LinearBearing, PointMass, Unbalance
 from .material import Material
 from .shaft import ShaftElement
+from .size import CheckModelSize
 
 __all__ = ["RotorModel", "COORDINATE_NAMES"]
 
@@ -123,6 +124,8 @@ class RotorModel:
         shaft = list(shaft)
         if not shaft:
             raise InputError(f"{w}: shaft is empty: give at least one ShaftElement")
+        # refuse a model that cannot be assembled before any per-element work (size guard)
+        CheckModelSize(4 * (len(shaft) + 1), "assembly", where=w)
         for i, e in enumerate(shaft):
             if not isinstance(e, ShaftElement):
                 raise InputError(f"{w}: shaft[{i}] = {e!r}: must be a ShaftElement")

@@ -204,7 +204,7 @@ def test_reduced_campbell_enriches_a_too_small_basis():
     speeds = np.linspace(0.0, 3000.0, 7)
     ref = Campbell(rotor, speeds, nModes=8, method="dense", track=False)
     red = Campbell(rotor, speeds, nModes=8, basisSize=4, tolerance=1e-7, track=False)
-    assert red.info["basisRebuilds"] + red.info["enrichments"] + red.info["denseFallbacks"] > 0
+    assert red.info["basisRebuilds"] + red.info["enrichments"] + red.info["fullFallbacks"] > 0
     assert _Compare(ref, red) < 1e-6
 
 
@@ -214,7 +214,7 @@ def test_reduced_campbell_falls_back_to_dense():
     speeds = [0.0, 1000.0, 2000.0]
     ref = Campbell(rotor, speeds, nModes=6, method="dense", track=False)
     red = Campbell(rotor, speeds, nModes=6, tolerance=1e-15, maxEnrichments=0, track=False)
-    assert red.info["denseFallbacks"] == 3
+    assert red.info["fullFallbacks"] == 3
     np.testing.assert_allclose(red.eigenvalues, ref.eigenvalues, rtol=1e-12)
 
 
