@@ -26,9 +26,9 @@ from ..errors import InputError, NumericalError
 __all__ = ["StateMatrix", "DampedEigenvalues"]
 
 #: an eigenvalue with |Im| below this fraction of |lambda| counts as real (overdamped / rigid)
-_REAL_TOLERANCE = 1e-9
+REAL_TOLERANCE = 1e-9
 #: eigenvalues below this fraction of sqrt(||K||/||M||) are rigid-body zeros
-_ZERO_FRACTION = 1e-6
+ZERO_FRACTION = 1e-6
 
 
 def DenseArray(A):
@@ -152,12 +152,12 @@ def ZeroLevel(mats):
         A = abs(A)
         return float(np.max(np.asarray(A.sum(axis=0)))) if A.shape[0] else 0.0
     k, m = Norm(mats.K), Norm(mats.M)
-    return _ZERO_FRACTION * math.sqrt(k / m) if m > 0 and k > 0 else 0.0
+    return ZERO_FRACTION * math.sqrt(k / m) if m > 0 and k > 0 else 0.0
 
 
 def SelectOscillatory(lam, zero=0.0):
     """Indices of eigenvalues with Im > 0 (not real, not a rigid-body zero), sorted by Im."""
     mag = np.abs(lam)
-    osc = (lam.imag > _REAL_TOLERANCE * np.maximum(mag, 1e-300)) & (mag > zero)
+    osc = (lam.imag > REAL_TOLERANCE * np.maximum(mag, 1e-300)) & (mag > zero)
     idx = np.nonzero(osc)[0]
     return idx[np.argsort(lam.imag[idx], kind="stable")]
