@@ -18,7 +18,7 @@ from pathlib import Path  # noqa: E402
 
 import numpy as np  # noqa: E402
 
-from exurotor.analysis.modal import ModalAnalysis  # noqa: E402
+from exurotor.analysis.modalanalysis import ModalAnalysis  # noqa: E402
 from exurotor.analysis.stability import LevelOneStability  # noqa: E402
 from exurotor.analysis.static import StaticAnalysis  # noqa: E402
 from exurotor.analysis.ucs import UndampedCriticalSpeedMap  # noqa: E402

@@ -10,7 +10,9 @@ import numpy as np
 import pytest
 
 from exurotor.analysis.campbell import CampbellResult
-from exurotor.analysis.modal import Campbell, CriticalSpeeds, ModalAnalysis
+from exurotor.analysis.campbell import Campbell
+from exurotor.analysis.criticalspeeds import CriticalSpeeds
+from exurotor.analysis.modalanalysis import ModalAnalysis
 from exurotor.analysis.modalanalysis import ModalResult
 from exurotor.analysis.response import UnbalanceResponse, UnbalanceResult
 from exurotor.analysis.resultio import LoadResult, ResultToDict

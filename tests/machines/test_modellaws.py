@@ -4,7 +4,7 @@ linearised rotor equal to the same rotor with the tangent coefficients written b
 import numpy as np
 import pytest
 
-from exurotor.analysis.modal import Campbell
+from exurotor.analysis.campbell import Campbell
 from exurotor.cli import main
 from exurotor.errors import InputError, ModelFileError
 from exurotor.machines.modellaws import BuildMotor, LinearisedRotor
