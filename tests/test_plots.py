@@ -154,4 +154,4 @@ def test_rotor_study_figures(tmp_path):
     for f in names:
         _CheckPng(tmp_path / f)
     crit = CriticalSpeeds(Campbell(_Rotor(), np.linspace(0, 1500, 16), nModes=4, method="dense"))
-    assert f"{crit[0]['rpm']:.0f} rpm" in figs[0][1]  # the caption gives the 1X critical speeds
+    assert f"{crit[0].rpm:.0f} rpm" in figs[0][1]  # the caption gives the 1X critical speeds
