@@ -80,3 +80,31 @@ def test_bad_support_references_are_named():
         RotorModelFromDict(dict(_FILE, support=[{"name": "pedA", "mass": 0.0}]))
     with pytest.raises(InputError, match="unknown support"):
         RotorModel([ShaftElement(0.5, 0.05, STEEL)], bearings=[LinearBearing(0, kxx=1e6, support="x")])
+
+
+def test_campbell_and_unbalance_paths_take_the_pedestals():
+    # the fast Campbell (reduced basis) and unbalance (banded/sparse) paths against a dense
+    # state-space eig and a dense solve of the same pedestal model
+    from pathlib import Path
+    from exurotor.analysis.campbell import Campbell
+    from exurotor.analysis.response import UnbalanceResponse
+    from exurotor.model.modelio import LoadRotorModel
+    m = LoadRotorModel(Path(__file__).resolve().parents[2] / "models" / "rotor_on_pedestals.toml")
+    speeds = np.array([0.0, 400.0, 800.0])
+    cam = Campbell(m, speeds, nModes=6, track=False)
+    n = m.ndof
+    for k, W in enumerate(speeds):
+        S = m.Matrices(W).Dense()
+        A = np.block([[np.zeros((n, n)), np.eye(n)],
+                      [-np.linalg.solve(S.M, S.K), -np.linalg.solve(S.M, S.C + W * S.G)]])
+        lam = sl.eigvals(A)
+        lam = lam[lam.imag > 1e-6]
+        lam = lam[np.argsort(lam.imag)][:6]
+        got = cam.eigenvalues[k][np.argsort(cam.eigenvalues[k].imag)]
+        assert np.max(np.abs(got - lam) / np.abs(lam)) < 1e-5   # the reduced path's error control
+    res = UnbalanceResponse(m, speeds[1:], nodes=[4])
+    for k, W in enumerate(speeds[1:]):
+        S = m.Matrices(W).Dense()
+        X = np.linalg.solve(S.K - W ** 2 * S.M + 1j * W * (S.C + W * S.G), m.UnbalanceForce(W))
+        assert abs(res.X[k, 0] - X[16]) < 1e-10 * abs(X[16])
+        assert abs(res.Y[k, 0] - X[17]) < 1e-10 * abs(X[17])
