@@ -105,11 +105,19 @@ def _StationMarker(mbs, station, where):
                      "or a position MarkerIndex")
 
 
-def SupportMarker(mbs, support, localPosition, where):
-    """Position marker of the support side: ground, a SupportItems, a position marker, a body or a node."""
+def SupportMarker(mbs, support, localPosition=None, where="SupportMarker"):
+    """Position marker of the support side of a connector.
+
+    Args:
+        mbs: the MainSystem.
+        support: None (ground), SupportItems, HousingItems, a position MarkerIndex, a body
+            ObjectIndex or a NodeIndex with a position.
+        localPosition: point on ground or on the body (m); default the origin.
+        where: function name for error messages.
+    """
     if support is None:
         return GroundMarker(mbs, localPosition or (0.0, 0.0, 0.0))
-    if isinstance(support, SupportItems):
+    if isinstance(support, (SupportItems, HousingItems)):
         return support.markerPosition
     if isinstance(support, exu.MarkerIndex):
         return support
@@ -118,8 +126,8 @@ def SupportMarker(mbs, support, localPosition, where):
                                                 localPosition=list(localPosition or (0.0, 0.0, 0.0))))
     if isinstance(support, exu.NodeIndex):
         return mbs.AddMarker(MarkerNodePosition(nodeNumber=support))
-    raise InputError(f"{where}: support = {support!r}: must be None (ground), SupportItems, a position "
-                     "MarkerIndex, a body ObjectIndex or a NodeIndex")
+    raise InputError(f"{where}: support = {support!r}: must be None (ground), SupportItems, HousingItems, a "
+                     "position MarkerIndex, a body ObjectIndex or a NodeIndex")
 
 
 def _Visualization(show):
@@ -140,8 +148,8 @@ def CreateStationConnector(mbs, station, component, support=None, localPosition=
             position MarkerIndex (e.g. a MarkerBodyPosition at a bearing point of a rigid rotor).
         component: a LateralLaw (MRFDamper, CubicSupport, SqueezeFilmDamper, LinearBearingLaw, ...)
             or a LinearBearing (constant, or speed-tabulated: Python form only).
-        support: None (ground), SupportItems (pedestal), a position MarkerIndex, a body ObjectIndex
-            (marker at ``localPosition``) or a NodeIndex with a position.
+        support: None (ground), SupportItems (pedestal), HousingItems, a position MarkerIndex, a body
+            ObjectIndex (marker at ``localPosition``) or a NodeIndex with a position.
         localPosition: point of the support body (or of ground) in its frame (m); default origin.
         speed: spin speed (rad/s) seen by speed-dependent laws: a float (frozen), a callable
             ``speed(mbs, t) -> float`` (Python form), or a named symbolic variable (symbolic form).
@@ -315,8 +323,9 @@ def CreateGasBearingConnector(mbs, station, bearing, support=None, speed=0.0, na
         mbs: the MainSystem.
         station: StationItems (its NodePoint2D carries x, y).
         bearing: a FrequencyDependentBearing.
-        support: None (ground), SupportItems, or a NodeIndex whose first two coordinates are the
-            support's x, y at the bearing (NodePoint2D, NodePoint).
+        support: None (ground), SupportItems, HousingItems, or a NodeIndex whose first two
+            coordinates are the support's x, y at the bearing (NodePoint2D, NodePoint, the
+            reference point of a rigid body node).
         speed: spin speed (rad/s) of the fit (the fit's speed interpolation is evaluated once).
         name: item name prefix.
 
@@ -345,9 +354,9 @@ def CreateGasBearingConnector(mbs, station, bearing, support=None, speed=0.0, na
 def _GasBearingNodes(station, support, where):
     nodes = [station.positionNode]
     if support is not None:
-        sNode = support.node if isinstance(support, SupportItems) else support
+        sNode = support.node if isinstance(support, (SupportItems, HousingItems)) else support
         if not isinstance(sNode, exu.NodeIndex):
-            raise InputError(f"{where}: support = {support!r}: must be None, SupportItems or a NodeIndex")
+            raise InputError(f"{where}: support = {support!r}: must be None, SupportItems, HousingItems or a NodeIndex")
         nodes.append(sNode)
     return nodes
 

@@ -270,3 +270,46 @@ def test_bad_connector_arguments_are_named(rotor):
     with pytest.raises(InputError, match="cannot be recorded symbolically"):
         from exurotor.laws.sfd import SqueezeFilmDamper
         CreateStationConnector(mbs, items.Station(2), SqueezeFilmDamper(0.03, 0.01, 1e-4, 0.01), symbolic=True)
+
+
+def test_gas_bearing_connector_on_a_pedestal(rotor):
+    # the film acts on the journal motion relative to a pedestal (mass mp on springs kp): reference
+    # = the rotor's matrices augmented by hand with the pedestal (x, y) and the fit states w,
+    # force on the journal -(Kxx x_rel - Kxw w), on the pedestal the opposite, w rows Mww w'' +
+    # Dww w' + Dwx x_rel' = 0
+    from exurotor.builders.connectors import CreateGasBearingConnector, CreateSupport
+    gb = _GasBearing(rotor.bearings[1].node)
+    sup = Support("ped", 4.0, kxx=3e6, kyy=3e6, cxx=200.0, cyy=200.0)
+    base = RotorModel(rotor.shaft, discs=rotor.discs, bearings=[rotor.bearings[0]], unbalances=rotor.unbalances)
+    mbs = exu.SystemContainer().AddSystem()
+    items = CreateFlexibleRotor(mbs, base, speed=SPEED, stations=[gb.node])
+    ped = CreateSupport(mbs, sup)
+    CreateGasBearingConnector(mbs, items.Station(gb.node), gb, support=ped, speed=SPEED)
+    mbs.Assemble()
+    lam = ExudynEigenvalues(mbs)
+    S = base.Matrices(SPEED).Dense()
+    b = gb.Blocks(SPEED)
+    n, nW = base.ndof, b["Mww"].shape[0]
+    N = n + 2 + nW
+    M, K, C = (np.zeros((N, N)) for _ in range(3))
+    M[:n, :n], K[:n, :n], C[:n, :n] = S.M, S.K, S.C + SPEED * S.G
+    p, w = slice(n, n + 2), slice(n + 2, N)
+    T = np.zeros((2, N))
+    T[:, base.lateralDofs[gb.node]] = np.eye(2)
+    T[:, p] = -np.eye(2)
+    Ks, Cs = sup.Coefficients()
+    M[p, p] = sup.mass * np.eye(2)
+    K[p, p] += Ks
+    C[p, p] += Cs
+    K += T.T @ b["Kxx"] @ T
+    K[:, w] += T.T @ b["Kxw"]
+    M[w, w] = b["Mww"]
+    C[w, w] = b["Dww"]
+    C[w, :] += b["Dwx"] @ T
+    A = np.block([[np.zeros((N, N)), np.eye(N)], [-np.linalg.solve(M, K), -np.linalg.solve(M, C)]])
+    ref = sl.eigvals(A)
+    ref = ref[(ref.imag > 1e-9 * np.abs(ref)) & (np.abs(ref) > 1.0)]
+    ref = ref[np.argsort(ref.imag)]
+    lam = lam[np.abs(lam) > 1.0]
+    assert lam.shape == ref.shape
+    assert np.max(np.abs(lam - ref) / np.abs(ref)) < 1e-8
