@@ -10,7 +10,7 @@ import math
 import numpy as np
 
 from .errors import InputError
-from .plots import Pyplot, PlotBode, _Finish
+from .plots import Pyplot, PlotBode, FinishFigure
 
 __all__ = ["PlotStatic", "PlotUcs", "PlotBodeApi684", "PlotLevelOne", "PlotCampbellLogDec"]
 
@@ -47,7 +47,7 @@ def PlotStatic(staticResult, path=None, title="static analysis under gravity"):
     for ax in axes:
         ax.grid(True, alpha=0.3)
         ax.legend(fontsize=8, loc="best")
-    return _Finish(fig, path)
+    return FinishFigure(fig, path)
 
 
 def PlotUcs(ucsResult, path=None, title="undamped critical speed map"):
@@ -73,7 +73,7 @@ def PlotUcs(ucsResult, path=None, title="undamped critical speed map"):
     ax.set_title(title)
     ax.grid(True, which="both", alpha=0.3)
     ax.legend(fontsize=7, loc="upper left")
-    return _Finish(fig, path)
+    return FinishFigure(fig, path)
 
 
 def PlotBodeApi684(unbalanceResult, node, api684Result, path=None):
@@ -106,7 +106,7 @@ def PlotBodeApi684(unbalanceResult, node, api684Result, path=None):
                     color="tab:red" if p["verdict"] == "fail" else "0.2")
     a1.set_title(f"unbalance response, node {node}: API 684 "
                  f"({'pass' if r.passed else 'FAIL'}; amplitude: {r.amplitudeKind})")
-    return _Finish(fig, path)
+    return FinishFigure(fig, path)
 
 
 def PlotLevelOne(levelOneResult, path=None, title="API 617 level I stability"):
@@ -131,7 +131,7 @@ def PlotLevelOne(levelOneResult, path=None, title="API 617 level I stability"):
     ax.set_title(f"{title} at {r.speed * _RPM:.0f} rpm, stations {r.stations}")
     ax.grid(True, alpha=0.3)
     ax.legend(fontsize=8, loc="lower left")
-    return _Finish(fig, path)
+    return FinishFigure(fig, path)
 
 
 def PlotCampbellLogDec(campbellResult, path=None, harmonics=(1,), title="Campbell diagram"):
@@ -140,7 +140,7 @@ def PlotCampbellLogDec(campbellResult, path=None, harmonics=(1,), title="Campbel
     The colour scale is diverging around 0 (red: negative damping). Forward / backward / mixed
     whirl: up / down / round markers.
     """
-    from .analysis.modal import CampbellResult
+    from .analysis.campbell import CampbellResult
     if not isinstance(campbellResult, CampbellResult):
         raise InputError(f"PlotCampbellLogDec: campbellResult = {type(campbellResult).__name__}: "
                          f"must be a CampbellResult")
@@ -184,4 +184,4 @@ def PlotCampbellLogDec(campbellResult, path=None, harmonics=(1,), title="Campbel
     ax.set_title(title + " (colour: log decrement)")
     ax.grid(True, alpha=0.3)
     ax.legend(fontsize=8, loc="upper left")
-    return _Finish(fig, path)
+    return FinishFigure(fig, path)

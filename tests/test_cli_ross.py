@@ -25,11 +25,11 @@ def test_static_command_json_and_plot(tmp_path, capsys):
     # the reactions carry the whole weight (equilibrium, independent of the solution)
     assert sum(r["force_N"][1] for r in d["reactions"]) == pytest.approx(rotor.mass * 9.80665, rel=1e-10)
     assert (tmp_path / "s.png").stat().st_size > 0
-    from exurotor.model.rossio import RossImportWarning
-    with pytest.warns(RossImportWarning, match="ignored"):
-        assert main(["static", str(ROSS)]) == 0
+    capsys.readouterr()
+    assert main(["static", str(ROSS)]) == 0
     text = capsys.readouterr()
     assert "Journal bearing DE" in text.out and "to ground" in text.out
+    assert text.err.count("ignored") == 1          # one warning line for the axial entries
 
 
 def test_ucs_command(tmp_path):

@@ -26,7 +26,8 @@ import scipy.sparse as sps
 
 from ..checks import CheckChoice, CheckFinite, CheckInteger
 from ..errors import InputError, NumericalError
-from .speedgrid import _CheckSpeeds, _CheckSystem, _MatrixFeed
+from ..model.base import SystemMatrices
+from .speedgrid import CheckSpeeds, CheckSystem, MatrixFeed
 
 __all__ = ["UnbalanceResult", "UnbalanceResponse", "HarmonicResponse"]
 
@@ -52,6 +53,21 @@ class UnbalanceResult:
     @property
     def speedsRpm(self):
         return self.speeds * 60.0 / _TWO_PI
+
+    def Save(self, path, units="rad/s"):
+        """Write this result as JSON, losslessly (see :mod:`exurotor.analysis.resultio`)."""
+        from .resultio import SaveResult
+        return SaveResult(self, path, units)
+
+    @classmethod
+    def Load(cls, path):
+        """Read a result written by :meth:`Save` (or the command line's ``--json``)."""
+        from .resultio import LoadResult
+        res = LoadResult(path)
+        if not isinstance(res, cls):
+            from ..errors import ModelFileError
+            raise ModelFileError(path, "kind", f"holds a {type(res).__name__}, not a {cls.__name__}")
+        return res
 
     def _Col(self, node):
         try:
@@ -225,13 +241,14 @@ def _PatternValues(solver, base, feed, speed):
     return vm, vk, vc, vg
 
 
-def _Z(mats, w, speed):
+def DynamicStiffness(mats, w, speed):
     """Dense dynamic stiffness K - w^2 M + i w (C + speed G)."""
     d = mats.Dense()
     return d.K - w * w * d.M + 1j * w * (d.C + speed * d.G)
 
 
-def _DenseSolve(Z, F):
+def SolveDense(Z, F):
+    """Q = Z^-1 F (dense LU); NumericalError for a singular or non-finite result."""
     try:
         x = sla.solve(Z, F, check_finite=False)
     except sla.LinAlgError:
@@ -271,8 +288,8 @@ def UnbalanceResponse(system, speeds, nodes=None, method="fast", speedDependent=
         1.05
     """
     w = "UnbalanceResponse"
-    n = _CheckSystem(system, w, needForce=True)
-    speeds = _CheckSpeeds(speeds, w)
+    n = CheckSystem(system, w, needForce=True)
+    speeds = CheckSpeeds(speeds, w)
     method = CheckChoice("method", method, ("fast", "dense"), where=w)
     ld = np.asarray(system.lateralDofs, dtype=int).reshape(-1, 2)
     if nodes is None:
@@ -287,7 +304,7 @@ def UnbalanceResponse(system, speeds, nodes=None, method="fast", speedDependent=
     X = np.empty((nS, len(nodes)), dtype=complex)
     Y = np.empty((nS, len(nodes)), dtype=complex)
     info = {"method": method}
-    feed = _MatrixFeed(system, speedDependent, speeds[0])
+    feed = MatrixFeed(system, speedDependent, speeds[0])
 
     solver = None
     if method == "fast" and feed.sparse:
@@ -325,7 +342,7 @@ def UnbalanceResponse(system, speeds, nodes=None, method="fast", speedDependent=
                 z = vk - s * s * vm + 1j * s * (vc + s * vg)
                 q = solver.Solve(z, F)
         if q is None:
-            q = _DenseSolve(_Z(feed.Full(s), s, s), F)
+            q = SolveDense(DynamicStiffness(feed.Full(s), s, s), F)
         X[i] = q[dofs[:, 0]]
         Y[i] = q[dofs[:, 1]]
     if not (np.all(np.isfinite(X)) and np.all(np.isfinite(Y))):
@@ -333,7 +350,7 @@ def UnbalanceResponse(system, speeds, nodes=None, method="fast", speedDependent=
     return UnbalanceResult(speeds, nodes, X, Y, info)
 
 
-def HarmonicResponse(system, speed, force, frequency):
+def HarmonicResponse(system, speed, force, frequency, extraDamping=None):
     """Steady response to a harmonic force ``f(t) = Re(F e^{i w t})`` at a given spin speed.
 
     Args:
@@ -341,6 +358,7 @@ def HarmonicResponse(system, speed, force, frequency):
         speed: spin speed (rad/s) (enters C + speed*G and speed-dependent bearings).
         force: complex amplitude vector F (ndof,) in N (N m on rotations).
         frequency: excitation frequency w (rad/s).
+        extraDamping: optional (ndof x ndof) damping matrix added to C (N s/m ...), e.g. a passive damper.
 
     Returns:
         complex amplitude vector Q (ndof,), ``q(t) = Re(Q e^{i w t})``.
@@ -356,13 +374,19 @@ def HarmonicResponse(system, speed, force, frequency):
         (4,)
     """
     w = "HarmonicResponse"
-    n = _CheckSystem(system, w)
+    n = CheckSystem(system, w)
     speed = CheckFinite("speed", speed, where=w)
     om = CheckFinite("frequency", frequency, where=w)
     F = np.asarray(force, dtype=complex)
     if F.shape != (n,) or not np.all(np.isfinite(F)):
         raise InputError(f"{w}: force has shape {F.shape}: must be finite with shape ({n},)")
     mats = system.Matrices(speed)
+    if extraDamping is not None:   # a dense addition: the system is solved dense
+        d, D = mats.Dense(), np.asarray(extraDamping.toarray() if sps.issparse(extraDamping) else extraDamping,
+                                        dtype=float)
+        if D.shape != (n, n):
+            raise InputError(f"{w}: extraDamping has shape {D.shape}: must be ({n}, {n})")
+        mats = SystemMatrices(d.M, d.K, d.C + D, d.G)
     if all(sps.issparse(getattr(mats, k)) for k in ("M", "K", "C", "G")) and n > 200:
         import scipy.sparse.linalg as spla
         Z = (mats.K - om * om * mats.M + 1j * om * (mats.C + speed * mats.G)).tocsc()
@@ -370,4 +394,4 @@ def HarmonicResponse(system, speed, force, frequency):
         if not np.all(np.isfinite(q)):
             raise NumericalError(f"{w}: response is not finite (singular dynamic stiffness)")
         return q
-    return _DenseSolve(_Z(mats, om, speed), F)
+    return SolveDense(DynamicStiffness(mats, om, speed), F)

@@ -145,7 +145,7 @@ def test_level_one_q0_closed_form_and_sign():
 
 
 def test_level_one_q0_checked_by_independent_modal_analysis():
-    from exurotor.analysis.modal import ModalAnalysis
+    from exurotor.analysis.modalanalysis import ModalAnalysis
     rotor = LoadRotorModel_fe17()
     speed = 3000 * math.pi / 30
     res = LevelOneStability(rotor, speed, [6], qA=2e5)

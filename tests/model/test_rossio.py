@@ -14,7 +14,7 @@ import numpy as np
 import pytest
 
 from exurotor import LoadRossRotor
-from exurotor.analysis.modal import ModalAnalysis
+from exurotor.analysis.modalanalysis import ModalAnalysis
 from exurotor.errors import ModelFileError
 from exurotor.model.modelio import LoadRotorModel, SaveRotorModel
 from exurotor.model.rossio import (HutchinsonShearCoefficient, LoadRotorFile, RossImportWarning,
