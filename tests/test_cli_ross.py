@@ -58,8 +58,10 @@ def test_convert_command(tmp_path, capsys):
     out = tmp_path / "conv.toml"
     assert main(["convert", str(ROSS_PLAIN), str(out)]) == 0
     assert LoadRotorModel(out).nElements == 20
-    assert main(["convert", str(ROSS), str(tmp_path / "p.toml")]) == 2
-    assert "cannot be written" in capsys.readouterr().err
+    assert main(["convert", str(ROSS), str(tmp_path / "p.toml")]) == 0      # with its pedestal
+    assert len(LoadRotorModel(tmp_path / "p.toml").supports) == 1
+    assert main(["convert", str(ROSS), str(tmp_path / "p.txt")]) == 2
+    assert "must end in .toml" in capsys.readouterr().err
 
 
 def test_campbell_of_a_ross_file_reports_log_dec_and_unstable(tmp_path, capsys):

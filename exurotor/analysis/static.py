@@ -141,7 +141,14 @@ def _Reactions(model, q, speed):
         name = getattr(b, "name", None) or f"bearing[{i}]"
         node = int(b.node)
         xy = q[4 * node:4 * node + 2]
-        if isinstance(b, LinearBearing):
+        if isinstance(b, LinearBearing) and getattr(b, "support", None) is not None:
+            ps = q[model.SupportDofs(b.support)]
+            K, _ = b.Coefficients(speed)
+            sup = next(s for s in model.supports if s.name == b.support)
+            out.append({"name": f"{name} (pedestal {b.support})", "node": node,
+                        "force_N": (-K @ (xy - ps)).tolist(),
+                        "groundForce_N": (-sup.Coefficients()[0] @ ps).tolist()})
+        elif isinstance(b, LinearBearing):
             K, _ = b.Coefficients(speed)
             out.append({"name": name, "node": node, "force_N": (-K @ xy).tolist()})
         elif hasattr(b, "bearing") and hasattr(b, "supports"):   # a pedestal (RossPedestal)
@@ -192,7 +199,7 @@ def StaticAnalysis(model, gravity=(0.0, -STANDARD_GRAVITY, 0.0), speed=0.0, poin
         left = [getattr(b, "name", None) or f"bearing[{i}]" for i, b in enumerate(model.bearings) if i not in idx]
         model = RotorModel(model.shaft, discs=model.discs, bearings=[model.bearings[i] for i in idx],
                            pointMasses=model.pointMasses, name=model.name, materials=model.materials,
-                           axialOffset=model.axialOffset)
+                           axialOffset=model.axialOffset, supports=getattr(model, "supports", ()))
         if left:
             notes.append(f"not carrying static load: {', '.join(left)}")
     if gz != 0.0:

@@ -17,8 +17,10 @@ element, keyed ``<Class>_<tag>``: ``ShaftElement_*`` (L, idl, odl, idr, odr, n, 
   (speed, frequency) table on its diagonal frequency = speed;
 * constant, isotropic bearing mass coefficients (mxx = myy, no cross terms) -> a point mass at the node;
 * a bearing with ``n_link`` (to a ``PointMass`` node off the shaft, a pedestal or housing) -> a
-  pedestal: the point mass with two coordinates of its own, joined to the shaft node by that
-  bearing and to ground by the bearings whose ``n`` is the pedestal node;
+  pedestal: a :class:`~exurotor.model.components.Support` (the point mass, named by its tag, on
+  the summed bearings whose ``n`` is the pedestal node) and the bearing tied to it
+  (``support = tag``); if the mass differs in x and y or a support has speed tables, the reader's
+  own :class:`RossPedestal` (same physics, not writable to a model file);
 * point masses on shaft nodes -> :class:`~exurotor.model.components.PointMass`.
 
 exurotor models lateral dynamics: axial and torsional entries (kzz, czz, mzz, mz, shaft
@@ -35,7 +37,7 @@ import numpy as np
 
 from ..errors import InputError, ModelFileError
 from ..io import ReadTomlFile
-from .components import BEARING_COEFFICIENTS, Disc, LinearBearing, PointMass
+from .components import BEARING_COEFFICIENTS, Disc, LinearBearing, PointMass, Support
 from .material import Material
 from .rotor import RotorModel
 from .shaft import LayeredShaftElement, ShaftElement
@@ -417,6 +419,7 @@ def _ReadSupports(rd, nNodes):
             else:
                 onShaft.append(b)
     bearings = list(onShaft)
+    supports = []
     for p, (key, tag, mx, my) in sorted(points.items()):
         if p < nNodes:
             if mx != my:
@@ -427,10 +430,26 @@ def _ReadSupports(rd, nNodes):
         if p not in toLink:
             raise rd.Error(f"{key}.n", f"= {p}: not a shaft node and no bearing links to it (n_link)")
         node, b = toLink[p]
-        bearings.append(RossPedestal(node, b, mx, my, atLink.get(p, []), name=tag))
+        ground = atLink.get(p, [])
+        if mx == my and not any(g.isSpeedDependent for g in ground):
+            # the model's own pedestal: a Support with the summed constant supports to ground
+            K = sum((g.Coefficients(0.0)[0] for g in ground), np.zeros((2, 2)))
+            C = sum((g.Coefficients(0.0)[1] for g in ground), np.zeros((2, 2)))
+            kw = dict(zip(BEARING_COEFFICIENTS, np.concatenate([K.ravel(), C.ravel()]).tolist()))
+            supports.append(Support(tag, mx, **kw))
+            bearings.append(_OnSupport(b, tag))
+        else:   # mx != my or speed-dependent supports: a pedestal of the reader's own
+            bearings.append(RossPedestal(node, b, mx, my, ground, name=tag))
     counts = {"bearings": len(rd.elements["BearingElement"]), "seals": nSeals,
               "pedestals": len(toLink)}
-    return bearings, pointMasses, counts
+    return bearings, pointMasses, supports, counts
+
+
+def _OnSupport(b, support):
+    """The same LinearBearing, tied to the support ``support`` instead of ground."""
+    kw = {c: (b._values[c].tolist() if np.ndim(b._values[c]) else b._values[c]) for c in BEARING_COEFFICIENTS}
+    return LinearBearing(node=b.node, speeds=None if b.speeds is None else b.speeds.tolist(),
+                         support=support, name=b.name, **kw)
 
 
 def _ReadParameters(rd):
@@ -462,9 +481,9 @@ def RossRotorFromDict(data, source="<ROSS data>", name=None):
     shaft, materials = _ReadShaft(rd)
     nNodes = len(shaft) + 1
     discs = _ReadDiscs(rd, nNodes)
-    bearings, pointMasses, _ = _ReadSupports(rd, nNodes)
+    bearings, pointMasses, supports, _ = _ReadSupports(rd, nNodes)
     model = RotorModel(shaft, discs=discs, bearings=bearings, pointMasses=pointMasses,
-                       name=name or Path(str(source)).stem, materials=materials)
+                       name=name or Path(str(source)).stem, materials=materials, supports=supports)
     return model, list(rd.ignored)
 
 

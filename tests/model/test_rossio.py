@@ -67,9 +67,11 @@ def test_compressor_structure_is_mapped():
     assert layered == [4, 7, 9, 11]
     assert sum(e.isTapered for e in rotor.shaft) == 2
     names = [getattr(b, "name", None) for b in rotor.bearings]
-    assert names == ["Journal bearing DE", "Balance piston seal", "Eye seal", "Pedestal mass"]
-    ped = rotor.bearings[-1]
-    assert isinstance(ped, RossPedestal) and ped.node == 17 and ped.massX == 35.0
+    assert names == ["Journal bearing DE", "Balance piston seal", "Eye seal", "Journal bearing NDE"]
+    # the pedestal: a Support (35 kg on the 'Pedestal NDE' springs) and the NDE bearing tied to it
+    (sup,) = rotor.supports
+    assert sup.name == "Pedestal mass" and sup.mass == 35.0 and sup.Value("kyy") == 5e8
+    assert rotor.bearings[-1].support == "Pedestal mass" and rotor.bearings[-1].node == 17
     assert rotor.ndof == 4 * 21 + 2            # shaft nodes 0..20 and the pedestal's x, y
     # masses: shaft (with layers) + discs; ROSS's layer and disc values are in the file
     assert rotor.mass == pytest.approx(sum(e.mass for e in rotor.shaft) + 71.0, rel=1e-12)
@@ -103,10 +105,28 @@ def test_convert_writes_an_equivalent_exurotor_file(tmp_path):
     assert LoadRotorFile(out).ndof == LoadRotorFile(NO_PEDESTAL).ndof == rotor.ndof
 
 
-def test_pedestal_cannot_be_written_says_so(tmp_path):
-    from exurotor.errors import InputError
-    with pytest.raises(InputError, match="cannot be written"):
-        SaveRotorModel(_Load(COMPRESSOR), tmp_path / "x.toml")
+def test_pedestal_rotor_converts_and_keeps_its_modes(tmp_path):
+    rotor = _Load(COMPRESSOR)
+    back = LoadRotorModel(SaveRotorModel(rotor, tmp_path / "c.toml"))
+    for s in (400.0, 1000.0):
+        A, B = rotor.Matrices(s).Dense(), back.Matrices(s).Dense()
+        for X, Y in ((A.M, B.M), (A.K, B.K), (A.C, B.C), (A.G, B.G)):
+            assert np.array_equal(X, Y)
+
+
+def test_anisotropic_pedestal_mass_uses_the_readers_own_pedestal(tmp_path):
+    # mx != my has no Support form: the reader's RossPedestal carries the same physics; it equals
+    # the Support form when mx = my (checked on the compressor rotor with the mass made isotropic)
+    text = COMPRESSOR.read_text().replace("mx = 35.0", "mx = 35.000001")
+    p = tmp_path / "aniso.toml"
+    p.write_text(text)
+    aniso = _Load(p)
+    ped = aniso.bearings[-1]
+    assert isinstance(ped, RossPedestal) and ped.massX == 35.000001 and not aniso.supports
+    ref = _Load(COMPRESSOR)
+    lamA = ModalAnalysis(aniso, 400.0).eigenvalues
+    lamR = ModalAnalysis(ref, 400.0).eigenvalues
+    assert np.abs(lamA - lamR).max() / np.abs(lamR).max() < 1e-6     # 3e-8 mass change
 
 
 _ROSS2 = '''ross_version = "2.0.0"
