@@ -165,7 +165,8 @@ def PlotCampbellLogDec(campbellResult, path=None, harmonics=(1,), title="Campbel
             if sel.any():
                 ax.scatter(x[sel], f[sel, j], c=ld[sel, j], cmap=cmap, norm=norm, marker=mk, s=24,
                            zorder=2, edgecolors="none")
-    bad = np.isfinite(ld) & (ld < 0.0)
+    from .analysis.stability import IsUnstable
+    bad = IsUnstable(ld)
     if bad.any():
         i, j = np.nonzero(bad)
         ax.scatter(x[i], f[i, j], s=90, facecolors="none", edgecolors="red", lw=1.5, zorder=3,

@@ -175,11 +175,17 @@ def _PrintCampbell(d):
             w = d["whirl"][k][j]
             cells.append(f"| {_Cell(f[k][j], '11.4f')} {_Cell(d['dampingRatios'][k][j], '13.5f')} "
                          f"{_Cell(d['logDecrements'][k][j], '7.4f')} {(w or '-'):<8}"
-                         + (" UNSTABLE" if (d['logDecrements'][k][j] or 0.0) < 0 else ""))
+                         + (" UNSTABLE" if _IsUnstable(d['logDecrements'][k][j]) else ""))
         print(f"{s:11.2f} " + " ".join(cells))
     for c in d.get("criticalSpeeds", []):
         print(f"critical speed (1X): {c[f'speed_{sN}']:.2f} {sN.replace('_', '/')}, mode {c['mode'] + 1}, "
               f"{c['whirl']} whirl")
+
+
+def _IsUnstable(logDecrement):
+    """Negative damping beyond rounding (exurotor.analysis.stability.IsUnstable) for one table cell."""
+    from .analysis.stability import IsUnstable
+    return logDecrement is not None and bool(IsUnstable(logDecrement))
 
 
 def _WarnUnstable(campbellResult):
@@ -384,7 +390,7 @@ def _PrintLevel1(d):
     print(f"API 617 level I at {d['speed_rpm']:.0f} rpm, cross-coupling at nodes {d['stations']}")
     print("  Q_N_m          logdec   freq_Hz")
     for q, ld, f in zip(d["crossCouplings_N_m"], d["logDecrements"], d["frequencies_Hz"]):
-        print(f"  {q:12.5g} {ld:9.4f} {f:9.3f}" + ("  UNSTABLE" if ld < 0 else ""))
+        print(f"  {q:12.5g} {ld:9.4f} {f:9.3f}" + ("  UNSTABLE" if _IsUnstable(ld) else ""))
     q0 = "not reached" if d["Q0_N_m"] is None else f"{d['Q0_N_m']:.5g} N/m"
     print(f"Q0 (log dec = 0): {q0}")
     if d["QA_N_m"] is not None:

@@ -33,7 +33,11 @@ from ..errors import InputError
 from .modalanalysis import ModalAnalysis
 
 __all__ = ["AnticipatedCrossCoupling", "LevelOneResult", "LevelOneStability", "UnstableModes",
-           "UnstableWarning", "WarnIfUnstable"]
+           "UnstableWarning", "WarnIfUnstable", "IsUnstable", "UNSTABLE_TOLERANCE"]
+
+#: a mode is flagged unstable when its log decrement is below -UNSTABLE_TOLERANCE: an undamped
+#: rotor's eigenvalues have real parts of rounding size (log dec ~1e-15..1e-10), not instability
+UNSTABLE_TOLERANCE = 1e-7
 
 #: API 617 level I acceptance: log decrement at QA and the ratio Q0/QA
 LEVEL_ONE_MIN_LOG_DEC = 0.1
@@ -327,11 +331,18 @@ def _ZeroCrossing(tracker, Q, ld, lams, vecs):
     return float(c)
 
 
+def IsUnstable(logDecrement):
+    """True where a log decrement is negative beyond rounding (< -UNSTABLE_TOLERANCE); NaN is False."""
+    ld = np.asarray(logDecrement, dtype=float)
+    with np.errstate(invalid="ignore"):
+        return np.isfinite(ld) & (ld < -UNSTABLE_TOLERANCE)
+
+
 def UnstableModes(campbellResult):
     """Modes with negative damping in a Campbell result: list of (speed rad/s, frequency rad/s, log dec)."""
     cr = campbellResult
     out = []
-    bad = np.argwhere(np.isfinite(cr.logDecrements) & (cr.logDecrements < 0.0))
+    bad = np.argwhere(IsUnstable(cr.logDecrements))
     for i, j in bad:
         out.append((float(cr.speeds[i]), float(cr.dampedFrequencies[i, j]), float(cr.logDecrements[i, j])))
     return out

@@ -190,3 +190,15 @@ def test_static_with_pedestal_balances_the_whole_weight():
     assert ground == pytest.approx((rotor.mass + 35.0) * G, rel=1e-10)
     ped = res.reactions[-1]
     assert ped["groundForce_N"][1] - ped["force_N"][1] == pytest.approx(35.0 * G, rel=1e-10)
+
+
+def test_undamped_rotor_is_not_flagged_unstable():
+    # rounding gives an undamped rotor log decrements of ~1e-15 either sign: not instability
+    from exurotor.analysis.campbell import Campbell
+    from exurotor.analysis.stability import IsUnstable, UnstableModes
+    rotor = RotorModel([ShaftElement(0.25, 0.05, STEEL)] * 4, discs=[Disc(2, 10.0, 0.2, 0.1)],
+                       bearings=[LinearBearing(0, kxx=1e6, kyy=1e6), LinearBearing(4, kxx=1e6, kyy=1e6)])
+    cr = Campbell(rotor, [0.0, 500.0, 1000.0], nModes=6, method="dense")
+    assert np.nanmax(np.abs(cr.logDecrements)) < 1e-9
+    assert UnstableModes(cr) == []
+    assert IsUnstable(-1e-3) and not IsUnstable(-1e-12) and not IsUnstable(float("nan"))
