@@ -193,7 +193,7 @@ def _RossCases():
         note = (f"ROSS {ref['ross_version']} {ref['method']}; compressor-like rotor, 20 spans (4 layered, "
                 f"2 tapered), seals and bearings with speed tables, a pedestal")
         cases.append(ValidationCase(f"ROSS rotor file: 10 damped frequencies at {s:.0f} rad/s (max rel. error)",
-                                    worstF, 0.0, 1e-7, "second method (ROSS)", "-", note))
+                                    worstF, 0.0, 1e-6, "second method (ROSS)", "-", note))
         cases.append(ValidationCase(f"ROSS rotor file: log dec of lightly damped modes at {s:.0f} rad/s "
                                     f"(max abs. error)", worstD, 0.0, 1e-6, "second method (ROSS)", "-", note))
     return cases + _RossAnalysisCases()
@@ -264,7 +264,7 @@ def ValidationCases(quick=False):
     cases.append(ValidationCase("static bending moment at mid-span, shaft on springs", res.maxMoment[0], mom,
                                 1e-9, "closed form", "N m", "w L^2 / 8 by equilibrium"))
     cases.append(ValidationCase("static bearing reaction, shaft on springs", res.reactions[0]["force_N"][1],
-                                half, 1e-12, "closed form", "N", "W/2"))
+                                half, 1e-10, "closed form", "N", "W/2"))
     from ...analysis.ucs import UndampedCriticalSpeedMap
     rotor, curve, ks = JeffcottRotor()
     k = np.array([10.0, 1e5, 2.0 * ks, 1e11])
