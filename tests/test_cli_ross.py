@@ -25,11 +25,11 @@ def test_static_command_json_and_plot(tmp_path, capsys):
     # the reactions carry the whole weight (equilibrium, independent of the solution)
     assert sum(r["force_N"][1] for r in d["reactions"]) == pytest.approx(rotor.mass * 9.80665, rel=1e-10)
     assert (tmp_path / "s.png").stat().st_size > 0
-    from exurotor.model.rossio import RossImportWarning
-    with pytest.warns(RossImportWarning, match="ignored"):
-        assert main(["static", str(ROSS)]) == 0
+    capsys.readouterr()
+    assert main(["static", str(ROSS)]) == 0
     text = capsys.readouterr()
     assert "Journal bearing DE" in text.out and "to ground" in text.out
+    assert text.err.count("ignored") == 1          # one warning line for the axial entries
 
 
 def test_ucs_command(tmp_path):
@@ -58,8 +58,10 @@ def test_convert_command(tmp_path, capsys):
     out = tmp_path / "conv.toml"
     assert main(["convert", str(ROSS_PLAIN), str(out)]) == 0
     assert LoadRotorModel(out).nElements == 20
-    assert main(["convert", str(ROSS), str(tmp_path / "p.toml")]) == 2
-    assert "cannot be written" in capsys.readouterr().err
+    assert main(["convert", str(ROSS), str(tmp_path / "p.toml")]) == 0      # with its pedestal
+    assert len(LoadRotorModel(tmp_path / "p.toml").supports) == 1
+    assert main(["convert", str(ROSS), str(tmp_path / "p.txt")]) == 2
+    assert "must end in .toml" in capsys.readouterr().err
 
 
 def test_campbell_of_a_ross_file_reports_log_dec_and_unstable(tmp_path, capsys):
