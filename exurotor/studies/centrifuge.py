@@ -387,7 +387,8 @@ def ThresholdReadings(model, base, quick=False, rate=2.5e-4):
     par = base.With(kappa=1.0)
     tauEnd = (hi - lo) / rate
     amp = {"ideal": float(np.max(SimulateAveraged(par, tauEnd, source="ideal", rate=rate, speedStart=lo).amplitude))}
-    for chi in (1.0, chiB if chiB is not None else 11.17):
+    # quick mode skips the chi inversion and uses the full run's value (11.16 for this model's j)
+    for chi in (1.0, chiB if chiB is not None else 11.16):
         pa = SimulateAveraged(par.With(chi=chi), tauEnd, source="nonIdeal", rate=rate, u1Start=lo)
         amp[f"nonIdeal_chi{chi:.4g}"] = float(np.max(pa.amplitude))
     out["amplitudeArgument"] = {"rate": rate, "aMaxUpPassageAveraged": amp}
