@@ -571,8 +571,10 @@ def _StepCampbell(base, quick, outDir, figures, summary):
 def _StepCases(base, quick, outDir, figures, summary):
     """Cases A (1X), A_resonance and B in the three conventions (the paper's Figs. 5 and 6)."""
     nP = 64 if quick else 256
+    # quick: the model-file convention is left out (its ratios equal the consistent ones, a test shows)
+    convs = ["consistent", "paper"] if quick else ["consistent", "paper", "modelFile"]
     cases = {conv: ConventionCases(base, conv, nPieces=nP, nPeriodsHistory=20 if quick else 60)
-             for conv in Progress(["consistent", "paper", "modelFile"], desc="OCT cases")}
+             for conv in Progress(convs, desc="OCT cases")}
     for case in CASE_NAMES:
         summary[f"case{case}"] = _CaseSummary(cases["consistent"][case])
     summary["conventions"] = {conv: {**{f"case{case}": _CaseSummary(cases[conv][case]) for case in CASE_NAMES},
