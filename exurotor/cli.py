@@ -105,6 +105,7 @@ def _Campbell(model, speeds, nModes):
     if len(speeds) < 50 or not callable(getattr(model, "BearingMatrices", None)):
         return Campbell(model, speeds, nModes=nModes, keepShapes=False)
     bar = Progress(total=len(speeds), desc=f"campbell ({len(speeds)} speeds, {model.ndof} coordinates)")
+    bar.update(1)  # the first speed's matrices come from Matrices(), not from the ticking part
     try:
         return Campbell(_SpeedTicker(model, bar), speeds, nModes=nModes, keepShapes=False)
     finally:

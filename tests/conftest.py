@@ -12,6 +12,8 @@ os.environ.setdefault("EXUDYN_NO_USER_SETTINGS", "1")
 os.environ.setdefault("MPLBACKEND", "Agg")
 os.environ.setdefault("EXUROTOR_NO_PROGRESS", "1")
 os.environ.setdefault("EXUDYN_OUTPUTDIRECTORY", tempfile.mkdtemp(prefix="exurotor-test-out-"))
+# hypothesis keeps its example database and caches here, not in the checkout
+os.environ.setdefault("HYPOTHESIS_STORAGE_DIRECTORY", tempfile.mkdtemp(prefix="exurotor-hypothesis-"))
 
 import matplotlib  # noqa: E402
 

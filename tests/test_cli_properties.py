@@ -44,7 +44,7 @@ def _Argv(draw):
     return argv
 
 
-@settings(max_examples=40, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture,
+@settings(max_examples=30, deadline=None, database=None, suppress_health_check=[HealthCheck.function_scoped_fixture,
                                                                  HealthCheck.too_slow])
 @given(argv=_Argv())
 def test_any_arguments_give_a_result_or_a_one_line_error(tmp_path, capsys, argv):

@@ -151,7 +151,7 @@ _FIELDS = [("law", 0, k) for k in ("stiffnessX", "stiffnessY", "cubicStiffness",
           [("motor", k) for k in ("torqueConstant", "voltage", "kind", "lossTorque")]
 
 
-@settings(max_examples=60, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@settings(max_examples=60, deadline=None, database=None, suppress_health_check=[HealthCheck.too_slow])
 @given(st.lists(st.tuples(st.sampled_from(_FIELDS), _SCALARS), min_size=1, max_size=3))
 def test_any_law_value_gives_a_rotor_or_a_model_file_error(changes):
     import warnings

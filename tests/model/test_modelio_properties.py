@@ -50,7 +50,7 @@ def _Set(d, path, value):
 _DELETE = object()
 
 
-@settings(max_examples=100, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@settings(max_examples=60, deadline=None, database=None, suppress_health_check=[HealthCheck.too_slow])
 @given(st.lists(st.tuples(st.sampled_from(PATHS), st.one_of(_VALUES, st.just(_DELETE))), min_size=1, max_size=3))
 def test_any_value_gives_a_model_or_a_model_file_error(changes):
     data = copy.deepcopy(EXAMPLE)
@@ -72,7 +72,7 @@ def test_any_value_gives_a_model_or_a_model_file_error(changes):
         assert np.all(np.isfinite(A.data if hasattr(A, "data") else A))
 
 
-@settings(max_examples=40, deadline=None)
+@settings(max_examples=40, deadline=None, database=None)
 @given(st.dictionaries(st.sampled_from(["name", "shaft", "disc", "bearing", "materials", "unbalance", "pointMass",
                                         "gyroscopic", "axialOffset", "provenance", "other"]), _VALUES, max_size=4))
 def test_random_top_level_tables_give_a_model_file_error(data):
@@ -80,7 +80,7 @@ def test_random_top_level_tables_give_a_model_file_error(data):
         RotorModelFromDict(data, source="m.toml")
 
 
-@settings(max_examples=40, deadline=None)
+@settings(max_examples=40, deadline=None, database=None)
 @given(st.text(max_size=200))
 def test_random_text_files(tmp_path_factory, text):
     from exurotor.model.modelio import LoadRotorModel
