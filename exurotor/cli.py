@@ -1,11 +1,17 @@
 """The ``exurotor`` command.
 
     exurotor campbell MODEL.toml --rpm START STOP N [--modes K] [--units rpm|rad/s] [--json FILE] [--plot FILE]
-    exurotor unbalance MODEL.toml --rpm START STOP N --nodes I [J ...] [--units rpm|rad/s] [--json FILE] [--plot FILE]
+    exurotor unbalance MODEL.toml --rpm START STOP N --nodes I [J ...] [--units rpm|rad/s] [--operating-range MIN MAX] [--json FILE] [--plot FILE]
+    exurotor static MODEL.toml [--gravity GX GY GZ] [--speed-rpm RPM] [--json FILE] [--plot FILE]
+    exurotor ucs MODEL.toml [--stiffness KMIN KMAX N] [--modes K] [--bearings I ...] [--json FILE] [--plot FILE]
+    exurotor level1 MODEL.toml --rpm MCS --stations I [J ...] [--qa Q | --stage P DC HC [RATIO] ...] [--json FILE] [--plot FILE]
+    exurotor convert ROSS.toml OUT.toml
     exurotor validate [--json FILE] [--markdown FILE.md] [--quick]
     exurotor reproduce [--study NAME ...] [--out DIR] [--quick]
     exurotor sweep SPEC.toml [--out FILE.csv] [--executor serial|processes|dask] [--workers N] ...
 
+MODEL.toml is an exurotor model file (docs/models.md), a shipped machine file (linearised at its
+operating point) or a rotor file saved by ROSS (docs/ross.md), told apart by its content.
 Bad input (wrong file, missing key, out-of-range value, an output path that cannot be written)
 prints one line naming the file or argument, the value and the allowed range, and exits with
 status 2 (no traceback) before any computation starts. Numerical trouble prints one line and exits
@@ -27,7 +33,7 @@ __all__ = ["main", "MAX_RPM"]
 
 from .checks import MAX_SPEED_RPM as MAX_RPM  # noqa: E402 - the highest speed accepted (rpm)
 
-RPM = math.pi / 30.0  # rad/s per rpm
+from .units import RPM, TWO_PI  # noqa: E402
 _PLOT_SUFFIXES = (".png", ".pdf", ".svg", ".eps", ".ps")  # = plots.FIGURE_SUFFIXES (no matplotlib import here)
 
 
@@ -100,7 +106,7 @@ class _SpeedTicker:
 
 def _Campbell(model, speeds, nModes):
     """Campbell diagram with progress for long grids (a tick per speed where the model allows)."""
-    from .analysis.modal import Campbell
+    from .analysis.campbell import Campbell
     from .progress import Progress
     if len(speeds) < 50 or not callable(getattr(model, "BearingMatrices", None)):
         return Campbell(model, speeds, nModes=nModes, keepShapes=False)
@@ -126,18 +132,24 @@ def _CmdCampbell(a):
         raise NumericalError(f"{a.model}: no oscillatory mode at any speed of the grid (all eigenvalues "
                              f"real): nothing to draw in a Campbell diagram")
 
+    _WarnUnstable(res)
+
     def Plot(path):
         from .plots import PlotCampbell
-        PlotCampbell(res, path=path, units=a.units)
+        PlotCampbell(res, path=path, units=a.units, damping="logdec" if a.color == "logdec" else "ratio")
     return _Output(a, res, Plot, _PrintCampbell)
 
 
-def _Output(a, res, Plot, Print):
-    """--json FILE (else the table ``Print(data)`` on stdout) and --plot FILE (``Plot(path)``)."""
+def _Output(a, res, Plot, Print, extra=None):
+    """--json FILE (else the table ``Print(data)`` on stdout) and --plot FILE (``Plot(path)``).
+
+    ``res`` is a result object (written by the lossless result writer) or a ready dict; ``extra``
+    entries are added to it."""
     from .analysis.resultio import ResultToDict
     from .io import WriteTextAtomic
     import json
-    data = ResultToDict(res, units=a.units)
+    data = dict(res) if isinstance(res, dict) else ResultToDict(res, units=getattr(a, "units", "rpm"))
+    data.update(extra or {})
     if a.json:
         WriteTextAtomic(a.json, json.dumps(data, indent=1, allow_nan=False) + "\n")
     if a.plot:
@@ -163,11 +175,25 @@ def _PrintCampbell(d):
         for j in range(nCols):
             w = d["whirl"][k][j]
             cells.append(f"| {_Cell(f[k][j], '11.4f')} {_Cell(d['dampingRatios'][k][j], '13.5f')} "
-                         f"{_Cell(d['logDecrements'][k][j], '7.4f')} {(w or '-'):<8}")
+                         f"{_Cell(d['logDecrements'][k][j], '7.4f')} {(w or '-'):<8}"
+                         + (" UNSTABLE" if (d['logDecrements'][k][j] or 0.0) < 0 else ""))
         print(f"{s:11.2f} " + " ".join(cells))
     for c in d.get("criticalSpeeds", []):
         print(f"critical speed (1X): {c[f'speed_{sN}']:.2f} {sN.replace('_', '/')}, mode {c['mode'] + 1}, "
               f"{c['whirl']} whirl")
+
+
+def _WarnUnstable(campbellResult):
+    """One warning line on stderr if a mode has negative damping at a requested speed."""
+    from .analysis.stability import UnstableModes
+    bad = UnstableModes(campbellResult)
+    if bad:
+        worst = min(bad, key=lambda b: b[2])
+        speeds = sorted({b[0] for b in bad})
+        _Log(f"exurotor: warning: UNSTABLE: a mode has negative damping at {len(speeds)} speed(s), "
+             f"{speeds[0] / RPM:.0f}-{speeds[-1] / RPM:.0f} rpm (least stable: "
+             f"{worst[1] / TWO_PI:.3f} Hz, log dec {worst[2]:.4f} at {worst[0] / RPM:.0f} rpm)")
+    return bad
 
 
 def _CmdUnbalance(a):
@@ -182,12 +208,63 @@ def _CmdUnbalance(a):
     if not getattr(model, "unbalances", None) and not getattr(model, "unbalanceMagnitude", 0.0):
         raise InputError(f"{a.model}: unbalance: the model has no [[unbalance]] entry: nothing excites the rotor")
     nodes = list(dict.fromkeys(a.nodes))  # each station once, in the order given
+    api = _Api684Range(a)
+    _WarnUnstableUnbalance(model, rpm * RPM)
     res = UnbalanceResponse(model, rpm * RPM, nodes=nodes)
+    tables = []
+    if api is not None:
+        from .analysis.api684 import Api684Evaluation
+        tables = [Api684Evaluation(res, n, api[0], api[1]) for n in nodes]
 
     def Plot(path):
-        from .plots import PlotBode
-        PlotBode(res, nodes, path=path, units=a.units)
-    return _Output(a, res, Plot, _PrintUnbalance)
+        if tables:
+            from .apiplots import PlotBodeApi684
+            PlotBodeApi684(res, nodes[0], tables[0], path=path)
+        else:
+            from .plots import PlotBode
+            PlotBode(res, nodes, path=path, units=a.units)
+
+    def Print(d):
+        _PrintUnbalance(d)
+        for t in tables:
+            _PrintApi684(t.ToDict())
+    return _Output(a, res, Plot, Print, extra={"api684": [t.ToDict() for t in tables]} if tables else None)
+
+
+def _Api684Range(a):
+    """--operating-range MIN MAX (rpm) -> (min, max) in rad/s, or None."""
+    if not getattr(a, "operating_range", None):
+        return None
+    lo, hi = a.operating_range
+    if not (math.isfinite(lo) and math.isfinite(hi)) or lo < 0 or hi <= 0 or hi < lo:
+        raise InputError(f"--operating-range MIN MAX = {lo!r} {hi!r} rpm: need 0 <= MIN <= MAX, MAX > 0")
+    return lo * RPM, hi * RPM
+
+
+def _WarnUnstableUnbalance(model, speeds):
+    """Warn if the rotor has a mode with negative damping at a speed of the unbalance response."""
+    import numpy as np
+    from .analysis.campbell import Campbell
+    check = speeds if len(speeds) <= 60 else np.linspace(speeds[0], speeds[-1], 60)
+    cr = Campbell(model, check, nModes=min(12, max(1, model.ndof // 2)), track=False, keepShapes=False)
+    from .analysis.stability import UnstableModes
+    bad = UnstableModes(cr)
+    if bad:
+        s = sorted({b[0] for b in bad})
+        _Log(f"exurotor: warning: UNSTABLE rotor at {s[0] / RPM:.0f}-{s[-1] / RPM:.0f} rpm (a mode has "
+             f"negative damping): the steady unbalance response does not exist there")
+
+
+def _PrintApi684(t):
+    print(f"API 684, node {t['node']} ({t['amplitude']} amplitude), operating range "
+          f"{t['minimumOperatingSpeed_rpm']:.0f}-{t['maximumContinuousSpeed_rpm']:.0f} rpm:")
+    print("  Nc_rpm   peak_um_0pk      AF   SM_%  required_SM_%  position  verdict")
+    for p in t["peaks"]:
+        af = "    n/a" if p["amplificationFactor"] is None else f"{p['amplificationFactor']:7.2f}"
+        req = "     n/a" if p["requiredMargin_percent"] is None else f"{p['requiredMargin_percent']:8.1f}"
+        print(f"{p['criticalSpeed_rpm']:8.0f} {p['peakAmplitude_m'] * 1e6:13.3f} {af} "
+              f"{p['separationMargin_percent']:6.1f} {req}       {p['position']:8s}  {p['verdict'].upper()}")
+    print(f"  verdict: {'PASS' if t['passed'] else 'FAIL'}")
 
 
 def _PrintUnbalance(data):
@@ -197,6 +274,135 @@ def _PrintUnbalance(data):
         for k, s in enumerate(data[f"speeds_{sN}"]):
             print(f"{s:11.2f} {data['amplitudeX_m'][k][c]:.6e} {data['amplitudeY_m'][k][c]:.6e} "
                   f"{data['phaseX_deg'][k][c]:8.2f} {data['phaseY_deg'][k][c]:8.2f}")
+
+
+def _CmdStatic(a):
+    from .model.rossio import LoadRotorFile
+    from .analysis.static import StaticAnalysis
+    if not all(math.isfinite(g) for g in a.gravity):
+        raise InputError(f"--gravity GX GY GZ = {a.gravity}: must be finite numbers (m/s^2)")
+    if not math.isfinite(a.speed_rpm) or a.speed_rpm < 0:
+        raise InputError(f"--speed-rpm = {a.speed_rpm!r}: allowed range [0, inf) rpm")
+    _CheckOutputs(a)
+    model = LoadRotorFile(a.model)
+    res = StaticAnalysis(model, gravity=a.gravity, speed=a.speed_rpm * RPM)
+
+    def Plot(path):
+        from .apiplots import PlotStatic
+        PlotStatic(res, path=path)
+    return _Output(a, res.ToDict(), Plot, _PrintStatic)
+
+
+def _PrintStatic(d):
+    print(f"gravity {d['gravity_m_s2']} m/s^2, bearings at {d['speed_rpm']:.0f} rpm")
+    print(f"max deflection {d['maxDeflection_m'] * 1e6:.3f} um at z = {d['maxDeflectionAt_m']:.4f} m; "
+          f"max bending moment {d['maxBendingMoment_Nm']:.4g} N m at z = {d['maxBendingMomentAt_m']:.4f} m")
+    print("bearing reactions (force on the rotor):")
+    for r in d["reactions"]:
+        extra = (f"  (to ground: {r['groundForce_N'][0]:.4g}, {r['groundForce_N'][1]:.4g} N)"
+                 if "groundForce_N" in r else "")
+        print(f"  {r['name']:30s} node {r['node']:3d}: Fx = {r['force_N'][0]:11.4g} N, "
+              f"Fy = {r['force_N'][1]:11.4g} N{extra}")
+    for n in d["notes"]:
+        print(f"note: {n}")
+
+
+def _CmdUcs(a):
+    import numpy as np
+    from .model.rossio import LoadRotorFile
+    from .analysis.ucs import UndampedCriticalSpeedMap
+    kmin, kmax, n = a.stiffness
+    try:
+        kmin, kmax, n = float(kmin), float(kmax), int(n)
+    except ValueError:
+        raise InputError(f"--stiffness KMIN KMAX N = {a.stiffness}: two numbers (N/m) and an integer") from None
+    if not (0 < kmin < kmax < math.inf) or not 2 <= n <= 10000:
+        raise InputError(f"--stiffness KMIN KMAX N = {kmin!r} {kmax!r} {n!r}: need 0 < KMIN < KMAX (N/m), "
+                         f"N in [2, 10000]")
+    if a.modes < 1:
+        raise InputError(f"--modes = {a.modes}: allowed range [1, inf)")
+    _CheckOutputs(a)
+    model = LoadRotorFile(a.model)
+    res = UndampedCriticalSpeedMap(model, np.logspace(math.log10(kmin), math.log10(kmax), n),
+                                   nModes=a.modes, bearings=a.bearings)
+
+    def Plot(path):
+        from .apiplots import PlotUcs
+        PlotUcs(res, path=path)
+    return _Output(a, res.ToDict(), Plot, _PrintUcs)
+
+
+def _PrintUcs(d):
+    nM = len(d["criticalSpeeds_rpm"][0])
+    print("stiffness_N_m  " + "  ".join(f"mode{i + 1}_rpm" for i in range(nM)))
+    for k, row in zip(d["stiffnesses_N_m"], d["criticalSpeeds_rpm"]):
+        print(f"{k:13.4e}  " + "  ".join(f"{v:9.1f}" for v in row))
+    if d["intersections"]:
+        print("intersections with the bearing stiffness curves:")
+        for i in d["intersections"]:
+            print(f"  {i['name']} {i['coefficient']}: mode {i['mode'] + 1} at {i['speed_rpm']:.0f} rpm, "
+                  f"k = {i['stiffness_N_m']:.4g} N/m")
+
+
+def _CmdLevel1(a):
+    from .model.rossio import LoadRotorFile
+    from .analysis.stability import AnticipatedCrossCoupling, LevelOneStability
+    if not math.isfinite(a.rpm) or a.rpm <= 0:
+        raise InputError(f"--rpm = {a.rpm!r}: allowed range (0, inf) rpm (the maximum continuous speed)")
+    if a.qa is not None and a.stage:
+        raise InputError("--qa and --stage: give one of them (QA directly, or the stages to compute it)")
+    if a.qa is not None and not (math.isfinite(a.qa) and a.qa > 0):
+        raise InputError(f"--qa = {a.qa!r}: allowed range (0, inf) N/m")
+    _CheckOutputs(a)
+    model = LoadRotorFile(a.model)
+    for s in a.stations:
+        if not 0 <= s < model.nNodes:
+            raise InputError(f"--stations: node {s}: allowed range [0, {model.nNodes - 1}] for {a.model}")
+    qA = a.qa
+    if a.stage:
+        rows = []
+        for st in a.stage:
+            if len(st) not in (3, 4):
+                raise InputError(f"--stage {' '.join(map(str, st))}: give P_W DC_m HC_m [DENSITY_RATIO]")
+            rows.append(list(st) + [1.0] * (4 - len(st)))
+        qA = AnticipatedCrossCoupling([r[0] for r in rows], a.rpm * RPM, [r[1] for r in rows],
+                                      [r[2] for r in rows], [r[3] for r in rows])
+    res = LevelOneStability(model, a.rpm * RPM, a.stations, qA=qA)
+
+    def Plot(path):
+        from .apiplots import PlotLevelOne
+        PlotLevelOne(res, path=path)
+    return _Output(a, res.ToDict(), Plot, _PrintLevel1)
+
+
+def _PrintLevel1(d):
+    print(f"API 617 level I at {d['speed_rpm']:.0f} rpm, cross-coupling at nodes {d['stations']}")
+    print("  Q_N_m          logdec   freq_Hz")
+    for q, ld, f in zip(d["crossCouplings_N_m"], d["logDecrements"], d["frequencies_Hz"]):
+        print(f"  {q:12.5g} {ld:9.4f} {f:9.3f}" + ("  UNSTABLE" if ld < 0 else ""))
+    q0 = "not reached" if d["Q0_N_m"] is None else f"{d['Q0_N_m']:.5g} N/m"
+    print(f"Q0 (log dec = 0): {q0}")
+    if d["QA_N_m"] is not None:
+        ratio = "n/a" if d["Q0_over_QA"] is None else f"{d['Q0_over_QA']:.3f}"
+        print(f"QA = {d['QA_N_m']:.5g} N/m, log dec at QA = {d['logDecAtQA']:.4f}, Q0/QA = {ratio}: "
+              f"{'LEVEL II REQUIRED' if d['levelTwoRequired'] else 'level I passed'}")
+    for n in d["notes"]:
+        print(f"note: {n}")
+
+
+def _CmdConvert(a):
+    from pathlib import Path
+    from .model.modelio import SaveRotorModel
+    from .model.rossio import LoadRossRotor
+    if Path(a.output).resolve() == Path(a.ross).resolve():
+        raise InputError(f"convert: OUT.toml = {a.output!r} is the input file: give another path")
+    from .checks import CheckOutputFile
+    CheckOutputFile("OUT.toml", a.output)
+    model = LoadRossRotor(a.ross)
+    SaveRotorModel(model, a.output)
+    _Log(f"exurotor: wrote {a.output} ({model.nElements} shaft spans, {len(model.discs)} discs, "
+         f"{len(model.bearings)} bearings and seals)")
+    return 0
 
 
 def _CmdValidate(a):
@@ -269,6 +475,48 @@ def _ModelCommand(sub, name, help, func):
     return c
 
 
+def _AddRossCommands(sub):
+    """static, ucs, level1, convert."""
+    def Outputs(c):
+        c.add_argument("--json", metavar="FILE", help="write the results as JSON (instead of the table)")
+        c.add_argument("--plot", metavar="FILE", help="figure; the format follows the ending: "
+                       + ", ".join(_PLOT_SUFFIXES))
+
+    st = sub.add_parser("static", help="static sag, bearing reactions, shear force and bending moment under gravity")
+    st.add_argument("model", help="rotor model (exurotor or ROSS TOML)")
+    st.add_argument("--gravity", nargs=3, type=float, default=[0.0, -9.80665, 0.0],
+                    metavar=("GX", "GY", "GZ"), help="gravity (m/s^2), default 0 -9.80665 0")
+    st.add_argument("--speed-rpm", type=float, default=0.0, help="speed of the bearing stiffness (rpm)")
+    Outputs(st)
+    st.set_defaults(func=_CmdStatic)
+
+    uc = sub.add_parser("ucs", help="undamped critical speed map against bearing stiffness")
+    uc.add_argument("model", help="rotor model (exurotor or ROSS TOML)")
+    uc.add_argument("--stiffness", nargs=3, default=["1e5", "1e10", "50"], metavar=("KMIN", "KMAX", "N"),
+                    help="log-spaced stiffness grid (N/m), default 1e5 1e10 50")
+    uc.add_argument("--modes", type=int, default=4, help="number of modes (default 4)")
+    uc.add_argument("--bearings", nargs="+", type=int, metavar="I",
+                    help="indices of the bearings to vary (default all)")
+    Outputs(uc)
+    uc.set_defaults(func=_CmdUcs)
+
+    l1 = sub.add_parser("level1", help="API 617 level I stability (cross-coupling swept to zero log dec)")
+    l1.add_argument("model", help="rotor model (exurotor or ROSS TOML)")
+    l1.add_argument("--rpm", type=float, required=True, help="maximum continuous speed (rpm)")
+    l1.add_argument("--stations", nargs="+", type=int, required=True, metavar="I",
+                    help="nodes where the cross-coupling acts (impellers)")
+    l1.add_argument("--qa", type=float, help="anticipated cross-coupling QA (N/m)")
+    l1.add_argument("--stage", nargs="+", type=float, action="append", metavar="V",
+                    help="one stage: power P (W), impeller diameter DC (m), width HC (m) [, density ratio]")
+    Outputs(l1)
+    l1.set_defaults(func=_CmdLevel1)
+
+    cv = sub.add_parser("convert", help="convert a ROSS rotor file into an exurotor model file")
+    cv.add_argument("ross", help="rotor file saved by ROSS (TOML)")
+    cv.add_argument("output", help="exurotor model file to write (TOML)")
+    cv.set_defaults(func=_CmdConvert)
+
+
 def _Parser():
     p = _OneLineParser(prog="exurotor", description="Rotordynamics for Exudyn.")
     from . import __version__
@@ -281,6 +529,11 @@ def _Parser():
     u = _ModelCommand(sub, "unbalance", "unbalance response over speed", _CmdUnbalance)
     u.add_argument("--nodes", nargs="+", type=int, required=True, metavar="I",
                    help="stations (node numbers) to report and plot")
+    c.add_argument("--color", choices=["zeta", "logdec"], default="zeta",
+                   help="colour of the plot markers: damping ratio or log decrement (unstable marked)")
+    u.add_argument("--operating-range", nargs=2, type=float, metavar=("MIN", "MAX"),
+                   help="operating speed range (rpm): API 684 critical speeds, AF, separation margins")
+    _AddRossCommands(sub)
 
     v = sub.add_parser("validate", help="run the analytic validation suite, print the V&V table")
     v.add_argument("--json", metavar="FILE")

@@ -78,6 +78,9 @@ def LoadLinearModel(path, speedRangeRpm=(0.0, 0.0), log=None):
     if kind == "rotor":
         from .machines.modellaws import LinearisedRotor
         from .model.modelio import RotorModelFromDict
+        from .model.rossio import IsRossRotorData, LoadRossRotor
+        if IsRossRotorData(data):
+            return LoadRossRotor(p)
         model = RotorModelFromDict(data, source=str(p))
         for e in getattr(model, "laws", None) or []:
             op = ", ".join(f"{k} = {v:g}" for k, v in e["operatingPoint"].items()) or "centred, zero input"

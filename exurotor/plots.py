@@ -19,7 +19,7 @@ from .checks import CheckPositive
 from .errors import InputError
 
 __all__ = ["PlotCampbell", "PlotModeShape", "PlotBode", "PlotPolar", "PlotOrbit",
-           "PlotTimeHistory", "Pyplot", "SaveFigure", "SaveFigureInto", "RotorStudyFigures",
+           "PlotTimeHistory", "Pyplot", "SaveFigure", "SaveFigureInto", "FinishFigure", "RotorStudyFigures",
            "FIGURE_SUFFIXES", "UNITS", "CheckUnits"]
 
 _TWO_PI = 2.0 * math.pi
@@ -86,7 +86,8 @@ def SaveFigureInto(fig, folder, name, dpi=110):
     return name
 
 
-def _Finish(fig, path):
+def FinishFigure(fig, path):
+    """Save ``fig`` to ``path`` (if given; format from the file ending) and return it."""
     if path is not None:
         SaveFigure(fig, path)
     return fig
@@ -102,11 +103,11 @@ def PlotCampbell(campbellResult, path=None, harmonics=(1,), units="rpm", critica
     crossings (critical speeds) marked.
 
     Args:
-        campbellResult: :class:`exurotor.analysis.modal.CampbellResult`.
+        campbellResult: :class:`exurotor.analysis.campbell.CampbellResult`.
         path: figure file to write (format from the ending), or None.
         harmonics: excitation orders to draw (e.g. (1,) or (0.5, 1, 2)).
         units: "rpm" (speed in rpm, frequency in Hz) or "rad/s" (both in rad/s).
-        criticalSpeeds: list from :func:`~exurotor.analysis.modal.CriticalSpeeds` for the first
+        criticalSpeeds: list from :func:`~exurotor.analysis.criticalspeeds.CriticalSpeeds` for the first
             harmonic; computed from the result if None.
         title: figure title.
         damping: colour scale, "ratio" (damping ratio) or "logdec" (log decrement).
@@ -116,12 +117,13 @@ def PlotCampbell(campbellResult, path=None, harmonics=(1,), units="rpm", critica
 
     Example:
         >>> import numpy as np
-        >>> from exurotor.analysis.modal import CampbellResult
+        >>> from exurotor.analysis.campbell import CampbellResult
         >>> s = np.array([0.0, 100.0]); e = np.array([[10j], [10j]])
         >>> cr = CampbellResult(s, e, abs(e), e.imag, 0*s[:, None], 0*s[:, None], [["mixed"]] * 2)
         >>> fig = PlotCampbell(cr)
     """
-    from .analysis.modal import CampbellResult, CriticalSpeeds
+    from .analysis.campbell import CampbellResult
+    from .analysis.criticalspeeds import CriticalSpeeds
     from .checks import CheckChoice
     if not isinstance(campbellResult, CampbellResult):
         raise InputError(f"PlotCampbell: campbellResult = {type(campbellResult).__name__}: "
@@ -159,8 +161,8 @@ def PlotCampbell(campbellResult, path=None, harmonics=(1,), units="rpm", critica
     if criticalSpeeds is None:
         criticalSpeeds = CriticalSpeeds(cr, harmonic=float(harmonics[0])) if harmonics else []
     if criticalSpeeds:
-        ax.plot([c["speed"] * sScale for c in criticalSpeeds],
-                [c["frequencyHz"] * _TWO_PI * fScale for c in criticalSpeeds], "rx", ms=9, mew=2,
+        ax.plot([c.speed * sScale for c in criticalSpeeds],
+                [c.frequencyHz * _TWO_PI * fScale for c in criticalSpeeds], "rx", ms=9, mew=2,
                 label="critical speeds", zorder=3)
     for kind, (marker, ls) in _MARKERS.items():
         ax.plot([], [], marker=marker, ls=ls, color="0.3", label=kind)
@@ -175,7 +177,7 @@ def PlotCampbell(campbellResult, path=None, harmonics=(1,), units="rpm", critica
     ax.set_title(title)
     ax.grid(True, alpha=0.3)
     ax.legend(loc="upper left", fontsize=8)
-    return _Finish(fig, path)
+    return FinishFigure(fig, path)
 
 
 def _FocusTop(f, lineTop, ymax):
@@ -191,7 +193,7 @@ def PlotModeShape(rotor, modalResult, modeIndex, path=None):
     Args:
         rotor: the model; ``rotor.nodePositions`` (m) gives the axial stations if present,
             else the station index is used.
-        modalResult: :class:`exurotor.analysis.modal.ModalResult`.
+        modalResult: :class:`exurotor.analysis.modalanalysis.ModalResult`.
         modeIndex: mode number in ``modalResult``.
         path: PNG file or None.
     """
@@ -221,7 +223,7 @@ def PlotModeShape(rotor, modalResult, modeIndex, path=None):
     ax.set_ylabel("normalised displacement (-)")
     ax.grid(True, alpha=0.3)
     ax.legend(fontsize=8)
-    return _Finish(fig, path)
+    return FinishFigure(fig, path)
 
 
 def _Nodes(nodes):
@@ -268,7 +270,7 @@ def PlotBode(unbalanceResult, node, path=None, units="rpm"):
     a2.grid(True, alpha=0.3)
     a1.set_title(f"unbalance response, node{'s' if len(nodes) > 1 else ''} "
                  f"{', '.join(map(str, nodes))}")
-    return _Finish(fig, path)
+    return FinishFigure(fig, path)
 
 
 def PlotPolar(unbalanceResult, node, path=None):
@@ -287,7 +289,7 @@ def PlotPolar(unbalanceResult, node, path=None):
     ax.set_title(f"polar plot, node{'s' if len(nodes) > 1 else ''} {', '.join(map(str, nodes))} "
                  f"(um, 0-pk; dot: lowest speed)")
     ax.legend(loc="lower right", fontsize=8)
-    return _Finish(fig, path)
+    return FinishFigure(fig, path)
 
 
 def PlotOrbit(x, y, path=None, title="orbit", startTime=None):
@@ -316,7 +318,7 @@ def PlotOrbit(x, y, path=None, title="orbit", startTime=None):
     ax.set_title(title)
     ax.grid(True, alpha=0.3)
     ax.legend(fontsize=8)
-    return _Finish(fig, path)
+    return FinishFigure(fig, path)
 
 
 def PlotTimeHistory(t, signals, path=None, ylabel="", title="time history"):
@@ -337,7 +339,7 @@ def PlotTimeHistory(t, signals, path=None, ylabel="", title="time history"):
     ax.set_title(title)
     ax.grid(True, alpha=0.3)
     ax.legend(fontsize=8)
-    return _Finish(fig, path)
+    return FinishFigure(fig, path)
 
 
 def _HasUnbalance(system, speed):
@@ -370,7 +372,7 @@ class _ReferenceUnbalance:
 def _LightlyDamped(cr, maxDampingRatio, nModes):
     """The Campbell columns that are vibration modes (median damping ratio over the speeds where
     the branch exists below the limit), at most ``nModes`` of them, lowest first."""
-    from .analysis.modal import CampbellResult
+    from .analysis.campbell import CampbellResult
     z = cr.dampingRatios
     keep = [j for j in range(cr.nModes)
             if np.isfinite(z[:, j]).any() and np.nanmedian(z[:, j]) < maxDampingRatio]
@@ -415,7 +417,9 @@ def RotorStudyFigures(folder, system, speeds, probes, nModes=6, prefix="rotor", 
             figures of a system that has none (the captions say so).
     """
     from pathlib import Path
-    from .analysis.modal import Campbell, CriticalSpeeds, ModalAnalysis
+    from .analysis.campbell import Campbell
+    from .analysis.criticalspeeds import CriticalSpeeds
+    from .analysis.modalanalysis import ModalAnalysis
     from .analysis.response import UnbalanceResponse
     CheckUnits(units, where="RotorStudyFigures")
     folder = Path(folder)
@@ -434,7 +438,7 @@ def RotorStudyFigures(folder, system, speeds, probes, nModes=6, prefix="rotor", 
     name = f"{prefix}_campbell.png"
     PlotCampbell(cr, path=folder / name, units=units, criticalSpeeds=crit, damping="logdec",
                  title=f"Campbell diagram{tag}")
-    where = ", ".join(f"{c['speed'] * sScale:.0f} {sLabel} ({c['whirl']})" for c in crit[:4]) or "none in the range"
+    where = ", ".join(f"{c.speed * sScale:.0f} {sLabel} ({c.whirl})" for c in crit[:4]) or "none in the range"
     out.append((name, f"Campbell diagram{tag}: damped natural frequencies of the {nModes} lowest modes against "
                       f"speed, colour = log decrement, markers = whirl direction, with the 1X line; 1X critical "
                       f"speeds: {where}."))

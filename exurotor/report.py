@@ -15,6 +15,7 @@ import re
 from pathlib import Path
 
 from .io import WriteTextAtomic
+from .model.provenance import FIELDS as PROVENANCE_COLUMNS
 
 __all__ = ["WriteReport", "ValidationTableMarkdown", "ProvenanceTableMarkdown", "PublicText", "PAPERS"]
 
@@ -86,13 +87,13 @@ def _Unit(row):
 
 
 def _ProvenanceCells(r):
-    """(quantity, value, unit, source, reference, note) of one provenance row, as text."""
+    """The cells of one provenance row as text, in the order of PROVENANCE_COLUMNS."""
     return (PublicText(r.get("quantity", r.get("key", ""))), PublicText(_Fmt(r.get("value", ""))), _Unit(r),
             PublicText(r.get("source", "")), PublicText(r.get("reference", "")), PublicText(r.get("note", "")))
 
 
 def ProvenanceTableMarkdown(rows):
-    """Markdown table of provenance rows (dicts with quantity, value, unit, source, reference, note)."""
+    """Markdown table of provenance rows (dicts in the schema of :mod:`exurotor.model.provenance`)."""
     if not rows:
         return "(no parameters)\n"
     lines = ["| quantity | value | unit | source | reference | note |", "|---|---|---|---|---|---|"]
@@ -174,7 +175,7 @@ def _HtmlStudy(outDir, name, res, err):
         ["case", "computed", "reference", "rel. error", "tolerance", "reference kind", "pass"], rows))
     prow = [[html.escape(c) for c in _ProvenanceCells(r)] for r in res.provenance]
     parts.append("<h3>Provenance of the parameters</h3>" +
-                 (_HtmlTable(["quantity", "value", "unit", "source", "reference", "note"], prow)
+                 (_HtmlTable(list(PROVENANCE_COLUMNS), prow)
                   if prow else "<p>(none)</p>"))
     return "\n".join(parts)
 

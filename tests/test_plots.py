@@ -6,7 +6,9 @@ import matplotlib.pyplot as plt
 import numpy as np
 import pytest
 
-from exurotor.analysis.modal import Campbell, CriticalSpeeds, ModalAnalysis
+from exurotor.analysis.campbell import Campbell
+from exurotor.analysis.criticalspeeds import CriticalSpeeds
+from exurotor.analysis.modalanalysis import ModalAnalysis
 from exurotor.analysis.response import UnbalanceResponse
 from exurotor.errors import InputError
 from exurotor.model.components import LinearBearing
@@ -46,7 +48,7 @@ def test_campbell_plot(tmp_path):
     np.testing.assert_allclose(oneX.get_ydata(), np.asarray(oneX.get_xdata()) / 60.0, rtol=1e-12)
     crit = [l for l in ax.get_lines() if l.get_label() == "critical speeds"][0]
     ref = CriticalSpeeds(cr)
-    np.testing.assert_allclose(crit.get_xdata(), [c["rpm"] for c in ref], rtol=1e-12)
+    np.testing.assert_allclose(crit.get_xdata(), [c.rpm for c in ref], rtol=1e-12)
     assert len(fig.axes) == 2                                # the damping colour bar
     with pytest.raises(InputError, match="units"):
         PlotCampbell(cr, units="Hz")
@@ -152,4 +154,4 @@ def test_rotor_study_figures(tmp_path):
     for f in names:
         _CheckPng(tmp_path / f)
     crit = CriticalSpeeds(Campbell(_Rotor(), np.linspace(0, 1500, 16), nModes=4, method="dense"))
-    assert f"{crit[0]['rpm']:.0f} rpm" in figs[0][1]  # the caption gives the 1X critical speeds
+    assert f"{crit[0].rpm:.0f} rpm" in figs[0][1]  # the caption gives the 1X critical speeds

@@ -150,7 +150,7 @@ def ResultToDict(result, units="rad/s"):
         units: "rad/s" (SI, exact round trip) or "rpm" (speeds in rpm, frequencies in Hz).
 
     Example:
-        >>> from exurotor.analysis.modal import CampbellResult
+        >>> from exurotor.analysis.campbell import CampbellResult
         >>> s = np.array([0.0, 100.0]); e = np.array([[-1 + 10j], [-1 + 10j]])
         >>> cr = CampbellResult(s, e, abs(e), e.imag, -e.real / abs(e), 0 * s[:, None], [["forward"]] * 2)
         >>> sorted(ResultToDict(cr, "rpm"))[:3]
@@ -188,9 +188,9 @@ def ResultToDict(result, units="rad/s"):
         d["trackingMac"] = None if result.trackingMac is None else _Real(result.trackingMac)
         d["method"] = str(result.method)
         d["info"] = _Info(result.info)
-        d["criticalSpeeds"] = [{f"speed_{sN}": _Float(c["speed"] * sF),
-                                f"frequency_{fN}": _Float(c["frequencyHz"] * TWO_PI * fF),
-                                "mode": int(c["mode"]), "whirl": str(c["whirl"]), "harmonic": 1.0}
+        d["criticalSpeeds"] = [{f"speed_{sN}": _Float(c.speed * sF),
+                                f"frequency_{fN}": _Float(c.frequencyHz * TWO_PI * fF),
+                                "mode": int(c.mode), "whirl": str(c.whirl), "harmonic": 1.0}
                                for c in CriticalSpeeds(result)]
     return d
 

@@ -15,22 +15,26 @@ import numpy as np
 
 from ..errors import InputError, ModelFileError
 from ..io import ReadTomlFile, WriteTextAtomic
-from .components import BEARING_COEFFICIENTS, Disc, LinearBearing, PointMass, Unbalance
+from .components import BEARING_COEFFICIENTS, Disc, LinearBearing, PointMass, Support, Unbalance
 from .material import Material
+from .provenance import ReadProvenance
 from .rotor import RotorModel
-from .shaft import ShaftElement
+from .shaft import LayeredShaftElement, ShaftElement
 
 __all__ = ["LoadRotorModel", "RotorModelFromDict", "SaveRotorModel", "RotorModelToDict", "LAW_KINDS"]
 
 _TOP_KEYS = ("name", "axialOffset", "provenance", "shearDeformation", "rotaryInertia", "gyroscopic",
-             "materials", "shaft", "disc", "pointMass", "bearing", "unbalance") + ("law", "motor", "gasBearing")
+             "materials", "shaft", "disc", "pointMass", "bearing", "unbalance", "support") + ("law", "motor",
+                                                                                         "gasBearing")
 _MATERIAL_KEYS = ("density", "youngsModulus", "shearModulus", "poissonRatio")
 _SHAFT_KEYS = ("length", "outerDiameter", "innerDiameter", "material", "count", "shearDeformation",
-               "rotaryInertia", "gyroscopic", "shearCoefficient")
+               "rotaryInertia", "gyroscopic", "shearCoefficient", "outerDiameterRight",
+               "innerDiameterRight", "span")
 _DISC_MASS_KEYS = ("mass", "polarInertia", "diametralInertia")
 _DISC_GEOMETRY_KEYS = ("outerDiameter", "innerDiameter", "width", "material")
 _DISC_KEYS = ("node",) + _DISC_MASS_KEYS + _DISC_GEOMETRY_KEYS
-_BEARING_KEYS = ("node", "speeds", "axialPosition") + BEARING_COEFFICIENTS
+_BEARING_KEYS = ("node", "speeds", "axialPosition", "support", "name") + BEARING_COEFFICIENTS
+_SUPPORT_KEYS = ("name", "mass") + BEARING_COEFFICIENTS
 _UNBALANCE_KEYS = ("node", "magnitude", "phase")
 _POINTMASS_KEYS = ("node", "mass")
 _FLAGS = ("shearDeformation", "rotaryInertia", "gyroscopic")
@@ -204,19 +208,47 @@ def _ReadShaft(path, data, materials, flags):
     if not tables:
         raise ModelFileError(path, "shaft", "missing: give at least one [[shaft]] element")
     elements = []
+    layers = []  # (key, first span, count, element, reader) of entries that name a span
     for i, tab in enumerate(tables):
         r = _Reader(path, tab, f"shaft[{i}]", _SHAFT_KEYS)
-        L = r.Float("length", low=_LENGTH[0], high=_LENGTH[1], unit="m")
-        Do = r.Float("outerDiameter", low=_DIAMETER[0], high=_DIAMETER[1], unit="m")
-        Di = r.Float("innerDiameter", 0.0, low=0.0, high=Do, highOpen=True, unit="m")
-        mat = _MaterialRef(path, r, materials)
-        count = r.Int("count", 1, low=1, high=_COUNT)
-        f = {k: r.Bool(k, flags[k]) for k in _FLAGS}
-        kappa = r.Float("shearCoefficient", low=0.0, high=1.0, lowOpen=True, required=False)
-        e = _Build(path, f"shaft[{i}]", lambda: ShaftElement(L, Do, mat, innerDiameter=Di,
-                                                              shearCoefficient=kappa, **f))
-        elements += [e] * count
-    return elements
+        e, count = _ReadShaftElement(path, r, i, materials, flags)
+        if r.Has("span"):
+            layers.append((i, r.Int("span", low=0), count, e, r))
+        else:
+            elements += [e] * count
+    if not elements:
+        raise ModelFileError(path, "shaft", "every [[shaft]] names a span: give at least one "
+                                            "element without span (the spans are built from those)")
+    spans = [[e] for e in elements]
+    for i, first, count, e, r in layers:
+        if first + count > len(spans):
+            raise r.Error("span", f"= {first!r} with count = {count}: allowed range "
+                                  f"[0, {len(spans) - count}] (the shaft has {len(spans)} spans)")
+        for k in range(first, first + count):
+            if abs(e.length - spans[k][0].length) > 1e-9 * spans[k][0].length:
+                raise r.Error("length", f"= {e.length!r}: a layer must have the length of its span "
+                                        f"{k} ({spans[k][0].length!r} m)")
+            spans[k].append(e)
+    return [s[0] if len(s) == 1 else LayeredShaftElement(s) for s in spans]
+
+
+def _ReadShaftElement(path, r, i, materials, flags):
+    """One [[shaft]] table -> (ShaftElement, count)."""
+    L = r.Float("length", low=_LENGTH[0], high=_LENGTH[1], unit="m")
+    Do = r.Float("outerDiameter", low=_DIAMETER[0], high=_DIAMETER[1], unit="m")
+    Di = r.Float("innerDiameter", 0.0, low=0.0, high=Do, highOpen=True, unit="m")
+    DoR = r.Float("outerDiameterRight", low=_DIAMETER[0], high=_DIAMETER[1], unit="m", required=False)
+    DiR = r.Float("innerDiameterRight", low=0.0, high=Do if DoR is None else DoR, highOpen=True,
+                  unit="m", required=False)
+    mat = _MaterialRef(path, r, materials)
+    count = r.Int("count", 1, low=1, high=_COUNT)
+    f = {k: r.Bool(k, flags[k]) for k in _FLAGS}
+    kappa = r.Float("shearCoefficient", low=0.0, high=1.0, lowOpen=True, required=False)
+    e = _Build(path, f"shaft[{i}]", lambda: ShaftElement(L, Do, mat, innerDiameter=Di,
+                                                          shearCoefficient=kappa,
+                                                          outerDiameterRight=DoR,
+                                                          innerDiameterRight=DiR, **f))
+    return e, count
 
 
 def _Node(r, nNodes):
@@ -258,7 +290,22 @@ def _ReadPointMasses(path, data, nNodes):
     return out
 
 
-def _ReadBearings(path, data, nNodes):
+def _ReadSupports(path, data):
+    out = []
+    for i, tab in enumerate(_Tables(path, data, "support")):
+        key = f"support[{i}]"
+        r = _Reader(path, tab, key, _SUPPORT_KEYS)
+        name = r.Str("name")
+        if any(s.name == name for s in out):
+            raise r.Error("name", f"= {name!r}: support names must be unique")
+        m = r.Float("mass", low=0.0, lowOpen=True, unit="kg")
+        kw = {c: r.Float(c, 0.0, low=0.0 if c in ("cxx", "cyy") else -_INF,
+                         unit="N/m" if c[0] == "k" else "N s/m") for c in BEARING_COEFFICIENTS}
+        out.append(_Build(path, key, lambda: Support(name, m, **kw)))
+    return out
+
+
+def _ReadBearings(path, data, nNodes, supportNames=()):
     out = []
     for i, tab in enumerate(_Tables(path, data, "bearing")):
         key = f"bearing[{i}]"
@@ -279,6 +326,14 @@ def _ReadBearings(path, data, nNodes):
                                                   f"(allowed range ({speeds[j - 1]:g}, inf) rad/s)")
         if r.Has("axialPosition"):
             kw["axialPosition"] = r.Float("axialPosition", low=-_POSITION, high=_POSITION, unit="m")
+        if r.Has("support"):
+            name = r.Str("support")
+            if name not in supportNames:
+                raise r.Error("support", f"= {name!r}: unknown support; defined in [[support]]: "
+                                         f"{', '.join(sorted(supportNames)) or 'none'}")
+            kw["support"] = name
+        if r.Has("name"):
+            kw["name"] = r.Str("name")
         for c in BEARING_COEFFICIENTS:
             if not r.Has(c):
                 continue
@@ -416,16 +471,15 @@ def RotorModelFromDict(data, source="<dict>"):
     top = _Reader(path, data, "", _TOP_KEYS)
     name = top.Str("name", "rotor")
     offset = top.Float("axialOffset", 0.0, low=-_POSITION, high=_POSITION, unit="m")
-    provenance = data.get("provenance", {})
-    if not isinstance(provenance, dict):
-        raise ModelFileError(path, "provenance", f"must be a table, got {type(provenance).__name__}")
+    provenance = ReadProvenance(data.get("provenance"), path)
     flags = {k: top.Bool(k, True) for k in _FLAGS}
     materials = _ReadMaterials(path, data)
     shaft = _ReadShaft(path, data, materials, flags)
     nNodes = len(shaft) + 1
     discs = _ReadDiscs(path, data, materials, nNodes)
     pointMasses = _ReadPointMasses(path, data, nNodes)
-    bearings = _ReadBearings(path, data, nNodes)
+    supports = _ReadSupports(path, data)
+    bearings = _ReadBearings(path, data, nNodes, {s.name for s in supports})
     unbalances = _ReadUnbalances(path, data, nNodes)
     laws = _ReadLaws(path, data, nNodes)
     motor = _ReadMotor(path, data)
@@ -434,7 +488,7 @@ def RotorModelFromDict(data, source="<dict>"):
     model = _Build(path, "", lambda: RotorModel(shaft, discs=discs, bearings=bearings,
                                                 unbalances=unbalances, pointMasses=pointMasses,
                                                 name=name, materials=materials, axialOffset=offset,
-                                                provenance=provenance))
+                                                provenance=provenance, supports=supports))
     # plain records of the nonlinear parts (see exurotor.machines.modellaws), kept for saving too
     model.laws, model.motor, model.gasBearings = laws, motor, gasBearings
     return model
@@ -477,16 +531,17 @@ def RotorModelToDict(model):
     if model.axialOffset != 0.0:
         d["axialOffset"] = model.axialOffset
     if model.provenance:
-        d["provenance"] = dict(model.provenance)
+        d["provenance"] = [dict(r) for r in model.provenance]
     d["materials"] = {k: m.AsDict() for k, m in model.materials.items()}
     shaft = []
-    for e in model.shaft:
-        ed = e.AsDict()
+    for span, e in enumerate(model.shaft):
+        ed = e.layers[0].AsDict()
         if shaft and all(shaft[-1].get(k) == v for k, v in ed.items()) and \
                 set(shaft[-1]) - {"count"} == set(ed):
             shaft[-1]["count"] = shaft[-1].get("count", 1) + 1
         else:
             shaft.append(dict(ed))
+        shaft += [dict(layer.AsDict(), span=span) for layer in e.layers[1:]]
     d["shaft"] = shaft
     for key, items, cls in (("disc", model.discs, Disc), ("pointMass", model.pointMasses, PointMass),
                             ("bearing", model.bearings, LinearBearing)):
@@ -501,6 +556,8 @@ def RotorModelToDict(model):
         d["pointMass"] = [{"node": c.node, "mass": c.mass} for c in model.pointMasses]
     if model.bearings:
         d["bearing"] = [_Plain(b.AsDict()) for b in model.bearings]
+    if model.supports:
+        d["support"] = [s.AsDict() for s in model.supports]
     if model.unbalances:
         d["unbalance"] = [{"node": u.node, "magnitude": u.magnitude, "phase": u.phase}
                           for u in model.unbalances]
