@@ -81,9 +81,15 @@ def ValidationTableMarkdown(cases):
 
 
 def _Unit(row):
-    """The unit cell of a provenance row: 'dimensionless' for '-', '' if not given."""
+    """The unit cell of a provenance row: 'dimensionless' for a number with unit '-' (a choice or a
+    text keeps '-'), '' if not given."""
     u = str(row.get("unit", "") or "")
-    return "dimensionless" if u.strip() in ("-", "1") else u
+    if u.strip() in ("-", "1"):
+        v = row.get("value")
+        number = isinstance(v, (int, float)) and not isinstance(v, bool) or (
+            isinstance(v, list) and v and all(isinstance(x, (int, float)) for x in v))
+        return "dimensionless" if number else "-"
+    return u
 
 
 def _ProvenanceCells(r):

@@ -23,3 +23,5 @@ def test_provenance_table_has_units_and_references():
     assert lines[0] == "| quantity | value | unit | source | reference | note |"
     assert lines[2] == f"| bearing[0].kxx | 2e+06 | N/m | paper | {PAPERS['000']}, Sec. 2 | as printed |"
     assert lines[3] == "| mu1 | 0.01 | dimensionless | reconstructed |  | paper: not given |"
+    text = ProvenanceTableMarkdown([{"quantity": "form", "value": "perAxis", "unit": "-", "source": "defined"}])
+    assert text.splitlines()[2] == "| form | perAxis | - | defined |  |  |"
