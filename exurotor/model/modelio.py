@@ -24,7 +24,8 @@ from .shaft import LayeredShaftElement, ShaftElement
 __all__ = ["LoadRotorModel", "RotorModelFromDict", "SaveRotorModel", "RotorModelToDict", "LAW_KINDS"]
 
 _TOP_KEYS = ("name", "axialOffset", "provenance", "shearDeformation", "rotaryInertia", "gyroscopic",
-             "materials", "shaft", "disc", "pointMass", "bearing", "unbalance", "support") + ("law", "motor", "gasBearing")
+             "materials", "shaft", "disc", "pointMass", "bearing", "unbalance", "support") + ("law", "motor",
+                                                                                         "gasBearing")
 _MATERIAL_KEYS = ("density", "youngsModulus", "shearModulus", "poissonRatio")
 _SHAFT_KEYS = ("length", "outerDiameter", "innerDiameter", "material", "count", "shearDeformation",
                "rotaryInertia", "gyroscopic", "shearCoefficient", "outerDiameterRight",

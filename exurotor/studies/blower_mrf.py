@@ -734,8 +734,9 @@ def Run(outDir, quick=False):
     validation = ValidationCases(quick=quick, _precomputed={"ex": (ex0, ex1), "cases": cases, "cmp": cmp})
     summary["validation"] = {"passed": int(sum(c.passed for c in validation)), "total": len(validation)}
     from ..plots import RotorStudyFigures  # the standard rotor figures (Campbell, Bode, polar, orbit, modes)
-    figures += RotorStudyFigures(outDir, base.Rotor(base.mrf.minCoefficient), RpmToRadPerS(np.linspace(0.0, 7200.0, 73)),
-                                 probes=[0], nModes=4, prefix="rotor", label="MRF damper at zero current")
+    figures += RotorStudyFigures(outDir, base.Rotor(base.mrf.minCoefficient),
+                                 np.linspace(0.0, 7200.0, 49 if quick else 145) * np.pi / 30.0, probes=[0],
+                                 nModes=4, prefix="rotor", label="MRF damper at zero current")
     return StudyResult(name=NAME, title=TITLE, summary=summary, figures=figures, validation=validation,
                        provenance=Provenance(base), notes=_Notes(summary))
 
