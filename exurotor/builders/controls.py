@@ -11,34 +11,93 @@ import math
 from ..checks import CheckFinite
 from ..errors import InputError
 
-__all__ = ["AddControlInput", "ControlSymbol", "PreStepTasks"]
+__all__ = ["AddControlInput", "ControlSymbol", "PreStepTasks", "SetPreStepUserFunction", "CheckPreStep"]
 
 PRE_STEP_KEY = "exurotor.preStep"
+PRE_STEP_FUNCTION_KEY = "exurotor.preStepFunction"
+PRE_STEP_CHAINED_KEY = "exurotor.preStepChained"
 SYMBOLIC_CONTROLS_KEY = "exurotor.symbolicControls"
 
 
 def PreStepTasks(mbs):
     """The list of tasks ``task(mbs, t)`` run by exurotor's pre-step user function (installed once).
 
-    A pre-step user function set before the first call is chained after the tasks; one set later
-    replaces exurotor's.
+    A pre-step user function set before the first call is chained after the tasks. One set later
+    with ``mbs.SetPreStepUserFunction`` replaces exurotor's (:func:`CheckPreStep` raises then); chain
+    it with :func:`SetPreStepUserFunction` instead.
     """
     if PRE_STEP_KEY in mbs.variables:
         return mbs.variables[PRE_STEP_KEY]
     tasks = []
     mbs.variables[PRE_STEP_KEY] = tasks
-    previous = mbs.GetPreStepUserFunction()
-    previous = previous if callable(previous) else None
+    previous = _PythonFunction(mbs.GetPreStepUserFunction())
+    chained = [previous]
+    mbs.variables[PRE_STEP_CHAINED_KEY] = chained
 
     def UFpreStep(mbs, t):
         for task in tasks:
             task(mbs, t)
-        if previous is not None:
-            return previous(mbs, t)
+        if chained[0] is not None:
+            return chained[0](mbs, t)
         return True
 
     mbs.SetPreStepUserFunction(UFpreStep)
+    mbs.variables[PRE_STEP_FUNCTION_KEY] = UFpreStep
     return tasks
+
+
+def _PythonFunction(uf):
+    """The Python callable of what ``mbs.GetPreStepUserFunction()`` returns (1.13: a dict
+    {'function': f, 'type': 'Python'}; 0 when none is set)."""
+    if isinstance(uf, dict):
+        uf = uf.get("function")
+    return uf if callable(uf) else None
+
+
+def SetPreStepUserFunction(mbs, function):
+    """Set the user's own pre-step function *after* exurotor's tasks (control inputs, speed updates).
+
+    Use this instead of ``mbs.SetPreStepUserFunction``, which would replace exurotor's pre-step
+    function. Without exurotor tasks it is ``mbs.SetPreStepUserFunction`` itself.
+
+    Args:
+        mbs: the MainSystem.
+        function: ``(mbs, t) -> bool`` (return False to stop the simulation), or None to remove it.
+
+    Example:
+        >>> import exudyn as exu
+        >>> mbs = exu.SystemContainer().AddSystem()
+        >>> AddControlInput(mbs, "u", lambda mbs, t: 1.0)
+        >>> SetPreStepUserFunction(mbs, lambda mbs, t: True)
+        >>> CheckPreStep(mbs)
+    """
+    if function is not None and not callable(function):
+        from ..errors import InputError
+        raise InputError(f"SetPreStepUserFunction: function = {function!r}: must be callable (mbs, t) -> bool")
+    if PRE_STEP_KEY not in mbs.variables:
+        mbs.SetPreStepUserFunction(function if function is not None else 0)
+        return
+    mbs.variables[PRE_STEP_CHAINED_KEY][0] = function
+    mbs.SetPreStepUserFunction(mbs.variables[PRE_STEP_FUNCTION_KEY])
+
+
+def CheckPreStep(mbs):
+    """Raise InputError if exurotor's pre-step function (with tasks) was replaced by another one.
+
+    Called by :func:`~exurotor.builders.simulate.SimulateTime`; the control inputs would stay at
+    their initial values (e.g. an MRF current of 0) without it.
+    """
+    tasks = mbs.variables.get(PRE_STEP_KEY)
+    if not tasks:
+        return
+    current = _PythonFunction(mbs.GetPreStepUserFunction())
+    if current is not mbs.variables.get(PRE_STEP_FUNCTION_KEY):
+        from ..errors import InputError
+        name = getattr(current, "__name__", repr(current))
+        raise InputError(f"CheckPreStep: the pre-step user function is {name}, which replaced exurotor's "
+                         f"(it computes {len(tasks)} control input/speed update task(s), which would stay at "
+                         "their initial values); set your function with "
+                         "exurotor.builders.controls.SetPreStepUserFunction(mbs, f) to chain it after them")
 
 
 def _SymbolicControls(mbs):

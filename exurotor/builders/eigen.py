@@ -21,16 +21,31 @@ __all__ = ["ExudynEigenvalues", "SetRotorSpeed"]
 def ExudynEigenvalues(mbs, dropRigid=True, returnVectors=False, positiveOnly=True):
     """Complex eigenvalues of the linearised mbs, sorted by imaginary part.
 
+    Exudyn's own linearisation (``mbs.ComputeLinearizedSystem``) of everything in the mbs, the
+    user's items included. Constraints (joints, gear stages, a velocity-constrained spin) are
+    handled by Exudyn's constrained eigen-solution: the linearised M, K, D are projected onto the
+    nullspace of the constraint Jacobian (``projectIntoConstraintNullspace=True``, the projection
+    of ``ComputeODE2Eigenvalues``), and the eigenvectors are mapped back to all coordinates. The
+    linearisation is at the initial state with zero constraint forces: a constraint that carries a
+    static load (a hinge under gravity) loses that prestress; use a penalty joint there.
+
     Args:
         mbs: the MainSystem with exurotor items (assembled or not).
         dropRigid: drop the eigenvalues whose eigenvector lies mainly (> 50 % of its norm) in the
             spin, drive and axial coordinates registered by the exurotor builders (the zero spin
-            pair, the motor and prescribed-speed drive poles, the axial bearing mode).
+            pair, the motor and prescribed-speed drive poles, the axial bearing mode). A spin that
+            other items load or couple (:func:`~exurotor.builders.drive.SpinCouplings`, e.g. a
+            torsional spring to a second shaft) is kept, so its torsional modes stay; the zero
+            pairs of free rotations (|lambda| < 1e-6 max |lambda|) are dropped.
         returnVectors: also return the eigenvectors (columns, state [q, q_t] of all ODE2 coordinates).
         positiveOnly: keep only Im(lambda) > 0 (one of each conjugate pair; drops real poles).
 
     Returns:
         ndarray of complex eigenvalues (1/s), or (values, vectors).
+
+    Raises:
+        InputError: an item loads the spin of a prescribed-speed FE rotor (drive.CheckSpinLoads).
+        NumericalError: NaN/inf in the linearised system, or a singular projected mass matrix.
 
     Example:
         >>> import exudyn as exu
@@ -46,30 +61,34 @@ def ExudynEigenvalues(mbs, dropRigid=True, returnVectors=False, positiveOnly=Tru
         >>> round(float(lam[0].imag), 3), len(lam)
         (447.214, 4)
     """
+    import scipy.linalg as sl
+    from .drive import CheckSpinLoads
     if not mbs.systemIsConsistent:
         mbs.Assemble()
-    nl = NonLateralIndices(mbs) if dropRigid else []
+    CheckSpinLoads(mbs)
+    nl = NonLateralIndices(mbs, skipCoupled=True) if dropRigid else []
     hasAE = len(mbs.systemData.GetAECoordinates()) > 0
     if hasAE:
-        # constraints (ideal joint, velocity-constrained spin): Exudyn's projection returns no
-        # usable eigenvectors (and fails with constrainedCoordinates in complex mode); remove the
-        # registered spin/axial coordinates from the linearised system instead (they are
-        # decoupled from the lateral ones at the operating point). The ideal-joint constraint
-        # itself is ignored here: use a penalty joint (sphericalJointStiffness) for eigen-analyses.
-        import scipy.linalg as sl
-        M, K, D = mbs.ComputeLinearizedSystem()[:3]
-        free = np.setdiff1d(np.arange(M.shape[0]), nl)
-        M, K, D = (np.asarray(A)[np.ix_(free, free)] for A in (M, K, D))
-        nf = free.size
-        A = np.block([[np.zeros((nf, nf)), np.eye(nf)],
-                      [-np.linalg.solve(M, K), -np.linalg.solve(M, D)]])
-        values, vectors = sl.eig(A)
-        nl = []
+        # Exudyn's constrained linearisation; ComputeODE2Eigenvalues does the same projection but
+        # returns no usable complex eigenvectors in 1.13
+        M, K, D, _, N = mbs.ComputeLinearizedSystem(projectIntoConstraintNullspace=True,
+                                                    returnConstraintNullspace=True)
+        M, K, D, N = (np.asarray(A, dtype=float) for A in (M, K, D, N))
+        if not all(np.all(np.isfinite(A)) for A in (M, K, D)):
+            raise NumericalError("ExudynEigenvalues: the linearised system has NaN/inf entries")
+        nf = M.shape[0]
+        try:
+            Minv = np.linalg.inv(M)
+        except np.linalg.LinAlgError as err:
+            raise NumericalError("ExudynEigenvalues: the constraint-projected mass matrix is singular") from err
+        values, vectors = sl.eig(np.block([[np.zeros((nf, nf)), np.eye(nf)], [-Minv @ K, -Minv @ D]]))
+        # back to all coordinates: q = N^T z (the rows of N span the constraint nullspace)
+        vectors = np.vstack([N.T @ vectors[:nf], N.T @ vectors[nf:]])
     else:
         values, vectors = mbs.ComputeODE2Eigenvalues(computeComplexEigenvalues=True,
                                                      useAbsoluteValues=False)
-    values = np.asarray(values, dtype=complex)
     vectors = np.asarray(vectors)
+    values = np.asarray(values, dtype=complex)
     if not np.all(np.isfinite(values)):
         raise NumericalError("ExudynEigenvalues: the linearised system has NaN/inf eigenvalues")
     keep = np.ones(values.size, dtype=bool)
@@ -78,6 +97,10 @@ def ExudynEigenvalues(mbs, dropRigid=True, returnVectors=False, positiveOnly=Tru
         rows = np.array(nl + [i + n for i in nl])
         share = np.sum(np.abs(vectors[rows, :]) ** 2, axis=0) / np.sum(np.abs(vectors) ** 2, axis=0)
         keep &= share < 0.5
+    if dropRigid and values.size:
+        # zero pairs of free rotations (a coupled spin chain): a defective double zero comes out as
+        # +-i*O(sqrt(eps) max|lambda|)
+        keep &= np.abs(values) > 1e-6 * np.max(np.abs(values))
     if positiveOnly:
         keep &= values.imag > 1e-9 * np.maximum(np.abs(values), 1.0)
     values = values[keep]
@@ -115,6 +138,8 @@ def SetRotorSpeed(mbs, items, speed):
         mbs.SetNodeParameter(items.spinNode, "initialCoordinates_t", [speed])
         if "unbalanceSpeed" in items.state:
             items.state["unbalanceSpeed"].SetValue(speed)
+        if "driveSpeed" in items.state:
+            items.state["driveSpeed"].SetValue(speed)
         items.speed = speed
     elif hasattr(items, "SetSpeed"):
         items.SetSpeed(speed)

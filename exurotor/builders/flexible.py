@@ -12,7 +12,9 @@ with the reference speed Omega_r (the prescribed speed). One Python ``forceUserF
   with U = ``rotorModel.UnbalanceForce(1.0)`` (complex, the conventions' unbalance vector),
 * for a free spin only: the gyroscopic correction -(phi_t - Omega_r) G q_t and the speed-dependent
   bearing correction -(K_b(phi_t) - K_b(Omega_r)) q - (C_b(phi_t) - C_b(Omega_r)) q_t,
-* the forces of nonlinear station laws (``stationLaws``) and the drive torque (``driveTorque``).
+* the forces of nonlinear station laws (``stationLaws``).
+
+The drive is a connector on the spin coordinate (:mod:`exurotor.builders.drive`).
 
 An analytic ``jacobianUserFunction`` of that force keeps Exudyn's linearisation exact (finite
 differences of a force of size U*Omega^2 lose about 7 digits). For a constant prescribed speed the
@@ -21,11 +23,11 @@ unbalance is, by default, a set of ``LoadCoordinate`` items with recorded symbol
 
 Spin modes:
 
-* **prescribed** (``driveTorque=None``): no force acts on the spin coordinate, so phi_tt = 0 and
+* **prescribed** (``drive='prescribed'``, the default): no force acts on the spin coordinate, so phi_tt = 0 and
   phi = phi0 + speed*t exactly, with every solver (an ideal source; no constraint, so explicit
   solvers work). The unbalance forcing is then the exact kinematic one. For a speed schedule
   (``speed`` an IdealSource) the force function takes phi, phi_t, phi_tt from t directly.
-* **free** (``driveTorque`` a TorqueLaw): the spin is a state. With ``sommerfeld=True`` a
+* **free** (``drive`` 'ideal', 'none' or a TorqueLaw): the spin is a state. With ``sommerfeld=True`` a
   ``massMatrixUserFunction`` adds the exact unbalance coupling M[i, phi] = M[phi, i] = -Im(U_i e^{i phi})
   (reaction torque of the lateral motion on the spin, the Sommerfeld effect). With
   ``sommerfeld=False`` the coupling is one-way: phi_tt in the unbalance force is estimated as
@@ -46,9 +48,10 @@ from ..checks import CheckChoice, CheckFinite, CheckInteger, CheckPositive
 from ..errors import InputError
 from ..laws.base import LateralLaw, TorqueLaw
 from .controls import AddControlInput, ControlSymbol
+from .drive import AddFlexibleSpinDrive, ResolveDrive, WarnSpinSampling
 from .linearmodel import (Container, Csr, Dense, ExtendedMatrices, IsIdealSource, NodeLayout,
                           SpinInertia)
-from .registry import RegisterRotor
+from .registry import RegisterRotor, UniqueRotorName
 from .speedbearings import SpeedBearingCorrection
 
 # AddControlInput, ControlSymbol and SpinInertia live in .controls / .linearmodel and stay
@@ -107,6 +110,7 @@ class FlexibleRotorItems:
                              f"sensor nodes are {sorted(self.sensors)}")
         data = self.mbs.GetSensorStoredData(self.sensors[node])
         _, (i, j) = self.NodeCoordinates(node)
+        WarnSpinSampling(self, data[:, 0], "FlexibleRotorItems.Displacement")
         return data[:, 0], data[:, 1 + i], data[:, 1 + j]
 
     def Spin(self):
@@ -118,19 +122,19 @@ class FlexibleRotorItems:
 
 def CreateFlexibleRotor(mbs, rotorModel, speed=0.0, driveTorque=None, stationLaws=(),
                         sensorNodes=(), initialDisplacement=None, initialVelocity=None,
-                        initialAngle=0.0, spinInertia=None, sommerfeld=True, name="rotor",
-                        useSparse=True, unbalanceForm="auto"):
+                        initialAngle=0.0, spinInertia=None, sommerfeld=True, name=None,
+                        useSparse=True, unbalanceForm="auto", drive=None, driveBandwidth=1e4):
     """Create the Exudyn items of a linear rotor model (one ObjectGenericODE2, see module docstring).
 
     Args:
         mbs: the MainSystem.
         rotorModel: a linear rotor system (``RotorModel``, ``RigidRotorModel``, ...): ``ndof``,
             ``Matrices(speed)``, ``UnbalanceForce(speed)``, ``lateralDofs``.
-        speed: prescribed spin speed (rad/s) for ``driveTorque=None``, or an IdealSource
+        speed: prescribed spin speed (rad/s) for ``drive='prescribed'``, or an IdealSource
             (exurotor.laws.dcmotor: Speed(t), Angle(t), Acceleration(t)) for a prescribed speed
             schedule (exact kinematic unbalance forcing phi_t^2 and phi_tt from t); with a
-            ``driveTorque`` the initial spin speed. It is the reference speed of the C++ matrices.
-        driveTorque: None (ideal source at ``speed``) or a TorqueLaw (free spin).
+            another ``drive`` the initial spin speed. It is the reference speed of the C++ matrices.
+        driveTorque: None or a TorqueLaw: the older spelling of ``drive=law``.
         stationLaws: list of ``(node, law)`` or ``(node, law, controlName)``: nonlinear LateralLaws
             between node and ground, added in the force user function; ``controlName`` (default
             'u') is the key in ``mbs.variables`` of the control input (:func:`AddControlInput`).
@@ -140,13 +144,17 @@ def CreateFlexibleRotor(mbs, rotorModel, speed=0.0, driveTorque=None, stationLaw
         spinInertia: J (kg m^2) of the spin coordinate; default :func:`SpinInertia` (prescribed spin:
             only a scale, it has no effect on the results).
         sommerfeld: free spin only: exact unbalance/spin coupling through a mass-matrix user function.
-        name: item name prefix.
+        name: item name prefix; default 'rotor', 'rotor1', ... (the first one free in ``mbs``).
         useSparse: sparse MatrixContainers (use the EigenSparse linear solver) or dense ones.
         unbalanceForm: 'python' (in the force user function, from the spin state) or 'symbolic'
             (prescribed spin only: one ``LoadCoordinate`` per unbalanced coordinate with a recorded
             symbolic load U*Omega^2*cos(Omega t + ...), evaluated in C++; identical forcing since
             phi = phi0 + Omega t exactly). 'auto': 'symbolic' for a prescribed spin. Without station
             laws the symbolic form leaves no Python user function in the loop (about 3x faster).
+        drive: the spin drive (:mod:`exurotor.builders.drive`): 'prescribed' (default: exact
+            kinematics, nothing may load the spin), 'ideal' (stiff ideal-source connector),
+            'none' (free spin) or a TorqueLaw (e.g. DCMotor) as a connector on the spin coordinate.
+        driveBandwidth: bandwidth wc (rad/s) of the 'ideal' drive connector.
 
     Returns:
         FlexibleRotorItems.
@@ -168,17 +176,19 @@ def CreateFlexibleRotor(mbs, rotorModel, speed=0.0, driveTorque=None, stationLaw
         True
     """
     w = "CreateFlexibleRotor"
+    name = UniqueRotorName(mbs, name, w)
+    drive = ResolveDrive(drive, driveTorque, w)
     n = CheckInteger("rotorModel.ndof", getattr(rotorModel, "ndof", None), low=1, where=w)
     source = speed if IsIdealSource(speed) else None
     if source is not None:
-        if driveTorque is not None:
-            raise InputError(f"{w}: speed is an IdealSource and driveTorque = {driveTorque!r}: give one of them")
+        if drive != "prescribed":
+            raise InputError(f"{w}: speed is an IdealSource and drive = {drive!r}: a speed schedule needs "
+                             "drive='prescribed'")
         speed = CheckFinite("speed.Speed(0)", source.Speed(0.0), where=w)
     else:
         speed = CheckFinite("speed", speed, where=w)
-    if driveTorque is not None and not isinstance(driveTorque, TorqueLaw):
-        raise InputError(f"{w}: driveTorque = {driveTorque!r}: must be None or a TorqueLaw")
-    prescribed = driveTorque is None
+    prescribed = drive == "prescribed"
+    driveLaw = drive if isinstance(drive, TorqueLaw) else None
     varSpeed = (not prescribed) or source is not None  # speed differs from the reference in time
     lateral = np.asarray(rotorModel.lateralDofs, dtype=int)
     nStations = lateral.shape[0]
@@ -207,7 +217,7 @@ def CreateFlexibleRotor(mbs, rotorModel, speed=0.0, driveTorque=None, stationLaw
     unbAll = [(int(i), float(U[i].real), float(U[i].imag)) for i in np.flatnonzero(np.abs(U) > 0.0)]
     unbalanceForm = CheckChoice("unbalanceForm", unbalanceForm, ("auto", "python", "symbolic"), where=w)
     if unbalanceForm == "symbolic" and not prescribed:
-        raise InputError(f"{w}: unbalanceForm = 'symbolic' needs a prescribed spin (driveTorque=None)")
+        raise InputError(f"{w}: unbalanceForm = 'symbolic' needs drive='prescribed'")
     if unbalanceForm == "symbolic" and source is not None:
         raise InputError(f"{w}: unbalanceForm = 'symbolic' needs a constant speed (not an IdealSource)")
     symbolicUnbalance = prescribed and source is None and unbalanceForm != "python" and bool(unbAll)
@@ -241,11 +251,9 @@ def CreateFlexibleRotor(mbs, rotorModel, speed=0.0, driveTorque=None, stationLaw
             # ideal source: the spin coordinate follows the acceleration
             state["acc"] = source.Acceleration(t)
             f[iS] = J * state["acc"]
-        if not prescribed:
-            torque = driveTorque.Torque(t, phi, wS)
-            f[iS] = torque
-            if not sommerfeld:
-                state["acc"] = torque / J
+        if driveLaw is not None and not sommerfeld:
+            # one-way estimate of phi_tt from the drive connector's law alone
+            state["acc"] = driveLaw.Torque(t, phi, wS) / J
         if unb:
             c = cos(phi)
             s = sin(phi)
@@ -296,13 +304,9 @@ def CreateFlexibleRotor(mbs, rotorModel, speed=0.0, driveTorque=None, stationLaw
         phi, wS = SpinState(t, q, q_t)
         spinCol = source is None  # with an ideal source the forces do not depend on the spin coordinate
         dacc = 0.0
-        if not prescribed:
-            hA, hW = 1e-6, 1e-6 * max(1.0, abs(wS))
-            dTdphi = (driveTorque.Torque(t, phi + hA, wS) - driveTorque.Torque(t, phi - hA, wS)) / (2 * hA)
-            dTdw = (driveTorque.Torque(t, phi, wS + hW) - driveTorque.Torque(t, phi, wS - hW)) / (2 * hW)
-            Add(iS, iS, dTdphi, dTdw)
-            if not sommerfeld:
-                dacc = dTdw / J
+        if driveLaw is not None and not sommerfeld:
+            hW = 1e-6 * max(1.0, abs(wS))
+            dacc = (driveLaw.Torque(t, phi, wS + hW) - driveLaw.Torque(t, phi, wS - hW)) / (2 * hW * J)
         if unb and spinCol:
             c = cos(phi)
             s = sin(phi)
@@ -381,6 +385,7 @@ def CreateFlexibleRotor(mbs, rotorModel, speed=0.0, driveTorque=None, stationLaw
     items.state["spinInertia"] = J
     items.state["source"] = source
     _AddMarkersAndSensors(mbs, items, sensorNodes, sorted({nd for nd, _, _ in laws}), name)
+    AddFlexibleSpinDrive(mbs, items, drive, bandwidth=driveBandwidth, name=name)
     if symbolicUnbalance:
         _AddSymbolicUnbalance(mbs, items, unbAll, speed, phi0, name)
     RegisterRotor(mbs, items, [(spinNode, 0)])

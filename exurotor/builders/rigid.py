@@ -47,7 +47,8 @@ from ..laws.base import LateralLaw, TorqueLaw
 from ..laws.linear import LinearBearingLaw
 from .controls import ControlSymbol, PreStepTasks
 from .linearmodel import BearingTable, IsIdealSource
-from .registry import RegisterRotor
+from .drive import ResolveDrive, WarnSpinSampling
+from .registry import RegisterRotor, UniqueRotorName
 
 __all__ = ["RigidRotorItems", "CreateRigidRotor", "UnbalancedInertia"]
 
@@ -247,6 +248,7 @@ class RigidRotorItems:
             raise InputError(f"RigidRotorItems.Displacement: z = {z!r}: no sensor; sensor positions "
                              f"are {sorted(self.sensors)}")
         d = self.mbs.GetSensorStoredData(self.sensors[key])
+        WarnSpinSampling(self, d[:, 0], "RigidRotorItems.Displacement")
         return d[:, 0], d[:, 1], d[:, 2]
 
     def Spin(self):
@@ -282,7 +284,7 @@ def CreateRigidRotor(mbs, rotorModel=None, mass=None, polarInertia=None, diametr
                      axialDamping=None, sphericalJoint=None, sphericalJointStiffness=None,
                      gravity=None, sensorPositions=(), initialDisplacement=None,
                      initialVelocity=None, prescribedSpin="pd", driveBandwidth=1e4,
-                     symbolic=False, name="rotor"):
+                     symbolic=False, name=None, drive=None):
     """Create a rigid rotor (see module docstring) and return its item indices.
 
     Args:
@@ -297,7 +299,7 @@ def CreateRigidRotor(mbs, rotorModel=None, mass=None, polarInertia=None, diametr
             LinearBearings (coefficients at ``speed``).
         speed: prescribed speed (rad/s; a float or an IdealSource) or, with ``driveTorque``, the
             initial speed.
-        driveTorque: None (prescribed spin) or a TorqueLaw (free spin).
+        driveTorque: None or a TorqueLaw: the older spelling of ``drive=law``.
         unbalanceMagnitude: U = m e (kg m). unbalancePhase: phase (rad) at t = 0.
         unbalancePosition: axial station z_u (m) of the static unbalance; default the centre of
             mass (see the module docstring: centre-of-mass offset plus products of inertia).
@@ -313,7 +315,10 @@ def CreateRigidRotor(mbs, rotorModel=None, mass=None, polarInertia=None, diametr
             implicit solvers, constant speed only).
         driveBandwidth: wc (rad/s) of the PD drive.
         symbolic: record the bearing and drive laws as exudyn.symbolic user functions.
-        name: item name prefix.
+        name: item name prefix; default 'rotor', 'rotor1', ... (the first one free in ``mbs``).
+        drive: the spin drive (:mod:`exurotor.builders.drive`): 'prescribed' (default) or 'ideal'
+            (both the PD drive / constraint of ``prescribedSpin``), 'none' (free spin, no drive
+            item) or a TorqueLaw (e.g. DCMotor) as a TorsionalSpringDamper.
 
     Returns:
         RigidRotorItems.
@@ -334,6 +339,9 @@ def CreateRigidRotor(mbs, rotorModel=None, mass=None, polarInertia=None, diametr
         True
     """
     w = "CreateRigidRotor"
+    name = UniqueRotorName(mbs, name, w)
+    drive = ResolveDrive(drive, driveTorque, w)
+    driveTorque = drive if isinstance(drive, TorqueLaw) else None
     if rotorModel is not None:
         mass = rotorModel.mass if mass is None else mass
         polarInertia = rotorModel.polarInertia if polarInertia is None else polarInertia
@@ -354,9 +362,7 @@ def CreateRigidRotor(mbs, rotorModel=None, mass=None, polarInertia=None, diametr
     inertia = UnbalancedInertia(m, Jp, Jd, U, phase, zu - zc, where=w)
     prescribedSpin = CheckChoice("prescribedSpin", prescribedSpin, ("pd", "constraint"), where=w)
     wc = CheckPositive("driveBandwidth", driveBandwidth, where=w)
-    if driveTorque is not None and not isinstance(driveTorque, TorqueLaw):
-        raise InputError(f"{w}: driveTorque = {driveTorque!r}: must be None or a TorqueLaw")
-    prescribed = driveTorque is None
+    prescribed = drive in ("prescribed", "ideal")
     source = speed if IsIdealSource(speed) else None
     omega0 = float(source.Speed(0.0)) if source is not None else CheckFinite("speed", speed, where=w)
     if source is not None and prescribedSpin == "constraint":
@@ -464,7 +470,8 @@ def CreateRigidRotor(mbs, rotorModel=None, mass=None, polarInertia=None, diametr
                 name=f"{name}:joint", itemNumbers=[ground, body], localPosition0=[0.0, 0.0, zj],
                 localPosition1=[0.0, 0.0, zj - zc], stiffness=[kj] * 3, damping=[dj] * 3, show=False)
 
-    _AddDrive(mbs, items, prescribedSpin, driveTorque, float(inertia.inertiaTensor[2, 2]), wc, speedSymbol, name)
+    if drive != "none":
+        _AddDrive(mbs, items, prescribedSpin, driveTorque, float(inertia.inertiaTensor[2, 2]), wc, speedSymbol, name)
     for z in sensorPositions:
         items.sensors[z] = mbs.AddSensor(SensorBody(
             name=f"{name}:sensor{z:g}", bodyNumber=body, localPosition=[0.0, 0.0, z - zc],

@@ -25,7 +25,48 @@ from ..errors import ConvergenceError, InputError, NumericalError
 from ..progress import ProgressEnabled
 
 __all__ = ["TimeResult", "SimulateTime", "SteadyStateAmplitude", "HarmonicComponent",
-           "SOLVERS", "EXPLICIT_SOLVERS"]
+           "SOLVERS", "EXPLICIT_SOLVERS", "CoarseSamplingWarning", "WarnCoarseSampling",
+           "MIN_SAMPLES_PER_PERIOD"]
+
+#: fewer samples than this per period of the spin (or of the analysed harmonic) warn
+MIN_SAMPLES_PER_PERIOD = 10
+
+
+class CoarseSamplingWarning(UserWarning):
+    """Sensor samples are too far apart for the spin frequency: amplitudes and phases are unreliable."""
+
+
+def WarnCoarseSampling(t, frequency, where):
+    """Warn (CoarseSamplingWarning) if the largest sample spacing of ``t`` exceeds
+    1/MIN_SAMPLES_PER_PERIOD of the period 2 pi/``frequency`` (frequency in rad/s; 0 or None: no check).
+
+    Returns:
+        True if it warned.
+
+    Example:
+        >>> import warnings, numpy as np
+        >>> with warnings.catch_warnings(record=True) as caught:
+        ...     warnings.simplefilter("always")
+        ...     WarnCoarseSampling(np.arange(0.0, 1.0, 0.01), 2 * np.pi * 100.0, "example")
+        True
+    """
+    if not frequency or not math.isfinite(frequency):
+        return False
+    t = np.asarray(t, dtype=float).ravel()
+    if t.size < 2:
+        return False
+    dt = float(np.max(np.diff(t)))
+    period = 2.0 * math.pi / abs(float(frequency))
+    if dt * MIN_SAMPLES_PER_PERIOD > period:
+        import warnings
+        warnings.warn(f"{where}: the sensor samples are {dt:.3g} s apart, {period / dt:.3g} per period of "
+                      f"{period:.3g} s ({abs(frequency) / (2 * math.pi):.4g} Hz): fewer than "
+                      f"{MIN_SAMPLES_PER_PERIOD}; the amplitude and phase are unreliable. Sample every step "
+                      "(SimulateTime does; with your own SimulationSettings set "
+                      "solution.sensors.writePeriod) or give a smaller sampleTime",
+                      CoarseSamplingWarning, stacklevel=3)
+        return True
+    return False
 
 SOLVERS = {
     "GeneralizedAlpha": exu.DynamicSolverType.GeneralizedAlpha,
@@ -149,6 +190,8 @@ def SimulateTime(mbs, endTime, stepSize=None, solver="RK44", tolerance=1e-8, sam
         1.0
     """
     w = "SimulateTime"
+    from .controls import CheckPreStep
+    from .drive import CheckSpinLoads
     endTime = CheckPositive("endTime", endTime, where=w)
     solver = CheckChoice("solver", solver, SOLVERS, where=w)
     adaptive = solver in ADAPTIVE_SOLVERS
@@ -163,6 +206,8 @@ def SimulateTime(mbs, endTime, stepSize=None, solver="RK44", tolerance=1e-8, sam
     if sampleTime is not None:
         sampleTime = CheckPositive("sampleTime", sampleTime, where=w)
     nSteps = max(1, int(round(endTime / h)))
+    CheckSpinLoads(mbs)
+    CheckPreStep(mbs)
 
     s = settings if settings is not None else exu.SimulationSettings()
     ti = s.timeIntegration
@@ -185,6 +230,8 @@ def SimulateTime(mbs, endTime, stepSize=None, solver="RK44", tolerance=1e-8, sam
 
     show = (nSteps > 20000 and ProgressEnabled()) if progress is None else bool(progress)
     previous = mbs.GetPostStepUserFunction()
+    # 1.13 returns {'function': f, 'type': 'Python'} (0 when none is set)
+    previous = previous.get("function") if isinstance(previous, dict) else previous
     previous = previous if callable(previous) else None
     bar = None
     if show:
@@ -270,8 +317,39 @@ def _Window(t, x, window, where):
     return tu, CubicSpline(t, x)(tu)
 
 
-def SteadyStateAmplitude(t, x, window=None, removeMean=True):
+def _CheckSampling(t, x, window, frequency, where):
+    """WarnCoarseSampling over the window's raw samples; without a frequency, the signal's own one
+    from its mean crossings (two per period)."""
+    t = np.asarray(t, dtype=float).ravel()
+    x = np.asarray(x, dtype=float).ravel()
+    if t.shape != x.shape or t.size < 4:
+        return
+    if window is None:
+        t0 = t[0] + 0.5 * (t[-1] - t[0])
+    elif np.ndim(window) == 0:
+        t0 = t[-1] - float(window)
+    else:
+        t0 = float(window[0])
+    sel = t >= t0 - 1e-12
+    ts, xs = t[sel], x[sel]
+    if ts.size < 2:
+        return
+    if frequency is None:
+        sign = np.signbit(xs - np.mean(xs))
+        crossings = int(np.count_nonzero(sign[1:] != sign[:-1]))
+        span = ts[-1] - ts[0]
+        if crossings < 2 or span <= 0.0:
+            return
+        frequency = math.pi * crossings / span
+    WarnCoarseSampling(ts, frequency, where)
+
+
+def SteadyStateAmplitude(t, x, window=None, removeMean=True, frequency=None):
     """0-peak amplitude sqrt(2)*RMS of a (nearly) harmonic signal over a time window.
+
+    Warns (:class:`CoarseSamplingWarning`) when the samples are too coarse for the signal: fewer
+    than MIN_SAMPLES_PER_PERIOD per period of ``frequency``, or, without it, of the signal's own
+    oscillation (estimated from its mean crossings).
 
     Args:
         t: sample times (s), increasing (irregular allowed).
@@ -279,6 +357,7 @@ def SteadyStateAmplitude(t, x, window=None, removeMean=True):
         window: (t0, t1) in s, or a length (the last ``window`` seconds); default the second half.
             Choose a whole number of periods for an unbiased RMS.
         removeMean: subtract the mean first.
+        frequency: the signal's frequency (rad/s), e.g. the spin speed, for the sampling check.
 
     Example:
         >>> import numpy as np
@@ -286,6 +365,7 @@ def SteadyStateAmplitude(t, x, window=None, removeMean=True):
         >>> round(SteadyStateAmplitude(t, 2e-5 * np.cos(2 * np.pi * 50 * t), window=(0.5, 1.0)), 9)
         2e-05
     """
+    _CheckSampling(t, x, window, frequency, "SteadyStateAmplitude")
     tu, xu = _Window(t, x, window, "SteadyStateAmplitude")
     if removeMean:
         xu = xu - np.trapezoid(xu, tu) / (tu[-1] - tu[0])
@@ -311,6 +391,7 @@ def HarmonicComponent(t, x, frequency, window=None):
         (3.0, 0.5)
     """
     wf = CheckPositive("frequency", frequency, where="HarmonicComponent")
+    _CheckSampling(t, x, window, wf, "HarmonicComponent")
     tu, xu = _Window(t, x, window, "HarmonicComponent")
     A = np.column_stack([np.cos(wf * tu), -np.sin(wf * tu), np.ones_like(tu)])
     coef, *_ = np.linalg.lstsq(A, xu, rcond=None)
