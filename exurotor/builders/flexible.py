@@ -49,6 +49,7 @@ from ..errors import InputError
 from ..laws.base import LateralLaw, TorqueLaw
 from .controls import AddControlInput, ControlSymbol
 from .drive import AddFlexibleSpinDrive, ResolveDrive, WarnSpinSampling
+from .graphics import AddRotorGraphics
 from .linearmodel import (Container, Csr, Dense, ExtendedMatrices, IsIdealSource, NodeLayout,
                           SpinInertia)
 from .registry import RegisterRotor, UniqueRotorName
@@ -123,7 +124,8 @@ class FlexibleRotorItems:
 def CreateFlexibleRotor(mbs, rotorModel, speed=0.0, driveTorque=None, stationLaws=(),
                         sensorNodes=(), initialDisplacement=None, initialVelocity=None,
                         initialAngle=0.0, spinInertia=None, sommerfeld=True, name=None,
-                        useSparse=True, unbalanceForm="auto", drive=None, driveBandwidth=1e4):
+                        useSparse=True, unbalanceForm="auto", drive=None, driveBandwidth=1e4,
+                        show=True, color=None):
     """Create the Exudyn items of a linear rotor model (one ObjectGenericODE2, see module docstring).
 
     Args:
@@ -155,6 +157,8 @@ def CreateFlexibleRotor(mbs, rotorModel, speed=0.0, driveTorque=None, stationLaw
             kinematics, nothing may load the spin), 'ideal' (stiff ideal-source connector),
             'none' (free spin) or a TorqueLaw (e.g. DCMotor) as a connector on the spin coordinate.
         driveBandwidth: bandwidth wc (rad/s) of the 'ideal' drive connector.
+        show, color: graphics in Exudyn's renderer (:mod:`exurotor.builders.graphics`): False hides
+            the rotor; color [r, g, b, alpha] of the shaft/body.
 
     Returns:
         FlexibleRotorItems.
@@ -389,6 +393,7 @@ def CreateFlexibleRotor(mbs, rotorModel, speed=0.0, driveTorque=None, stationLaw
     if symbolicUnbalance:
         _AddSymbolicUnbalance(mbs, items, unbAll, speed, phi0, name)
     RegisterRotor(mbs, items, [(spinNode, 0)])
+    AddRotorGraphics(mbs, items, show=show, color=color)
     return items
 
 

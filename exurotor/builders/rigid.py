@@ -48,6 +48,7 @@ from ..laws.linear import LinearBearingLaw
 from .controls import ControlSymbol, PreStepTasks
 from .linearmodel import BearingTable, IsIdealSource
 from .drive import ResolveDrive, WarnSpinSampling
+from .graphics import AddRotorGraphics
 from .registry import RegisterRotor, UniqueRotorName
 
 __all__ = ["RigidRotorItems", "CreateRigidRotor", "UnbalancedInertia"]
@@ -284,7 +285,7 @@ def CreateRigidRotor(mbs, rotorModel=None, mass=None, polarInertia=None, diametr
                      axialDamping=None, sphericalJoint=None, sphericalJointStiffness=None,
                      gravity=None, sensorPositions=(), initialDisplacement=None,
                      initialVelocity=None, prescribedSpin="pd", driveBandwidth=1e4,
-                     symbolic=False, name=None, drive=None):
+                     symbolic=False, name=None, drive=None, show=True, color=None):
     """Create a rigid rotor (see module docstring) and return its item indices.
 
     Args:
@@ -319,6 +320,8 @@ def CreateRigidRotor(mbs, rotorModel=None, mass=None, polarInertia=None, diametr
         drive: the spin drive (:mod:`exurotor.builders.drive`): 'prescribed' (default) or 'ideal'
             (both the PD drive / constraint of ``prescribedSpin``), 'none' (free spin, no drive
             item) or a TorqueLaw (e.g. DCMotor) as a TorsionalSpringDamper.
+        show, color: graphics in Exudyn's renderer (:mod:`exurotor.builders.graphics`): False hides
+            the rotor; color [r, g, b, alpha] of the shaft/body.
 
     Returns:
         RigidRotorItems.
@@ -482,4 +485,5 @@ def CreateRigidRotor(mbs, rotorModel=None, mass=None, polarInertia=None, diametr
         mbs.AddSensor(SensorNode(name=f"{name}:spinSpeed", nodeNumber=node, storeInternal=True,
                                  writeToFile=False, outputVariableType=exu.OutputVariableType.AngularVelocity)))
     RegisterRotor(mbs, items, [(node, 2), (node, 5)])
+    AddRotorGraphics(mbs, items, show=show, color=color)
     return items
