@@ -10,4 +10,11 @@ __getattr__, __dir__, __all__ = LazyExports(__name__, {
     ".simulate": ["SimulateTime", "TimeResult", "SteadyStateAmplitude", "HarmonicComponent"],
     ".eigen": ["ExudynEigenvalues", "SetRotorSpeed"],
     ".system": ["NewSystem", "NodeCoordinates"],
+    ".drive": ["SpinMarker", "CreateSpinCoupling", "CreateGearStage", "AddSpinTorque"],
+    ".static": ["SolveStaticRotor", "AddRotorGravity"],
+    ".graphics": ["AddRotorGraphics", "SetDeflectionScale"],
+    ".controls": ["SetPreStepUserFunction"],
 })
+
+# mbs.CreateFlexibleRotor / mbs.CreateRigidRotor on Exudyn's MainSystem (see .mbsextensions)
+from . import mbsextensions as _mbsextensions  # noqa: E402,F401
