@@ -58,8 +58,9 @@ print(f"torsional mode {torsional.imag / (2 * math.pi):.6f} Hz, damping ratio {-
 # the rotor's unbalance (0.2 g m at node 6) couples torsion and whirl only to ~m e^2 / J
 assert abs(torsional - chain) < 1e-6 * abs(chain)
 
-# run-up to the steady state (mechanical time constant (J1 + J2) / slope = 0.05 s)
-SimulateTime(mbs, 0.8, stepSize=1e-4, solver="GeneralizedAlpha")
+# run-up to the steady state (mechanical time constant (J1 + J2) / slope = 0.05 s; 20 of them leave a
+# transient of ~1e-5 of the twist, which the torsional mode damps with its 5.6 % damping ratio)
+SimulateTime(mbs, 1.0, stepSize=1e-4, solver="GeneralizedAlpha")
 t, angle, speed = rotor.Spin()
 omegaSteady = motor.NoLoadSpeed(loadTorque=loadTorque)
 twist = angle[-1] - mbs.GetNodeOutput(machine, exu.OutputVariableType.Coordinates)
