@@ -49,7 +49,7 @@ from ..errors import InputError
 from ..laws.base import LateralLaw, TorqueLaw
 from .controls import AddControlInput, ControlSymbol
 from .drive import AddFlexibleSpinDrive, ResolveDrive, WarnSpinSampling
-from .graphics import AddRotorGraphics
+from .graphics import AddRotorGraphics, CheckGraphicsArguments
 from .linearmodel import (Container, Csr, Dense, ExtendedMatrices, IsIdealSource, NodeLayout,
                           SpinInertia)
 from .registry import RegisterRotor, UniqueRotorName
@@ -182,6 +182,7 @@ def CreateFlexibleRotor(mbs, rotorModel, speed=0.0, driveTorque=None, stationLaw
     w = "CreateFlexibleRotor"
     name = UniqueRotorName(mbs, name, w)
     drive = ResolveDrive(drive, driveTorque, w)
+    CheckGraphicsArguments(show, color, w)
     n = CheckInteger("rotorModel.ndof", getattr(rotorModel, "ndof", None), low=1, where=w)
     source = speed if IsIdealSource(speed) else None
     if source is not None:

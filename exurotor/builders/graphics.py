@@ -22,7 +22,8 @@ import exudyn as exu
 from ..checks import CheckFinite, CheckPositive
 from ..errors import InputError
 
-__all__ = ["AddRotorGraphics", "SetDeflectionScale", "ROTOR_COLOR", "DISC_COLOR", "BEARING_COLOR"]
+__all__ = ["AddRotorGraphics", "SetDeflectionScale", "CheckGraphicsArguments", "ROTOR_COLOR", "DISC_COLOR",
+           "BEARING_COLOR"]
 
 ROTOR_COLOR = [0.55, 0.6, 0.7, 1.0]
 DISC_COLOR = [0.2, 0.4, 0.8, 1.0]
@@ -37,6 +38,13 @@ def _Color(color, default, where):
     if len(c) != 4 or not all(0.0 <= v <= 1.0 for v in c):
         raise InputError(f"{where}: color = {color!r}: must be 4 values [r, g, b, alpha] in [0, 1]")
     return c
+
+
+def CheckGraphicsArguments(show, color, where):
+    """Check a builder's ``show``/``color`` before it creates any item (InputError naming them)."""
+    if not isinstance(show, (bool, int)):
+        raise InputError(f"{where}: show = {show!r}: must be True or False")
+    _Color(color, ROTOR_COLOR, where)
 
 
 def SetDeflectionScale(items, deflectionScale):

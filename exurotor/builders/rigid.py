@@ -48,7 +48,7 @@ from ..laws.linear import LinearBearingLaw
 from .controls import ControlSymbol, PreStepTasks
 from .linearmodel import BearingTable, IsIdealSource
 from .drive import ResolveDrive, WarnSpinSampling
-from .graphics import AddRotorGraphics
+from .graphics import AddRotorGraphics, CheckGraphicsArguments
 from .registry import RegisterRotor, UniqueRotorName
 
 __all__ = ["RigidRotorItems", "CreateRigidRotor", "UnbalancedInertia"]
@@ -344,6 +344,7 @@ def CreateRigidRotor(mbs, rotorModel=None, mass=None, polarInertia=None, diametr
     w = "CreateRigidRotor"
     name = UniqueRotorName(mbs, name, w)
     drive = ResolveDrive(drive, driveTorque, w)
+    CheckGraphicsArguments(show, color, w)
     driveTorque = drive if isinstance(drive, TorqueLaw) else None
     if rotorModel is not None:
         mass = rotorModel.mass if mass is None else mass

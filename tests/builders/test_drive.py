@@ -75,10 +75,17 @@ def test_ideal_gear_stage_constrained_eigenvalue(builder):
     CreateGearStage(mbs, rotor, m2, ratio=r)
     mbs.AddObject(ObjectConnectorCoordinateSpringDamper(markerNumbers=[m2, m3], stiffness=k))
     mbs.Assemble()
-    lam = ExudynEigenvalues(mbs)
+    lam, vec = ExudynEigenvalues(mbs, returnVectors=True)
     wt = math.sqrt(k * (1.0 / (J2 + JP / r ** 2) + 1.0 / J3))
     assert abs(lam[0].imag - wt) / wt < 1e-9
     assert lam.size == LateralFrequencies(builder).size + 1
+    # the eigenvector, mapped back from the nullspace, obeys the gear: q2 = r phi (and q2_t = r phi_t)
+    n = vec.shape[0] // 2
+    iPhi = int(mbs.GetNodeODE2Index(rotor.node)) + 5 if hasattr(rotor, "body") else \
+        int(mbs.GetNodeODE2Index(rotor.spinNode))
+    i2 = int(mbs.GetNodeODE2Index(mbs.GetMarker(m2)["nodeNumber"]))
+    v = vec[:, 0]
+    assert abs(v[i2] - r * v[iPhi]) < 1e-9 * abs(v[i2]) and abs(v[n + i2] - r * v[n + iPhi]) < 1e-9 * abs(v[n + i2])
 
 
 @pytest.mark.parametrize("builder", BUILDERS)
