@@ -14,6 +14,8 @@ The builders take ``drive``:
 * a :class:`~exurotor.laws.base.TorqueLaw` (e.g. :class:`~exurotor.laws.dcmotor.DCMotor`): the
   law as a connector, ``CoordinateSpringDamper`` ground -> spin coordinate (FE) or
   ``TorsionalSpringDamper`` ground -> body (rigid), recorded symbolically when the law allows.
+  On the FE path a DC motor at constant voltage is the built-in ``CoordinateSpringDamperExt``
+  (damping -dT/domega, velocity offset = no-load speed): no user function at all.
 
 Coupling the spin to other Exudyn items (free spin, DC motor or ideal drive):
 
@@ -33,11 +35,13 @@ a load or coupling and at the start of exurotor's solve, eigenvalue and static h
 
 import exudyn as exu
 from exudyn.itemInterface import (LoadCoordinate, MarkerNodeCoordinate, NodePointGround,
-                                  ObjectConnectorCoordinate, ObjectConnectorCoordinateSpringDamper)
+                                  ObjectConnectorCoordinate, ObjectConnectorCoordinateSpringDamper,
+                                  ObjectConnectorCoordinateSpringDamperExt)
 
-from ..checks import CheckFinite, CheckNonNegative, CheckPositive
+from ..checks import CheckChoice, CheckFinite, CheckNonNegative, CheckPositive
 from ..errors import InputError
 from ..laws.base import TorqueLaw
+from ..laws.dcmotor import DCMotor
 from .registry import ROTORS_KEY
 
 __all__ = ["DRIVE_CHOICES", "ResolveDrive", "AddFlexibleSpinDrive", "SpinMarker", "CreateSpinCoupling",
@@ -90,7 +94,7 @@ def _OwnItems(items):
     return items.state.setdefault("ownItems", [])
 
 
-def AddFlexibleSpinDrive(mbs, items, drive, bandwidth=1e4, symbolic=True, name="rotor"):
+def AddFlexibleSpinDrive(mbs, items, drive, bandwidth=1e4, form="auto", name="rotor"):
     """The drive connector of an FE rotor (module docstring); sets ``items.state['drive']``.
 
     Args:
@@ -98,7 +102,8 @@ def AddFlexibleSpinDrive(mbs, items, drive, bandwidth=1e4, symbolic=True, name="
         items: FlexibleRotorItems (spin marker ``items.markers['spin']``).
         drive: 'prescribed' / 'none' (no item), 'ideal' (PD to ground) or a TorqueLaw.
         bandwidth: wc (rad/s) of the ideal drive, > 0.
-        symbolic: record the connector's user function with exudyn.symbolic where the law allows.
+        form: 'auto' (built-in for a constant-voltage DCMotor, else symbolic where the law allows,
+            else Python), or 'builtin', 'symbolic', 'python' (to compare them).
         name: item name prefix.
 
     Returns:
@@ -108,8 +113,25 @@ def AddFlexibleSpinDrive(mbs, items, drive, bandwidth=1e4, symbolic=True, name="
     st["drive"] = drive
     if isinstance(drive, str) and drive in ("prescribed", "none"):
         return None
-    wc = CheckPositive("driveBandwidth", bandwidth, where="AddFlexibleSpinDrive")
+    w = "AddFlexibleSpinDrive"
+    wc = CheckPositive("driveBandwidth", bandwidth, where=w)
+    form = CheckChoice("form", form, ("auto", "builtin", "symbolic", "python"), where=w)
+    builtinOk = isinstance(drive, DCMotor) and drive.voltage.isConstant
+    if form == "builtin" and not builtinOk:
+        raise InputError(f"{w}: form = 'builtin' needs a DCMotor at constant voltage (drive = {drive!r})")
+    if form == "symbolic" and not (drive == "ideal" or getattr(drive, "symbolic", False)):
+        raise InputError(f"{w}: form = 'symbolic': the law {type(drive).__name__} has symbolic = False")
+    symbolic = form == "symbolic" or (form == "auto" and (drive == "ideal" or getattr(drive, "symbolic", False)))
     mSpin = items.markers["spin"]
+    if form == "builtin" or (form == "auto" and builtinOk):
+        # constant voltage: T = s (omega_0 - omega) is the built-in damper with a velocity offset
+        # (no user function; s = -dT/domega, omega_0 the no-load speed incl. the losses)
+        con = mbs.AddObject(ObjectConnectorCoordinateSpringDamperExt(
+            name=f"{name}:drive", markerNumbers=[_GroundCoordinateMarker(mbs), mSpin], stiffness=0.0,
+            damping=-drive.SpeedSlope(0.0, 0.0), velocityOffset=drive.NoLoadSpeed(), visualization=_Hidden()))
+        st["driveItem"] = con
+        _OwnItems(items).append(con)
+        return con
     con = mbs.AddObject(ObjectConnectorCoordinateSpringDamper(
         name=f"{name}:drive", markerNumbers=[_GroundCoordinateMarker(mbs), mSpin], stiffness=0.0, damping=0.0,
         visualization=_Hidden()))
@@ -131,7 +153,7 @@ def AddFlexibleSpinDrive(mbs, items, drive, bandwidth=1e4, symbolic=True, name="
         uf = RecordUserFunction(mbs, UFidealDrive, "springForceUserFunction", con) if symbolic else UFidealDrive
     else:
         law = drive
-        if symbolic and getattr(law, "symbolic", False):
+        if symbolic:
             from .symbolic import SYMBOLIC_OPS, RecordUserFunction
 
             def UFtorqueSym(mbs, t, itemNumber, displacement, velocity, stiffness, damping, offset):

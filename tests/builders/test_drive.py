@@ -166,3 +166,24 @@ def test_two_rotors_in_one_system_get_distinct_default_names():
     names = [mbs.GetObject(i.object)["name"] for i in (a, b)] + [mbs.GetObject(c.body)["name"]]
     assert names == ["rotor", "rotor1", "rotor2"]
     mbs.Assemble()
+
+
+def test_dc_motor_connector_forms_agree():
+    # built-in damper with velocity offset, symbolic and Python user functions: the same run-up
+    from exurotor.builders.drive import AddFlexibleSpinDrive
+    motor = DCMotor(torqueConstant=0.5, backEmfConstant=0.5, resistance=2.0, voltage=50.0, lossTorque=0.2,
+                    viscousLoss=1e-3)
+    speeds = {}
+    for form in ("builtin", "symbolic", "python"):
+        mbs = exu.SystemContainer().AddSystem()
+        rotor = CreateFlexibleRotor(mbs, Rotor(), speed=0.0, drive="none", show=False)
+        AddFlexibleSpinDrive(mbs, rotor, motor, form=form)
+        mbs.Assemble()
+        SimulateTime(mbs, 0.4, stepSize=1e-3, solver="RK44", progress=False)
+        speeds[form] = rotor.Spin()[2]
+    np.testing.assert_allclose(speeds["symbolic"], speeds["builtin"], rtol=1e-12, atol=1e-12)
+    np.testing.assert_allclose(speeds["python"], speeds["builtin"], rtol=1e-12, atol=1e-12)
+    assert speeds["builtin"][-1] > 0.5 * motor.NoLoadSpeed()
+    with pytest.raises(InputError, match="constant voltage"):
+        AddFlexibleSpinDrive(mbs, rotor, DCMotor(0.5, 0.5, 2.0, voltage=([0.0, 1.0], [0.0, 50.0])),
+                             form="builtin")
