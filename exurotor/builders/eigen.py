@@ -140,6 +140,8 @@ def SetRotorSpeed(mbs, items, speed):
             items.state["unbalanceSpeed"].SetValue(speed)
         if "driveSpeed" in items.state:
             items.state["driveSpeed"].SetValue(speed)
+        for update in items.state.get("speedUpdates", []):  # connectors that follow the speed
+            update(speed)
         items.speed = speed
     elif hasattr(items, "SetSpeed"):
         items.SetSpeed(speed)

@@ -104,8 +104,11 @@ def _RigidGraphics(mbs, items, show, color, nTiles):
     body = items.body
     inertia = mbs.GetObjectParameter(body, "inertia")
     mass = float(mbs.GetObjectParameter(body, "mass"))
-    zBearings = [float(mbs.GetMarker(mbs.GetObject(b)["markerNumbers"][0])["localPosition"][2])
-                 for b in items.bearings]
+    zBearings = []
+    for b in items.bearings:   # marker 1: the axis point on the body (marker 0 may be a pedestal's)
+        mk = mbs.GetMarker(mbs.GetObject(b)["markerNumbers"][1])
+        if "localPosition" in mk:
+            zBearings.append(float(mk["localPosition"][2]) + items.centerOfMass)
     span = (max(zBearings) - min(zBearings)) if len(zBearings) > 1 else 0.5
     r, h = _CylinderSize(mass, float(inertia[2]), float(inertia[0]), span)
     zc = items.centerOfMass
@@ -127,14 +130,13 @@ def _RigidGraphics(mbs, items, show, color, nTiles):
 
 
 def _FlexibleGraphics(mbs, items, show, color, nTiles):
-    model = items.rotorModel
+    model = getattr(items.rotorModel, "model", items.rotorModel)  # the full model behind a reduced view
     g = items.state["graphics"]
     vis = exu.ConfigurationType.Visualization
     out = exu.OutputVariableType.Coordinates
     obj = items.object
     shaft = list(getattr(model, "shaft", []))
     zNodes = getattr(model, "nodePositions", None)
-    lateral = np.asarray(model.lateralDofs, dtype=int)
     if zNodes is not None and shaft:
         zNodes = [float(z) for z in np.asarray(zNodes).ravel()]
         radii = [0.5 * float(e.outerDiameter) for e in shaft]
@@ -143,9 +145,14 @@ def _FlexibleGraphics(mbs, items, show, color, nTiles):
         bearingNodes = [int(b.node) for b in getattr(model, "bearings", []) if getattr(b, "node", None) is not None]
         rMax = max(radii)
 
+        where = [items.NodeCoordinates(k) for k in range(len(zNodes))]
+
         def Stations(scale):
-            q = _ObjectCoordinates(mbs, items, vis, out)
-            return [[scale * q[ix], scale * q[iy], z] for (ix, iy), z in zip(lateral, zNodes)]
+            p = []
+            for (nd, (lx, ly)), z in zip(where, zNodes):
+                q = np.atleast_1d(mbs.GetNodeOutput(nd, out, configuration=vis))
+                p.append([scale * float(q[lx]), scale * float(q[ly]), z])
+            return p
 
         def UFgraphics(mbs, itemNumber):
             p = Stations(g["deflectionScale"])
@@ -178,8 +185,11 @@ def _FlexibleGraphics(mbs, items, show, color, nTiles):
 
 
 def _ObjectCoordinates(mbs, items, configuration, out):
-    """The model coordinates (ndof,) of an FE rotor in ``configuration``."""
+    """The object's model coordinates of an FE rotor in ``configuration`` (ndof of items.rotorModel)."""
+    values = {}
     q = []
-    for nd in list(items.nodes) + ([items.extraNode] if items.extraNode is not None else []):
-        q.extend(np.atleast_1d(mbs.GetNodeOutput(nd, out, configuration=configuration)).tolist())
+    for nd, local in items.coordinateLocations:
+        if int(nd) not in values:
+            values[int(nd)] = np.atleast_1d(mbs.GetNodeOutput(nd, out, configuration=configuration))
+        q.append(float(values[int(nd)][local]))
     return q

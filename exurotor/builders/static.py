@@ -41,21 +41,15 @@ class StaticState:
     coordinates: np.ndarray
 
     def RotorCoordinates(self, items):
-        """The rotor's own coordinates at equilibrium: FE rotor: the model coordinates (ndof,);
+        """The rotor's own coordinates at equilibrium: FE rotor: the coordinates of its object
+        (``items.rotorModel.ndof``: the model's, less those of supports realised as connectors);
         rigid rotor: the node coordinates [x, y, z, angle1, angle2, angle3]."""
         mbs = self.mbs
         if hasattr(items, "body"):
             i0 = int(mbs.GetNodeODE2Index(items.node))
             return self.coordinates[i0:i0 + 6].copy()
-        n = items.rotorModel.ndof
-        out = np.zeros(n)
-        k = 0
-        for nd in list(items.nodes) + ([items.extraNode] if items.extraNode is not None else []):
-            i0 = int(mbs.GetNodeODE2Index(nd))
-            m = len(np.atleast_1d(mbs.GetNodeOutput(nd, exu.OutputVariableType.Coordinates)))
-            out[k:k + m] = self.coordinates[i0:i0 + m]
-            k += m
-        return out
+        return np.array([self.coordinates[int(mbs.GetNodeODE2Index(nd)) + int(local)]
+                         for nd, local in items.coordinateLocations])
 
     def BearingLoads(self, items, speed=None):
         """Static force (N) of each model bearing of an FE rotor on the rotor, as (fx, fy) rows.
@@ -79,7 +73,8 @@ def RotorGravityLoad(rotorModel, gravity):
     """Consistent gravity load M r (N) of a linear rotor model: r the rigid translation g_x, g_y.
 
     Exact for any element whose shape functions contain the rigid translation (Hermite beams, rigid
-    discs, point masses). The axial component of ``gravity`` has no coordinate in the lateral model.
+    discs, point masses); pedestal masses of ``[[support]]`` tables are included. The axial
+    component of ``gravity`` has no coordinate in the lateral model.
 
     Args:
         rotorModel: ``ndof``, ``Matrices``, ``lateralDofs``.
@@ -92,12 +87,16 @@ def RotorGravityLoad(rotorModel, gravity):
     r = np.zeros(rotorModel.ndof)
     for ix, iy in np.asarray(rotorModel.lateralDofs, dtype=int):
         r[ix], r[iy] = g[0], g[1]
+    for sup in getattr(rotorModel, "supports", None) or []:   # pedestal masses ([[support]])
+        ix, iy = (int(i) for i in rotorModel.SupportDofs(sup.name))
+        r[ix], r[iy] = g[0], g[1]
     return M @ r
 
 
 def AddRotorGravity(mbs, items, gravity):
-    """Gravity on an exurotor rotor: FE rotor: the consistent load in the object's ``forceVector``;
-    rigid rotor: a ``LoadMassProportional`` on the body.
+    """Gravity on an exurotor rotor: FE rotor: the consistent load in the object's ``forceVector``
+    (pedestals inside the object included; pedestals realised as mass points get a
+    ``LoadMassProportional``); rigid rotor: a ``LoadMassProportional`` on the body.
 
     Args:
         mbs: the MainSystem.
@@ -129,6 +128,10 @@ def AddRotorGravity(mbs, items, gravity):
     fv = np.asarray(mbs.GetObjectParameter(items.object, "forceVector"), dtype=float)
     fv[:f.size] += f
     mbs.SetObjectParameter(items.object, "forceVector", fv.tolist())
+    g = [float(v) for v in np.asarray(gravity, dtype=float).ravel()]
+    for sup in getattr(items, "supports", {}).values():   # pedestals realised as mass points
+        mk = mbs.AddMarker(MarkerBodyMass(bodyNumber=sup.body))
+        mbs.AddLoad(LoadMassProportional(markerNumber=mk, loadVector=g))
     return None
 
 

@@ -129,3 +129,25 @@ def test_ideal_spherical_joint_eigenvalues_by_constraint_projection():
     lam = ExudynEigenvalues(mbs)
     w = math.sqrt(k * zs ** 2 / (Jd + m * zc ** 2))
     np.testing.assert_allclose(lam.imag, [w, w], rtol=1e-9)
+
+
+@pytest.mark.parametrize("bearingForm", ["matrix", "auto"])
+def test_gravity_sag_on_pedestals_matches_k_inverse_f(bearingForm):
+    # rotor on two pedestal masses ([[support]]): in the rotor object (matrix) or as mass points on
+    # connectors (auto); the weight of the pedestals counts, the reference is K^-1 M r g of the
+    # matrix path with the pedestal coordinates
+    rm = LoadRotorModel(ModelFile("rotor_on_pedestals.toml"))
+    mbs = exu.SystemContainer().AddSystem()
+    rotor = CreateFlexibleRotor(mbs, rm, speed=200.0, bearingForm=bearingForm)
+    AddRotorGravity(mbs, rotor, G)
+    mbs.Assemble()
+    st = SolveStaticRotor(mbs)
+    qref = np.linalg.solve(Dense(rm.Matrices(200.0).K), RotorGravityLoad(rm, G))
+    n = 4 * rm.nNodes
+    q = st.RotorCoordinates(rotor)[:n]
+    assert np.max(np.abs(q - qref[:n])) < 1e-8 * np.max(np.abs(qref))
+    for sup in rm.supports:   # the pedestals sag too
+        iy = rm.SupportDofs(sup.name)[1]
+        y = (st.coordinates[int(mbs.GetNodeODE2Index(rotor.supports[sup.name].node)) + 1]
+             if bearingForm == "auto" else st.RotorCoordinates(rotor)[iy])
+        assert abs(y - qref[iy]) < 1e-8 * abs(qref[iy])
