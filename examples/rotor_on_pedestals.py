@@ -17,7 +17,7 @@ import scipy.sparse.linalg as spl
 import exudyn as exu
 from exudyn.itemInterface import SensorNode
 
-from exurotor.analysis.modal import ModalAnalysis
+from exurotor.analysis.modalanalysis import ModalAnalysis
 from exurotor.builders.eigen import ExudynEigenvalues, SetRotorSpeed
 from exurotor.builders.flexible import CreateFlexibleRotor
 from exurotor.builders.simulate import HarmonicComponent, SimulateTime

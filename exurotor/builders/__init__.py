@@ -4,7 +4,8 @@ exurotor models and laws, plus time-simulation and eigenvalue helpers."""
 from .._lazy import LazyExports
 
 __getattr__, __dir__, __all__ = LazyExports(__name__, {
-    ".flexible": ["CreateFlexibleRotor", "FlexibleRotorItems", "AddControlInput"],
+    ".flexible": ["CreateFlexibleRotor", "FlexibleRotorItems"],
+    ".controls": ["AddControlInput", "ControlSymbol", "SetPreStepUserFunction"],
     ".rigid": ["CreateRigidRotor", "RigidRotorItems"],
     ".hinged": ["CreateHingedRotor", "HingedRotorEigenvalues"],
     ".simulate": ["SimulateTime", "TimeResult", "SteadyStateAmplitude", "HarmonicComponent"],
@@ -13,7 +14,6 @@ __getattr__, __dir__, __all__ = LazyExports(__name__, {
     ".drive": ["SpinMarker", "CreateSpinCoupling", "CreateGearStage", "AddSpinTorque"],
     ".static": ["SolveStaticRotor", "AddRotorGravity"],
     ".graphics": ["AddRotorGraphics", "SetDeflectionScale"],
-    ".controls": ["SetPreStepUserFunction"],
 })
 
 # mbs.CreateFlexibleRotor / mbs.CreateRigidRotor on Exudyn's MainSystem (see .mbsextensions)

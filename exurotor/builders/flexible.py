@@ -47,7 +47,6 @@ from exudyn.itemInterface import (MarkerNodeCoordinate, NodeGenericODE2, ObjectG
 from ..checks import CheckChoice, CheckFinite, CheckInteger, CheckPositive
 from ..errors import InputError
 from ..laws.base import LateralLaw, TorqueLaw
-from .controls import AddControlInput, ControlSymbol
 from .drive import AddFlexibleSpinDrive, ResolveDrive, WarnSpinSampling
 from .graphics import AddRotorGraphics, CheckGraphicsArguments
 from .linearmodel import (AxialPositions, Container, Csr, Dense, ExtendedMatrices, IsIdealSource,
@@ -58,9 +57,7 @@ from .speedbearings import SpeedBearingCorrection
 from .stationconnectors import AddStationConnectors
 from .stations import AddStationNodes, StationNodes
 
-# AddControlInput, ControlSymbol and SpinInertia live in .controls / .linearmodel and stay
-# importable from here, where scripts and studies have always found them
-__all__ = ["FlexibleRotorItems", "CreateFlexibleRotor", "AddControlInput", "ControlSymbol", "SpinInertia"]
+__all__ = ["FlexibleRotorItems", "CreateFlexibleRotor"]
 
 
 @dataclass
@@ -68,6 +65,8 @@ class FlexibleRotorItems:
     """Item indices created by :func:`CreateFlexibleRotor`.
 
     Attributes:
+        rotorModel: the model the rotor object holds: the given one, or with bearings as connectors
+            a :class:`~exurotor.builders.rotorview.RotorWithoutConnectors` view of it (``.model``).
         nodes: the Exudyn nodes of the model coordinates in object order: per FE node a 4-coordinate
             NodeGenericODE2, or for a station its NodePoint2D (x, y) and slope node (thetaX, thetaY);
             or one node for all coordinates (models without the per-node layout).
@@ -79,7 +78,10 @@ class FlexibleRotorItems:
             of the station nodes.
         stations: dict FE node -> :class:`~exurotor.builders.stations.StationItems` (position node,
             coordinate markers, multi-coordinate marker, position marker).
-        coordinateLocations: per model coordinate i, (nodeIndex, local coordinate).
+        coordinateLocations: per coordinate i of the rotor object, (nodeIndex, local coordinate).
+        connectors: (component, ObjectIndex) of the bearings, gas bearings and station laws made as
+            connectors (:mod:`exurotor.builders.connectors`).
+        supports: dict support name -> SupportItems of the pedestals made as mass points.
         sensors: dict node -> SensorNode (node coordinates, stored internally).
         spinSensors: (angle sensor, speed sensor).
         speed: reference (prescribed) speed (rad/s).
@@ -158,12 +160,12 @@ def CreateFlexibleRotor(mbs, rotorModel, speed=0.0, driveTorque=None, stationLaw
         driveTorque: None or a TorqueLaw: the older spelling of ``drive=law``.
         stationLaws: list of ``(node, law)`` or ``(node, law, controlName)``: nonlinear LateralLaws
             between node and ground, added in the force user function; ``controlName`` (default
-            'u') is the key in ``mbs.variables`` of the control input (:func:`AddControlInput`).
+            'u') is the key in ``mbs.variables`` of the control input (:func:`~exurotor.builders.controls.AddControlInput`).
         sensorNodes: FE nodes with a stored coordinate sensor.
         initialDisplacement, initialVelocity: initial q, q_t of the model coordinates (ndof,), m, rad
             (with supports as mass points the pedestal coordinates of the vector set those nodes).
         initialAngle: initial spin angle phi0 (rad).
-        spinInertia: J (kg m^2) of the spin coordinate; default :func:`SpinInertia` (prescribed spin:
+        spinInertia: J (kg m^2) of the spin coordinate; default :func:`~exurotor.builders.linearmodel.SpinInertia` (prescribed spin:
             only a scale, it has no effect on the results).
         sommerfeld: free spin only: exact unbalance/spin coupling through a mass-matrix user function.
         name: item name prefix; default 'rotor', 'rotor1', ... (the first one free in ``mbs``).

@@ -16,6 +16,7 @@ from ..errors import InputError, ModelFileError
 from ..io import ReadTomlFile, WriteTextAtomic
 from .components import BEARING_COEFFICIENTS, Disc, LinearBearing, PointMass, Support, Unbalance
 from .material import Material
+from .provenance import ReadProvenance
 from .rotor import RotorModel
 from .shaft import ShaftElement
 
@@ -313,11 +314,7 @@ def RotorModelFromDict(data, source="<dict>"):
     top = _Reader(path, data, "", _TOP_KEYS)
     name = top.Str("name", "rotor")
     offset = top.Float("axialOffset", 0.0, unit="m")
-    provenance = data.get("provenance", {})
-    # a table, or the [[provenance]] rows of the project's provenance schema (kept as they are)
-    if not (isinstance(provenance, dict) or (isinstance(provenance, list)
-                                             and all(isinstance(r, dict) for r in provenance))):
-        raise ModelFileError(path, "provenance", f"must be a table or [[provenance]] rows, got {type(provenance).__name__}")
+    provenance = ReadProvenance(data.get("provenance"), path)
     flags = {k: top.Bool(k, True) for k in _FLAGS}
     materials = _ReadMaterials(path, data)
     shaft = _ReadShaft(path, data, materials, flags)
@@ -370,8 +367,7 @@ def RotorModelToDict(model):
     if model.axialOffset != 0.0:
         d["axialOffset"] = model.axialOffset
     if model.provenance:
-        d["provenance"] = (dict(model.provenance) if isinstance(model.provenance, dict)
-                           else [dict(r) for r in model.provenance])
+        d["provenance"] = [dict(r) for r in model.provenance]
     d["materials"] = {k: m.AsDict() for k, m in model.materials.items()}
     shaft = []
     for e in model.shaft:

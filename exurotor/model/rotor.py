@@ -95,7 +95,8 @@ class RotorModel:
         materials: optional dict name -> Material; the materials of the elements are added. Kept for
             model files (unused materials are written too).
         axialOffset: z of node 0 (m).
-        provenance: optional dict of strings (source of the data), kept for model files.
+        provenance: optional list of provenance rows (dicts in the schema of
+            :mod:`exurotor.model.provenance`), kept for model files.
         supports: :class:`~exurotor.model.components.Support` objects (pedestals); a LinearBearing
             with ``support = name`` ties its node to that support instead of to ground.
 
@@ -134,8 +135,7 @@ class RotorModel:
         self.nNodes = self.nElements + 1
         self.name = str(name)
         self.axialOffset = CheckFinite("axialOffset", axialOffset, where=w)
-        self.provenance = ((list(provenance) if isinstance(provenance, list) else dict(provenance))
-                           if provenance else {})
+        self.provenance = [dict(r) for r in provenance] if provenance else []
         self.discs = list(discs)
         self.pointMasses = list(pointMasses)
         self.bearings = list(bearings)
