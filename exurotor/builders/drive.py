@@ -251,12 +251,12 @@ def CreateSpinCoupling(mbs, items, marker, stiffness, damping=0.0, offset=0.0, n
     k = CheckNonNegative("stiffness", stiffness, where=w)
     d = CheckNonNegative("damping", damping, where=w)
     off = CheckFinite("offset", offset, where=w)
-    own = _OwnItems(items)
-    name = name or f"{_RotorName(mbs, items)}:coupling{len(own)}"
+    couplings = items.state.setdefault("couplings", [])
+    name = name or f"{_RotorName(mbs, items)}:coupling{len(couplings)}"
     con = mbs.AddObject(ObjectConnectorCoordinateSpringDamper(
         name=name, markerNumbers=[SpinMarker(mbs, items), marker], stiffness=k, damping=d, offset=off,
         visualization=_Hidden()))
-    items.state.setdefault("couplings", []).append(con)
+    couplings.append(con)
     return con
 
 
@@ -282,12 +282,12 @@ def CreateGearStage(mbs, items, marker, ratio, name=None):
     r = CheckFinite("ratio", ratio, where=w)
     if r == 0.0:
         raise InputError(f"{w}: ratio = {ratio!r}: must be != 0")
-    own = _OwnItems(items)
-    name = name or f"{_RotorName(mbs, items)}:gear{len(own)}"
+    couplings = items.state.setdefault("couplings", [])
+    name = name or f"{_RotorName(mbs, items)}:gear{len(couplings)}"
     # ObjectConnectorCoordinate: factor1 * q1 - q0 = offset with markers [q0, q1]
     con = mbs.AddObject(ObjectConnectorCoordinate(name=name, markerNumbers=[marker, SpinMarker(mbs, items)],
                                                   factor1=r, visualization=_Hidden()))
-    items.state.setdefault("couplings", []).append(con)
+    couplings.append(con)
     return con
 
 
