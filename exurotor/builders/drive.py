@@ -14,8 +14,9 @@ The builders take ``drive``:
 * a :class:`~exurotor.laws.base.TorqueLaw` (e.g. :class:`~exurotor.laws.dcmotor.DCMotor`): the
   law as a connector, ``CoordinateSpringDamper`` ground -> spin coordinate (FE) or
   ``TorsionalSpringDamper`` ground -> body (rigid), recorded symbolically when the law allows.
-  On the FE path a DC motor at constant voltage is the built-in ``CoordinateSpringDamperExt``
-  (damping -dT/domega, velocity offset = no-load speed): no user function at all.
+  A DC motor at constant voltage is a built-in damper with a velocity offset (damping -dT/domega,
+  offset = no-load speed; :func:`BuiltinMotor`): ``CoordinateSpringDamperExt`` (FE) or the
+  ``TorsionalSpringDamper``'s own damping (rigid), no user function at all.
 
 Coupling the spin to other Exudyn items (free spin, DC motor or ideal drive):
 
@@ -45,7 +46,8 @@ from ..laws.dcmotor import DCMotor
 from .registry import ROTORS_KEY
 
 __all__ = ["DRIVE_CHOICES", "ResolveDrive", "AddFlexibleSpinDrive", "SpinMarker", "CreateSpinCoupling",
-           "CreateGearStage", "AddSpinTorque", "SpinCouplings", "CheckSpinLoads", "WarnSpinSampling"]
+           "CreateGearStage", "AddSpinTorque", "SpinCouplings", "CheckSpinLoads", "WarnSpinSampling",
+           "BuiltinMotor"]
 
 #: the named drive forms (besides a TorqueLaw)
 DRIVE_CHOICES = ("prescribed", "ideal", "none")
@@ -94,6 +96,22 @@ def _OwnItems(items):
     return items.state.setdefault("ownItems", [])
 
 
+def BuiltinMotor(law):
+    """(damping, velocityOffset) of a TorqueLaw that is an Exudyn built-in damper, else None.
+
+    A :class:`~exurotor.laws.dcmotor.DCMotor` at constant voltage is T = s (omega_0 - omega): the
+    built-in damping s = -dT/domega (N m s) with the velocity offset omega_0, its no-load speed
+    including the losses (rad/s); no user function is needed.
+
+    Example:
+        >>> BuiltinMotor(DCMotor(0.5, 0.5, 1.0, voltage=50.0))
+        (0.25, 100.0)
+    """
+    if isinstance(law, DCMotor) and law.voltage.isConstant:
+        return -law.SpeedSlope(0.0, 0.0), law.NoLoadSpeed()
+    return None
+
+
 def AddFlexibleSpinDrive(mbs, items, drive, bandwidth=1e4, form="auto", name="rotor"):
     """The drive connector of an FE rotor (module docstring); sets ``items.state['drive']``.
 
@@ -116,7 +134,8 @@ def AddFlexibleSpinDrive(mbs, items, drive, bandwidth=1e4, form="auto", name="ro
     w = "AddFlexibleSpinDrive"
     wc = CheckPositive("driveBandwidth", bandwidth, where=w)
     form = CheckChoice("form", form, ("auto", "builtin", "symbolic", "python"), where=w)
-    builtinOk = isinstance(drive, DCMotor) and drive.voltage.isConstant
+    builtin = BuiltinMotor(drive)
+    builtinOk = builtin is not None
     if form == "builtin" and not builtinOk:
         raise InputError(f"{w}: form = 'builtin' needs a DCMotor at constant voltage (drive = {drive!r})")
     if form == "symbolic" and not (drive == "ideal" or getattr(drive, "symbolic", False)):
@@ -128,7 +147,7 @@ def AddFlexibleSpinDrive(mbs, items, drive, bandwidth=1e4, form="auto", name="ro
         # (no user function; s = -dT/domega, omega_0 the no-load speed incl. the losses)
         con = mbs.AddObject(ObjectConnectorCoordinateSpringDamperExt(
             name=f"{name}:drive", markerNumbers=[_GroundCoordinateMarker(mbs), mSpin], stiffness=0.0,
-            damping=-drive.SpeedSlope(0.0, 0.0), velocityOffset=drive.NoLoadSpeed(), visualization=_Hidden()))
+            damping=builtin[0], velocityOffset=builtin[1], visualization=_Hidden()))
         st["driveItem"] = con
         _OwnItems(items).append(con)
         return con

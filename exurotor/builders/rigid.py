@@ -48,7 +48,7 @@ from ..laws.base import LateralLaw, TorqueLaw
 from ..laws.linear import LinearBearingLaw
 from .connectors import CreateSupport, SupportMarker
 from .controls import ControlSymbol, PreStepTasks
-from .drive import ResolveDrive, WarnSpinSampling
+from .drive import BuiltinMotor, ResolveDrive, WarnSpinSampling
 from .graphics import AddRotorGraphics, CheckGraphicsArguments
 from .linearmodel import IsIdealSource
 from .registry import RegisterRotor, UniqueRotorName
@@ -154,6 +154,11 @@ def _AddDrive(mbs, items, prescribedSpin, driveTorque, Jspin, wc, speedSymbol, n
                                                      coordinates=[None, 5], offset=omega0,
                                                      velocityLevel=True, show=False)
         st["constraint"] = True
+    elif BuiltinMotor(driveTorque) is not None:   # DC motor at constant voltage: the built-in damper
+        damping, velocityOffset = BuiltinMotor(driveTorque)
+        items.drive = mbs.CreateTorsionalSpringDamper(
+            name=f"{name}:drive", itemNumbers=[ground, body], position=[0.0, 0.0, zc], axis=[0.0, 0.0, 1.0],
+            damping=damping, velocityOffset=velocityOffset, show=False)
     else:
         if prescribed:
             kp, dp = Jspin * wc * wc, 2.0 * Jspin * wc
