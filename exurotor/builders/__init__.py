@@ -5,10 +5,16 @@ from .._lazy import LazyExports
 
 __getattr__, __dir__, __all__ = LazyExports(__name__, {
     ".flexible": ["CreateFlexibleRotor", "FlexibleRotorItems"],
-    ".controls": ["AddControlInput", "ControlSymbol"],
+    ".controls": ["AddControlInput", "ControlSymbol", "SetPreStepUserFunction"],
     ".rigid": ["CreateRigidRotor", "RigidRotorItems"],
     ".hinged": ["CreateHingedRotor", "HingedRotorEigenvalues"],
     ".simulate": ["SimulateTime", "TimeResult", "SteadyStateAmplitude", "HarmonicComponent"],
     ".eigen": ["ExudynEigenvalues", "SetRotorSpeed"],
     ".system": ["NewSystem", "NodeCoordinates"],
+    ".drive": ["SpinMarker", "CreateSpinCoupling", "CreateGearStage", "AddSpinTorque"],
+    ".static": ["SolveStaticRotor", "AddRotorGravity"],
+    ".graphics": ["AddRotorGraphics", "SetDeflectionScale"],
 })
+
+# mbs.CreateFlexibleRotor / mbs.CreateRigidRotor on Exudyn's MainSystem (see .mbsextensions)
+from . import mbsextensions as _mbsextensions  # noqa: E402,F401

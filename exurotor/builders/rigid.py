@@ -48,8 +48,10 @@ from ..laws.base import LateralLaw, TorqueLaw
 from ..laws.linear import LinearBearingLaw
 from .connectors import CreateSupport, SupportMarker
 from .controls import ControlSymbol, PreStepTasks
+from .drive import BuiltinMotor, ResolveDrive, WarnSpinSampling
+from .graphics import AddRotorGraphics, CheckGraphicsArguments
 from .linearmodel import IsIdealSource
-from .registry import RegisterRotor
+from .registry import RegisterRotor, UniqueRotorName
 from .speedbearings import TabulatedBearingLaw
 
 __all__ = ["RigidRotorItems", "CreateRigidRotor", "UnbalancedInertia"]
@@ -152,6 +154,11 @@ def _AddDrive(mbs, items, prescribedSpin, driveTorque, Jspin, wc, speedSymbol, n
                                                      coordinates=[None, 5], offset=omega0,
                                                      velocityLevel=True, show=False)
         st["constraint"] = True
+    elif BuiltinMotor(driveTorque) is not None:   # DC motor at constant voltage: the built-in damper
+        damping, velocityOffset = BuiltinMotor(driveTorque)
+        items.drive = mbs.CreateTorsionalSpringDamper(
+            name=f"{name}:drive", itemNumbers=[ground, body], position=[0.0, 0.0, zc], axis=[0.0, 0.0, 1.0],
+            damping=damping, velocityOffset=velocityOffset, show=False)
     else:
         if prescribed:
             kp, dp = Jspin * wc * wc, 2.0 * Jspin * wc
@@ -239,6 +246,7 @@ class RigidRotorItems:
             raise InputError(f"RigidRotorItems.Displacement: z = {z!r}: no sensor; sensor positions "
                              f"are {sorted(self.sensors)}")
         d = self.mbs.GetSensorStoredData(self.sensors[key])
+        WarnSpinSampling(self, d[:, 0], "RigidRotorItems.Displacement")
         return d[:, 0], d[:, 1], d[:, 2]
 
     def Spin(self):
@@ -274,7 +282,7 @@ def CreateRigidRotor(mbs, rotorModel=None, mass=None, polarInertia=None, diametr
                      axialDamping=None, sphericalJoint=None, jointStiffness=None,
                      gravity=None, sensorPositions=(), initialDisplacement=None,
                      initialVelocity=None, prescribedSpin="pd", driveBandwidth=1e4,
-                     symbolic=False, name="rotor", bearingSupports=None):
+                     symbolic=False, name=None, bearingSupports=None, drive=None, show=True, color=None):
     """Create a rigid rotor (see module docstring) and return its item indices.
 
     Args:
@@ -291,7 +299,7 @@ def CreateRigidRotor(mbs, rotorModel=None, mass=None, polarInertia=None, diametr
             current per direction): the law then receives ``u`` as the tuple of their values.
         speed: prescribed speed (rad/s; a float or an IdealSource) or, with ``driveTorque``, the
             initial speed.
-        driveTorque: None (prescribed spin) or a TorqueLaw (free spin).
+        driveTorque: None or a TorqueLaw: the older spelling of ``drive=law``.
         unbalanceMagnitude: U = m e (kg m). unbalancePhase: phase (rad) at t = 0.
         unbalancePosition: axial station z_u (m) of the static unbalance; default the centre of
             mass (see the module docstring: centre-of-mass offset plus products of inertia).
@@ -307,11 +315,16 @@ def CreateRigidRotor(mbs, rotorModel=None, mass=None, polarInertia=None, diametr
             implicit solvers, constant speed only).
         driveBandwidth: wc (rad/s) of the PD drive.
         symbolic: record the bearing and drive laws as exudyn.symbolic user functions.
-        name: item name prefix.
+        name: item name prefix; default 'rotor', 'rotor1', ... (the first one free in ``mbs``).
         bearingSupports: dict bearing index -> support side of that bearing instead of ground:
             SupportItems, a position MarkerIndex, a body ObjectIndex (its origin) or a NodeIndex
             (e.g. a housing body of the user's). Bearings of the model with ``support = name`` sit
             on the mass point made for that support of the model.
+        drive: the spin drive (:mod:`exurotor.builders.drive`): 'prescribed' (default) or 'ideal'
+            (both the PD drive / constraint of ``prescribedSpin``), 'none' (free spin, no drive
+            item) or a TorqueLaw (e.g. DCMotor) as a TorsionalSpringDamper.
+        show, color: graphics in Exudyn's renderer (:mod:`exurotor.builders.graphics`): False hides
+            the rotor; color [r, g, b, alpha] of the shaft/body.
 
     Returns:
         RigidRotorItems.
@@ -332,6 +345,10 @@ def CreateRigidRotor(mbs, rotorModel=None, mass=None, polarInertia=None, diametr
         True
     """
     w = "CreateRigidRotor"
+    name = UniqueRotorName(mbs, name, w)
+    drive = ResolveDrive(drive, driveTorque, w)
+    CheckGraphicsArguments(show, color, w)
+    driveTorque = drive if isinstance(drive, TorqueLaw) else None
     if rotorModel is not None:
         mass = rotorModel.mass if mass is None else mass
         polarInertia = rotorModel.polarInertia if polarInertia is None else polarInertia
@@ -352,9 +369,7 @@ def CreateRigidRotor(mbs, rotorModel=None, mass=None, polarInertia=None, diametr
     inertia = UnbalancedInertia(m, Jp, Jd, U, phase, zu - zc, where=w)
     prescribedSpin = CheckChoice("prescribedSpin", prescribedSpin, ("pd", "constraint"), where=w)
     wc = CheckPositive("driveBandwidth", driveBandwidth, where=w)
-    if driveTorque is not None and not isinstance(driveTorque, TorqueLaw):
-        raise InputError(f"{w}: driveTorque = {driveTorque!r}: must be None or a TorqueLaw")
-    prescribed = driveTorque is None
+    prescribed = drive in ("prescribed", "ideal")
     source = speed if IsIdealSource(speed) else None
     omega0 = float(source.Speed(0.0)) if source is not None else CheckFinite("speed", speed, where=w)
     if source is not None and prescribedSpin == "constraint":
@@ -498,7 +513,8 @@ def CreateRigidRotor(mbs, rotorModel=None, mass=None, polarInertia=None, diametr
                 name=f"{name}:joint", itemNumbers=[ground, body], localPosition0=[0.0, 0.0, zj],
                 localPosition1=[0.0, 0.0, zj - zc], stiffness=[kj] * 3, damping=[dj] * 3, show=False)
 
-    _AddDrive(mbs, items, prescribedSpin, driveTorque, float(inertia.inertiaTensor[2, 2]), wc, speedSymbol, name)
+    if drive != "none":
+        _AddDrive(mbs, items, prescribedSpin, driveTorque, float(inertia.inertiaTensor[2, 2]), wc, speedSymbol, name)
     for z in sensorPositions:
         items.sensors[z] = mbs.AddSensor(SensorBody(
             name=f"{name}:sensor{z:g}", bodyNumber=body, localPosition=[0.0, 0.0, z - zc],
@@ -510,4 +526,5 @@ def CreateRigidRotor(mbs, rotorModel=None, mass=None, polarInertia=None, diametr
                                  writeToFile=False, outputVariableType=exu.OutputVariableType.AngularVelocity)))
     items.spinCoordinate = (node, 5)
     RegisterRotor(mbs, items, [(node, 2), (node, 5)])
+    AddRotorGraphics(mbs, items, show=show, color=color)
     return items
