@@ -12,7 +12,7 @@ import numpy as np
 from exurotor.analysis.modal import Campbell
 from exurotor.control.pd import ClosedLoopModes, DampingMap, RotorStateSpace
 from exurotor.control.reduction import PseudoModalReduction
-from exurotor.studies.gas_bearing_rig import LoadGasBearingRig
+from exurotor.machines.gasbearingrig import LoadGasBearingRig
 
 
 def Main():
@@ -56,7 +56,7 @@ def Main():
     tEig = (time.perf_counter() - t) / 100 * 2500
     print(f"damping map 50 x 50 (reduced, batched eig): {tMap:.3f} s; python-control per gain (extrapolated "
           f"from 25): {tLoop:.2f} s (ratio {tLoop / tMap:.0f}x); per-gain numpy eig: {tEig:.2f} s "
-          f"(ratio {tEig / tMap:.0f}x); stable points {int(dm['stable'].sum())}; target <= 2 s: "
+          f"(ratio {tEig / tMap:.0f}x); stable points {int(dm.stable.sum())}; target <= 2 s: "
           f"{'met' if tMap <= 2.0 else 'NOT met'}")
 
 

@@ -24,8 +24,8 @@ from ..analysis.complexmodes import StateMatrix
 from ..checks import CheckFinite, CheckInteger
 from ..errors import InputError, NumericalError
 
-__all__ = ["PDController", "RotorStateSpace", "ClosedLoop", "ClosedLoopModes", "DampingMap", "ModeDamping",
-           "StableRange"]
+__all__ = ["PDController", "RotorStateSpace", "ClosedLoop", "ClosedLoopModes", "DampingMap", "DampingMapResult",
+           "ModeDamping", "StableRange"]
 
 
 def _CheckFilterCorner(N, where):
@@ -210,6 +210,23 @@ def ModeDamping(lam, vec, nPlant, modeStates):
     return -sel.real / np.abs(sel), sel
 
 
+@dataclass
+class DampingMapResult:
+    """Damping factors over a (Kd, Kp) gain grid.
+
+    Attributes:
+        damping: (nKd, nKp, nModes) damping factors (-), < 0 where the followed mode is unstable.
+        eigenvalues: (nKd, nKp, nModes) the followed closed-loop eigenvalues (1/s).
+        stable: (nKd, nKp) True where every closed-loop eigenvalue has Re < 0.
+        Kp: (nKp,) V/m; Kd: (nKd,) V s/m.
+    """
+    damping: np.ndarray
+    eigenvalues: np.ndarray
+    stable: np.ndarray
+    Kp: np.ndarray
+    Kd: np.ndarray
+
+
 def DampingMap(reduced, KpGrid, KdGrid, N=1e4, modeStates=None, axes=None):
     """Damping factors over a grid of gains on a reduced model (batched eig of the small loops).
 
@@ -221,8 +238,7 @@ def DampingMap(reduced, KpGrid, KdGrid, N=1e4, modeStates=None, axes=None):
         axes: controlled axes (default all).
 
     Returns:
-        dict 'damping' (nKd, nKp, nModes), 'eigenvalues' (same), 'stable' (nKd, nKp) bool (all
-        closed-loop eigenvalues with Re < 0), 'Kp', 'Kd'.
+        :class:`DampingMapResult`.
     """
     A, B, C = (reduced.A, reduced.B, reduced.C) if hasattr(reduced, "A") else reduced
     kp = np.asarray(KpGrid, float).ravel()
@@ -235,7 +251,7 @@ def DampingMap(reduced, KpGrid, KdGrid, N=1e4, modeStates=None, axes=None):
     if modeStates is None:
         modeStates = [[2 * m, 2 * m + 1] for m in range(n // 2)]
     z, e = ModeDamping(lam, vec, n, modeStates)
-    return {"damping": z, "eigenvalues": e, "stable": np.all(lam.real < 0, axis=-1), "Kp": kp, "Kd": kd}
+    return DampingMapResult(damping=z, eigenvalues=e, stable=np.all(lam.real < 0, axis=-1), Kp=kp, Kd=kd)
 
 
 def StableRange(gains, mask):

@@ -23,9 +23,10 @@ class Grid:
         nTheta: circumferential nodes (periodic), >= 8.
         nZ: axial nodes including both ambient end rows, >= 3.
         clustering: axial end clustering beta in [0, 1): zeta = (L/R)[(1-beta) s + beta (1-cos(pi s))/2];
-            0 = uniform. The default 0.7 resolves the end boundary layers of thickness ~Lambda^-1/2 (the
-            largest error of a uniform 72 x 24 grid at Lambda >= 30: up to 2 % in load at L/D = 2); a
-            uniform grid (0) resolves mid-length orifices of injection-fed bearings better.
+            0 = uniform. 0.7 resolves the end boundary layers of thickness ~Lambda^-1/2 of a self-acting
+            bearing (the largest error of a uniform 72 x 24 grid at Lambda >= 30: up to 2 % in load at
+            L/D = 2); uniform resolves mid-length orifices of injection-fed bearings better. The solver's
+            default grid (:func:`~exurotor.reynolds.static.DefaultGrid`) picks one of the two.
 
     Example:
         >>> Grid(72, 24).nUnknowns
@@ -33,7 +34,7 @@ class Grid:
     """
     nTheta: int = 72
     nZ: int = 24
-    clustering: float = 0.7
+    clustering: float = 0.0
 
     def __post_init__(self):
         CheckInteger("nTheta", self.nTheta, low=8, where="Grid")

@@ -35,13 +35,25 @@ from .geometry import GasBearing
 from .grid import FilmGrid, Grid
 
 __all__ = ["StaticSolution", "SolveStatic", "EquilibriumPosition", "EquilibriumResult", "StaticStiffness",
-           "FilmGridFor", "SCHEMES", "OscillationCount"]
+           "FilmGridFor", "SCHEMES", "OscillationCount", "DefaultGrid"]
 
 #: Couette face-value schemes (module docstring); "auto" is the default
 SCHEMES = ("auto", "central", "hybrid", "upwind")
 
 _FILMGRID_CACHE = {}
 _PERMC = "MMD_AT_PLUS_A"  # fastest SuperLU ordering on these periodic 5-point matrices (measured)
+
+
+def DefaultGrid(bearing):
+    """The solver's default grid: 72 x 24, axially clustered (0.7) toward the ends for a self-acting
+    bearing (its end boundary layers), uniform for an injection-fed one (its mid-length orifices).
+
+    Example:
+        >>> from exurotor.reynolds.geometry import GasBearing
+        >>> DefaultGrid(GasBearing(radius=0.02, length=0.04, clearance=25e-6))
+        Grid(nTheta=72, nZ=24, clustering=0.7)
+    """
+    return Grid(72, 24, 0.0 if bearing.injectors else 0.7)
 
 
 def FilmGridFor(bearing, grid):
@@ -328,7 +340,7 @@ def SolveStatic(bearing, position=(0.0, 0.0), speed=0.0, grid=None, inputs=None,
         bearing: :class:`GasBearing`.
         position: journal centre (X_J, Y_J) in the fixed frame (m); |position| < C.
         speed: spin Omega (rad/s) about +z; the journal surface moves toward +theta.
-        grid: :class:`Grid` (default 72 x 24).
+        grid: :class:`Grid` (default :func:`DefaultGrid`: 72 x 24, clustered toward the ends without injection).
         inputs: actuator inputs u (length bearing.nInputs), default zeros.
         scheme: Couette face value (module docstring): 'auto' (central, checked for oscillation; the
             default), 'central', 'hybrid' or 'upwind'.
@@ -355,7 +367,7 @@ def SolveStatic(bearing, position=(0.0, 0.0), speed=0.0, grid=None, inputs=None,
     if not isinstance(bearing, GasBearing):
         raise InputError(f"bearing = {bearing!r}: must be a GasBearing")
     pos = _CheckPosition(bearing, position)
-    grid = grid or Grid()
+    grid = grid or DefaultGrid(bearing)
     if not isinstance(grid, Grid):
         raise InputError(f"grid = {grid!r}: must be a Grid")
     CheckChoice("scheme", scheme, SCHEMES, "SolveStatic")
@@ -389,12 +401,14 @@ def SolveStatic(bearing, position=(0.0, 0.0), speed=0.0, grid=None, inputs=None,
             lamK *= math.sqrt(10.0)
     pInt, hist, it, jac = _Newton(op, pInt, tolerance, maxIterations)
     p = op.Full(pInt)
-    if scheme == "auto" and lam != 0.0:   # without convection there is no wiggle mechanism
+    # only where convection can make central wiggle (cell Peclet number > 2; never without rotation):
+    # wiggles of an injection footprint spread over a few cells are not convective
+    pe = float(np.max(abs(lam) * fg.faceSpacing[fg.isTheta] / op.hFace[fg.isTheta] ** 2))
+    if scheme == "auto" and pe > 2.0:
         src = (op.gamma > 0).reshape(fg.nZ, fg.nT)
         src = src | np.roll(src, 1, axis=1) | np.roll(src, -1, axis=1)
         nOsc = OscillationCount(p.reshape(fg.nZ, fg.nT), exclude=src)
         if nOsc:
-            pe = float(np.max(abs(lam) * fg.faceSpacing[fg.isTheta] / op.hFace[fg.isTheta] ** 2))
             raise NumericalError(f"SolveStatic: the central Couette scheme oscillates at {nOsc} nodes (bearing number "
                                  f"{lam:g}, largest cell Peclet number {pe:.3g} on grid {grid.nTheta} x {grid.nZ}): "
                                  "refine the grid, or choose scheme='upwind' (first order) knowingly")

@@ -20,7 +20,7 @@ from ..errors import InputError
 from ..io import WriteBytesAtomic
 from .grid import Grid
 from .perturbation import DynamicCoefficients
-from .static import SCHEMES, EquilibriumPosition, SolveStatic
+from .static import SCHEMES, DefaultGrid, EquilibriumPosition, SolveStatic
 
 __all__ = ["CoefficientTable", "CacheDirectory", "TABLE_VERSION"]
 
@@ -96,7 +96,7 @@ class CoefficientTable:
                                  + (" and >= 0 (rad/s)" if low == 0 else " (rad/s)"))
         if (position is None) == (load is None):
             raise InputError("CoefficientTable.Compute: give exactly one of position (m) or load (N)")
-        grid = grid or Grid()
+        grid = grid or DefaultGrid(bearing)
         CheckChoice("scheme", scheme, SCHEMES, "CoefficientTable.Compute")
         desc = {"version": TABLE_VERSION, "bearing": bearing.Describe(), "grid": grid.Describe(), "scheme": scheme,
                 "frequencies": w.tolist(), "speeds": om.tolist(),

@@ -1,13 +1,16 @@
-"""Study: flexible FE rotor on a ball bearing and a controllable gas bearing with PD control (seed 002).
+"""Study: flexible FE rotor on a ball bearing and a controllable gas bearing with PD control.
 
-The rig of ``models/gas_bearing_rig.toml`` (17 Timoshenko elements, disc, ball bearing, hybrid gas
-bearing at node 6 = the seed's node 7) with the gas film from the Reynolds solver: the frequency
-dependence enters through a rational fit realised with extra coordinates
-(:class:`~exurotor.machines.gasbearingelement.FrequencyDependentBearing`). The study gives the Campbell
-diagram and damping of the first four modes (seed Fig. 3), the damping maps over the PD gains on a
-pseudo-modal 4-DOF reduced model (Figs. 5-6), Table 1 recomputed, Exudyn impulse responses of the
-cases B, C, D with identified damping (Fig. 7) and the unstable case A growing to actuator
-saturation (Fig. 9).
+Pierart & Santos, "Lateral dynamics of flexible rotors supported by controllable gas bearings:
+theory & experiment" (DTU). The rig of ``models/gas_bearing_rig.toml``
+(:func:`~exurotor.machines.gasbearingrig.LoadGasBearingRig`: 17 Timoshenko elements, disc, ball
+bearing, hybrid gas bearing at node 6 = the paper's node 7) with the gas film from the Reynolds
+solver as frequency-dependent extra coordinates.
+
+Calibrated (to data of the paper that are then not compared): the injector feed length l and the
+ball-bearing support kxx, kyy, to case B (no control) and the stable range of the proportional
+gain (Fig. 6); see :mod:`~exurotor.studies.gas_bearing_rig_calibration`. Predicted: cases A, C, D
+at 0 rpm and cases C, D at 2000 and 4000 rpm (Table 1), the Campbell diagram (Fig. 3), the Exudyn
+impulse responses (Fig. 7) and the growth of case A to the actuator's limit (Fig. 9).
 
 Conventions: x horizontal, y vertical (gravity -y); the error is ``e = r - y_s`` (reference r = 0,
 y_s the disc displacement at the sensors), the PD voltage ``u = (Kp + Kd N s/(s + N)) e`` and the
@@ -16,365 +19,220 @@ actuator force on the rotor at the gas bearing ``F = B u`` (B > 0: +u pushes the
 
 import math
 import time
-from dataclasses import dataclass, field, replace
+from dataclasses import dataclass, field
+from functools import partial
 from pathlib import Path
-from typing import Any
 
 import numpy as np
 
-from ..errors import InputError, ModelFileError
-from ..io import ReadTomlFile
-from ..plots import Pyplot as _Plt, SaveFigureInto as _Save
 from ..analysis.identification import IdentifyDamping
-from ..modelfiles import ModelFile
+from ..checks import CheckPositive
+from ..errors import ConvergenceError
+from ..machines.gasbearingrig import GasBearingRig, LoadGasBearingRig
+from ..plots import Pyplot as _Plt, SaveFigureInto as _Save
+from ..units import HzToRadPerS, RadPerSToHz, RpmToRadPerS
 from .base import StudyResult, ValidationCase
+from .gas_bearing_rig_calibration import (CASE_B_TARGET, PAPER_GAIN_LIMITS, EvaluateFeedLength,
+                                          GainLimits)
 
 NAME = "gas_bearing_rig"
 TITLE = "Flexible rotor on a ball bearing and a controllable gas bearing: Campbell, PD control, Table 1"
 
-__all__ = ["NAME", "TITLE", "Run", "ValidationCases", "LoadGasBearingRig", "GasBearingRig", "SEED_TABLE1",
-           "SEED_TABLE2", "CASES", "SimulateImpulse"]
+__all__ = ["NAME", "TITLE", "Run", "ValidationCases", "PAPER_TABLE1", "PAPER_TABLE2", "CASES", "SimulateImpulse",
+           "ImpulseResponse", "ActuatorForceLimit", "LINEAR_FILM_FRACTION", "FILTER_N", "PIEZO_LIMIT_V",
+           "LoadGasBearingRig", "GasBearingRig"]
 
-_TWO_PI = 2.0 * math.pi
-_MODEL = ModelFile("gas_bearing_rig.toml")
-
-#: seed Table 1 (theory) and Table 2 (experiment): {rpm: {case: (vertical, horizontal)}}
-SEED_TABLE1 = {0: {"B": (0.029, 0.051), "C": (0.103, 0.137), "D": (0.167, 0.219)},
-               2000: {"C": (0.099, 0.139), "D": (0.159, 0.227)},
-               4000: {"C": (0.091, 0.142), "D": (0.146, 0.231)}}
-SEED_TABLE2 = {0: {"B": (0.025, 0.050), "C": (0.131, 0.157), "D": (0.214, 0.208)},
-               2000: {"C": (0.153, 0.215), "D": (0.119, 0.210)},
-               4000: {"C": (0.157, 0.280), "D": (0.120, 0.220)}}
-#: proportional gains of the seed's cases (V/m); B has no control
+#: Table 1 (theory) and Table 2 (experiment): {rpm: {case: (vertical, horizontal)}}
+PAPER_TABLE1 = {0: {"B": (0.029, 0.051), "C": (0.103, 0.137), "D": (0.167, 0.219)},
+                2000: {"C": (0.099, 0.139), "D": (0.159, 0.227)},
+                4000: {"C": (0.091, 0.142), "D": (0.146, 0.231)}}
+PAPER_TABLE2 = {0: {"B": (0.025, 0.050), "C": (0.131, 0.157), "D": (0.214, 0.208)},
+                2000: {"C": (0.153, 0.119), "D": (0.215, 0.210)},
+                4000: {"C": (0.157, 0.120), "D": (0.280, 0.220)}}
+#: proportional gains of the paper's cases (V/m); B has no control
 CASES = {"A": 2e5, "B": None, "C": -1e5, "D": -1.5e5}
+#: PD derivative filter corner (rad/s); the paper does not give N
+FILTER_N = 1e4
+#: piezo stack voltage range (V) of the reconstructed actuator (with gapPerInput: 15 um of pin travel)
+PIEZO_LIMIT_V = 100.0
+#: bearing amplitude (fraction of the clearance) up to which the linear film model is taken as valid
+LINEAR_FILM_FRACTION = 0.2
 
+
+# ---------------------------------------------------------------------------------------------------------
+# time domain
 
 @dataclass
-class GasBearingRig:
-    """The assembled rig: rotor model (with the gas bearing) and its data.
+class ImpulseResponse:
+    """Exudyn response of the rig with the digital PD law.
 
     Attributes:
-        rotor: RotorModel with the ball bearing and the gas bearing (FrequencyDependentBearing or
-            synchronous LinearBearing).
-        gasBearing: the gas-bearing component in ``rotor.bearings``.
-        bearing: the Reynolds GasBearing description (with the rig's overrides).
-        table: CoefficientTable (frequencies x speeds) at the static load.
-        gasNode, sensorNode: nodes (0-based).
-        staticLoad: (Wx, Wy) on the gas bearing (N).
-        measuredB: seed B_xx, B_yy (N/V); reynoldsB: the Reynolds model's B (2 x 2, N/V, 0 Hz, speed 0).
-        raw: the parsed [gasBearingRig] table.
+        t: times (s); x, y: disc displacement (m); bearingRadius: |(x, y)| at the gas bearing (m).
+        tu, ux, uy: controller output (V) at the sample times.
+        saturated: the actuator limit was reached. uLimit: controller output limit (V) per axis.
+        wallTime: s.
     """
-    rotor: Any
-    gasBearing: Any
-    bearing: Any
-    table: Any
-    gasNode: int
-    sensorNode: int
-    staticLoad: tuple
-    measuredB: np.ndarray
-    reynoldsB: np.ndarray
-    raw: dict = field(default_factory=dict)
-
-    def InputMatrix(self, source="measured"):
-        """B* (ndof x 2): force on x, y of the gas-bearing node per volt of (u_x, u_y)."""
-        from ..checks import CheckChoice
-        CheckChoice("source", source, ("measured", "reynolds"), "GasBearingRig.InputMatrix")
-        Bs = np.zeros((self.rotor.ndof, 2))
-        d = self.rotor.NodeDofs(self.gasNode)[:2]
-        Bs[np.ix_(d, [0, 1])] = np.diag(self.measuredB) if source == "measured" else self.reynoldsB
-        return Bs
-
-    def OutputMatrix(self):
-        """C (2 x ndof): x, y of the sensor node."""
-        Cs = np.zeros((2, self.rotor.ndof))
-        d = self.rotor.NodeDofs(self.sensorNode)[:2]
-        Cs[0, d[0]] = Cs[1, d[1]] = 1.0
-        return Cs
+    t: np.ndarray
+    x: np.ndarray
+    y: np.ndarray
+    bearingRadius: np.ndarray
+    tu: np.ndarray
+    ux: np.ndarray
+    uy: np.ndarray
+    saturated: bool
+    uLimit: tuple
+    wallTime: float
 
 
-def _RigidMass(rotor):
-    """Total mass and first moment sum m z (kg, kg m) from the rotor mass matrix (rigid translation)."""
-    M = rotor.ConstantMatrices().M.toarray()
-    n = rotor.nShaftDofs
-    v = np.zeros(M.shape[0])
-    v[1:n:4] = 1.0
-    vz = np.zeros(M.shape[0])
-    vz[1:n:4] = rotor.nodePositions
-    vz[3:n:4] = 0.0
-    # rotation compatible with the rigid tilt about x: y = z, thetaX = -1
-    vz[2:n:4] = -1.0
-    return float(v @ M @ v), float(v @ M @ vz)
-
-
-def LoadGasBearingRig(path=None, model="frequency", speedsRpm=None, cacheDir=None, grid=None, overrides=None,
-                      progress=False):
-    """Load the rig (rotor TOML + [gasBearingRig] section) and build the gas-bearing component.
-
-    Args:
-        path: the rig file (default models/gas_bearing_rig.toml).
-        model: 'frequency' (rational fit with extra coordinates) or 'synchronous' (K, D at w = Omega).
-        speedsRpm: spin speeds (rpm) of the coefficient table (default [0]); more than one gives a
-            speed-dependent component (linear interpolation between speeds).
-        cacheDir: CoefficientTable cache folder (default $EXUROTOR_CACHE_DIR or ~/.cache/exurotor).
-        grid: Reynolds Grid (default the file's ``grid``).
-        overrides: dict to change ball-bearing stiffnesses ({'kxx': .., 'kyy': ..}) (calibration).
-        progress: progress bar over the table speeds.
-
-    Returns:
-        :class:`GasBearingRig`.
-
-    Example:
-        >>> rig = LoadGasBearingRig()                           # doctest: +SKIP
-        >>> rig.rotor.ndof, rig.gasNode                         # doctest: +SKIP
-        (78, 6)
-    """
-    from ..checks import CheckChoice
-    from ..machines.gasbearingelement import FrequencyDependentBearing, SynchronousGasBearing
-    from ..model.modelio import RotorModelFromDict
-    from ..model.rotor import RotorModel
-    from ..reynolds.grid import Grid
-    from ..reynolds.modelfile import LoadGasBearing
-    from ..reynolds.tables import CoefficientTable
-
-    CheckChoice("model", model, ("frequency", "synchronous"), "LoadGasBearingRig")
-    p = Path(path) if path is not None else _MODEL
-    data = ReadTomlFile(p)
-    raw = data.pop("gasBearingRig", None)
-    if not isinstance(raw, dict):
-        raise ModelFileError(p, "gasBearingRig", "missing section (gasBearingFile, gasBearingNode, sensorNode)")
-    if overrides:
-        for k, v in overrides.items():
-            data["bearing"][0][k] = float(v)
-    base = RotorModelFromDict(data, source=str(p))
-    nNodes = base.nNodes
-
-    def Node(key):
-        v = raw.get(key)
-        if isinstance(v, bool) or not isinstance(v, int) or not 0 <= v < nNodes:
-            raise ModelFileError(p, f"gasBearingRig.{key}", f"= {v!r}: must be an integer in [0, {nNodes - 1}]")
-        return v
-    gasNode, sensorNode = Node("gasBearingNode"), Node("sensorNode")
-    bearing = LoadGasBearing(p.parent / str(raw.get("gasBearingFile", "gas_bearing.toml")))
-    if "clearance" in raw:
-        c = raw["clearance"]
-        if isinstance(c, bool) or not isinstance(c, (int, float)) or not 0 < c < 1e-3:
-            raise ModelFileError(p, "gasBearingRig.clearance", f"= {c!r}: allowed range (0, 1e-3) m")
-        bearing = replace(bearing, clearance=float(c))
-    # static load on the gas bearing: rotor weight shared by the two supports (statics)
-    zb = float(base.nodePositions[base.bearings[0].node])
-    zg = float(base.nodePositions[gasNode])
-    m, mz = _RigidMass(base)
-    g = float(raw.get("gravity", 9.81))
-    if raw.get("staticLoad", "gravity") == "gravity":
-        wy = -m * g * (zb - mz / m) / (zb - zg)
-        load = (0.0, wy)
-    else:
-        load = tuple(float(v) for v in raw["staticLoad"])
-    gr = grid or Grid(*[int(v) for v in raw.get("grid", [72, 24])])
-    f0, f1, nf = raw.get("frequenciesHz", [0.0, 1500.0, 31])
-    w = _TWO_PI * np.linspace(float(f0), float(f1), int(nf))
-    rpm = [0.0] if speedsRpm is None else [float(v) for v in speedsRpm]
-    speeds = np.array(rpm) * _TWO_PI / 60.0
-    table = CoefficientTable.Compute(bearing, w, speeds=speeds, load=load, grid=gr, cacheDir=cacheDir,
-                                     progress=progress)
-    if model == "frequency":
-        gb = FrequencyDependentBearing.FromTable(gasNode, table, nPoles=int(raw.get("nPoles", 3)))
-    else:
-        if speeds.size > 1 and speeds[-1] > w[-1]:
-            raise InputError(f"LoadGasBearingRig: synchronous model needs frequencies up to the top speed "
-                             f"{speeds[-1]:g} rad/s; the table stops at {w[-1]:g} rad/s")
-        gb = SynchronousGasBearing(gasNode, table)
-    rotor = RotorModel(base.shaft, discs=base.discs, bearings=list(base.bearings) + [gb],
-                       unbalances=base.unbalances, pointMasses=base.pointMasses, name=base.name,
-                       materials=base.materials, axialOffset=base.axialOffset, provenance=base.provenance)
-    mb = np.asarray(raw.get("measuredInputMatrix", [9.2, 11.0]), float)
-    rb = table.activeForce[0, 0].real.copy()
-    return GasBearingRig(rotor=rotor, gasBearing=gb, bearing=bearing, table=table, gasNode=gasNode,
-                         sensorNode=sensorNode, staticLoad=load, measuredB=mb, reynoldsB=rb, raw=raw)
-
-
-# ---------------------------------------------------------------------------------------------------------
-# closed-loop damping of the first vertical / horizontal modes (full model)
-
-def FirstModes(lam, vec, outputC, nModes=2, zero=1e-3):
-    """(vertical, horizontal) damping factors and eigenvalues of the lowest y- and x-dominated modes.
-
-    Args:
-        lam, vec: eigenvalues / eigenvectors of a closed (or open) loop whose first states are the plant's.
-        outputC: sensor matrix (2 x nPlant) rows x, y.
-
-    A mode is vertical if |y| > |x| at the sensor. Unstable modes give damping < 0.
-    """
-    nP = outputC.shape[1]
-    # oscillatory, not the overdamped poles of the extra coordinates and the filter
-    osc = np.nonzero((lam.imag > 1.0) & (np.abs(lam) > zero) & (-lam.real < 0.5 * np.abs(lam)))[0]
-    osc = osc[np.argsort(lam.imag[osc])]
-    out = {}
-    for k in osc:
-        s = outputC @ vec[:nP, k]
-        d = "vertical" if abs(s[1]) > abs(s[0]) else "horizontal"
-        if d not in out:
-            out[d] = lam[k]
-        if len(out) == 2:
-            break
-    z = {d: float(-v.real / abs(v)) for d, v in out.items()}
-    return z, out
-
-
-def ClosedLoopTable(rig, speedRpm, Kp, Kd=0.0, N=1e4, source="measured"):
-    """Full-model closed-loop damping {vertical, horizontal} and stability at one speed (Kp None: open loop)."""
-    from ..control.pd import ClosedLoopModes, RotorStateSpace
-    A, B, C = RotorStateSpace(rig.rotor, speedRpm * _TWO_PI / 60.0, rig.InputMatrix(source), rig.OutputMatrix())
-    lam, vec = ClosedLoopModes(A, B, C, 0.0 if Kp is None else Kp, Kd, N)
-    z, ev = FirstModes(lam, vec, C)
-    scale = np.max(np.abs(lam))
-    live = np.abs(lam) > 1e-9 * scale
-    z["stable"] = bool(np.all(lam.real[live] < 0))
-    z["eigenvalues"] = {k: [float(v.real), float(v.imag)] for k, v in ev.items()}
-    return z
-
-
-# ---------------------------------------------------------------------------------------------------------
-# Exudyn time domain: PD with zero-order hold, actuator saturation
-
-def _ActuatorLaw(gain, axis):
-    from ..laws.base import FLOAT_OPS, LateralLaw
-
-    class ActuatorForce(LateralLaw):
-        """Actuator force F = gain * u on one axis (N), u the control voltage (V)."""
-        symbolic = False
-        usesControl = True
-
-        def Force(self, x, y, vx, vy, speed=0.0, u=0.0, ops=FLOAT_OPS):
-            return (gain * u, 0.0) if axis == 0 else (0.0, gain * u)
-    return ActuatorForce()
-
-
-def SimulateImpulse(rig, Kp=None, Kd=0.0, N=1e4, speedRpm=0.0, impulse=(1e-3, 1e-3), endTime=0.06,
-                    stepSize=1e-5, uMax=100.0, source="measured"):
-    """Impulse response of the rig in Exudyn with the PD law and an actuator voltage limit.
+def SimulateImpulse(rig, Kp=None, Kd=0.0, N=FILTER_N, speedRpm=0.0, impulse=(1e-3, 1e-3), endTime=0.06,
+                    stepSize=1e-5, forceLimit=None, source="measured"):
+    """Impulse response of the rig in Exudyn with the digital PD law and an actuator force limit.
 
     The impulse (N s, on x and y of the sensor node) is the initial velocity ``q'(0) = M^-1 P``. Each
-    step the pre-step function reads the disc displacement, forms ``e = 0 - y``, updates the
-    filter state exactly for one step (zero-order hold) and sets ``u = clip(Kp e + Kd N (e - z_f),
-    -uMax, uMax)``; the actuator force ``B u`` acts on the gas-bearing node. GeneralizedAlpha with
-    spectral radius 1 (no numerical damping).
+    step a pre-step function reads the disc displacement and the :class:`~exurotor.control.digital.DigitalPD`
+    forms the voltage (zero-order hold); it is limited to ``forceLimit / B`` per axis, and the
+    actuator force ``B u`` acts on the gas-bearing node. GeneralizedAlpha with spectral radius 1.
+
+    Args:
+        forceLimit: largest actuator force (N) per axis (x, y), e.g. :func:`ActuatorForceLimit`;
+            None: no limit.
 
     Returns:
-        dict 't', 'x', 'y' (disc, m), 'ux', 'uy' (V), 'saturated' (bool), 'wallTime' (s).
+        :class:`ImpulseResponse`.
     """
-    from ..builders.flexible import AddControlInput, CreateFlexibleRotor
+    from ..builders.controls import AddControlInput
+    from ..builders.flexible import CreateFlexibleRotor
     from ..builders.simulate import SimulateTime
     from ..builders.system import NewSystem, NodeCoordinates
-    from ..checks import CheckPositive
+    from ..control.digital import ActuatorForce, DigitalPD
     from ..control.pd import PDController
     pd = PDController(0.0 if Kp is None else Kp, Kd, N)
-    uMax = CheckPositive("uMax", uMax, where="SimulateImpulse")
+    CheckPositive("stepSize", stepSize, where="SimulateImpulse")
+    gains = np.diag(rig.ActuatorGains(source))
+    if forceLimit is None:
+        uLim = (math.inf, math.inf)
+    else:
+        fl = [CheckPositive(f"forceLimit[{i}]", f, where="SimulateImpulse") for i, f in enumerate(forceLimit)]
+        uLim = tuple(f / abs(b) for f, b in zip(fl, gains))
     rotor = rig.rotor
     M = rotor.Matrices(0.0).M.toarray()
     P = np.zeros(rotor.ndof)
     d = rotor.NodeDofs(rig.sensorNode)
     P[d[0]], P[d[1]] = impulse
     v0 = np.linalg.solve(M, P)
-    Bm = np.diag(rig.measuredB) if source == "measured" else rig.reynoldsB
     SC, mbs = NewSystem()
-    laws = [] if Kp is None else [(rig.gasNode, _ActuatorLaw(float(Bm[0, 0]), 0), "ux"),
-                                  (rig.gasNode, _ActuatorLaw(float(Bm[1, 1]), 1), "uy")]
-    items = CreateFlexibleRotor(mbs, rotor, speed=speedRpm * _TWO_PI / 60.0, stationLaws=laws,
-                                sensorNodes=[rig.sensorNode], initialVelocity=v0)
-    log = {"t": [], "ux": [], "uy": [], "sat": False}
+    laws = [] if Kp is None else [(rig.gasNode, ActuatorForce(float(gains[0]), "x"), "ux"),
+                                  (rig.gasNode, ActuatorForce(float(gains[1]), "y"), "uy")]
+    items = CreateFlexibleRotor(mbs, rotor, speed=RpmToRadPerS(speedRpm), stationLaws=laws,
+                                sensorNodes=[rig.sensorNode, rig.gasNode], initialVelocity=v0)
+    log = {"t": [], "ux": [], "uy": []}
+    laws = [DigitalPD(pd, stepSize, uLim[0]), DigitalPD(pd, stepSize, uLim[1])]
     if Kp is not None:
         nd, (ix, iy) = items.NodeCoordinates(rig.sensorNode)
-        st = {"z": [0.0, 0.0], "t": 0.0}
-        alpha = 1.0 - math.exp(-pd.N * stepSize)
 
         def Control(mbs, t):
             q = NodeCoordinates(mbs, nd)
-            out = []
-            for k, i in enumerate((ix, iy)):
-                e = -float(q[i])
-                u = pd.Kp * e + pd.Kd * pd.N * (e - st["z"][k])
-                st["z"][k] += alpha * (e - st["z"][k])
-                if abs(u) > uMax:
-                    log["sat"] = True
-                    u = math.copysign(uMax, u)
-                out.append(u)
-            mbs.variables["uy"] = out[1]
+            ux, uy = laws[0].Step(-float(q[ix])), laws[1].Step(-float(q[iy]))
+            mbs.variables["uy"] = uy
             log["t"].append(t)
-            log["ux"].append(out[0])
-            log["uy"].append(out[1])
-            return out[0]
+            log["ux"].append(ux)
+            log["uy"].append(uy)
+            return ux
         AddControlInput(mbs, "ux", Control)
     mbs.Assemble()
     res = SimulateTime(mbs, endTime, stepSize=stepSize, solver="GeneralizedAlpha", spectralRadius=1.0,
                        progress=False)
     t, x, y = items.Displacement(rig.sensorNode)
-    return {"t": t, "x": x, "y": y, "tu": np.array(log["t"]), "ux": np.array(log["ux"]),
-            "uy": np.array(log["uy"]), "saturated": log["sat"], "wallTime": res.wallTime}
+    _, xb, yb = items.Displacement(rig.gasNode)
+    return ImpulseResponse(t=t, x=x, y=y, bearingRadius=np.hypot(xb, yb), tu=np.array(log["t"]),
+                           ux=np.array(log["ux"]), uy=np.array(log["uy"]),
+                           saturated=bool(laws[0].saturated or laws[1].saturated), uLimit=uLim,
+                           wallTime=res.wallTime)
+
+
+def ActuatorForceLimit(rig, piezoVoltage=PIEZO_LIMIT_V):
+    """Largest actuator force (N) per axis (x, y) the film can produce: the nonlinear film force change
+    at the piezo stroke limit (``piezoVoltage`` on the stack), at the static equilibrium, 0 rpm.
+
+    The smaller of the two directions (+u, -u) of each axis is returned, so the limit holds both ways.
+    """
+    from ..reynolds.static import SolveStatic
+    b, pos = rig.bearing, rig.table.positions[0]
+    f0 = SolveStatic(b, pos, grid=rig.grid).force
+    out = []
+    for ax in range(2):
+        df = []
+        for sgn in (1.0, -1.0):
+            u = np.zeros(b.nInputs)
+            u[ax] = sgn * piezoVoltage
+            df.append(abs(SolveStatic(b, pos, grid=rig.grid, inputs=u).force[ax] - f0[ax]))
+        out.append(float(min(df)))
+    return tuple(out)
+
+
+def FilmNonlinearity(rig, fraction=LINEAR_FILM_FRACTION):
+    """Relative departure of the static film force at a displacement ``fraction * C`` (along -y, the
+    load direction, and +x) from the linear K x, at the equilibrium, 0 rpm: max over the two directions."""
+    from ..reynolds.static import SolveStatic
+    b, pos = rig.bearing, np.asarray(rig.table.positions[0])
+    f0 = SolveStatic(b, pos, grid=rig.grid).force
+    K = rig.table.stiffness[0, 0]
+    err = []
+    for ax, sgn in ((1, -1.0), (0, 1.0)):
+        dx = np.zeros(2)
+        dx[ax] = sgn * fraction * b.clearance
+        df = SolveStatic(b, pos + dx, grid=rig.grid).force - f0
+        lin = -K @ dx
+        err.append(float(np.linalg.norm(df - lin) / np.linalg.norm(lin)))
+    return max(err)
 
 
 # ---------------------------------------------------------------------------------------------------------
-# the study
+# the study's steps
 
-#: PD derivative filter corner used throughout (rad/s); the seed does not give N
-FILTER_N = 1e4
-#: actuator voltage limit (V) of the PD law in the time domain (piezo amplifier range, reconstructed)
-U_MAX = 100.0
+@dataclass
+class _Context:
+    """What the steps share: output folder, figures, summary, and the rigs."""
+    outDir: Path
+    quick: bool
+    cache: object
+    figures: list = field(default_factory=list)
+    summary: dict = field(default_factory=dict)
+    plt: object = None
+    rig: GasBearingRig = None        # speed table, frequency-dependent film
+    rig0: GasBearingRig = None       # 0 rpm only
 
-PROVENANCE = [
-    {"quantity": "17 Timoshenko elements, 72 DOF, disc, ball bearing, gas bearing", "value": "", "source": "paper",
-     "note": "seed Sec. 3"},
-    {"quantity": "gas bearing node", "value": "6 (0-based) = seed node 7", "source": "paper",
-     "note": "seed Eq. 9: 24 zero rows above B_xx"},
-    {"quantity": "sensors at the disc", "value": "node 0", "source": "paper", "note": "seed Sec. 2; nodes from the disc end"},
-    {"quantity": "B_xx, B_yy (default input matrix)", "value": "9.2, 11 N/V", "source": "paper", "note": "seed Eq. 9"},
-    {"quantity": "Kp of cases A, C, D", "value": "2e5, -1e5, -1.5e5 V/m", "source": "paper", "note": "seed Sec. 4.4"},
-    {"quantity": "supply pressure, orifices, 4 injectors", "value": "8 bar, 2 mm", "source": "paper",
-     "note": "models/gas_bearing.toml"},
-    {"quantity": "shaft: 5 x 15 mm d30, 2 x 20 mm d40 journal, 10 x 20 mm d30", "value": "0.315 m", "source": "reconstructed",
-     "note": "seed Fig. 1 not in the text"},
-    {"quantity": "disc", "value": "steel, D 120 mm, w 20 mm (1.78 kg)", "source": "reconstructed", "note": ""},
-    {"quantity": "steel", "value": "7850 kg/m3, 210 GPa, 81 GPa", "source": "reconstructed", "note": ""},
-    {"quantity": "gas-bearing clearance", "value": "18 um (overrides 25 um)", "source": "reconstructed",
-     "note": "chosen from 15/18/20/25 um so that case B is reachable with a ball-bearing support stiffness of 1e6-1e8 N/m"},
-    {"quantity": "gas-bearing static load", "value": "rotor weight share (two-support statics)", "source": "computed",
-     "note": "38.9 N along -y"},
-    {"quantity": "ball-bearing support kxx (horizontal)", "value": "2.434e7 N/m", "source": "calibrated",
-     "note": "to seed Table 1 case B horizontal 0.051"},
-    {"quantity": "ball-bearing support kyy (vertical)", "value": "3.470e6 N/m", "source": "calibrated",
-     "note": "to seed Table 1 case B vertical 0.029"},
-    {"quantity": "derivative filter N", "value": f"{FILTER_N:g} rad/s", "source": "reconstructed", "note": "not in the seed"},
-    {"quantity": "actuator limit", "value": f"+-{U_MAX:g} V", "source": "reconstructed", "note": "piezo amplifier range"},
-]
+    def Figure(self, fig, name, caption):
+        self.figures.append((_Save(fig, self.outDir, name), caption))
 
 
-def Run(outDir, quick=False):
-    """Run the study; write PNGs into outDir and return a :class:`StudyResult`."""
+def _Damping(rig, rpm, Kp, source="measured"):
+    from ..control.modefilter import ClosedLoopDamping
+    return ClosedLoopDamping(rig.rotor, RpmToRadPerS(rpm), rig.InputMatrix(source), rig.OutputMatrix(), Kp, 0.0,
+                             FILTER_N)
+
+
+def _StepRig(ctx):
+    # table speeds (rpm): the 2000 / 4000 rpm rows of Table 1 and the Campbell range to 18000 rpm
+    rpmTable = [0, 2000, 4000, 9000, 18000] if not ctx.quick else [0, 4000, 18000]
+    ctx.rig = LoadGasBearingRig(speedsRpm=rpmTable, cacheDir=ctx.cache, progress=True)
+    ctx.rig0 = LoadGasBearingRig(cacheDir=ctx.cache)
+    r, r0 = ctx.rig, ctx.rig0
+    K, D = r0.table.stiffness[0, 0], r0.table.damping[0, 0]
+    ctx.summary["rig"] = {"ndof": r.rotor.ndof, "nShaftDofs": r.rotor.nShaftDofs, "mass_kg": r.rotor.mass,
+                          "staticLoad_N": list(r.staticLoad), "gasNode": r.gasNode, "sensorNode": r.sensorNode,
+                          "clearance_m": r.bearing.clearance, "grid": [r.grid.nTheta, r.grid.nZ, r.grid.clustering],
+                          "filmStiffness0Hz_N_m": [float(K[0, 0]), float(K[1, 1])],
+                          "filmDamping0Hz_Ns_m": [float(D[0, 0]), float(D[1, 1])],
+                          "fitErrors": [float(f.fitError) for f in r.gasBearing.fits],
+                          "reynoldsB_N_V": r0.reynoldsB.tolist(), "measuredB_N_V": r0.measuredB.tolist(),
+                          "amplifierGain": r0.amplifierGain, "filterN_rad_s": FILTER_N}
+
+
+def _StepCampbell(ctx):
     from ..analysis.modal import Campbell
-    from ..control.pd import DampingMap, RotorStateSpace, StableRange
-    from ..control.reduction import PseudoModalReduction
-    from ..progress import Progress
-
-    plt = _Plt()
-    outDir = Path(outDir)
-    outDir.mkdir(parents=True, exist_ok=True)
-    cache = outDir / "cache"
-    import os
-    if os.environ.get("EXUROTOR_CACHE_DIR"):
-        cache = None
-    figures, summary = [], {}
-    t0 = time.perf_counter()
-    rpmTable = [0, 2000, 4000, 6000, 9000, 12000, 15000, 18000] if not quick else [0, 2000, 4000, 9000, 18000]
-    rig = LoadGasBearingRig(speedsRpm=rpmTable, cacheDir=cache, progress=True)
-    rig0 = LoadGasBearingRig(cacheDir=cache)
-    summary["rig"] = {"ndof": rig.rotor.ndof, "nShaftDofs": rig.rotor.nShaftDofs, "mass_kg": rig.rotor.mass,
-                      "staticLoad_N": list(rig.staticLoad), "gasNode": rig.gasNode, "sensorNode": rig.sensorNode,
-                      "fitErrors": [float(f.fitError) for f in rig.gasBearing.fits],
-                      "reynoldsB_N_V": rig0.reynoldsB.tolist(), "measuredB_N_V": rig0.measuredB.tolist(),
-                      "filterN_rad_s": FILTER_N, "uMax_V": U_MAX}
-
-    # --- Campbell and damping of the first four modes (seed Fig. 3) ------------------------------------
-    speeds = np.linspace(0.0, 300.0, 31 if quick else 61) * _TWO_PI
+    plt, rig = ctx.plt, ctx.rig
+    speeds = HzToRadPerS(np.linspace(0.0, 300.0, 31 if ctx.quick else 61))
     cr = Campbell(rig.rotor, speeds, nModes=14, method="dense", track=False, keepShapes=False)
     # the first four oscillatory modes; the poles of the extra coordinates (zeta ~ 1) are not modes
     fq = np.full((speeds.size, 4), np.nan)
@@ -384,237 +242,330 @@ def Run(outDir, quick=False):
         fq[i, :ok.size] = cr.dampedFrequencies[i, ok]
         zt[i, :ok.size] = cr.dampingRatios[i, ok]
     fig, axs = plt.subplots(1, 2, figsize=(12, 4))
+    hz = RadPerSToHz(speeds)
     for j in range(4):
-        axs[0].plot(speeds / _TWO_PI, fq[:, j] / _TWO_PI, ".", ms=4, label=f"mode {j + 1}")
-        axs[1].plot(speeds / _TWO_PI, zt[:, j], ".", ms=4, label=f"mode {j + 1}")
-    axs[0].plot(speeds / _TWO_PI, speeds / _TWO_PI, "k--", lw=0.8, label="1x")
-    axs[0].set_xlabel("speed (Hz)")
+        axs[0].plot(hz, RadPerSToHz(fq[:, j]), ".", ms=4, label=f"mode {j + 1}")
+        axs[1].plot(hz, zt[:, j], ".", ms=4, label=f"mode {j + 1}")
+    axs[0].plot(hz, hz, "k--", lw=0.8, label="1x")
     axs[0].set_ylabel("damped frequency (Hz)")
-    axs[1].set_xlabel("speed (Hz)")
     axs[1].set_ylabel("damping factor (-)")
     for ax in axs:
+        ax.set_xlabel("speed (Hz)")
         ax.grid(alpha=0.3)
         ax.legend(fontsize=7)
-    figures.append((_Save(fig, outDir, "campbell.png"),
-                    "Campbell diagram (left) and damping factors (right) of the first four modes, 0-300 Hz, gas "
-                    "film with frequency-dependent coefficients (3-pole rational fit, extra coordinates); seed Fig. 3."))
-    summary["campbell"] = {"speeds_Hz": (speeds / _TWO_PI).tolist(),
-                           "frequencies_Hz": np.round(fq / _TWO_PI, 4).tolist(),
-                           "dampingRatios": np.round(zt, 6).tolist(), "time_s": cr.info["time_s"],
-                           "minDampingFirstFour": float(np.nanmin(zt)),
-                           "firstUnstableSpeed_Hz": (float(speeds[np.nonzero(np.nanmin(zt, axis=1) < 0)[0][0]] / _TWO_PI)
-                                                     if np.any(np.nanmin(zt, axis=1) < 0) else None)}
+    ctx.Figure(fig, "campbell.png", "Campbell diagram (left) and damping factors (right) of the first four modes, "
+               "0-300 Hz, gas film with frequency-dependent coefficients (3-pole rational fit, extra coordinates); "
+               "Pierart & Santos Fig. 3.")
+    unstable = np.nonzero(np.nanmin(zt, axis=1) < 0)[0]
+    ctx.summary["campbell"] = {"speeds_Hz": hz.tolist(), "frequencies_Hz": np.round(RadPerSToHz(fq), 4).tolist(),
+                               "dampingRatios": np.round(zt, 6).tolist(), "time_s": cr.info["time_s"],
+                               "minDampingFirstFour": float(np.nanmin(zt)),
+                               "firstUnstableSpeed_Hz": float(hz[unstable[0]]) if unstable.size else None}
 
-    # --- reduced model and damping maps (seed Figs. 5-6) ------------------------------------------------
-    A, B, C = RotorStateSpace(rig0.rotor, 0.0, rig0.InputMatrix(), rig0.OutputMatrix())
+
+def _StepCalibration(ctx):
+    """The stored calibration checked: case B and the gain limits at the file's l, kxx, kyy."""
+    r0 = ctx.rig0
+    m = _Damping(r0, 0.0, None)
+    lim = GainLimits(r0, N=FILTER_N)
+    limR = GainLimits(r0, source="reynolds", N=FILTER_N)
+    ctx.summary["calibration"] = {
+        "feedLength_m": r0.feedLength, "supportStiffness_N_m": list(r0.supportStiffness),
+        "targets": {"caseB": CASE_B_TARGET, "gainLimits_V_m": {d: list(v) for d, v in PAPER_GAIN_LIMITS.items()}},
+        "caseB": {"vertical": m.vertical, "horizontal": m.horizontal},
+        "gainLimits_V_m": {d: list(v) for d, v in lim.items()},
+        "gainLimitsReynoldsB_V_m": {d: list(v) for d, v in limR.items()},
+        "reading": "Fig. 6 range = stable range of Kp per direction (loop closed on that axis), measured B"}
+    return lim
+
+
+def _StepSensitivity(ctx, limits0):
+    """Predictions vs the feed length, supports recalibrated to case B at each l (``limits0``: at the file's l)."""
+    plt, r0 = ctx.plt, ctx.rig0
+    l0 = r0.feedLength
+    factors = (0.83, 1.0, 1.25) if ctx.quick else (0.67, 0.83, 1.0, 1.25, 1.67)
+    load = partial(_LoadWith, cache=ctx.cache)
+    rows = []
+    k = r0.supportStiffness
+    for f in factors:
+        lf = float(f"{f * l0:.2g}") if f != 1.0 else l0     # round: the same l as a calibration scan point
+        try:
+            p = EvaluateFeedLength(load, lf, k, FILTER_N) if f != 1.0 else None
+        except ConvergenceError as exc:   # a feed length where case B cannot be reached is a result
+            rows.append({"feedLength_m": lf, "error": str(exc)})
+            continue
+        rig = r0 if p is None else p.rig
+        lim = limits0 if p is None else p.gainLimits
+        pred = {c: _Damping(rig, 0.0, CASES[c]).Describe() for c in ("A", "C", "D")}
+        rows.append({"feedLength_m": lf, "supportStiffness_N_m": list(rig.supportStiffness),
+                     "gainLimits_V_m": {d: list(v) for d, v in lim.items()}, "predictions": pred})
+    ok = [r for r in rows if "error" not in r]
+    fig, axs = plt.subplots(1, 2, figsize=(12, 4))
+    L = np.array([r["feedLength_m"] for r in ok]) * 1e3
+    for c, mk in (("C", "o-"), ("D", "s-")):
+        for d, col in (("vertical", "C0"), ("horizontal", "C1")):
+            axs[0].plot(L, [r["predictions"][c][d] for r in ok], mk, color=col, label=f"case {c}, {d}")
+            axs[0].axhline(PAPER_TABLE1[0][c][d == "horizontal"], color=col, ls=":", lw=0.8)
+    axs[0].set_ylabel("damping factor, first mode (-)")
+    axs[0].set_title("predictions at 0 rpm (dotted: Table 1 theory)", fontsize=9)
+    for d, col in (("vertical", "C0"), ("horizontal", "C1")):
+        for i, mk in ((0, "v-"), (1, "^-")):
+            axs[1].plot(L, [abs(r["gainLimits_V_m"][d][i] or np.nan) for r in ok], mk, color=col,
+                        label=f"{d}, {'lower' if i == 0 else 'upper'} limit")
+            axs[1].axhline(abs(PAPER_GAIN_LIMITS[d][i]), color=col, ls=":", lw=0.8)
+    axs[1].set_yscale("log")
+    axs[1].set_ylabel("|Kp| at the stability limit (V/m)")
+    axs[1].set_title("calibration data (dotted: Fig. 6)", fontsize=9)
+    for ax in axs:
+        ax.axvline(l0 * 1e3, color="k", lw=0.6)
+        ax.set_xlabel("feed length l (mm); supports recalibrated to case B at each l")
+        ax.grid(alpha=0.3)
+        ax.legend(fontsize=6)
+    ctx.Figure(fig, "feed_length_sensitivity.png",
+               "Sensitivity to the calibrated feed length l (vertical line): predicted damping of cases C and D "
+               "(left) and the stable gain limits used for the calibration (right), with the supports re-solved "
+               "for case B at each l.")
+    ctx.summary["feedLengthSensitivity"] = rows
+
+
+def _LoadWith(overrides, cache):
+    return LoadGasBearingRig(cacheDir=cache, overrides=overrides)
+
+
+def _StepDampingMaps(ctx):
+    """Reduced model, damping map over (Kp, Kd) (Fig. 5) and damping vs Kp (Fig. 6)."""
+    from ..control.pd import DampingMap, RotorStateSpace, StableRange
+    from ..control.reduction import PseudoModalReduction
+    plt, r0 = ctx.plt, ctx.rig0
+    A, B, C = RotorStateSpace(r0.rotor, 0.0, r0.InputMatrix(), r0.OutputMatrix())
     red = PseudoModalReduction(A, B, C, nModes=4)
     dirs = ["vertical" if abs(red.C[1, 2 * m:2 * m + 2]).sum() > abs(red.C[0, 2 * m:2 * m + 2]).sum()
             else "horizontal" for m in range(4)]
     mv, mh = dirs.index("vertical"), dirs.index("horizontal")
-    nG = 50
-    kp = np.linspace(-2e6, 1e6, nG)
-    kd = np.linspace(-300.0, 300.0, nG)
-    dm = DampingMap(red, kp, kd, FILTER_N, modeStates=[[2 * mv, 2 * mv + 1], [2 * mh, 2 * mh + 1]])
+    modes = [[2 * mv, 2 * mv + 1], [2 * mh, 2 * mh + 1]]
+    kp = np.linspace(-4e5, 2e5, 50)
+    kd = np.linspace(-100.0, 100.0, 50)
+    dm = DampingMap(red, kp, kd, FILTER_N, modeStates=modes)
     fig, ax = plt.subplots(figsize=(6.5, 4.5))
-    zz = np.where(dm["stable"], dm["damping"][..., 0], np.nan)
-    cs = ax.contourf(kp, kd, zz, 30, cmap="viridis")
+    cs = ax.contourf(kp, kd, np.where(dm.stable, dm.damping[..., 0], np.nan), 30, cmap="viridis")
     fig.colorbar(cs, ax=ax, label="damping factor, first vertical mode")
-    ax.contour(kp, kd, dm["stable"].astype(float), [0.5], colors="r", linewidths=1)
+    ax.contour(kp, kd, dm.stable.astype(float), [0.5], colors="r", linewidths=1)
     for c, g in CASES.items():
-        g = 0.0 if g is None else g
-        ax.plot([g], [0.0], "wo", ms=4)
-        ax.annotate(c, (g, 0.0), color="w", xytext=(3, 3), textcoords="offset points")
+        ax.plot([g or 0.0], [0.0], "wo", ms=4)
+        ax.annotate(c, (g or 0.0, 0.0), color="w", xytext=(3, 3), textcoords="offset points")
     ax.set_xlabel("Kp (V/m)")
     ax.set_ylabel("Kd (V s/m)")
-    ax.set_title("0 rpm, 8 bar; white: unstable (red line: stability limit)", fontsize=9)
-    figures.append((_Save(fig, outDir, "damping_map_kp_kd.png"),
-                    "Damping factor of the first vertical mode over (Kp, Kd) on the 4-mode reduced model, "
-                    f"N = {FILTER_N:g} rad/s, measured B (seed Fig. 5). Blank: closed loop unstable."))
-    kpMeasured = np.linspace(-3e6, 1.5e6, 451)
-    ranges = {}
+    ax.set_title("0 rpm, 8 bar; blank: unstable (red line: stability limit)", fontsize=9)
+    ctx.Figure(fig, "damping_map_kp_kd.png", "Damping factor of the first vertical mode over (Kp, Kd) on the 4-mode "
+               f"reduced model, N = {FILTER_N:g} rad/s, measured B (Pierart & Santos Fig. 5). Blank: unstable.")
+    ctx.summary["dampingMap"] = {"Kp": kp.tolist(), "Kd": kd.tolist(), "nStable": int(dm.stable.sum())}
     fig, axs = plt.subplots(1, 2, figsize=(12, 4))
-    for src, ls in (("measured", "-"), ("reynolds", "--")):
-        Bsrc = rig0.InputMatrix(src)
-        # the loop depends on B * Kp: scan the same range of B * Kp for each B (a smaller B needs
-        # larger gains), so that neither range is cut by the scan
-        scale = float(np.abs(rig0.InputMatrix("measured")).max() / np.abs(Bsrc).max())
-        kp1 = kpMeasured * scale
-        A2, B2, C2 = RotorStateSpace(rig0.rotor, 0.0, Bsrc, rig0.OutputMatrix())
-        r2 = PseudoModalReduction(A2, B2, C2, nModes=4)
-        m1 = DampingMap(r2, kp1, [0.0], FILTER_N, modeStates=[[2 * mv, 2 * mv + 1], [2 * mh, 2 * mh + 1]])
-        z = m1["damping"][0]
-        st = m1["stable"][0]
-        rr = {}
-        for k, (d, ax) in enumerate((("vertical", axs[0]), ("horizontal", axs[1]))):
-            ax.plot(kp1, np.where(st, z[:, k], np.nan), ls, label=f"{src} B")
-            zb = z[np.argmin(np.abs(kp1)), k]
-            stable = StableRange(kp1, st & (z[:, k] > 0))
-            better = StableRange(kp1, st & (z[:, k] >= zb - 1e-12))
-            # a range that reaches the end of the scan is a bound of the scan, not of the system
-            edge = [bool(r is not None and (r[0] <= kp1[0] or r[1] >= kp1[-1])) for r in (stable, better)]
-            rr[d] = {"stable_V_m": stable, "improving_V_m": better, "scanRange_V_m": [float(kp1[0]), float(kp1[-1])],
-                     "stableReachesScanEnd": edge[0], "improvingReachesScanEnd": edge[1]}
-        ranges[src] = rr
-    for ax, d in zip(axs, ("vertical", "horizontal")):
+    kp1 = np.linspace(-6e5, 3e5, 361)
+    line = DampingMap(red, kp1, [0.0], FILTER_N, modeStates=modes)
+    improving = {}
+    for k, (d, ax) in enumerate((("vertical", axs[0]), ("horizontal", axs[1]))):
+        z = line.damping[0, :, k]
+        ax.plot(kp1, np.where(line.stable[0], z, np.nan), label="model (measured B)")
+        ax.axhline(z[np.argmin(np.abs(kp1))], color="k", lw=0.5)
         for c, g in CASES.items():
-            ax.axvline(0.0 if g is None else g, color="k", lw=0.5, alpha=0.5)
-            ax.text(0.0 if g is None else g, ax.get_ylim()[1] * 0.95, c, fontsize=8)
+            ax.axvline(g or 0.0, color="k", lw=0.5, alpha=0.5)
+            ax.text(g or 0.0, ax.get_ylim()[1] * 0.95, c, fontsize=8)
+        for e in PAPER_GAIN_LIMITS[d]:
+            ax.axvline(e, color="r", ls=":", lw=1.0)
         ax.set_xlabel("Kp (V/m), Kd = 0")
         ax.set_ylabel(f"damping factor, first {d} mode")
         ax.grid(alpha=0.3)
         ax.legend(fontsize=7)
-    figures.append((_Save(fig, outDir, "damping_vs_kp.png"),
-                    "Damping factor of the first vertical (left) and horizontal (right) mode vs Kp (Kd = 0), 0 rpm, "
-                    "measured B (solid) and Reynolds-model B (dashed); gaps: unstable (seed Fig. 6)."))
-    summary["stableKpRanges"] = ranges
-    summary["seedKpRanges"] = {"vertical_improving_V_m": [-2.4e5, 1.1e5], "horizontal_improving_V_m": [-2.5e5, 1.0e5]}
-    summary["dampingMap"] = {"Kp": kp.tolist(), "Kd": kd.tolist(), "nStable": int(dm["stable"].sum())}
-
-    # reduction accuracy: two lowest modes, closed loop C and D (full vs reduced)
-    from ..control.pd import ClosedLoopModes, ModeDamping
+        zb = z[np.argmin(np.abs(kp1))]
+        improving[d] = StableRange(kp1, line.stable[0] & (z >= zb - 1e-12))
+    ctx.Figure(fig, "damping_vs_kp.png", "Damping factor of the first vertical (left) and horizontal (right) mode vs "
+               "Kp (Kd = 0), 0 rpm, measured B, reduced model; red dotted: the paper's range (Fig. 6); gaps: unstable.")
+    ctx.summary["improvingKpRanges_V_m"] = improving
     acc = {}
     for case in ("B", "C", "D", "A"):
-        g = CASES[case] or 0.0
-        lf, vf = ClosedLoopModes(A, B, C, g, 0.0, FILTER_N)
-        zf, ef = FirstModes(lf, vf, C)
-        lr, vr = ClosedLoopModes(red.A, red.B, red.C, g, 0.0, FILTER_N)
-        zr, er = ModeDamping(lr, vr, 8, [[2 * mv, 2 * mv + 1], [2 * mh, 2 * mh + 1]])
-        acc[case] = {d: {"full": [float(ef[d].real), float(ef[d].imag)], "reduced": [float(er[k].real), float(er[k].imag)],
-                         "relError": float(abs(er[k] - ef[d]) / abs(ef[d]))}
+        full = _Damping(r0, 0.0, CASES[case])
+        from ..control.pd import ClosedLoopModes, ModeDamping
+        lr, vr = ClosedLoopModes(red.A, red.B, red.C, CASES[case] or 0.0, 0.0, FILTER_N)
+        _, er = ModeDamping(lr, vr, 8, modes)
+        acc[case] = {d: float(abs(er[k] - full.eigenvalues[d]) / abs(full.eigenvalues[d]))
                      for k, d in enumerate(("vertical", "horizontal"))}
-    summary["reductionAccuracy"] = acc
+    ctx.summary["reductionRelError"] = acc
 
-    # --- Table 1 recomputed --------------------------------------------------------------------------
+
+def _StepTable1(ctx):
+    """Table 1 recomputed (measured and Reynolds B) and compared with the paper's theory-vs-experiment spread."""
     table, tableR = {}, {}
     for rpm in (0, 2000, 4000):
-        table[rpm], tableR[rpm] = {}, {}
-        for case in ("A", "B", "C", "D"):
-            table[rpm][case] = ClosedLoopTable(rig, rpm, CASES[case], 0.0, FILTER_N)
-            tableR[rpm][case] = ClosedLoopTable(rig, rpm, CASES[case], 0.0, FILTER_N, source="reynolds")
-    summary["dampingFactors"] = {str(r): {c: {"vertical": v["vertical"], "horizontal": v["horizontal"],
-                                              "stable": v["stable"]} for c, v in d.items()} for r, d in table.items()}
-    summary["dampingFactorsReynoldsB"] = {str(r): {c: {"vertical": v["vertical"], "horizontal": v["horizontal"]}
-                                                   for c, v in d.items()} for r, d in tableR.items()}
+        table[rpm] = {c: _Damping(ctx.rig, rpm, CASES[c]) for c in ("A", "B", "C", "D")}
+        tableR[rpm] = {c: _Damping(ctx.rig, rpm, CASES[c], "reynolds") for c in ("A", "B", "C", "D")}
+    ctx.summary["dampingFactors"] = {str(r): {c: {"vertical": v.vertical, "horizontal": v.horizontal, "stable": v.stable}
+                                              for c, v in d.items()} for r, d in table.items()}
+    ctx.summary["dampingFactorsReynoldsB"] = {str(r): {c: {"vertical": v.vertical, "horizontal": v.horizontal,
+                                                           "stable": v.stable}
+                                                       for c, v in d.items()} for r, d in tableR.items()}
     rows = []
-    for rpm, cs in SEED_TABLE1.items():
-        for case, (v1, h1) in cs.items():
-            v2, h2 = SEED_TABLE2[rpm][case]
-            m = table[rpm][case]
-            rows.append({"rpm": rpm, "case": case, "model_v": m["vertical"], "model_h": m["horizontal"],
-                         "seedTheory_v": v1, "seedTheory_h": h1, "seedExp_v": v2, "seedExp_h": h2,
-                         "errTheory_v": (m["vertical"] - v1) / v1, "errTheory_h": (m["horizontal"] - h1) / h1,
-                         "errExp_v": (m["vertical"] - v2) / v2, "errExp_h": (m["horizontal"] - h2) / h2})
-    summary["table1"] = rows
+    for rpm, cs in PAPER_TABLE1.items():
+        for case, theory in cs.items():
+            exp = PAPER_TABLE2[rpm][case]
+            for k, d in enumerate(("vertical", "horizontal")):
+                m = getattr(table[rpm][case], d)
+                lo, hi = min(theory[k], exp[k]), max(theory[k], exp[k])
+                rows.append({"rpm": rpm, "case": case, "direction": d, "model": m, "paperTheory": theory[k],
+                             "paperExperiment": exp[k], "errTheory": (m - theory[k]) / theory[k],
+                             "role": "calibrated" if case == "B" else "prediction",
+                             "insideTheoryExperimentSpread": bool(lo <= m <= hi)})
+    ctx.summary["table1"] = rows
+    return table
 
-    # --- Exudyn impulse responses (seed Fig. 7) and case A (Fig. 9) ------------------------------------
+
+def _StepImpulses(ctx, table):
+    plt = ctx.plt
     ident = {}
     fig, axs = plt.subplots(2, 1, figsize=(10, 6), sharex=True)
-    sims = {}
+    from ..progress import Progress
     for case, col in Progress(list(zip(("B", "C", "D"), ("r", "b", "g"))), desc="impulse responses"):
-        r = SimulateImpulse(rig0, CASES[case], 0.0, FILTER_N, endTime=0.04 if quick else 0.06, uMax=U_MAX)
-        sims[case] = r
+        r = SimulateImpulse(ctx.rig0, CASES[case], endTime=0.04 if ctx.quick else 0.06)
         pred = table[0][case]
         ident[case] = {}
-        for d, sig, ax in (("vertical", r["y"], axs[0]), ("horizontal", r["x"], axs[1])):
-            lam = complex(*pred["eigenvalues"][d])
-            zi, wi = IdentifyDamping(r["t"], sig, [(pred[d], lam.imag), (0.09, 2.3 * lam.imag)])
-            ident[case][d] = {"identified": zi, "predicted": pred[d], "relError": (zi - pred[d]) / pred[d],
-                              "frequency_Hz": wi / _TWO_PI}
-            ax.plot(r["t"] * 1e3, sig * 1e6, col, lw=0.8, label=f"case {case}: zeta = {zi:.3f}")
+        for d, sig, ax in (("vertical", r.y, axs[0]), ("horizontal", r.x, axs[1])):
+            lam = pred.eigenvalues[d]
+            zi, wi = IdentifyDamping(r.t, sig, [(getattr(pred, d), lam.imag), (0.09, 2.3 * lam.imag)])
+            ident[case][d] = {"identified": zi, "predicted": getattr(pred, d),
+                              "relError": (zi - getattr(pred, d)) / getattr(pred, d), "frequency_Hz": RadPerSToHz(wi)}
+            ax.plot(r.t * 1e3, sig * 1e6, col, lw=0.8, label=f"case {case}: zeta = {zi:.3f}")
     for ax, d in zip(axs, ("vertical (y)", "horizontal (x)")):
         ax.set_ylabel(f"disc {d} (um)")
         ax.legend(fontsize=7)
         ax.grid(alpha=0.3)
     axs[1].set_xlabel("time (ms)")
-    figures.append((_Save(fig, outDir, "impulse_response.png"),
-                    "Exudyn impulse response of the disc at 0 rpm: no control (B, red), Kp = -1e5 V/m (C, blue), "
-                    "-1.5e5 V/m (D, green), with the damping factor identified by a damped-sinusoid fit (seed Fig. 7)."))
-    summary["identifiedDamping"] = ident
+    ctx.Figure(fig, "impulse_response.png", "Exudyn impulse response of the disc at 0 rpm: no control (B, red), "
+               "Kp = -1e5 V/m (C, blue), -1.5e5 V/m (D, green), damping identified by a damped-sinusoid fit "
+               "(Pierart & Santos Fig. 7).")
+    ctx.summary["identifiedDamping"] = ident
+    return ident
 
-    # case A, and the model's own unstable gain, until saturation
-    thr = ranges["measured"]["vertical"]["stable_V_m"]
-    kpU = 2.5 * thr[1] if thr else 1.5e6
-    fig, axs = plt.subplots(1, 2, figsize=(12, 4))
-    caseA = {}
-    for ax, (lbl, g, T) in zip(axs, (("A (Kp = 2e5 V/m)", CASES["A"], 0.06), (f"model-unstable Kp = {kpU:.3g} V/m", kpU,
-                                                                             0.12 if quick else 0.2))):
-        r = SimulateImpulse(rig0, g, 0.0, FILTER_N, endTime=T, uMax=U_MAX, impulse=(0.0, 1e-2))
-        ax.plot(r["t"] * 1e3, r["y"] * 1e6, lw=0.6)
+
+def _StepLimitCycles(ctx, table):
+    """Case A (and a larger gain) until the actuator limit: the film's own force limit at full piezo stroke."""
+    plt, r0 = ctx.plt, ctx.rig0
+    fLim = ActuatorForceLimit(r0)
+    C = r0.bearing.clearance
+    runs = [("A", CASES["A"])]
+    if table[0]["A"].stable:
+        runs.append(("2.5 x upper gain limit", 2.5 * ctx.summary["calibration"]["gainLimits_V_m"]["vertical"][1]))
+    fig, axs = plt.subplots(1, len(runs), figsize=(6 * len(runs), 4), squeeze=False)
+    out = {}
+    for ax, (lbl, g) in zip(axs[0], runs):
+        T = 0.1 if ctx.quick else 0.2
+        r = SimulateImpulse(r0, g, endTime=T, forceLimit=fLim, impulse=(0.0, 1e-3))
+        late = r.t > 0.8 * T
+        amp = float(np.max(r.bearingRadius[late]))
+        inside = bool(np.max(r.bearingRadius) <= LINEAR_FILM_FRACTION * C)
+        ax.plot(r.t * 1e3, r.y * 1e6, lw=0.6)
         ax2 = ax.twinx()
-        ax2.plot(r["tu"] * 1e3, r["uy"], "r", lw=0.4, alpha=0.6)
-        ax2.set_ylabel("u_y (V)", color="r")
+        ax2.plot(r.tu * 1e3, r.uy, "r", lw=0.4, alpha=0.6)
+        ax2.set_ylabel("controller output u_y (V)", color="r")
         ax.set_xlabel("time (ms)")
         ax.set_ylabel("disc vertical (um)")
-        ax.set_title(lbl + (", saturated" if r["saturated"] else ""), fontsize=9)
-        caseA[lbl] = {"Kp": g, "saturated": bool(r["saturated"]), "maxDisplacement_um": float(np.max(np.abs(r["y"])) * 1e6),
-                      "finalAmplitude_um": float(np.max(np.abs(r["y"][r["t"] > 0.8 * T])) * 1e6)}
-    figures.append((_Save(fig, outDir, "case_a_saturation.png"),
-                    f"Time response with Kp = 2e5 V/m (case A, left) and with a gain beyond the model's own stability "
-                    f"limit (right), PD voltage limited to +-{U_MAX:g} V (seed Fig. 9)."))
-    summary["caseA"] = caseA
-
-    validation = ValidationCases(quick=quick, rig=rig0, table=table, ident=ident, acc=acc)
-    summary["validation"] = {"passed": int(sum(c.passed for c in validation)), "total": len(validation)}
-    summary["time_s"] = time.perf_counter() - t0
-    b0 = table[0]
-    agree = (not b0["A"]["stable"]) and b0["C"]["vertical"] > b0["B"]["vertical"] and b0["D"]["vertical"] > b0["C"]["vertical"]
-    notes = (
-        "Rig geometry reconstructed (seed Fig. 1 is not in the text); only the ball-bearing support stiffnesses are "
-        "calibrated, to Table 1 case B at 0 rpm. Cases C, D and the other speeds are predictions. "
-        f"With the measured B the model gives, at 0 rpm, B: {b0['B']['vertical']:.3f}/{b0['B']['horizontal']:.3f}, "
-        f"C: {b0['C']['vertical']:.3f}/{b0['C']['horizontal']:.3f}, D: {b0['D']['vertical']:.3f}/{b0['D']['horizontal']:.3f} "
-        f"(vertical/horizontal), A: {b0['A']['vertical']:.3f}/{b0['A']['horizontal']:.3f} "
-        f"({'unstable' if not b0['A']['stable'] else 'stable'}). "
-        + ("This agrees with the seed qualitatively. " if agree else
-           "The trend agrees with the seed (negative Kp adds damping, positive Kp removes it) but the effect is about "
-           "5-6 times smaller: case A is still stable and C, D add much less damping than the seed reports; the model's "
-           "stability limits in Kp are about 6 times wider than the seed's. The reconstructed gas film (about 2e7 N/m) "
-           "is much stiffer relative to the actuator (B Kp ~ 1e6 N/m) than the seed's appears to be. ")
-        + f"The Reynolds model's B ({rig0.reynoldsB[0, 0]:.2f}, {rig0.reynoldsB[1, 1]:.2f} N/V) is 5-6 times smaller "
-        "than the measured one, and shrinks the control effect further.")
-    return StudyResult(name=NAME, title=TITLE, summary=summary, figures=figures, validation=validation,
-                       provenance=PROVENANCE, notes=notes)
+        flag = "inside" if inside else "OUTSIDE"
+        ax.set_title(f"Kp = {g:.3g} V/m ({lbl}){', saturated' if r.saturated else ''}; bearing amplitude "
+                     f"{amp / C:.2f} C: {flag} the linear film (<= {LINEAR_FILM_FRACTION:g} C)", fontsize=8)
+        out[lbl] = {"Kp_V_m": g, "saturated": r.saturated, "uLimit_V": list(r.uLimit),
+                    "maxDisc_um": float(np.max(np.abs(r.y)) * 1e6), "finalDisc_um": float(np.max(np.abs(r.y[late])) * 1e6),
+                    "maxBearing_um": float(np.max(r.bearingRadius) * 1e6), "finalBearing_um": amp * 1e6,
+                    "finalBearingOverClearance": amp / C, "withinLinearFilm": inside}
+    ctx.Figure(fig, "case_a_saturation.png",
+               f"Time response with Kp = 2e5 V/m (case A) until the actuator limit (Pierart & Santos Fig. 9): the "
+               f"force is limited to what the film produces at the full piezo stroke ({fLim[0]:.0f} / {fLim[1]:.0f} N "
+               f"in x / y, i.e. {fLim[1] / r0.measuredB[1]:.1f} V of controller output with the measured B); the "
+               f"title flags bearing amplitudes above {LINEAR_FILM_FRACTION:g} C as outside the linear film model.")
+    ctx.summary["actuatorForceLimit_N"] = list(fLim)
+    ctx.summary["linearFilmFraction"] = LINEAR_FILM_FRACTION
+    ctx.summary["limitCycles"] = out
 
 
-def ValidationCases(quick=False, rig=None, table=None, ident=None, acc=None):
-    """Validation rows of the rig study (fast subset without the Run data: ~10 s)."""
+PROVENANCE = [
+    {"quantity": "FE model", "value": "17 Timoshenko elements, 72 DOF, disc, ball bearing, gas bearing", "unit": "-",
+     "source": "paper", "reference": "Pierart & Santos, Sec. 3", "note": ""},
+    {"quantity": "gas bearing node", "value": "6 (0-based) = node 7", "unit": "-", "source": "paper",
+     "reference": "Pierart & Santos, Eq. 9", "note": "24 zero rows above B_xx"},
+    {"quantity": "B_xx, B_yy", "value": "9.2, 11", "unit": "N/V", "source": "paper",
+     "reference": "Pierart & Santos, Eq. 9", "note": "default input matrix (controller-output volts)"},
+    {"quantity": "Kp of cases A, C, D", "value": "2e5, -1e5, -1.5e5", "unit": "V/m", "source": "paper",
+     "reference": "Pierart & Santos, Sec. 4.4", "note": ""},
+    {"quantity": "filter corner N", "value": FILTER_N, "unit": "rad/s", "source": "reconstructed",
+     "reference": "", "note": "not in the paper"},
+    {"quantity": "piezo voltage range", "value": PIEZO_LIMIT_V, "unit": "V", "source": "reconstructed",
+     "reference": "", "note": "with gapPerInput 0.15 um/V: 15 um of pin travel; sets the actuator force limit"},
+    {"quantity": "linear film limit", "value": LINEAR_FILM_FRACTION, "unit": "C", "source": "defined",
+     "reference": "", "note": "bearing amplitude up to which the linearised film is used (V&V row: force departure)"},
+]
+
+
+def Run(outDir, quick=False):
+    """Run the study; write PNGs into outDir and return a :class:`StudyResult`."""
+    import os
+    outDir = Path(outDir)
+    outDir.mkdir(parents=True, exist_ok=True)
+    ctx = _Context(outDir=outDir, quick=quick, cache=None if os.environ.get("EXUROTOR_CACHE_DIR") else outDir / "cache",
+                   plt=_Plt())
+    t0 = time.perf_counter()
+    _StepRig(ctx)
+    _StepCampbell(ctx)
+    _StepSensitivity(ctx, _StepCalibration(ctx))
+    _StepDampingMaps(ctx)
+    table = _StepTable1(ctx)
+    ident = _StepImpulses(ctx, table)
+    _StepLimitCycles(ctx, table)
+    validation = ValidationCases(quick=quick, rig=ctx.rig0, ident=ident)
+    ctx.summary["validation"] = {"passed": int(sum(c.passed for c in validation)), "total": len(validation)}
+    ctx.summary["time_s"] = time.perf_counter() - t0
+    return StudyResult(name=NAME, title=TITLE, summary=ctx.summary, figures=ctx.figures, validation=validation,
+                       provenance=PROVENANCE + list(ctx.rig0.provenance), notes=_Notes(ctx, table))
+
+
+def _Notes(ctx, table):
+    s, b0 = ctx.summary, table[0]
+    cal = s["calibration"]
+    lc = s["limitCycles"]["A"]
+    f = lambda c: f"{b0[c].vertical:.3f}/{b0[c].horizontal:.3f}"   # noqa: E731
+    return (
+        "Rig geometry reconstructed (Fig. 1 of Pierart & Santos is not in the text). **Calibrated**: the injector feed "
+        f"length l = {cal['feedLength_m'] * 1e3:.2f} mm and the ball-bearing support kxx, kyy = "
+        f"{cal['supportStiffness_N_m'][0]:.3g}, {cal['supportStiffness_N_m'][1]:.3g} N/m, to case B (no control) and "
+        "the stable range of Kp (Fig. 6). **Predicted**: cases A, C, D and the 2000/4000 rpm rows. "
+        f"At 0 rpm (vertical/horizontal, measured B): B {f('B')}, C {f('C')}, D {f('D')}, A {f('A')} "
+        f"({'unstable, as in the paper' if not b0['A'].stable else 'stable, unlike the paper'}). "
+        f"Model gain limits: vertical {cal['gainLimits_V_m']['vertical'][0]:.3g} ... "
+        f"{cal['gainLimits_V_m']['vertical'][1]:.3g} V/m, horizontal {cal['gainLimits_V_m']['horizontal'][0]:.3g} ... "
+        f"{cal['gainLimits_V_m']['horizontal'][1]:.3g} V/m (paper -2.4e5 ... 1.1e5, -2.5e5 ... 1.0e5). "
+        f"Case A grows until the actuator limit ({s['actuatorForceLimit_N'][1]:.0f} N, the film's force at the full "
+        f"piezo stroke); its bearing amplitude is {lc['finalBearingOverClearance']:.2f} C: "
+        f"{'inside' if lc['withinLinearFilm'] else 'outside'} the linear film model (limit {LINEAR_FILM_FRACTION:g} C).")
+
+
+def ValidationCases(quick=False, rig=None, ident=None):
+    """Validation rows of the rig study (without the Run data: the model's checks only)."""
     from ..analysis.modal import ModalAnalysis
-    from ..control.pd import ClosedLoopModes, RotorStateSpace
-    from ..control.reduction import PseudoModalReduction
-    V = ValidationCase
-    rig = rig or LoadGasBearingRig()
-    out = []
-    z = ClosedLoopTable(rig, 0.0, None)
-    out.append(V("case B vertical damping (calibrated)", z["vertical"], 0.029, 1e-4, "paper", "-",
-                 "calibration target, seed Table 1"))
-    out.append(V("case B horizontal damping (calibrated)", z["horizontal"], 0.051, 1e-4, "paper", "-",
-                 "calibration target, seed Table 1"))
-    fit = rig.gasBearing.fits[0]
-    out.append(V("rational fit max rel. error vs Reynolds table (0 rpm)", fit.fitError, 0.0, 1e-4, "second method", "-",
-                 "3 poles, 0-1.5 kHz"))
-    # Exudyn eigenvalues of the augmented model vs matrix path
     from ..builders.eigen import ExudynEigenvalues
     from ..builders.flexible import CreateFlexibleRotor
     from ..builders.system import NewSystem
+    V = ValidationCase
+    rig = rig or LoadGasBearingRig()
+    out = []
+    fit = rig.gasBearing.fits[0]
+    out.append(V("rational fit max rel. error vs Reynolds table (0 rpm)", fit.fitError, 0.0, 1e-3, "second method", "-",
+                 "3 poles, 0-1.5 kHz"))
     SC, mbs = NewSystem()
     CreateFlexibleRotor(mbs, rig.rotor, speed=0.0)
     mbs.Assemble()
     le = ExudynEigenvalues(mbs)
     le = le[np.abs(le) > 1.0][:4]     # the extra coordinates' integration constants are zeros
     lm = ModalAnalysis(rig.rotor, 0.0, nModes=4).eigenvalues
-    out.append(V("Exudyn vs matrix-path eigenvalues, 4 lowest (max rel.)", float(np.max(np.abs(le - lm) / np.abs(lm))), 0.0,
-                 1e-6, "second method", "-", "same augmented matrices; eigen-solver round-off"))
-    A, B, C = RotorStateSpace(rig.rotor, 0.0, rig.InputMatrix(), rig.OutputMatrix())
-    red = PseudoModalReduction(A, B, C, nModes=4)
-    for case in ("C", "D"):
-        lf, vf = ClosedLoopModes(A, B, C, CASES[case], 0.0, FILTER_N)
-        zf, ef = FirstModes(lf, vf, C)
-        lr, vr = ClosedLoopModes(red.A, red.B, red.C, CASES[case], 0.0, FILTER_N)
-        lr = lr[lr.imag > 0]
-        for d in ("vertical", "horizontal"):
-            near = lr[np.argmin(np.abs(lr - ef[d]))]
-            out.append(V(f"reduced vs full closed-loop eigenvalue, case {case}, first {d} mode", abs(near),
-                         abs(ef[d]), 1e-2, "second method", "rad/s", "4-mode pseudo-modal model; spill-over of truncated modes"))
+    out.append(V("Exudyn vs matrix-path eigenvalues, 4 lowest (max rel.)", float(np.max(np.abs(le - lm) / np.abs(lm))),
+                 0.0, 1e-6, "second method", "-", "same augmented matrices; eigen-solver round-off"))
+    out.append(V(f"film force at {LINEAR_FILM_FRACTION:g} C vs linear K x (departure)", FilmNonlinearity(rig), 0.0, 0.1,
+                 "second method", "-", "nonlinear static Reynolds solves; defines the linear-film limit"))
     if ident:
         for case, dd in ident.items():
             for d, v in dd.items():

@@ -1,19 +1,27 @@
-"""Seed 002 part 2: FE rig with the frequency-dependent gas bearing, reduction and PD control."""
+"""Gas-bearing rig (Pierart & Santos): FE rotor with the frequency-dependent film, reduction, PD control."""
 
 import math
 
 import numpy as np
 import pytest
 
+from exurotor.analysis.identification import IdentifyDamping
+from exurotor.control.modefilter import DirectionalModes
 from exurotor.control.pd import ClosedLoop, ClosedLoopModes, PDController, RotorStateSpace
 from exurotor.control.reduction import PseudoModalReduction
 from exurotor.errors import InputError, ModelFileError
+from exurotor.machines.gasbearingrig import RIG_MODEL, LoadGasBearingRig
 from exurotor.studies import gas_bearing_rig as rigstudy
 
 
 @pytest.fixture(scope="module")
 def rig(tmp_path_factory):
-    return rigstudy.LoadGasBearingRig(cacheDir=tmp_path_factory.mktemp("gbcache"))
+    return LoadGasBearingRig(cacheDir=tmp_path_factory.mktemp("gbcache"))
+
+
+def _First(A, B, C, kp):
+    lam, vec = ClosedLoopModes(A, B, C, kp, 0.0, 1e4)
+    return DirectionalModes(lam, vec, C).eigenvalues
 
 
 @pytest.fixture(scope="module")
@@ -25,9 +33,8 @@ def test_reduced_vs_full_two_lowest_modes(plant):
     A, B, C = plant
     red = PseudoModalReduction(A, B, C, nModes=4)
     assert red.A.dtype == float and red.A.shape == (8, 8)
-    for kp in (0.0, -1e5, -1.5e5, 2e5):
-        lf, vf = ClosedLoopModes(A, B, C, kp, 0.0, 1e4)
-        _, ef = rigstudy.FirstModes(lf, vf, C)
+    for kp in (0.0, -1e5, -1.5e5, 5e4):
+        ef = _First(A, B, C, kp)
         lr, _ = ClosedLoopModes(red.A, red.B, red.C, kp, 0.0, 1e4)
         lr = lr[lr.imag > 0]
         for d in ("vertical", "horizontal"):
@@ -43,13 +50,12 @@ def test_python_control_vs_exudyn_log_decrement(rig, plant):
     A, B, C = plant
     cl = ClosedLoop(plant, PDController(-1e5, 0.0, 1e4))
     poles = np.asarray(cl.poles())
-    lf, vf = ClosedLoopModes(A, B, C, -1e5, 0.0, 1e4)
-    _, ef = rigstudy.FirstModes(lf, vf, C)
+    ef = _First(A, B, C, -1e5)
     r = rigstudy.SimulateImpulse(rig, -1e5, 0.0, 1e4, endTime=0.05)
-    for d, sig in (("vertical", r["y"]), ("horizontal", r["x"])):
+    for d, sig in (("vertical", r.y), ("horizontal", r.x)):
         p = poles[np.argmin(np.abs(poles - ef[d]))]
         zPc = -p.real / abs(p)
-        zId, wId = rigstudy.IdentifyDamping(r["t"], sig, [(zPc, p.imag), (0.09, 2.3 * p.imag)])
+        zId, wId = IdentifyDamping(r.t, sig, [(zPc, p.imag), (0.09, 2.3 * p.imag)])
         # zero-order hold (one 1e-5 s step of delay) adds ~1-2 % damping; 5 % is the required bound
         assert abs(zId - zPc) / zPc < 0.05
         assert abs(wId - p.imag) / p.imag < 1e-2
@@ -62,12 +68,12 @@ def test_rational_fit_vs_reynolds_coefficients(rig):
     gb = rig.gasBearing
     t = rig.table
     # tabulated points
-    for k in (0, 7, 15, 30):
+    for k in (0, 5, 10, 15):
         K, D = gb.Coefficients(t.frequencies[k], 0.0)
         assert np.max(np.abs(K - t.stiffness[0, k])) / np.max(np.abs(t.stiffness[0, k])) < 1e-4
         assert np.max(np.abs(D - t.damping[0, k])) / np.max(np.abs(t.damping[0, k])) < 1e-3
     # off-table frequencies: independent Reynolds solves (the fit interpolates, 3 poles)
-    eq = EquilibriumPosition(rig.bearing, rig.staticLoad, speed=0.0, grid=Grid(72, 24))
+    eq = EquilibriumPosition(rig.bearing, rig.staticLoad, speed=0.0, grid=rig.grid)
     wOff = 2 * np.pi * np.array([77.0, 333.0, 1234.0])
     r = DynamicCoefficients(eq.solution, wOff, includeInputs=False)
     for k, w in enumerate(wOff):
@@ -92,33 +98,28 @@ def test_exudyn_eigenvalues_of_augmented_model(rig):
     assert np.max(np.abs(le - lm) / np.abs(lm)) < 1e-7
 
 
-def test_case_ordering_and_instability_two_methods(rig, plant):
-    A, B, C = plant
-    z = {c: rigstudy.ClosedLoopTable(rig, 0.0, g) for c, g in rigstudy.CASES.items()}
-    # model: C and D stabler than B (as the seed); A less damped than B but still stable in this model
+def test_case_a_unstable_and_growing_at_the_predicted_rate(rig):
+    # with the calibrated feed length case A (Kp = 2e5 V/m) is unstable, as in the paper; second
+    # method: the Exudyn response (no actuator limit) grows at Re(lambda) of the matrix path
+    z = {c: rigstudy._Damping(rig, 0.0, g) for c, g in rigstudy.CASES.items()}
     for d in ("vertical", "horizontal"):
-        assert z["D"][d] > z["C"][d] > z["B"][d] > z["A"][d]
-    assert z["A"]["stable"]   # differs from the seed (see docs/gas_bearing_rig.md)
-    # second method: the same ordering from the Exudyn impulse responses
-    ident = {}
-    for c in ("B", "D"):
-        r = rigstudy.SimulateImpulse(rig, rigstudy.CASES[c], endTime=0.05)
-        lam = complex(*z[c]["eigenvalues"]["vertical"])
-        ident[c] = rigstudy.IdentifyDamping(r["t"], r["y"], [(z[c]["vertical"], lam.imag), (0.09, 2.3 * lam.imag)])[0]
-    assert ident["D"] > ident["B"]
-    # a gain beyond the model's limit: matrix path unstable, Exudyn grows at the predicted rate
-    kp = 1.2e6
-    zU = rigstudy.ClosedLoopTable(rig, 0.0, kp)
-    assert not zU["stable"]
-    sigma = zU["eigenvalues"]["vertical"][0]
-    assert sigma > 0
-    r = rigstudy.SimulateImpulse(rig, kp, endTime=0.08, stepSize=2.5e-6, impulse=(0.0, 1e-3), uMax=1e6)
-    lam = complex(*zU["eigenvalues"]["vertical"])
-    zId, _ = rigstudy.IdentifyDamping(r["t"], r["y"], [(-sigma / abs(lam), lam.imag), (0.09, 2.3 * lam.imag)])
-    sId = -zId * abs(lam)
-    # growth rate of the Exudyn response vs Re(lambda); 5 %: the one-step zero-order hold of the
-    # high-gain loop adds an O(h) error (15 % at h = 1e-5 s, below 5 % at 2.5e-6 s)
-    assert sId > 0 and abs(sId - sigma) / sigma < 0.05
+        assert z["D"].Damping(d) > z["C"].Damping(d) > z["B"].Damping(d)
+    assert not z["A"].stable
+    lam = z["A"].eigenvalues["vertical"]
+    assert lam.real > 0
+    r = rigstudy.SimulateImpulse(rig, rigstudy.CASES["A"], endTime=0.06, stepSize=2.5e-6, impulse=(0.0, 1e-3))
+    zId, _ = IdentifyDamping(r.t, r.y, [(-lam.real / abs(lam), lam.imag), (0.09, 2.3 * lam.imag)])
+    # one-step zero-order hold of the loop adds an O(h) error: 5 % at h = 2.5e-6 s
+    assert abs(-zId * abs(lam) - lam.real) / lam.real < 0.05
+
+
+def test_actuator_limit_is_the_film_force_at_full_stroke(rig):
+    # the limit is a nonlinear Reynolds result; at a small stroke it must equal the linear B u (B from the
+    # perturbation), and at the full stroke it must stay below the film's load capacity scale p_a L D
+    small = rigstudy.ActuatorForceLimit(rig, piezoVoltage=1.0)
+    assert small[1] == pytest.approx(abs(rig.reynoldsB[1, 1]) / rig.amplifierGain, rel=2e-2)
+    full = rigstudy.ActuatorForceLimit(rig)
+    assert 0 < full[1] < rig.bearing.forceScale
 
 
 def test_bad_input(rig, tmp_path, plant):
@@ -130,12 +131,17 @@ def test_bad_input(rig, tmp_path, plant):
         PDController(math.nan)
     with pytest.raises(InputError, match="inputMatrix"):
         RotorStateSpace(rig.rotor, 0.0, np.zeros((3, 2)), rig.OutputMatrix())
-    src = rigstudy._MODEL.read_text().replace("sensorNode = 0 ", "sensorNode = 40 ")
+    src = RIG_MODEL.read_text().replace("sensorNode = 0 ", "sensorNode = 40 ")
     p = tmp_path / "gas_bearing_rig.toml"
     p.write_text(src)
-    (tmp_path / "gas_bearing.toml").write_text((rigstudy._MODEL.parent / "gas_bearing.toml").read_text())
+    (tmp_path / "gas_bearing.toml").write_text((RIG_MODEL.parent / "gas_bearing.toml").read_text())
     with pytest.raises(ModelFileError, match="sensorNode"):
-        rigstudy.LoadGasBearingRig(p, cacheDir=tmp_path)
+        LoadGasBearingRig(p, cacheDir=tmp_path)
+    p.write_text(RIG_MODEL.read_text().replace("feedLength = 1.2e-3", "feedLength = -1.0"))
+    with pytest.raises(ModelFileError, match="feedLength"):
+        LoadGasBearingRig(p, cacheDir=tmp_path)
+    with pytest.raises(InputError, match="overrides"):
+        LoadGasBearingRig(cacheDir=tmp_path, overrides={"clearance": 1e-5})
     from exurotor.machines.gasbearingelement import FrequencyDependentBearing
     fit = rig.gasBearing.fits[0]
     b = FrequencyDependentBearing(6, [fit, fit], speeds=[0.0, 100.0])

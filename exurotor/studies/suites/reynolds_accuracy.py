@@ -1,7 +1,7 @@
 """Accuracy of the Reynolds solver's defaults for the plain self-acting gas journal bearing.
 
-The default scheme ('auto': central Couette flux, checked for oscillation) on the default grid
-(72 x 24, axial end clustering 0.7) against
+The default scheme ('auto': central Couette flux, checked for oscillation) on the default grid of a
+self-acting bearing (72 x 24, axial end clustering 0.7) against
 
 * grid-converged solutions: Richardson extrapolation (order 2) of the central scheme on 192 x 64 and
   384 x 128 (clustering 0.6), a different grid family from the default; the two fine grids differ by

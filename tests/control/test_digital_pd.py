@@ -1,0 +1,72 @@
+"""Digital PD law, actuator law and the directional mode filter against closed forms."""
+
+import math
+
+import numpy as np
+import pytest
+
+from exurotor.control.digital import ActuatorForce, DigitalPD
+from exurotor.control.modefilter import ClosedLoopDamping, DirectionalModes
+from exurotor.control.pd import PDController
+from exurotor.errors import InputError
+
+
+def test_digital_pd_step_response_equals_the_continuous_law_at_the_samples():
+    # continuous u(t) for a step e: Kp e + Kd N e exp(-N t); the exact one-step filter update
+    # reproduces it at every sample t_k = k h (round-off only)
+    c, h, e = PDController(-2e5, 30.0, 8e3), 1e-5, 3e-6
+    pd = DigitalPD(c, h)
+    u = np.array([pd.Step(e) for _ in range(200)])
+    tk = np.arange(200) * h
+    ref = c.Kp * e + c.Kd * c.N * e * np.exp(-c.N * tk)
+    assert np.max(np.abs(u - ref)) <= 1e-12 * np.max(np.abs(ref))
+    assert not pd.saturated
+
+
+def test_digital_pd_limit_and_bad_input():
+    pd = DigitalPD(PDController(1e5), 1e-5, uLimit=0.5)
+    assert pd.Step(1e-4) == 0.5 and pd.Step(-1e-4) == -0.5 and pd.saturated
+    with pytest.raises(InputError, match="uLimit"):
+        DigitalPD(PDController(1e5), 1e-5, uLimit=0.0)
+    with pytest.raises(InputError, match="samplePeriod"):
+        DigitalPD(PDController(1e5), -1.0)
+    with pytest.raises(InputError, match="axis"):
+        ActuatorForce(1.0, "z")
+    assert ActuatorForce(9.2, "x").Force(0, 0, 0, 0, u=-2.0) == (-18.4, 0.0)
+
+
+def _TwoAxisOscillator(kx, ky, c, m=2.0):
+    """A point mass on springs kx, ky (N/m) and damper c (N s/m), as a LinearRotorSystem-like object."""
+    class Mats:
+        def __init__(self):
+            self.M, self.K = m * np.eye(2), np.diag([kx, ky])
+            self.C, self.G = c * np.eye(2), np.zeros((2, 2))
+
+        def Dense(self):
+            return self
+
+    class System:
+        def Matrices(self, speed):
+            return Mats()
+    return System()
+
+
+def test_directional_modes_closed_form_damping_and_direction():
+    # zeta = c / (2 sqrt(k m)) per axis; the stiffer axis is x here, so the first (lowest) mode is y
+    kx, ky, c, m = 4e6, 1e6, 300.0, 2.0
+    sysm = _TwoAxisOscillator(kx, ky, c, m)
+    modes = ClosedLoopDamping(sysm, 0.0, np.eye(2), np.eye(2))
+    assert modes.vertical == pytest.approx(c / (2 * math.sqrt(ky * m)), rel=1e-10)
+    assert modes.horizontal == pytest.approx(c / (2 * math.sqrt(kx * m)), rel=1e-10)
+    assert modes.stable
+    # proportional feedback u = Kp (0 - y) with F = u adds stiffness Kp on each axis
+    fb = ClosedLoopDamping(sysm, 0.0, np.eye(2), np.eye(2), Kp=1e6)
+    assert fb.vertical == pytest.approx(c / (2 * math.sqrt((ky + 1e6) * m)), rel=1e-8)
+    # negative feedback beyond the stiffness: static divergence is reported unstable
+    assert not ClosedLoopDamping(sysm, 0.0, np.eye(2), np.eye(2), Kp=-2e6).stable
+
+
+def test_directional_modes_needs_both_directions():
+    from exurotor.errors import NumericalError
+    with pytest.raises(NumericalError, match="vertical"):
+        DirectionalModes(np.array([-1 + 100j]), np.array([[1.0], [0.0]], complex), np.eye(2))
