@@ -1,7 +1,8 @@
 """Critical speeds: crossings of tracked Campbell branches with an excitation order.
 
 Linear interpolation on the Campbell grid, optionally refined by a secant iteration on the
-dense single-speed modal analysis.
+single-speed modal analysis (dense for small models, sparse Arnoldi for large ones: only the
+modes of the diagram are computed).
 """
 
 import math
@@ -24,7 +25,7 @@ def CriticalSpeeds(campbellResult, harmonic=1.0, system=None, refine=False, tole
 
     Between grid points the crossing is found by linear interpolation of
     ``g(speed) = dampedFrequency(speed) - harmonic*speed``. With ``refine=True`` and a
-    ``system``, each crossing is refined by a secant iteration on the dense modal analysis,
+    ``system``, each crossing is refined by a secant iteration on the modal analysis,
     following the mode of largest MAC with the branch shape.
 
     Args:
@@ -76,7 +77,8 @@ def CriticalSpeeds(campbellResult, harmonic=1.0, system=None, refine=False, tole
                     shape = (campbellResult.modeShapes[near, :, j]
                              if campbellResult.modeShapes is not None else None)
                     sc, whirl = _RefineCrossing(system, harmonic, s[i], s[i + 1], sc, shape,
-                                                wd[near, j], tolerance, maxIterations)
+                                                wd[near, j], tolerance, maxIterations,
+                                                wd.shape[1] + 2)
                 out.append({"speed": float(sc), "rpm": float(sc * 60.0 / _TWO_PI),
                             "frequencyHz": float(harmonic * sc / _TWO_PI), "mode": int(j),
                             "whirl": whirl})
@@ -84,10 +86,13 @@ def CriticalSpeeds(campbellResult, harmonic=1.0, system=None, refine=False, tole
     return out
 
 
-def _RefineCrossing(system, harmonic, sa, sb, s0, shape, wd0, tol, maxIt):
-    """Secant iteration on g(s) = wd(s) - harmonic*s for the mode matching ``shape``."""
+def _RefineCrossing(system, harmonic, sa, sb, s0, shape, wd0, tol, maxIt, nModes):
+    """Secant iteration on g(s) = wd(s) - harmonic*s for the mode matching ``shape``.
+
+    The lowest ``nModes`` modes are computed at each step (the diagram's columns and two more).
+    """
     def G(s):
-        res = ModalAnalysis(system, s)
+        res = ModalAnalysis(system, s, nModes=nModes)
         if res.nModes == 0:
             raise NumericalError(f"CriticalSpeeds: no oscillatory mode at {s:g} rad/s")
         if shape is not None:

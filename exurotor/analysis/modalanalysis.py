@@ -1,7 +1,9 @@
-"""Damped complex modes of a linear rotor at one speed (dense state space, the reference path).
+"""Damped complex modes of a linear rotor at one speed (dense state space or sparse Arnoldi).
 
-``M q'' + (C + speed*G) q' + K q = 0`` (docs/conventions.md) is solved in first-order form by
-:func:`exurotor.analysis.statespace.DampedEigenvalues`. Only oscillatory modes (Im lambda > 0,
+``M q'' + (C + speed*G) q' + K q = 0`` (docs/conventions.md) is solved in first-order form, by
+:func:`exurotor.analysis.statespace.DampedEigenvalues` (dense, all modes: the reference) for small
+models or when all modes are asked for, else by shift-invert Arnoldi on the sparse pencil
+(:func:`exurotor.analysis.sparseeigen.SparseDampedEigenvalues`, cost linear in the model). Only oscillatory modes (Im lambda > 0,
 not rigid-body zeros) are kept, sorted by damped frequency, with their modal quantities and
 whirl direction (:mod:`exurotor.analysis.whirl`). The helpers here (argument checks, shape
 normalisation, MAC) are shared with :mod:`exurotor.analysis.campbell`.
@@ -20,9 +22,11 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ..checks import CheckFinite, CheckInteger
+from ..checks import CheckChoice, CheckFinite, CheckInteger
+from ..errors import InputError
+from .sparseeigen import FullDampedModes
 from .speedgrid import _CheckShapes, _CheckSystem
-from .statespace import DampedEigenvalues, _SelectOscillatory, _ZeroLevel
+from .statespace import _SelectOscillatory, _ZeroLevel
 from .whirl import TiltDofs, WhirlLabels
 
 __all__ = ["ModalResult", "ModalAnalysis", "ModalAssuranceCriterion"]
@@ -101,7 +105,8 @@ class ModalResult(_FrequenciesInHz):
         logDecrements: 2 pi zeta / sqrt(1 - zeta^2) (-).
         whirl: "forward" / "backward" / "mixed" per mode.
         modeShapes: complex displacement shapes (ndof x nModes), unit max amplitude.
-        nReal: number of real eigenvalues (overdamped or rigid-body) left out.
+        nReal: number of real eigenvalues (overdamped or rigid-body) left out (sparse path:
+            those near the origin that the Arnoldi search found).
     """
     speed: float
     eigenvalues: np.ndarray
@@ -136,13 +141,17 @@ def _BuildModal(speed, lam, Phi, lateralDofs, nModes, tiltDofs=None, zero=0.0):
     return ModalResult(float(speed), lam, wn, wd, zeta, logdec, whirl, Phi, max(nReal, 0))
 
 
-def ModalAnalysis(system, speed, nModes=None):
-    """Damped complex eigen-analysis at one speed (dense state space, the reference path).
+def ModalAnalysis(system, speed, nModes=None, method="auto"):
+    """Damped complex eigen-analysis at one speed.
 
     Args:
         system: a LinearRotorSystem (exurotor/model/base.py).
         speed: spin speed (rad/s), finite.
-        nModes: keep the lowest nModes oscillatory modes (int >= 1), or None for all.
+        nModes: keep the lowest nModes oscillatory modes (int >= 1), or None for all (dense
+            path; refused up front where it would not fit in memory).
+        method: "auto" (dense up to ``sparseeigen.DENSE_MODAL_MAX_DOF`` coordinates or with
+            nModes None, else sparse), "dense" (the reference) or "sparse" (shift-invert Arnoldi;
+            a mode above the highest one kept is missed only with a damping ratio above 0.74).
 
     Returns:
         :class:`ModalResult`. Real eigenvalues (overdamped modes, rigid-body zeros) are not in the
@@ -163,7 +172,10 @@ def ModalAnalysis(system, speed, nModes=None):
     speed = CheckFinite("speed", speed, where=w)
     if nModes is not None:
         nModes = CheckInteger("nModes", nModes, low=1, where=w)
-    mats = _GetMatrices(system, speed, n, w).Dense()
-    lam, Phi = DampedEigenvalues(mats.M, mats.K, mats.C + speed * mats.G)
-    return _BuildModal(speed, lam, Phi, system.lateralDofs, nModes, TiltDofs(system),
-                       _ZeroLevel(mats))
+    method = CheckChoice("method", method, ("auto", "dense", "sparse"), where=w)
+    if method == "sparse" and nModes is None:
+        raise InputError(f"{w}: method = 'sparse' needs nModes (int >= 1), got None")
+    mats = _GetMatrices(system, speed, n, w)
+    zero = _ZeroLevel(mats)
+    lam, Phi = FullDampedModes(mats, speed, nModes, zero, w, method=method)
+    return _BuildModal(speed, lam, Phi, system.lateralDofs, nModes, TiltDofs(system), zero)

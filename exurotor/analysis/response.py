@@ -7,8 +7,9 @@ unbalance response ``w = speed`` at every speed of a grid.
 The fast path solves Z exactly (no modal truncation): the union sparsity pattern of M, K, C, G is
 reordered once (reverse Cuthill-McKee) to a narrow band, and every speed is one banded LU
 solve with partial pivoting (LAPACK ``gbsv``) on a matrix filled straight from the stored
-non-zeros. Systems given as dense matrices, or whose band is not narrow, use a dense LU per
-speed. ``method="dense"`` is the plain dense reference.
+non-zeros. Sparse systems whose band is not narrow (e.g. bearings joining distant nodes) use a
+sparse LU per speed, systems given as dense matrices a dense LU. ``method="dense"`` is the plain
+dense reference (refused up front where it would not fit in memory, :mod:`exurotor.model.size`).
 
 The model is asked for its matrices as little as needed: once if it is not speed dependent
 (``system.isSpeedDependent`` False, or ``speedDependent=False``), and for a model with the
@@ -26,11 +27,16 @@ import scipy.sparse as sps
 
 from ..checks import CheckChoice, CheckFinite, CheckInteger
 from ..errors import InputError, NumericalError
+from ..model.size import CheckModelSize
+from ..progress import Progress
+from .sparselinalg import FactorSparse
 from .speedgrid import _CheckSpeeds, _CheckSystem, _MatrixFeed
 
 __all__ = ["UnbalanceResult", "UnbalanceResponse", "HarmonicResponse"]
 
 _TWO_PI = 2.0 * math.pi
+#: seconds before a progress bar appears (short analyses stay silent)
+_PROGRESS_DELAY = 2.0
 
 
 @dataclass
@@ -231,6 +237,15 @@ def _Z(mats, w, speed):
     return d.K - w * w * d.M + 1j * w * (d.C + speed * d.G)
 
 
+def _SparseSolve(mats, w, speed, F):
+    """Sparse LU solve of the dynamic stiffness K - w^2 M + i w (C + speed G)."""
+    Z = mats.K - (w * w) * mats.M + 1j * w * (mats.C + speed * mats.G)
+    try:
+        return FactorSparse(Z.tocsc(), "dynamic stiffness").Solve(F)
+    except NumericalError as e:
+        raise NumericalError(f"{e}: undamped resonance at this speed?") from None
+
+
 def _DenseSolve(Z, F):
     try:
         x = sla.solve(Z, F, check_finite=False)
@@ -287,6 +302,7 @@ def UnbalanceResponse(system, speeds, nodes=None, method="fast", speedDependent=
     X = np.empty((nS, len(nodes)), dtype=complex)
     Y = np.empty((nS, len(nodes)), dtype=complex)
     info = {"method": method}
+    CheckModelSize(n, "unbalance", where=w, nSpeeds=nS, dense=method == "dense")
     feed = _MatrixFeed(system, speedDependent, speeds[0])
 
     solver = None
@@ -297,8 +313,10 @@ def UnbalanceResponse(system, speeds, nodes=None, method="fast", speedDependent=
         else:
             solver = None
     if method == "fast" and solver is None:
-        info["solver"] = "dense-lu"
+        info["solver"] = "sparse-lu" if feed.sparse else "dense-lu"
     base = None
+    # the bar appears only if the sweep takes more than a few seconds
+    bar = Progress(total=nS, desc="unbalance response: speeds", delay=_PROGRESS_DELAY)
     for i, s in enumerate(speeds):
         F = np.asarray(system.UnbalanceForce(s), dtype=complex)
         if F.shape != (n,):
@@ -320,14 +338,18 @@ def UnbalanceResponse(system, speeds, nodes=None, method="fast", speedDependent=
                     vm, vk, vc, vg = _PatternValues(solver, base, feed, s)
                 else:
                     solver = None
-                    info["solver"] = "dense-lu"
+                    info["solver"] = "sparse-lu"
             if solver is not None:
                 z = vk - s * s * vm + 1j * s * (vc + s * vg)
                 q = solver.Solve(z, F)
-        if q is None:
+        if q is None and method == "fast" and feed.sparse:
+            q = _SparseSolve(feed.Full(s), s, s, F)
+        elif q is None:
             q = _DenseSolve(_Z(feed.Full(s), s, s), F)
         X[i] = q[dofs[:, 0]]
         Y[i] = q[dofs[:, 1]]
+        bar.update(1)
+    bar.close()
     if not (np.all(np.isfinite(X)) and np.all(np.isfinite(Y))):
         raise NumericalError(f"{w}: response is not finite (undamped resonance on the grid?)")
     return UnbalanceResult(speeds, nodes, X, Y, info)
@@ -364,10 +386,7 @@ def HarmonicResponse(system, speed, force, frequency):
         raise InputError(f"{w}: force has shape {F.shape}: must be finite with shape ({n},)")
     mats = system.Matrices(speed)
     if all(sps.issparse(getattr(mats, k)) for k in ("M", "K", "C", "G")) and n > 200:
-        import scipy.sparse.linalg as spla
-        Z = (mats.K - om * om * mats.M + 1j * om * (mats.C + speed * mats.G)).tocsc()
-        q = spla.spsolve(Z, F)
-        if not np.all(np.isfinite(q)):
-            raise NumericalError(f"{w}: response is not finite (singular dynamic stiffness)")
-        return q
+        CheckModelSize(n, "harmonic", where=w)
+        return _SparseSolve(mats, om, speed, F)
+    CheckModelSize(n, "harmonic", where=w, dense=True)
     return _DenseSolve(_Z(mats, om, speed), F)

@@ -14,7 +14,11 @@ n x n matrix (a rotor's matrices are banded, so time and memory grow like n):
 The shift is a small negative number, ``sigma = -mu`` with ``mu = _ZERO_FRACTION sqrt(||K|| / ||M||)``
 (the rigid-body zero level of :mod:`exurotor.analysis.statespace`) for the quadratic problem and
 ``mu^2`` for the undamped one: far below the lowest flexible mode, so the convergence is that
-of a zero shift, yet ``K - sigma M`` stays non-singular for a free rotor.
+of a zero shift, yet ``K - sigma M`` stays non-singular for a free rotor. Where rigid-body modes
+are found (a free rotor, K singular) that matrix is nearly singular and the flexible modes lose
+digits (~1e-6 relative); the solve is then repeated once with the shift at half the lowest
+flexible eigenvalue found, which keeps the factorisation as well conditioned as for a supported
+rotor.
 
 ARPACK was chosen over LOBPCG (needs a preconditioner and a block size; slow on the clustered
 gyroscopic pairs) and over a dense solver on a reduced model (that is what
@@ -60,6 +64,21 @@ def _Csr(A):
     return A.tocsr() if sps.issparse(A) else sps.csr_matrix(np.asarray(A, dtype=float))
 
 
+def _Lanczos(Ks, M, nModes, mu, where):
+    """eigsh in shift-invert mode about -mu with one sparse LU of Ks + mu M."""
+    import scipy.sparse.linalg as spla
+    n = M.shape[0]
+    fact = FactorSparse((Ks + mu * M).tocsc(), where)
+    op = spla.LinearOperator((n, n), matvec=fact.Solve, dtype=float)
+    try:
+        return spla.eigsh(Ks, k=nModes, M=M, sigma=-mu, which="LM", OPinv=op, maxiter=_MAX_ITERATIONS)
+    except spla.ArpackNoConvergence as e:
+        raise NumericalError(f"{where}: sparse Lanczos did not converge for {nModes} undamped modes "
+                             f"of the {n}-coordinate model ({len(e.eigenvalues)} converged)") from None
+    except spla.ArpackError as e:
+        raise NumericalError(f"{where}: sparse Lanczos failed ({e}); is M positive definite?") from None
+
+
 def UndampedModes(M, K, nModes, where="UndampedModes"):
     """Lowest ``nModes`` undamped modes of ``(K + K^T)/2 phi = w^2 M phi`` (sparse Lanczos).
 
@@ -76,21 +95,14 @@ def UndampedModes(M, K, nModes, where="UndampedModes"):
     Raises:
         NumericalError: ARPACK did not converge, or M is not positive definite.
     """
-    import scipy.sparse.linalg as spla
     M, K = _Csr(M), _Csr(K)
     n = M.shape[0]
     Ks = ((K + K.T) * 0.5).tocsr()
     mu = _Shift(Ks, M) ** 2
-    fact = FactorSparse((Ks + mu * M).tocsc(), where)
-    op = spla.LinearOperator((n, n), matvec=fact.Solve, dtype=float)
-    try:
-        w2, Phi = spla.eigsh(Ks, k=nModes, M=M, sigma=-mu, which="LM", OPinv=op,
-                             maxiter=_MAX_ITERATIONS)
-    except spla.ArpackNoConvergence as e:
-        raise NumericalError(f"{where}: sparse Lanczos did not converge for {nModes} undamped modes "
-                             f"of the {n}-coordinate model ({len(e.eigenvalues)} converged)") from None
-    except spla.ArpackError as e:
-        raise NumericalError(f"{where}: sparse Lanczos failed ({e}); is M positive definite?") from None
+    w2, Phi = _Lanczos(Ks, M, nModes, mu, where)
+    rigid = w2 < 1e3 * mu
+    if np.any(rigid) and not np.all(rigid):
+        w2, Phi = _Lanczos(Ks, M, nModes, 0.5 * float(np.min(w2[~rigid])), where)
     o = np.argsort(w2)
     w2, Phi = w2[o], Phi[:, o]
     # ARPACK returns M-orthonormal vectors; renormalise against round-off
@@ -125,10 +137,18 @@ def SparseDampedEigenvalues(M, K, D, nModes, zero=0.0, where="damped modes"):
     Raises:
         NumericalError: ARPACK did not converge, or Q(sigma) is singular.
     """
-    import scipy.sparse.linalg as spla
     M, K, D = _Csr(M), _Csr(K), _Csr(D)
+    lam, Z = _Arnoldi(M, K, D, nModes, zero, -_Shift(K, M), where)
+    rigid = np.abs(lam) <= zero
+    if np.any(rigid) and not np.all(rigid):
+        lam, Z = _Arnoldi(M, K, D, nModes, zero, -0.5 * float(np.min(np.abs(lam[~rigid]))), where)
+    return lam, Z
+
+
+def _Arnoldi(M, K, D, nModes, zero, sigma, where):
+    """eigs on (A - sigma B)^-1 B about the real shift sigma; the disc of found eigenvalues."""
+    import scipy.sparse.linalg as spla
     n = M.shape[0]
-    sigma = -_Shift(K, M)
     Q = (K + sigma * D + (sigma * sigma) * M).tocsc()
     fact = FactorSparse(Q, where)
     Ds = (D + sigma * M).tocsr()
@@ -146,8 +166,12 @@ def SparseDampedEigenvalues(M, K, D, nModes, zero=0.0, where="damped modes"):
         try:
             theta, Z = spla.eigs(op, k=k, which="LM", maxiter=_MAX_ITERATIONS)
         except spla.ArpackNoConvergence as e:
-            raise NumericalError(f"{where}: sparse Arnoldi did not converge for {k} eigenvalues of "
-                                 f"the {n}-coordinate model ({len(e.eigenvalues)} converged)") from None
+            # repeated eigenvalues (isotropic rotor at rest: double conjugate pairs) can leave one
+            # Ritz value short of k; the converged ones are exact, the disc test below decides
+            theta, Z = e.eigenvalues, e.eigenvectors
+            if len(theta) < min(k, 2 * nModes):
+                raise NumericalError(f"{where}: sparse Arnoldi did not converge for {k} eigenvalues "
+                                     f"of the {n}-coordinate model ({len(theta)} converged)") from None
         ok = theta != 0
         lam = sigma + 1.0 / theta[ok]
         Z = Z[:, ok]
@@ -164,7 +188,6 @@ def SparseDampedEigenvalues(M, K, D, nModes, zero=0.0, where="damped modes"):
     # keep the disc of eigenvalues all of whose members are certainly found
     inside = np.abs(lam - sigma) <= radius
     return lam[inside], Z[:n, inside]
-
 
 def FullDampedModes(mats, speed, nModes, zero, where, method="auto"):
     """Damped eigenvalues of the full model at one speed: dense state space or sparse Arnoldi.

@@ -22,6 +22,7 @@ import numpy as np
 import scipy.linalg as sla
 
 from ..errors import InputError, NumericalError
+from ..model.size import CheckModelSize
 
 __all__ = ["StateMatrix", "DampedEigenvalues"]
 
@@ -33,6 +34,12 @@ _ZERO_FRACTION = 1e-6
 
 def _Dense(A):
     return np.asarray(A.toarray() if hasattr(A, "toarray") else A, dtype=float)
+
+
+def _Rows(A):
+    """Number of rows of a matrix given in any form (before converting it to a dense array)."""
+    shape = A.shape if hasattr(A, "shape") else np.shape(A)
+    return max(int(shape[0]) if len(shape) else 1, 1)
 
 
 def _CheckSquare(M, K, D):
@@ -84,6 +91,7 @@ def StateMatrix(M, K, C, G=None, speed=0.0):
         >>> sorted(np.linalg.eigvals(S).imag.round(6).tolist())
         [-2.0, 2.0]
     """
+    CheckModelSize(_Rows(M), "modal", where="StateMatrix", nModes=None)
     M, K, C = _Dense(M), _Dense(K), _Dense(C)
     D = C if G is None else C + speed * _Dense(G)
     _CheckSquare(M, K, D)
@@ -113,12 +121,15 @@ def DampedEigenvalues(M, K, D, vectors=True):
 
     Raises:
         NumericalError: the eigen-solver returned non-finite eigenvalues.
+        ModelSizeError: the 2n x 2n state space would not fit in memory (use the sparse path,
+            :func:`exurotor.analysis.sparseeigen.SparseDampedEigenvalues`).
 
     Example:
         >>> lam = DampedEigenvalues(np.eye(1), 4.0 * np.eye(1), np.zeros((1, 1)), vectors=False)
         >>> sorted(lam.imag.round(6).tolist())
         [-2.0, 2.0]
     """
+    CheckModelSize(_Rows(M), "modal", where="DampedEigenvalues", nModes=None)
     M, K, D = _Dense(M), _Dense(K), _Dense(D)
     n = _CheckSquare(M, K, D)
     A = _CholeskyState(M, K, D)

@@ -1,0 +1,281 @@
+"""Scaling benchmark: cost against model size, sparse paths against the dense ones in the same run.
+
+Models: the 17-element benchmark rotor (models/fe17_benchmark.toml) with every element split into
+k equal parts, k = 1, 4, 16, 64, 256, 1024: 17 ... 17 408 elements, 72 ... 69 636 coordinates (disc,
+unbalance and bearings at the same axial positions). Printed, per size:
+
+* Campbell diagram, 20 speeds 0..3000 rad/s, 12 modes (``Campbell``, reduced basis; sparse basis
+  above ``DENSE_BASIS_MAX_DOF``), against (a) the same reduced method with the basis from the dense
+  symmetric eigen-solve (the former path) and (b) the dense state space at every speed, where they
+  run in reasonable time; largest relative difference of the 12 eigenvalues against each;
+* damped modes at one speed (``ModalAnalysis``, 12 modes), sparse Arnoldi against the dense state space;
+* unbalance response, 200 speeds (banded LU) against a dense LU per speed;
+* peak traced memory (tracemalloc) of the Campbell run, per coordinate;
+* fitted exponent t ~ n^p of the sparse paths over all sizes;
+* the crossover sizes (dense vs sparse undamped and damped eigen-solutions on small models);
+* Exudyn: set-up and per-step time of the generalized-alpha integration with sparse constant
+  matrices (68 ... 544 elements);
+* a Dask sweep (LocalCluster, 2 workers) of 40 cases on the 4352-element model against serial.
+
+Timings are the best of a few runs on a shared, loaded 2-core machine, single BLAS thread: the
+absolute times are pessimistic, the ratios within one run are the steadier figures.
+
+    .venv/bin/python benchmarks/bench_scaling.py [--quick] [--no-dask] [--no-exudyn]
+"""
+
+import os
+
+os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
+os.environ.setdefault("OMP_NUM_THREADS", "1")
+os.environ.setdefault("EXUROTOR_NO_PROGRESS", "1")
+os.environ.setdefault("EXUDYN_SUPPRESS_UI_WINDOW_OPEN", "1")
+os.environ.setdefault("EXUDYN_NO_USER_SETTINGS", "1")
+
+import argparse  # noqa: E402
+import re  # noqa: E402
+import sys  # noqa: E402
+import tempfile  # noqa: E402
+import time  # noqa: E402
+import tracemalloc  # noqa: E402
+from pathlib import Path  # noqa: E402
+
+import numpy as np  # noqa: E402
+import scipy.linalg as sla  # noqa: E402
+
+import exurotor.analysis.reducedbasis as reducedbasis  # noqa: E402
+from exurotor.analysis.campbell import Campbell  # noqa: E402
+from exurotor.analysis.modalanalysis import ModalAnalysis  # noqa: E402
+from exurotor.analysis.response import UnbalanceResponse  # noqa: E402
+from exurotor.analysis.sparseeigen import SparseDampedEigenvalues, UndampedModes  # noqa: E402
+from exurotor.analysis.statespace import DampedEigenvalues, _ZeroLevel  # noqa: E402
+from exurotor.model.modelio import LoadRotorModel  # noqa: E402
+
+# the script's folder is on sys.path (Python adds it for `python benchmarks/<name>.py`)
+from timing import BestOf  # noqa: E402
+
+MODEL = Path(__file__).resolve().parents[1] / "models" / "fe17_benchmark.toml"
+FACTORS = (1, 4, 16, 64, 256, 1024)
+QUICK_FACTORS = (1, 4)
+N_SPEEDS, N_MODES, MAX_SPEED = 20, 12, 3000.0
+N_UNBALANCE = 200
+#: error tolerance of the reduced Campbell here: its estimate is within ~3x of the true error, so
+#: 1e-7 meets the 1e-6 accuracy target (the default 1e-5 gives ~2e-6)
+TOLERANCE = 1e-7
+#: largest model (coordinates) on which each dense reference runs over the full grid here
+DENSE_CAMPBELL_MAX, DENSE_BASIS_MAX, DENSE_LU_MAX = 300, 4400, 1100
+
+
+def ScaledModelText(k):
+    """Model-file text of the benchmark rotor with each shaft element split into k parts."""
+    text = MODEL.read_text()
+    nE = 17 * k
+
+    def Count(m):
+        return f"count = {17 * k}"
+
+    def Length(m):
+        return f"length = {float(m.group(1)) / k!r}"
+
+    text = re.sub(r"^count = 17\b", Count, text, flags=re.M)
+    text = re.sub(r"^length = ([0-9.eE+-]+)", Length, text, flags=re.M)
+    text = re.sub(r"^node = 6\b", f"node = {6 * k}", text, flags=re.M)
+    text = re.sub(r"^node = 17\b", f"node = {nE}", text, flags=re.M)
+    return text
+
+
+def Write(folder, k):
+    path = Path(folder) / f"fe{17 * k}.toml"
+    path.write_text(ScaledModelText(k))
+    return path
+
+
+def Sorted(cr):
+    return np.sort_complex(np.where(np.isfinite(cr.eigenvalues), cr.eigenvalues, np.inf))[:, :N_MODES]
+
+
+def MaxRel(a, b):
+    return float(np.max(np.abs(a - b) / np.abs(b)))
+
+
+def FitExponent(n, t):
+    return float(np.polyfit(np.log(n), np.log(t), 1)[0])
+
+
+def DenseBasisCampbell(rotor, speeds):
+    """The reduced method with its basis from the dense symmetric eigen-solve (the former path)."""
+    old = reducedbasis.DENSE_BASIS_MAX_DOF
+    reducedbasis.DENSE_BASIS_MAX_DOF = 10 ** 9
+    try:
+        return Campbell(rotor, speeds, nModes=N_MODES, tolerance=TOLERANCE)
+    finally:
+        reducedbasis.DENSE_BASIS_MAX_DOF = old
+
+
+def Crossover():
+    print("\ncrossover (best of 3, ms): undamped basis 17 modes, damped modes 12 at 2000 rad/s")
+    print(f"{'n':>6s} {'eigh dense':>11s} {'Lanczos':>9s} {'eig dense':>10s} {'Arnoldi':>9s}")
+    for k in (1, 2, 3, 4, 8):
+        with tempfile.TemporaryDirectory() as d:
+            rotor = LoadRotorModel(Write(d, k))
+        m = rotor.Matrices(0.0)
+        dm = m.Dense()
+        z = _ZeroLevel(m)
+        D, Dd = m.C + 2000.0 * m.G, dm.C + 2000.0 * dm.G
+        a, _ = BestOf(lambda: sla.eigh(0.5 * (dm.K + dm.K.T), dm.M), 3)
+        b, _ = BestOf(lambda: UndampedModes(m.M, m.K, 17), 3)
+        c, _ = BestOf(lambda: DampedEigenvalues(dm.M, dm.K, Dd), 3)
+        e, _ = BestOf(lambda: SparseDampedEigenvalues(m.M, m.K, D, N_MODES, z), 3)
+        print(f"{rotor.ndof:6d} {a * 1e3:11.1f} {b * 1e3:9.1f} {c * 1e3:10.1f} {e * 1e3:9.1f}")
+
+
+def Scaling(folder, quick):
+    speeds = np.linspace(0.0, MAX_SPEED, N_SPEEDS)
+    uspeeds = np.linspace(10.0, MAX_SPEED, N_UNBALANCE)
+    rows = []
+    factors = QUICK_FACTORS if quick else FACTORS
+    print(f"\nCampbell {N_SPEEDS} speeds x {N_MODES} modes (tolerance {TOLERANCE:g}); unbalance {N_UNBALANCE} speeds; "
+          f"modal = one speed (2000 rad/s), 12 modes")
+    hdr = (f"{'elem':>6s} {'n':>6s} | {'Campbell':>9s} {'dense-basis':>11s} {'x':>6s} {'err':>8s} "
+           f"{'state-sp.':>11s} {'x':>6s} {'err':>8s} | {'modal':>7s} {'dense':>7s} {'err':>8s} | "
+           f"{'unbal.':>7s} {'dense LU':>8s} {'x':>6s} | {'peak MB':>7s} {'B/dof':>6s}")
+    print(hdr)
+    for k in factors:
+        rotor = LoadRotorModel(Write(folder, k))
+        n = rotor.ndof
+        rep = 3 if n < 20000 else 1
+        Campbell(rotor, speeds[:2], nModes=N_MODES)                     # warm-up
+        tC, cr = BestOf(lambda: Campbell(rotor, speeds, nModes=N_MODES, tolerance=TOLERANCE), rep)
+        ref = Sorted(cr)
+        tB = errB = tD = errD = None
+        if n <= DENSE_BASIS_MAX and n > reducedbasis.DENSE_BASIS_MAX_DOF:
+            tB, crB = BestOf(lambda: DenseBasisCampbell(rotor, speeds), 1)
+            errB = MaxRel(ref, Sorted(crB))
+        if n <= DENSE_CAMPBELL_MAX:
+            tD, crD = BestOf(lambda: Campbell(rotor, speeds, nModes=N_MODES, method="dense"), 1)
+            errD = MaxRel(ref, Sorted(crD))
+        elif n <= DENSE_LU_MAX:
+            # first and last speed only; the time is scaled to the whole grid (marked ~)
+            two = speeds[[0, -1]]
+            t2, crD = BestOf(lambda: Campbell(rotor, two, nModes=N_MODES, method="dense", track=False), 1)
+            tD = t2 * N_SPEEDS / 2
+            errD = MaxRel(ref[[0, -1]], Sorted(crD))
+        tM, mr = BestOf(lambda: ModalAnalysis(rotor, 2000.0, nModes=N_MODES), rep)
+        tMd = errM = None
+        if n <= DENSE_LU_MAX:
+            tMd, md = BestOf(lambda: ModalAnalysis(rotor, 2000.0, nModes=N_MODES, method="dense"), 1)
+            errM = MaxRel(mr.eigenvalues, md.eigenvalues)
+        tU, ur = BestOf(lambda: UnbalanceResponse(rotor, uspeeds), rep)
+        tUd = None
+        if n <= DENSE_LU_MAX:
+            tUd, ud = BestOf(lambda: UnbalanceResponse(rotor, uspeeds, method="dense"), 1)
+        tracemalloc.start()
+        Campbell(rotor, speeds, nModes=N_MODES, tolerance=TOLERANCE)
+        peak = tracemalloc.get_traced_memory()[1]
+        tracemalloc.stop()
+        rows.append((n, tC, tM, tU, peak))
+
+        def F(v, fmt):
+            return format(v, fmt) if v is not None else "-".rjust(len(format(1.0, fmt)))
+        print(f"{17 * k:6d} {n:6d} | {tC:9.3f} {F(tB, '11.2f')} {F(tB and tB / tC, '6.1f')} "
+              f"{F(errB, '8.1e')} {F(tD, '11.2f')} {F(tD and tD / tC, '6.1f')} {F(errD, '8.1e')} | "
+              f"{tM:7.3f} {F(tMd, '7.2f')} {F(errM, '8.1e')} | {tU:7.3f} {F(tUd, '8.2f')} "
+              f"{F(tUd and tUd / tU, '6.1f')} | {peak / 1e6:7.1f} {peak / n:6.0f}", flush=True)
+        print(f"{'':15s}Campbell info: basis {cr.info.get('basisSize')}, enrichments "
+              f"{cr.info.get('enrichments')}, full-model fallbacks {cr.info.get('fullFallbacks')}, "
+              f"max error estimate {cr.info.get('maxErrorEstimate', 0.0):.1e}", flush=True)
+    n = np.array([r[0] for r in rows], float)
+    for j, name in ((1, "Campbell"), (2, "modal (one speed)"), (3, "unbalance")):
+        t = np.array([r[j] for r in rows])
+        big = n >= 1000
+        print(f"fitted exponent {name:18s}: all sizes {FitExponent(n, t):.2f}; n >= 1000: "
+              f"{FitExponent(n[big], t[big]) if big.sum() > 1 else float('nan'):.2f}")
+    peak = np.array([r[4] for r in rows], float)
+    print(f"fitted exponent peak memory      : {FitExponent(n, peak):.2f}; n >= 1000: "
+          f"{FitExponent(n[n >= 1000], peak[n >= 1000]) if (n >= 1000).sum() > 1 else float('nan'):.2f}")
+
+
+def ExudynSteps(folder):
+    """Set-up and per-step cost of Exudyn's generalized-alpha on the sparse constant matrices.
+
+    The per-step cost is the difference of a 40-step and a 10-step run over 30 steps (the set-up,
+    the first Jacobian and its factorisation, is in both).
+    """
+    import exudyn as exu
+
+    from exurotor.builders.flexible import CreateFlexibleRotor
+    from exurotor.builders.simulate import SimulateTime
+    h = 1e-5
+    print(f"\nExudyn: generalized-alpha, sparse constant matrices (EigenSparse), h = {h:g} s")
+    ns, setup, step = [], [], []
+    for k in (4, 8, 16, 32):
+        rotor = LoadRotorModel(Write(folder, k))
+
+        def Run(steps):
+            mbs = exu.SystemContainer().AddSystem()
+            CreateFlexibleRotor(mbs, rotor, speed=2 * np.pi * 50.0, useSparse=True)
+            mbs.Assemble()
+            t = time.perf_counter()
+            SimulateTime(mbs, steps * h, stepSize=h, solver="GeneralizedAlpha",
+                         linearSolver="EigenSparse", progress=False)
+            return time.perf_counter() - t
+        t10 = min(Run(10) for _ in range(2))
+        t40 = min(Run(40) for _ in range(2))
+        ns.append(rotor.ndof)
+        step.append(max((t40 - t10) / 30, 1e-9))
+        setup.append(max(t10 - 10 * step[-1], 1e-9))
+        print(f"{17 * k:6d} elements, n = {rotor.ndof:5d}: set-up {setup[-1]:7.3f} s, "
+              f"{step[-1] * 1e3:8.3f} ms per step", flush=True)
+    n = np.array(ns, float)
+    print(f"fitted exponent Exudyn: set-up {FitExponent(n, np.array(setup)):.2f}, "
+          f"per step {FitExponent(n, np.array(step)):.2f}")
+
+
+def DaskSweep(folder):
+    import distributed
+
+    from exurotor.sweeps import BlasThreadLimit, MonteCarloCases, RunSweep
+    from exurotor.sweeps.tasks import LogDecTask
+    model = str(Write(folder, 256))
+    cases = MonteCarloCases({"model": model, "rpm": [0.0, 15000.0, 3], "nModes": 4},
+                            {"bearing.cxxFactor": {"kind": "lognormal", "median": 2.5, "sigma": 0.4},
+                             "bearing[1].kxyFactor": {"kind": "uniform", "low": 0.5, "high": 1.5}},
+                            40, seed=1)
+    LogDecTask(dict(cases[0]))                                        # warm up
+    load0 = os.getloadavg()[0]
+    with BlasThreadLimit(1):
+        t0 = time.perf_counter()
+        serial = RunSweep(LogDecTask, cases, progress=False)
+        tSerial = time.perf_counter() - t0
+    t0 = time.perf_counter()
+    with distributed.LocalCluster(n_workers=2, processes=True, threads_per_worker=1,
+                                  dashboard_address=None) as cluster, distributed.Client(cluster) as client:
+        pooled = RunSweep(LogDecTask, cases, executor=client.get_executor(), progress=False)
+    tDask = time.perf_counter() - t0
+    same = np.allclose(serial.outputs["minLogDec"], pooled.outputs["minLogDec"], rtol=1e-9, atol=0)
+    print(f"\nDask sweep: 40 cases of LogDecTask (3 speeds, 4 modes) on the 4352-element model "
+          f"(n = {4 * 4353}):")
+    print(f"serial {tSerial:.1f} s ({tSerial / 40:.2f} s per case); Dask LocalCluster, 2 workers "
+          f"(start-up included) {tDask:.1f} s; speed-up {tSerial / tDask:.2f}x; results agree: {same}")
+    print(f"load average before / after: {load0:.2f} / {os.getloadavg()[0]:.2f} (2 cores)")
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--quick", action="store_true", help="the two smallest sizes only (a check that the script runs)")
+    ap.add_argument("--no-dask", action="store_true")
+    ap.add_argument("--no-exudyn", action="store_true")
+    a = ap.parse_args(argv)
+    print(f"OPENBLAS_NUM_THREADS={os.environ.get('OPENBLAS_NUM_THREADS')}, load average "
+          f"{os.getloadavg()[0]:.2f} (2 cores), DENSE_BASIS_MAX_DOF = {reducedbasis.DENSE_BASIS_MAX_DOF}")
+    with tempfile.TemporaryDirectory() as folder:
+        Crossover()
+        Scaling(folder, a.quick)
+        if not a.no_exudyn:
+            ExudynSteps(folder)
+        if not a.no_dask:
+            DaskSweep(folder)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
