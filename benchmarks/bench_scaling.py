@@ -97,6 +97,21 @@ def MaxRel(a, b):
     return float(np.max(np.abs(a - b) / np.abs(b)))
 
 
+def BestWallAndCpu(function, repeat):
+    """(best wall time, best CPU time of this process, result) over ``repeat`` calls (s).
+
+    On a loaded machine the CPU time of a single-threaded run is far less disturbed by the other
+    load than the wall time; the exponents are fitted to both.
+    """
+    walls, cpus, result = [], [], None
+    for _ in range(repeat):
+        w, c = time.perf_counter(), time.process_time()
+        result = function()
+        walls.append(time.perf_counter() - w)
+        cpus.append(time.process_time() - c)
+    return min(walls), min(cpus), result
+
+
 def FitExponent(n, t):
     return float(np.polyfit(np.log(n), np.log(t), 1)[0])
 
@@ -128,7 +143,7 @@ def Crossover():
         print(f"{rotor.ndof:6d} {a * 1e3:11.1f} {b * 1e3:9.1f} {c * 1e3:10.1f} {e * 1e3:9.1f}")
 
 
-def Scaling(folder, quick):
+def Scaling(folder, quick, noDense=False):
     speeds = np.linspace(0.0, MAX_SPEED, N_SPEEDS)
     uspeeds = np.linspace(10.0, MAX_SPEED, N_UNBALANCE)
     rows = []
@@ -144,35 +159,36 @@ def Scaling(folder, quick):
         n = rotor.ndof
         rep = 3 if n < 20000 else 1
         Campbell(rotor, speeds[:2], nModes=N_MODES)                     # warm-up
-        tC, cr = BestOf(lambda: Campbell(rotor, speeds, nModes=N_MODES, tolerance=TOLERANCE), rep)
+        tC, cC, cr = BestWallAndCpu(lambda: Campbell(rotor, speeds, nModes=N_MODES, tolerance=TOLERANCE), rep)
         ref = Sorted(cr)
         tB = errB = tD = errD = None
-        if n <= DENSE_BASIS_MAX and n > reducedbasis.DENSE_BASIS_MAX_DOF:
+        dense = not noDense
+        if dense and DENSE_BASIS_MAX >= n > reducedbasis.DENSE_BASIS_MAX_DOF:
             tB, crB = BestOf(lambda: DenseBasisCampbell(rotor, speeds), 1)
             errB = MaxRel(ref, Sorted(crB))
-        if n <= DENSE_CAMPBELL_MAX:
+        if dense and n <= DENSE_CAMPBELL_MAX:
             tD, crD = BestOf(lambda: Campbell(rotor, speeds, nModes=N_MODES, method="dense"), 1)
             errD = MaxRel(ref, Sorted(crD))
-        elif n <= DENSE_LU_MAX:
+        elif dense and n <= DENSE_LU_MAX:
             # first and last speed only; the time is scaled to the whole grid (marked ~)
             two = speeds[[0, -1]]
             t2, crD = BestOf(lambda: Campbell(rotor, two, nModes=N_MODES, method="dense", track=False), 1)
             tD = t2 * N_SPEEDS / 2
             errD = MaxRel(ref[[0, -1]], Sorted(crD))
-        tM, mr = BestOf(lambda: ModalAnalysis(rotor, 2000.0, nModes=N_MODES), rep)
+        tM, cM, mr = BestWallAndCpu(lambda: ModalAnalysis(rotor, 2000.0, nModes=N_MODES), rep)
         tMd = errM = None
-        if n <= DENSE_LU_MAX:
+        if dense and n <= DENSE_LU_MAX:
             tMd, md = BestOf(lambda: ModalAnalysis(rotor, 2000.0, nModes=N_MODES, method="dense"), 1)
             errM = MaxRel(mr.eigenvalues, md.eigenvalues)
-        tU, ur = BestOf(lambda: UnbalanceResponse(rotor, uspeeds), rep)
+        tU, cU, ur = BestWallAndCpu(lambda: UnbalanceResponse(rotor, uspeeds), rep)
         tUd = None
-        if n <= DENSE_LU_MAX:
+        if dense and n <= DENSE_LU_MAX:
             tUd, ud = BestOf(lambda: UnbalanceResponse(rotor, uspeeds, method="dense"), 1)
         tracemalloc.start()
         Campbell(rotor, speeds, nModes=N_MODES, tolerance=TOLERANCE)
         peak = tracemalloc.get_traced_memory()[1]
         tracemalloc.stop()
-        rows.append((n, tC, tM, tU, peak))
+        rows.append((n, tC, tM, tU, peak, cC, cM, cU))
 
         def F(v, fmt):
             return format(v, fmt) if v is not None else "-".rjust(len(format(1.0, fmt)))
@@ -180,15 +196,18 @@ def Scaling(folder, quick):
               f"{F(errB, '8.1e')} {F(tD, '11.2f')} {F(tD and tD / tC, '6.1f')} {F(errD, '8.1e')} | "
               f"{tM:7.3f} {F(tMd, '7.2f')} {F(errM, '8.1e')} | {tU:7.3f} {F(tUd, '8.2f')} "
               f"{F(tUd and tUd / tU, '6.1f')} | {peak / 1e6:7.1f} {peak / n:6.0f}", flush=True)
+        print(f"{'':15s}CPU time: Campbell {cC:.3f} s, modal {cM:.3f} s, unbalance {cU:.3f} s; "
+              f"load average {os.getloadavg()[0]:.1f}")
         print(f"{'':15s}Campbell info: basis {cr.info.get('basisSize')}, enrichments "
               f"{cr.info.get('enrichments')}, full-model fallbacks {cr.info.get('fullFallbacks')}, "
               f"max error estimate {cr.info.get('maxErrorEstimate', 0.0):.1e}", flush=True)
     n = np.array([r[0] for r in rows], float)
+    big = n >= 1000
     for j, name in ((1, "Campbell"), (2, "modal (one speed)"), (3, "unbalance")):
-        t = np.array([r[j] for r in rows])
-        big = n >= 1000
-        print(f"fitted exponent {name:18s}: all sizes {FitExponent(n, t):.2f}; n >= 1000: "
-              f"{FitExponent(n[big], t[big]) if big.sum() > 1 else float('nan'):.2f}")
+        for kind, jj in (("wall", j), ("CPU", j + 4)):
+            t = np.array([r[jj] for r in rows])
+            print(f"fitted exponent {name:18s} ({kind:4s}): all sizes {FitExponent(n, t):.2f}; n >= 1000: "
+                  f"{FitExponent(n[big], t[big]) if big.sum() > 1 else float('nan'):.2f}")
     peak = np.array([r[4] for r in rows], float)
     print(f"fitted exponent peak memory      : {FitExponent(n, peak):.2f}; n >= 1000: "
           f"{FitExponent(n[n >= 1000], peak[n >= 1000]) if (n >= 1000).sum() > 1 else float('nan'):.2f}")
@@ -243,9 +262,9 @@ def DaskSweep(folder):
     LogDecTask(dict(cases[0]))                                        # warm up
     load0 = os.getloadavg()[0]
     with BlasThreadLimit(1):
-        t0 = time.perf_counter()
+        t0, c0 = time.perf_counter(), time.process_time()
         serial = RunSweep(LogDecTask, cases, progress=False)
-        tSerial = time.perf_counter() - t0
+        tSerial, cSerial = time.perf_counter() - t0, time.process_time() - c0
     t0 = time.perf_counter()
     with distributed.LocalCluster(n_workers=2, processes=True, threads_per_worker=1,
                                   dashboard_address=None) as cluster, distributed.Client(cluster) as client:
@@ -256,7 +275,8 @@ def DaskSweep(folder):
           f"(n = {4 * 4353}):")
     print(f"serial {tSerial:.1f} s ({tSerial / 40:.2f} s per case); Dask LocalCluster, 2 workers "
           f"(start-up included) {tDask:.1f} s; speed-up {tSerial / tDask:.2f}x; results agree: {same}")
-    print(f"load average before / after: {load0:.2f} / {os.getloadavg()[0]:.2f} (2 cores)")
+    print(f"serial CPU time {cSerial:.1f} s: the process had {100 * cSerial / tSerial:.0f} % of a core; "
+          f"load average before / after: {load0:.2f} / {os.getloadavg()[0]:.2f} (2 cores)")
 
 
 def main(argv=None):
@@ -264,12 +284,14 @@ def main(argv=None):
     ap.add_argument("--quick", action="store_true", help="the two smallest sizes only (a check that the script runs)")
     ap.add_argument("--no-dask", action="store_true")
     ap.add_argument("--no-exudyn", action="store_true")
+    ap.add_argument("--no-dense", action="store_true", help="sparse paths only (no dense references)")
     a = ap.parse_args(argv)
     print(f"OPENBLAS_NUM_THREADS={os.environ.get('OPENBLAS_NUM_THREADS')}, load average "
           f"{os.getloadavg()[0]:.2f} (2 cores), DENSE_BASIS_MAX_DOF = {reducedbasis.DENSE_BASIS_MAX_DOF}")
     with tempfile.TemporaryDirectory() as folder:
-        Crossover()
-        Scaling(folder, a.quick)
+        if not a.no_dense:
+            Crossover()
+        Scaling(folder, a.quick, a.no_dense)
         if not a.no_exudyn:
             ExudynSteps(folder)
         if not a.no_dask:

@@ -96,7 +96,6 @@ def UndampedModes(M, K, nModes, where="UndampedModes"):
         NumericalError: ARPACK did not converge, or M is not positive definite.
     """
     M, K = _Csr(M), _Csr(K)
-    n = M.shape[0]
     Ks = ((K + K.T) * 0.5).tocsr()
     mu = _Shift(Ks, M) ** 2
     w2, Phi = _Lanczos(Ks, M, nModes, mu, where)

@@ -26,7 +26,6 @@ from exurotor.model.components import Disc, LinearBearing, Unbalance
 from exurotor.model.material import STEEL
 from exurotor.model.rotor import RotorModel
 from exurotor.model.shaft import ShaftElement
-from exurotor.model.size import CheckModelSize, EstimateMemory, ModelSizeError
 
 SPEED = 2000.0   # rad/s, gyroscopic splitting well visible
 
