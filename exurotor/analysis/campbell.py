@@ -79,6 +79,21 @@ class CampbellResult(FrequenciesInHz):
         idx = np.nonzero(np.isfinite(wd))[0]
         return idx[np.argsort(wd[idx], kind="stable")]
 
+    def Save(self, path, units="rad/s"):
+        """Write this result as JSON, losslessly (see :mod:`exurotor.analysis.resultio`)."""
+        from .resultio import SaveResult
+        return SaveResult(self, path, units)
+
+    @classmethod
+    def Load(cls, path):
+        """Read a result written by :meth:`Save` (or the command line's ``--json``)."""
+        from .resultio import LoadResult
+        res = LoadResult(path)
+        if not isinstance(res, cls):
+            from ..errors import ModelFileError
+            raise ModelFileError(path, "kind", f"holds a {type(res).__name__}, not a {cls.__name__}")
+        return res
+
     def ToDict(self):
         """Plain-data form for JSON (per speed, modes sorted by damped frequency).
 
@@ -88,16 +103,18 @@ class CampbellResult(FrequenciesInHz):
              "naturalFrequencies_Hz": [[...], ...],   # nSpeeds lists
              "dampedFrequencies_Hz": [[...], ...],
              "dampingRatios": [[...], ...],
+             "logDecrements": [[...], ...],
              "whirl": [["forward"|"backward"|"mixed", ...], ...]}
         """
         out = {"speeds_rpm": [float(v) for v in self.speedsRpm],
                "naturalFrequencies_Hz": [], "dampedFrequencies_Hz": [], "dampingRatios": [],
-               "whirl": []}
+               "logDecrements": [], "whirl": []}
         for i in range(self.nSpeeds):
             o = self.SortedOrder(i)
             out["naturalFrequencies_Hz"].append([float(v) for v in self.naturalFrequenciesHz[i, o]])
             out["dampedFrequencies_Hz"].append([float(v) for v in self.dampedFrequenciesHz[i, o]])
             out["dampingRatios"].append([float(v) for v in self.dampingRatios[i, o]])
+            out["logDecrements"].append([float(v) for v in self.logDecrements[i, o]])
             out["whirl"].append([str(self.whirl[i][j]) for j in o])
         return out
 

@@ -188,6 +188,7 @@ class LinearBearing:
         speeds: table speeds in rad/s, or None for constant coefficients.
         axialPosition: z of the bearing (m), used by rigid-rotor models; optional for FE models.
         support: name of the :class:`Support` the bearing sits on, or None (ground).
+        name: optional label (e.g. the element tag of an imported file), named in warnings.
         **coefficients: any of BEARING_COEFFICIENTS; missing ones are 0.
 
     Example:
@@ -197,11 +198,14 @@ class LinearBearing:
         ([[1000000.0, 0.0], [0.0, 2000000.0]], 100.0)
     """
 
-    def __init__(self, node=0, speeds=None, axialPosition=None, support=None, **coefficients):
+    def __init__(self, node=0, speeds=None, axialPosition=None, support=None, name=None, **coefficients):
         w = "LinearBearing"
         if support is not None and (not isinstance(support, str) or not support):
             raise InputError(f"{w}: support = {support!r}: must be None or a support name (non-empty str)")
         self.support = support
+        if name is not None and (not isinstance(name, str) or not name):
+            raise InputError(f"{w}: name = {name!r}: must be a non-empty string or None")
+        self.name = name
         unknown = set(coefficients) - set(BEARING_COEFFICIENTS)
         if unknown:
             raise InputError(f"{w}: unknown coefficient(s) {sorted(unknown)}; allowed {list(BEARING_COEFFICIENTS)}")
@@ -239,17 +243,27 @@ class LinearBearing:
         """True if any coefficient is tabulated against speed."""
         return bool(self._interp)
 
+    def _Clamp(self, speed):
+        """Speed held inside the table; warns once per bearing and side (below / above the table)."""
+        s = float(speed)
+        lo, hi = self.speeds[0], self.speeds[-1]
+        if s < lo or s > hi:
+            side = "below" if s < lo else "above"
+            warned = self.__dict__.setdefault("_warnedSides", set())
+            if side not in warned:
+                warned.add(side)
+                label = f"{self.name!r} " if self.name else ""
+                warnings.warn(f"LinearBearing {label}(node {self.node}): speed {s:g} rad/s is {side} its "
+                              f"coefficient table [{lo:g}, {hi:g}] rad/s; coefficients held at the table "
+                              f"end (further speeds {side} the table not reported)", stacklevel=4)
+            s = min(max(s, lo), hi)
+        return s
+
     def Value(self, name, speed):
         """One coefficient at ``speed`` (rad/s)."""
         if name not in self._interp:
             return float(self._values[name])
-        s = float(speed)
-        lo, hi = self.speeds[0], self.speeds[-1]
-        if s < lo or s > hi:
-            warnings.warn(f"LinearBearing(node={self.node}): speed {s:g} rad/s outside the table "
-                          f"[{lo:g}, {hi:g}]; coefficient held at the table end", stacklevel=3)
-            s = min(max(s, lo), hi)
-        return float(self._interp[name](s))
+        return float(self._interp[name](self._Clamp(speed)))
 
     def Coefficients(self, speed=0.0):
         """Return (K, C), each a 2x2 ndarray, at ``speed`` (rad/s)."""
@@ -259,6 +273,8 @@ class LinearBearing:
     def AsDict(self):
         """Plain-data form (for TOML output)."""
         d = {"node": self.node}
+        if self.name is not None:
+            d["name"] = self.name
         if self.axialPosition is not None:
             d["axialPosition"] = self.axialPosition
         if self.support is not None:

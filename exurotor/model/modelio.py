@@ -8,6 +8,7 @@ as ``count``, discs as mass and inertias); load -> save -> load gives identical 
 """
 
 import math
+import warnings
 from pathlib import Path
 
 import numpy as np
@@ -18,7 +19,7 @@ from .components import BEARING_COEFFICIENTS, Disc, LinearBearing, PointMass, Su
 from .material import Material
 from .provenance import ReadProvenance
 from .rotor import RotorModel
-from .shaft import ShaftElement
+from .shaft import LayeredShaftElement, ShaftElement
 
 __all__ = ["LoadRotorModel", "RotorModelFromDict", "SaveRotorModel", "RotorModelToDict"]
 
@@ -26,16 +27,33 @@ _TOP_KEYS = ("name", "axialOffset", "provenance", "shearDeformation", "rotaryIne
              "materials", "shaft", "disc", "pointMass", "bearing", "unbalance", "support")
 _MATERIAL_KEYS = ("density", "youngsModulus", "shearModulus", "poissonRatio")
 _SHAFT_KEYS = ("length", "outerDiameter", "innerDiameter", "material", "count", "shearDeformation",
-               "rotaryInertia", "gyroscopic", "shearCoefficient")
+               "rotaryInertia", "gyroscopic", "shearCoefficient", "outerDiameterRight",
+               "innerDiameterRight", "span")
 _DISC_MASS_KEYS = ("mass", "polarInertia", "diametralInertia")
 _DISC_GEOMETRY_KEYS = ("outerDiameter", "innerDiameter", "width", "material")
 _DISC_KEYS = ("node",) + _DISC_MASS_KEYS + _DISC_GEOMETRY_KEYS
-_BEARING_KEYS = ("node", "speeds", "axialPosition", "support") + BEARING_COEFFICIENTS
+_BEARING_KEYS = ("node", "speeds", "axialPosition", "support", "name") + BEARING_COEFFICIENTS
 _SUPPORT_KEYS = ("name", "mass") + BEARING_COEFFICIENTS
 _UNBALANCE_KEYS = ("node", "magnitude", "phase")
 _POINTMASS_KEYS = ("node", "mass")
 _FLAGS = ("shearDeformation", "rotaryInertia", "gyroscopic")
 _INF = math.inf
+
+# Physically meaningful ranges of the model-file values (SI). They keep every derived quantity
+# (areas, I = pi D^4/64, element stiffness 12EI/L^3, ...) finite and non-zero in float64: a value
+# outside is a typo or a unit slip (mm for m), not a rotor.
+_LENGTH = (1e-6, 1e3)           # m: element length, disc width
+_DIAMETER = (1e-6, 1e2)         # m
+_POSITION = 1e4                 # m: |axial positions|
+_DENSITY = (1e-3, 1e6)          # kg/m^3
+_MODULUS = (1e2, 1e14)          # Pa
+_MASS = 1e9                     # kg
+_INERTIA = 1e10                 # kg m^2
+_STIFFNESS = 1e13               # N/m: |k|
+_DAMPING = 1e10                 # N s/m: |c|
+_BEARING_SPEED = 1e7            # rad/s: |table speed|
+_UNBALANCE = 1e4                # kg m
+_PHASE = 1e6                    # rad
 
 
 def _Range(low, high, lowOpen, highOpen, unit):
@@ -133,6 +151,24 @@ def _Build(path, key, factory):
         raise
     except InputError as e:
         raise ModelFileError(path, key, str(e)) from None
+    except ArithmeticError as e:  # overflow / division by zero of derived quantities
+        raise ModelFileError(path, key, f"the values give a non-finite result ({type(e).__name__}: "
+                                        f"{e}); check the units") from None
+
+
+def _WarnIfNotSupported(path, bearings):
+    """Warn for a rotor that no bearing holds: free-free, or held only by cross-coupled stiffness."""
+    if not bearings:
+        warnings.warn(f"{path}: no [[bearing]]: the rotor is free-free; its rigid-body modes (zero "
+                      f"frequency) are left out of modal results", stacklevel=3)
+        return
+    direct = 0.0
+    for b in bearings:
+        d = b.AsDict() if hasattr(b, "AsDict") else {}
+        direct += sum(float(np.max(np.abs(d.get(k, 0.0)))) for k in ("kxx", "kyy"))
+    if direct == 0.0:
+        warnings.warn(f"{path}: no bearing has direct stiffness (kxx, kyy all 0): nothing holds the "
+                      f"rotor in place (rigid-body or unstable modes)", stacklevel=3)
 
 
 def _ReadMaterials(path, data):
@@ -143,12 +179,12 @@ def _ReadMaterials(path, data):
     out = {}
     for name, tab in mats.items():
         r = _Reader(path, tab, f"materials.{name}", _MATERIAL_KEYS)
-        rho = r.Float("density", low=0.0, lowOpen=True, unit="kg/m^3")
-        E = r.Float("youngsModulus", low=0.0, lowOpen=True, unit="Pa")
-        G = r.Float("shearModulus", low=0.0, lowOpen=True, unit="Pa", required=False)
+        rho = r.Float("density", low=_DENSITY[0], high=_DENSITY[1], unit="kg/m^3")
+        E = r.Float("youngsModulus", low=_MODULUS[0], high=_MODULUS[1], unit="Pa")
+        G = r.Float("shearModulus", low=_MODULUS[0], high=_MODULUS[1], unit="Pa", required=False)
         nu = r.Float("poissonRatio", low=-1.0, high=0.5, lowOpen=True, highOpen=True, required=False)
         if G is None and nu is None:
-            raise r.Error("shearModulus", "missing: give shearModulus (allowed range (0, inf) Pa) "
+            raise r.Error("shearModulus", f"missing: give shearModulus (allowed range [{_MODULUS[0]:g}, {_MODULUS[1]:g}] Pa) "
                                           "or poissonRatio (allowed range (-1, 0.5))")
         out[name] = _Build(path, f"materials.{name}",
                            lambda: Material(name, rho, E, shearModulus=G, poissonRatio=nu))
@@ -168,19 +204,47 @@ def _ReadShaft(path, data, materials, flags):
     if not tables:
         raise ModelFileError(path, "shaft", "missing: give at least one [[shaft]] element")
     elements = []
+    layers = []  # (key, first span, count, element, reader) of entries that name a span
     for i, tab in enumerate(tables):
         r = _Reader(path, tab, f"shaft[{i}]", _SHAFT_KEYS)
-        L = r.Float("length", low=0.0, lowOpen=True, unit="m")
-        Do = r.Float("outerDiameter", low=0.0, lowOpen=True, unit="m")
-        Di = r.Float("innerDiameter", 0.0, low=0.0, high=Do, highOpen=True, unit="m")
-        mat = _MaterialRef(path, r, materials)
-        count = r.Int("count", 1, low=1)
-        f = {k: r.Bool(k, flags[k]) for k in _FLAGS}
-        kappa = r.Float("shearCoefficient", low=0.0, high=1.0, lowOpen=True, required=False)
-        e = _Build(path, f"shaft[{i}]", lambda: ShaftElement(L, Do, mat, innerDiameter=Di,
-                                                              shearCoefficient=kappa, **f))
-        elements += [e] * count
-    return elements
+        e, count = _ReadShaftElement(path, r, i, materials, flags)
+        if r.Has("span"):
+            layers.append((i, r.Int("span", low=0), count, e, r))
+        else:
+            elements += [e] * count
+    if not elements:
+        raise ModelFileError(path, "shaft", "every [[shaft]] names a span: give at least one "
+                                            "element without span (the spans are built from those)")
+    spans = [[e] for e in elements]
+    for i, first, count, e, r in layers:
+        if first + count > len(spans):
+            raise r.Error("span", f"= {first!r} with count = {count}: allowed range "
+                                  f"[0, {len(spans) - count}] (the shaft has {len(spans)} spans)")
+        for k in range(first, first + count):
+            if abs(e.length - spans[k][0].length) > 1e-9 * spans[k][0].length:
+                raise r.Error("length", f"= {e.length!r}: a layer must have the length of its span "
+                                        f"{k} ({spans[k][0].length!r} m)")
+            spans[k].append(e)
+    return [s[0] if len(s) == 1 else LayeredShaftElement(s) for s in spans]
+
+
+def _ReadShaftElement(path, r, i, materials, flags):
+    """One [[shaft]] table -> (ShaftElement, count)."""
+    L = r.Float("length", low=_LENGTH[0], high=_LENGTH[1], unit="m")
+    Do = r.Float("outerDiameter", low=_DIAMETER[0], high=_DIAMETER[1], unit="m")
+    Di = r.Float("innerDiameter", 0.0, low=0.0, high=Do, highOpen=True, unit="m")
+    DoR = r.Float("outerDiameterRight", low=_DIAMETER[0], high=_DIAMETER[1], unit="m", required=False)
+    DiR = r.Float("innerDiameterRight", low=0.0, high=Do if DoR is None else DoR, highOpen=True,
+                  unit="m", required=False)
+    mat = _MaterialRef(path, r, materials)
+    count = r.Int("count", 1, low=1)
+    f = {k: r.Bool(k, flags[k]) for k in _FLAGS}
+    kappa = r.Float("shearCoefficient", low=0.0, high=1.0, lowOpen=True, required=False)
+    e = _Build(path, f"shaft[{i}]", lambda: ShaftElement(L, Do, mat, innerDiameter=Di,
+                                                          shearCoefficient=kappa,
+                                                          outerDiameterRight=DoR,
+                                                          innerDiameterRight=DiR, **f))
+    return e, count
 
 
 def _Node(r, nNodes):
@@ -199,15 +263,15 @@ def _ReadDiscs(path, data, materials, nNodes):
             raise r.Error(byGeometry[0], f"cannot be combined with {byMass[0]}: give either "
                                          f"{', '.join(_DISC_MASS_KEYS)} or {', '.join(_DISC_GEOMETRY_KEYS)}")
         if byGeometry:
-            Do = r.Float("outerDiameter", low=0.0, lowOpen=True, unit="m")
+            Do = r.Float("outerDiameter", low=_DIAMETER[0], high=_DIAMETER[1], unit="m")
             Di = r.Float("innerDiameter", 0.0, low=0.0, high=Do, highOpen=True, unit="m")
-            width = r.Float("width", low=0.0, lowOpen=True, unit="m")
+            width = r.Float("width", low=_LENGTH[0], high=_LENGTH[1], unit="m")
             mat = _MaterialRef(path, r, materials)
             discs.append(_Build(path, key, lambda: Disc.FromGeometry(node, Do, width, mat.density, Di)))
         else:
-            m = r.Float("mass", low=0.0, lowOpen=True, unit="kg")
-            Jp = r.Float("polarInertia", low=0.0, unit="kg m^2")
-            Jd = r.Float("diametralInertia", low=0.0, unit="kg m^2")
+            m = r.Float("mass", low=0.0, high=_MASS, lowOpen=True, unit="kg")
+            Jp = r.Float("polarInertia", low=0.0, high=_INERTIA, unit="kg m^2")
+            Jd = r.Float("diametralInertia", low=0.0, high=_INERTIA, unit="kg m^2")
             discs.append(_Build(path, key, lambda: Disc(node, m, Jp, Jd)))
     return discs
 
@@ -217,7 +281,7 @@ def _ReadPointMasses(path, data, nNodes):
     for i, tab in enumerate(_Tables(path, data, "pointMass")):
         r = _Reader(path, tab, f"pointMass[{i}]", _POINTMASS_KEYS)
         node = _Node(r, nNodes)
-        m = r.Float("mass", low=0.0, lowOpen=True, unit="kg")
+        m = r.Float("mass", low=0.0, high=_MASS, lowOpen=True, unit="kg")
         out.append(_Build(path, f"pointMass[{i}]", lambda: PointMass(node, m)))
     return out
 
@@ -250,23 +314,27 @@ def _ReadBearings(path, data, nNodes, supportNames=()):
             if not isinstance(s, list) or len(s) < 2:
                 raise r.Error("speeds", f"= {s!r}: must be a list of at least 2 speeds (rad/s), "
                                         f"strictly increasing")
-            speeds = [r.Number(f"speeds[{j}]", v, unit="rad/s") for j, v in enumerate(s)]
+            speeds = [r.Number(f"speeds[{j}]", v, -_BEARING_SPEED, _BEARING_SPEED, unit="rad/s")
+                      for j, v in enumerate(s)]
             for j in range(1, len(speeds)):
                 if speeds[j] <= speeds[j - 1]:
                     raise r.Error(f"speeds[{j}]", f"= {speeds[j]!r}: speeds must be strictly increasing "
                                                   f"(allowed range ({speeds[j - 1]:g}, inf) rad/s)")
         if r.Has("axialPosition"):
-            kw["axialPosition"] = r.Float("axialPosition", unit="m")
+            kw["axialPosition"] = r.Float("axialPosition", low=-_POSITION, high=_POSITION, unit="m")
         if r.Has("support"):
             name = r.Str("support")
             if name not in supportNames:
                 raise r.Error("support", f"= {name!r}: unknown support; defined in [[support]]: "
                                          f"{', '.join(sorted(supportNames)) or 'none'}")
             kw["support"] = name
+        if r.Has("name"):
+            kw["name"] = r.Str("name")
         for c in BEARING_COEFFICIENTS:
             if not r.Has(c):
                 continue
-            low = 0.0 if c in ("cxx", "cyy") else -_INF
+            high = _STIFFNESS if c[0] == "k" else _DAMPING
+            low = 0.0 if c in ("cxx", "cyy") else -high
             unit = "N/m" if c[0] == "k" else "N s/m"
             v = tab[c]
             if isinstance(v, list):
@@ -275,9 +343,9 @@ def _ReadBearings(path, data, nNodes, supportNames=()):
                                      "speeds = [...] (rad/s) in the same [[bearing]]")
                 if len(v) != len(speeds):
                     raise r.Error(c, f"has {len(v)} values: must have one per speed ({len(speeds)})")
-                kw[c] = [r.Number(f"{c}[{j}]", x, low=low, unit=unit) for j, x in enumerate(v)]
+                kw[c] = [r.Number(f"{c}[{j}]", x, low=low, high=high, unit=unit) for j, x in enumerate(v)]
             else:
-                kw[c] = r.Float(c, low=low, unit=unit)
+                kw[c] = r.Float(c, low=low, high=high, unit=unit)
         out.append(_Build(path, key, lambda: LinearBearing(node=node, speeds=speeds, **kw)))
     return out
 
@@ -287,8 +355,8 @@ def _ReadUnbalances(path, data, nNodes):
     for i, tab in enumerate(_Tables(path, data, "unbalance")):
         r = _Reader(path, tab, f"unbalance[{i}]", _UNBALANCE_KEYS)
         node = _Node(r, nNodes)
-        U = r.Float("magnitude", low=0.0, unit="kg m")
-        phase = r.Float("phase", 0.0, unit="rad")
+        U = r.Float("magnitude", low=0.0, high=_UNBALANCE, unit="kg m")
+        phase = r.Float("phase", 0.0, low=-_PHASE, high=_PHASE, unit="rad")
         out.append(_Build(path, f"unbalance[{i}]", lambda: Unbalance(node, U, phase)))
     return out
 
@@ -313,7 +381,7 @@ def RotorModelFromDict(data, source="<dict>"):
     path = source
     top = _Reader(path, data, "", _TOP_KEYS)
     name = top.Str("name", "rotor")
-    offset = top.Float("axialOffset", 0.0, unit="m")
+    offset = top.Float("axialOffset", 0.0, low=-_POSITION, high=_POSITION, unit="m")
     provenance = ReadProvenance(data.get("provenance"), path)
     flags = {k: top.Bool(k, True) for k in _FLAGS}
     materials = _ReadMaterials(path, data)
@@ -324,6 +392,7 @@ def RotorModelFromDict(data, source="<dict>"):
     supports = _ReadSupports(path, data)
     bearings = _ReadBearings(path, data, nNodes, {s.name for s in supports})
     unbalances = _ReadUnbalances(path, data, nNodes)
+    _WarnIfNotSupported(path, bearings)
     return _Build(path, "", lambda: RotorModel(shaft, discs=discs, bearings=bearings,
                                                unbalances=unbalances, pointMasses=pointMasses,
                                                name=name, materials=materials, axialOffset=offset,
@@ -370,13 +439,14 @@ def RotorModelToDict(model):
         d["provenance"] = [dict(r) for r in model.provenance]
     d["materials"] = {k: m.AsDict() for k, m in model.materials.items()}
     shaft = []
-    for e in model.shaft:
-        ed = e.AsDict()
+    for span, e in enumerate(model.shaft):
+        ed = e.layers[0].AsDict()
         if shaft and all(shaft[-1].get(k) == v for k, v in ed.items()) and \
                 set(shaft[-1]) - {"count"} == set(ed):
             shaft[-1]["count"] = shaft[-1].get("count", 1) + 1
         else:
             shaft.append(dict(ed))
+        shaft += [dict(layer.AsDict(), span=span) for layer in e.layers[1:]]
     d["shaft"] = shaft
     for key, items, cls in (("disc", model.discs, Disc), ("pointMass", model.pointMasses, PointMass),
                             ("bearing", model.bearings, LinearBearing)):
