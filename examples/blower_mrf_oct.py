@@ -19,6 +19,7 @@ import numpy as np
 
 import exudyn as exu
 
+from exurotor.analysis.periodicresponse import PeriodicScheduleResponse
 from exurotor.analysis.response import HarmonicResponse
 from exurotor.builders.controls import AddControlInput
 from exurotor.builders.rigid import CreateRigidRotor
@@ -26,7 +27,7 @@ from exurotor.builders.simulate import SimulateTime
 from exurotor.laws.linear import LinearBearingLaw
 from exurotor.machines.blower import RPM, LoadBlowerModel
 from exurotor.studies.blower_matrix import CompareControls
-from exurotor.studies.blower_mrf import OctSchedule, PeriodicScheduleResponse
+from exurotor.studies.blower_mrf import OctSchedule
 
 blower = LoadBlowerModel("R2")
 speed = 6600.0 * RPM                      # rad/s; the unbalance forcing is synchronous
@@ -37,9 +38,9 @@ h = period / nSteps
 # 1) the OCT schedule from the SDOF of the 1F mode (matrix path), sampled on the rotor angle
 caseB = CompareControls(blower, "B", nPieces=256, nPeriodsHistory=2)
 schedule = OctSchedule(caseB, stepsPerPeriod=nSteps, maxCurrent=blower.mrf.maxCurrent)
-currents = schedule["current"]            # A, one value per angle step
+currents = schedule.current            # A, one value per angle step
 print(f"SDOF case B: rho = {caseB['rho']:.3f}, E_OCT/E_passive = {caseB['octVsPassive']:.4f}, "
-      f"schedule duty = {schedule['duty']:.3f}")
+      f"schedule duty = {schedule.duty:.3f}")
 
 # 2) start on the passive steady state (c_MR = c_max): harmonic solution of the matrix path
 cmax = blower.mrf.maxCoefficient
@@ -79,8 +80,8 @@ print(f"bearing-1 RMS: passive {rmsPassive * 1e6:.5f} um, OCT schedule {rmsOct *
       f"ratio {ratio:.5f}")
 
 # 3) second method: exact periodic steady states of the same schedule (matrix exponentials)
-ltpOct = PeriodicScheduleResponse(blower, speed, schedule["coefficient"])["rms"][0]
-ltpPassive = PeriodicScheduleResponse(blower, speed, np.full(nSteps, cmax))["rms"][0]
+ltpOct = PeriodicScheduleResponse(blower.rotor, speed, [blower.mrfStation], schedule.coefficient).rms[0]
+ltpPassive = PeriodicScheduleResponse(blower.rotor, speed, [blower.mrfStation], np.full(nSteps, cmax)).rms[0]
 print(f"LTP reference ratio {ltpOct / ltpPassive:.5f}")
 # the OCT run starts on the passive orbit; what is left of the slow 1B transient after 5.5 s is < 1e-3
 assert abs(ratio / (ltpOct / ltpPassive) - 1.0) < 1e-3, (ratio, ltpOct / ltpPassive)
