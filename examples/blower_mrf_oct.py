@@ -19,6 +19,7 @@ import numpy as np
 
 import exudyn as exu
 
+from exurotor.analysis.periodicresponse import PeriodicScheduleResponse
 from exurotor.analysis.response import HarmonicResponse
 from exurotor.builders.controls import AddControlInput
 from exurotor.builders.rigid import CreateRigidRotor
@@ -26,7 +27,6 @@ from exurotor.builders.simulate import SimulateTime
 from exurotor.laws.linear import LinearBearingLaw
 from exurotor.machines.blower import RPM, LoadBlowerModel
 from exurotor.studies.blower_matrix import CompareControls
-from exurotor.analysis.periodicresponse import PeriodicScheduleResponse
 from exurotor.studies.blower_mrf import OctSchedule
 
 blower = LoadBlowerModel("R2")
