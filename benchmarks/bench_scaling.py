@@ -47,7 +47,7 @@ from exurotor.analysis.campbell import Campbell  # noqa: E402
 from exurotor.analysis.modalanalysis import ModalAnalysis  # noqa: E402
 from exurotor.analysis.response import UnbalanceResponse  # noqa: E402
 from exurotor.analysis.sparseeigen import SparseDampedEigenvalues, UndampedModes  # noqa: E402
-from exurotor.analysis.statespace import DampedEigenvalues, _ZeroLevel  # noqa: E402
+from exurotor.analysis.statespace import DampedEigenvalues, ZeroLevel  # noqa: E402
 from exurotor.model.modelio import LoadRotorModel  # noqa: E402
 
 # the script's folder is on sys.path (Python adds it for `python benchmarks/<name>.py`)
@@ -134,7 +134,7 @@ def Crossover():
             rotor = LoadRotorModel(Write(d, k))
         m = rotor.Matrices(0.0)
         dm = m.Dense()
-        z = _ZeroLevel(m)
+        z = ZeroLevel(m)
         D, Dd = m.C + 2000.0 * m.G, dm.C + 2000.0 * dm.G
         a, _ = BestOf(lambda: sla.eigh(0.5 * (dm.K + dm.K.T), dm.M), 3)
         b, _ = BestOf(lambda: UndampedModes(m.M, m.K, 17), 3)

@@ -20,7 +20,7 @@ from exurotor.analysis.modalanalysis import ModalAnalysis
 from exurotor.analysis.response import HarmonicResponse, UnbalanceResponse
 from exurotor.analysis.sparseeigen import SparseDampedEigenvalues, UndampedModes
 from exurotor.analysis.sparselinalg import FactorSparse, SparseSolve
-from exurotor.analysis.statespace import DampedEigenvalues, _SelectOscillatory, _ZeroLevel
+from exurotor.analysis.statespace import DampedEigenvalues, SelectOscillatory, ZeroLevel
 from exurotor.errors import InputError, NumericalError
 from exurotor.model.components import Disc, LinearBearing, Unbalance
 from exurotor.model.material import STEEL
@@ -64,10 +64,10 @@ def test_undamped_modes_of_a_free_rotor():
 def test_sparse_damped_eigenvalues_match_dense_state_space():
     m = _Rotor().Matrices(0.0)
     d = m.Dense()
-    zero = _ZeroLevel(m)
+    zero = ZeroLevel(m)
     lam, Phi = SparseDampedEigenvalues(m.M, m.K, m.C + SPEED * m.G, 12, zero)
     ref = DampedEigenvalues(d.M, d.K, d.C + SPEED * d.G, vectors=False)
-    i, j = _SelectOscillatory(lam, zero)[:12], _SelectOscillatory(ref, zero)[:12]
+    i, j = SelectOscillatory(lam, zero)[:12], SelectOscillatory(ref, zero)[:12]
     np.testing.assert_allclose(lam[i], ref[j], rtol=1e-7)
     # the vectors solve the quadratic problem: ||Q(lambda) phi|| small against its terms
     for k in i[:4]:
