@@ -20,11 +20,11 @@ import numpy as np
 from ..checks import CheckChoice, CheckInteger, CheckPositive
 from ..model.size import CheckModelSize
 from ..progress import Progress
-from .modalanalysis import ModalAssuranceCriterion, _FrequenciesInHz, _ModalQuantities, _NormaliseShapes
-from .reducedbasis import _NotReducible, _ReducedSolver
-from .speedgrid import _CheckShapes, _CheckSpeeds, _CheckSystem, _MatrixFeed
+from .modalanalysis import ModalAssuranceCriterion, FrequenciesInHz, ModalQuantities, NormaliseShapes
+from .reducedbasis import NotReducible, ReducedSolver
+from .speedgrid import CheckShapes, CheckSpeeds, CheckSystem, MatrixFeed
 from .sparseeigen import DENSE_MODAL_MAX_DOF, FullDampedModes
-from .statespace import _SelectOscillatory, _ZeroLevel
+from .statespace import SelectOscillatory, ZeroLevel
 from .whirl import TiltDofs, WhirlLabels
 
 __all__ = ["CampbellResult", "Campbell"]
@@ -35,7 +35,7 @@ _PROGRESS_DELAY = 2.0
 
 
 @dataclass
-class CampbellResult(_FrequenciesInHz):
+class CampbellResult(FrequenciesInHz):
     """Modal quantities over a speed grid.
 
     Columns are mode *branches*: with tracking, column j follows one physical mode across the
@@ -91,6 +91,21 @@ class CampbellResult(_FrequenciesInHz):
         idx = np.nonzero(np.isfinite(wd))[0]
         return idx[np.argsort(wd[idx], kind="stable")]
 
+    def Save(self, path, units="rad/s"):
+        """Write this result as JSON, losslessly (see :mod:`exurotor.analysis.resultio`)."""
+        from .resultio import SaveResult
+        return SaveResult(self, path, units)
+
+    @classmethod
+    def Load(cls, path):
+        """Read a result written by :meth:`Save` (or the command line's ``--json``)."""
+        from .resultio import LoadResult
+        res = LoadResult(path)
+        if not isinstance(res, cls):
+            from ..errors import ModelFileError
+            raise ModelFileError(path, "kind", f"holds a {type(res).__name__}, not a {cls.__name__}")
+        return res
+
     def ToDict(self):
         """Plain-data form for JSON (per speed, modes sorted by damped frequency).
 
@@ -100,16 +115,18 @@ class CampbellResult(_FrequenciesInHz):
              "naturalFrequencies_Hz": [[...], ...],   # nSpeeds lists
              "dampedFrequencies_Hz": [[...], ...],
              "dampingRatios": [[...], ...],
+             "logDecrements": [[...], ...],
              "whirl": [["forward"|"backward"|"mixed", ...], ...]}
         """
         out = {"speeds_rpm": [float(v) for v in self.speedsRpm],
                "naturalFrequencies_Hz": [], "dampedFrequencies_Hz": [], "dampingRatios": [],
-               "whirl": []}
+               "logDecrements": [], "whirl": []}
         for i in range(self.nSpeeds):
             o = self.SortedOrder(i)
             out["naturalFrequencies_Hz"].append([float(v) for v in self.naturalFrequenciesHz[i, o]])
             out["dampedFrequencies_Hz"].append([float(v) for v in self.dampedFrequenciesHz[i, o]])
             out["dampingRatios"].append([float(v) for v in self.dampingRatios[i, o]])
+            out["logDecrements"].append([float(v) for v in self.logDecrements[i, o]])
             out["whirl"].append([str(self.whirl[i][j]) for j in o])
         return out
 
@@ -197,8 +214,8 @@ def Campbell(system, speeds, nModes=12, method="reduced", track=True, tolerance=
         (2, 4)
     """
     w = "Campbell"
-    n = _CheckSystem(system, w)
-    speeds = _CheckSpeeds(speeds, w)
+    n = CheckSystem(system, w)
+    speeds = CheckSpeeds(speeds, w)
     nModes = CheckInteger("nModes", nModes, low=1, where=w)
     method = CheckChoice("method", method, ("reduced", "dense"), where=w)
     tolerance = CheckPositive("tolerance", tolerance, where=w)
@@ -213,28 +230,28 @@ def Campbell(system, speeds, nModes=12, method="reduced", track=True, tolerance=
     t0 = time.perf_counter()
     lams, shapes = [], []
     info = {"method": method, "tolerance": tolerance}
-    feed = _MatrixFeed(system, speedDependent, speeds[0])
-    _CheckShapes(feed.first, speeds[0], n, w)
+    feed = MatrixFeed(system, speedDependent, speeds[0])
+    CheckShapes(feed.first, speeds[0], n, w)
     solver = None
     fullMethod = "dense" if method == "dense" else "auto"
     if method == "reduced":
         try:
-            solver = _ReducedSolver(system, speeds, nModes, tolerance, basisSize, maxEnrichments,
+            solver = ReducedSolver(system, speeds, nModes, tolerance, basisSize, maxEnrichments,
                                     feed.first)
-        except _NotReducible as e:
+        except NotReducible as e:
             method = _FullName(n)
             warnings.warn(f"Campbell: reduced method not applicable ({e}); using {method}", stacklevel=2)
     zero = None
     # the bar appears only if the diagram takes more than a few seconds
     bar = Progress(total=len(speeds), desc="Campbell: speeds", delay=_PROGRESS_DELAY)
     for i, s in enumerate(speeds):
-        mats = feed.first if i == 0 else _CheckShapes(feed.At(s), s, n, w)
+        mats = feed.first if i == 0 else CheckShapes(feed.At(s), s, n, w)
         if zero is None:
-            zero = _ZeroLevel(mats)
+            zero = ZeroLevel(mats)
         if solver is not None:
             try:
                 lam, Phi = solver.Solve(s, mats)
-            except _NotReducible as e:
+            except NotReducible as e:
                 method = _FullName(n)
                 warnings.warn(f"Campbell: reduced method failed at {s:g} rad/s ({e}); {method}",
                               stacklevel=2)
@@ -242,10 +259,10 @@ def Campbell(system, speeds, nModes=12, method="reduced", track=True, tolerance=
         if solver is None:
             # the dense reference where asked for; otherwise dense or sparse by size
             lamAll, PhiAll = FullDampedModes(mats, s, nModes, zero, w, method=fullMethod)
-            idx = _SelectOscillatory(lamAll, zero)[:nModes]
+            idx = SelectOscillatory(lamAll, zero)[:nModes]
             lam, Phi = lamAll[idx], PhiAll[:, idx]
         lams.append(lam)
-        shapes.append(_NormaliseShapes(Phi))
+        shapes.append(NormaliseShapes(Phi))
         bar.update(1)
     bar.close()
     if solver is not None:
@@ -274,6 +291,6 @@ def Campbell(system, speeds, nModes=12, method="reduced", track=True, tolerance=
             TM[i, col] = macs[i][col]
             if keepShapes:
                 S[i, :, col] = shapes[i][:, j]
-    wn, wd, zeta, logdec = _ModalQuantities(E)
+    wn, wd, zeta, logdec = ModalQuantities(E)
     info["time_s"] = time.perf_counter() - t0
     return CampbellResult(speeds, E, wn, wd, zeta, logdec, W, S, TM, method, info)

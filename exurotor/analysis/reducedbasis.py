@@ -32,12 +32,12 @@ import scipy.sparse as sps
 from ..errors import NumericalError
 from .sparseeigen import FullDampedModes, UndampedModes
 from .sparselinalg import FactorSparse
-from .statespace import _Dense, _SelectOscillatory, _ZeroLevel
+from .statespace import DenseArray, SelectOscillatory, ZeroLevel
 
 __all__ = ["DENSE_BASIS_MAX_DOF"]
 
 
-class _NotReducible(Exception):
+class NotReducible(Exception):
     """The reduced method does not apply (mass matrix not positive definite); use dense."""
 
 
@@ -98,15 +98,15 @@ class _UndampedModeSource:
         self.w2 = np.zeros(0)
         self.phi = np.zeros((n, 0))
         if self.isDense:
-            Md = _Dense(M)
-            Ks = _Dense(K)
+            Md = DenseArray(M)
+            Ks = DenseArray(K)
             Ks = 0.5 * (Ks + Ks.T)
             try:
                 self.w2, self.phi = sla.eigh(Ks, Md, check_finite=False)
             except np.linalg.LinAlgError:
-                raise _NotReducible("M is not positive definite") from None
+                raise NotReducible("M is not positive definite") from None
         elif np.any(np.asarray(M.diagonal()) <= 0.0):
-            raise _NotReducible("M has coordinates without mass (M is not positive definite)")
+            raise NotReducible("M has coordinates without mass (M is not positive definite)")
 
     def Need(self, k):
         """Squared frequencies of at least the lowest min(k, n) modes (rad^2/s^2)."""
@@ -117,11 +117,11 @@ class _UndampedModeSource:
             try:
                 self.w2, self.phi = UndampedModes(self.M, self.K, kk, "Campbell (undamped basis)")
             except NumericalError as e:
-                raise _NotReducible(str(e)) from None
+                raise NotReducible(str(e)) from None
         return self.w2
 
 
-class _ReducedSolver:
+class ReducedSolver:
     """Modal (Galerkin) reduction with per-mode a-posteriori error control (see module docstring)."""
 
     def __init__(self, system, speeds, nModes, tolerance, basisSize, maxEnrichments, mats):
@@ -137,7 +137,7 @@ class _ReducedSolver:
                       "maxErrorEstimate": 0.0, "basisRebuilds": 0}
         self._prev = {}
         self._fact = None
-        self.zero = _ZeroLevel(mats)
+        self.zero = ZeroLevel(mats)
         nb = basisSize if basisSize is not None else nModes + 4
         self.nb = min(self.n, nb)
         self.modes = _UndampedModeSource(mats.M, mats.K, self.n)
@@ -162,7 +162,7 @@ class _ReducedSolver:
             return 0
         sigma = 0.1 * self._TopFrequency2() if self._TopFrequency2() > 0 else 1.0
         Ks = 0.5 * (mats.K + mats.K.T) + sigma * M
-        R = FactorSparse(Ks if sps.issparse(Ks) and self.n > 400 else _Dense(Ks),
+        R = FactorSparse(Ks if sps.issparse(Ks) and self.n > 400 else DenseArray(Ks),
                          "Campbell (residual vectors)").Solve(D)
         V = self.V
         for _ in range(2):
@@ -258,7 +258,7 @@ class _ReducedSolver:
                 break
         self.stats["fullFallbacks"] += 1
         lam, Phi = FullDampedModes(mats, speed, self.nModes, self.zero, "Campbell")
-        idx = _SelectOscillatory(lam, self.zero)[:self.nModes]
+        idx = SelectOscillatory(lam, self.zero)[:self.nModes]
         return lam[idx], Phi[:, idx]
 
     def _Project(self, key, A, B):
@@ -283,7 +283,7 @@ class _ReducedSolver:
         if self._fact is not None and self._Same("Kf", K) and self._fact[1] == sigma:
             return self._fact[0]
         Ks = K + sigma * M
-        f = FactorSparse(Ks if sps.issparse(Ks) and self.n > 400 else _Dense(Ks),
+        f = FactorSparse(Ks if sps.issparse(Ks) and self.n > 400 else DenseArray(Ks),
                          "Campbell (error estimate)")
         solve = (f.Solve, f.SolveTransposed)
         self._prev["Kf"] = K.copy()
@@ -302,7 +302,7 @@ class _ReducedSolver:
         try:
             cf = sla.cho_factor(Mr, check_finite=False)
         except np.linalg.LinAlgError:
-            raise _NotReducible("projected mass matrix is not positive definite") from None
+            raise NotReducible("projected mass matrix is not positive definite") from None
         A = np.zeros((2 * N, 2 * N))
         A[:N, N:] = np.eye(N)
         A[N:, :] = -sla.cho_solve(cf, np.hstack([Kr, Dr]), check_finite=False)
@@ -310,7 +310,7 @@ class _ReducedSolver:
         if not np.all(np.isfinite(lam)):
             raise NumericalError(f"Campbell: reduced eigen-problem at speed {speed:g} rad/s "
                                  f"returned non-finite eigenvalues")
-        idx = _SelectOscillatory(lam, self.zero)[:self.nModes]
+        idx = SelectOscillatory(lam, self.zero)[:self.nModes]
         lam = lam[idx]
         m = len(idx)
         # the basis must reach well above the highest requested mode (the left-out modes are

@@ -11,7 +11,7 @@ n x n matrix (a rotor's matrices are banded, so time and memory grow like n):
   quadratic pencil ``Q(sigma) = sigma^2 M + sigma D + K`` (n x n), never the 2n x 2n matrix. A
   singular M (massless coordinates) is fine: its infinite eigenvalues map to 0 and are not found.
 
-The shift is a small negative number, ``sigma = -mu`` with ``mu = _ZERO_FRACTION sqrt(||K|| / ||M||)``
+The shift is a small negative number, ``sigma = -mu`` with ``mu = 1e-6 sqrt(||K|| / ||M||)``
 (the rigid-body zero level of :mod:`exurotor.analysis.statespace`) for the quadratic problem and
 ``mu^2`` for the undamped one: far below the lowest flexible mode, so the convergence is that
 of a zero shift, yet ``K - sigma M`` stays non-singular for a free rotor. Where rigid-body modes
@@ -26,7 +26,6 @@ gyroscopic pairs) and over a dense solver on a reduced model (that is what
 :mod:`exurotor.analysis.statespace` remain the reference.
 """
 
-import math
 
 import numpy as np
 import scipy.sparse as sps
@@ -34,7 +33,8 @@ import scipy.sparse as sps
 from ..errors import NumericalError
 from .sparselinalg import FactorSparse
 from ..model.size import CheckModelSize
-from .statespace import _REAL_TOLERANCE, _ZERO_FRACTION, DampedEigenvalues
+from ..model.base import SystemMatrices
+from .statespace import DampedEigenvalues, SelectOscillatory, ZeroLevel
 
 __all__ = ["DENSE_MODAL_MAX_DOF", "UndampedModes", "SparseDampedEigenvalues", "FullDampedModes"]
 
@@ -47,17 +47,10 @@ DENSE_MODAL_MAX_DOF = 96
 _MAX_ITERATIONS = 2000
 
 
-def _NormRatio(K, M):
-    """||K||_1 / ||M||_1 (a bound of the squared frequency scale), 1 if undefined."""
-    def Norm(A):
-        return float(abs(A).sum(axis=0).max()) if A.shape[0] else 0.0
-    k, m = Norm(K), Norm(M)
-    return k / m if k > 0 and m > 0 else 1.0
-
-
 def _Shift(K, M):
     """mu > 0: sigma = -mu is the shift of the quadratic problem (see module docstring)."""
-    return _ZERO_FRACTION * math.sqrt(_NormRatio(K, M))
+    mu = ZeroLevel(SystemMatrices(M, K, None, None))        # reads K and M only
+    return mu if mu > 0 else 1.0
 
 
 def _Csr(A):
@@ -125,13 +118,13 @@ def SparseDampedEigenvalues(M, K, D, nModes, zero=0.0, where="damped modes"):
         M, K: mass (kg) and stiffness (N/m) matrices (n x n), sparse or dense.
         D: velocity matrix C + speed*G (N s/m).
         nModes: number of oscillatory modes wanted (>= 1).
-        zero: rigid-body zero level |lambda| (1/s), see ``statespace._ZeroLevel``.
+        zero: rigid-body zero level |lambda| (1/s), see ``statespace.ZeroLevel``.
         where: name used in error messages.
 
     Returns:
         (lam, Phi): all eigenvalues found inside the disc (complex, 1/s; both halves of each
         conjugate pair and real ones) and the displacement parts of their eigenvectors (n x len).
-        Select the oscillatory modes with ``statespace._SelectOscillatory``.
+        Select the oscillatory modes with ``statespace.SelectOscillatory``.
 
     Raises:
         NumericalError: ARPACK did not converge, or Q(sigma) is singular.
@@ -174,9 +167,7 @@ def _Arnoldi(M, K, D, nModes, zero, sigma, where):
         ok = theta != 0
         lam = sigma + 1.0 / theta[ok]
         Z = Z[:, ok]
-        mag = np.abs(lam)
-        osc = (lam.imag > _REAL_TOLERANCE * np.maximum(mag, 1e-300)) & (mag > zero)
-        wd = np.sort(lam.imag[osc])
+        wd = lam.imag[SelectOscillatory(lam, zero)]
         radius = float(np.max(np.abs(lam - sigma))) if len(lam) else 0.0
         enough = len(wd) >= nModes and radius >= 1.5 * wd[nModes - 1]
         if enough or k >= 2 * n - 2:

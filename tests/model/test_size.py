@@ -51,7 +51,7 @@ def test_model_file_with_a_huge_count_is_refused(tmp_path, monkeypatch):
     monkeypatch.setenv("EXUROTOR_MEMORY_LIMIT_GB", "8")
     p = tmp_path / "huge.toml"
     p.write_text('[materials.steel]\ndensity = 7810.0\nyoungsModulus = 211e9\nshearModulus = 81.2e9\n'
-                 '[[shaft]]\nlength = 1e-7\nouterDiameter = 0.04\nmaterial = "steel"\n'
+                 '[[shaft]]\nlength = 1e-6\nouterDiameter = 0.04\nmaterial = "steel"\n'
                  'count = 10000000\n')
     with pytest.raises(InputError, match=r"huge\.toml: RotorModel: the model has 40000004 coordinates.*GB"):
         LoadRotorModel(p)
