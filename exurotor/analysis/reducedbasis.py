@@ -162,8 +162,10 @@ class ReducedSolver:
             return 0
         sigma = 0.1 * self._TopFrequency2() if self._TopFrequency2() > 0 else 1.0
         Ks = 0.5 * (mats.K + mats.K.T) + sigma * M
-        R = FactorSparse(Ks if sps.issparse(Ks) and self.n > 400 else DenseArray(Ks),
-                         "Campbell (residual vectors)").Solve(D)
+        if sps.issparse(Ks) and self.n > 400:
+            R = FactorSparse(Ks, "Campbell (residual vectors)").Solve(D)
+        else:
+            R = sla.solve(DenseArray(Ks), D, assume_a="sym", check_finite=False)
         V = self.V
         for _ in range(2):
             R = R - V @ (V.T @ np.asarray(M @ R))
