@@ -142,8 +142,8 @@ def test_refined_critical_speeds_sparse_equal_dense(monkeypatch):
     dense = CriticalSpeeds(cr, system=rotor, refine=True)
     assert len(sparse) == len(dense) > 0
     for a, b in zip(sparse, dense):
-        assert a["speed"] == pytest.approx(b["speed"], rel=1e-8)
-        assert a["whirl"] == b["whirl"]
+        assert a.speed == pytest.approx(b.speed, rel=1e-8)
+        assert a.whirl == b.whirl
 
 
 def test_harmonic_response_sparse_equals_dense_unbalance():

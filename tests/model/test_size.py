@@ -50,9 +50,10 @@ def test_rotor_model_refused_before_assembly(monkeypatch):
 def test_model_file_with_a_huge_count_is_refused(tmp_path, monkeypatch):
     monkeypatch.setenv("EXUROTOR_MEMORY_LIMIT_GB", "8")
     p = tmp_path / "huge.toml"
+    # 100 tables of the largest count a table may have: 10 million elements in all
+    table = '[[shaft]]\nlength = 1e-5\nouterDiameter = 0.04\nmaterial = "steel"\ncount = 100000\n'
     p.write_text('[materials.steel]\ndensity = 7810.0\nyoungsModulus = 211e9\nshearModulus = 81.2e9\n'
-                 '[[shaft]]\nlength = 1e-7\nouterDiameter = 0.04\nmaterial = "steel"\n'
-                 'count = 10000000\n')
+                 + table * 100)
     with pytest.raises(InputError, match=r"huge\.toml: RotorModel: the model has 40000004 coordinates.*GB"):
         LoadRotorModel(p)
 

@@ -79,10 +79,10 @@ def ValidationCases(quick=False):
     crit = CriticalSpeeds(Campbell(rotor, np.linspace(0.0, 2000.0, 9), nModes=4), system=rotor,
                           refine=True)
     lowest = crit[0]
-    de = ModalAnalysis(rotor, lowest["speed"], nModes=4, method="dense")
-    k = int(np.argmin(np.abs(de.dampedFrequencies - lowest["speed"])))
+    de = ModalAnalysis(rotor, lowest.speed, nModes=4, method="dense")
+    k = int(np.argmin(np.abs(de.dampedFrequencies - lowest.speed)))
     rows.append(ValidationCase("first critical speed (1X), refined on the sparse path: damped "
-                               "frequency of the dense modes at that speed", lowest["speed"],
+                               "frequency of the dense modes at that speed", lowest.speed,
                                float(de.dampedFrequencies[k]), 1e-8, "second method", "rad/s",
                                note + "; at a critical speed the damped frequency equals the speed"))
 
