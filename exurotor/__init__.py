@@ -32,10 +32,3 @@ __getattr__, __dir__, __all__ = LazyExports(__name__, {
     ".laws.linear": ["LinearBearingLaw"],
     ".errors": ["ExurotorError", "InputError", "ModelFileError", "ConvergenceError", "NumericalError"],
 })
-
-# an Exudyn script (exudyn imported already): bind mbs.CreateFlexibleRotor / mbs.CreateRigidRotor now;
-# otherwise the first builder import does it, so that a plain ``import exurotor`` stays light
-import sys as _sys  # noqa: E402
-
-if "exudyn" in _sys.modules:
-    from .builders import mbsextensions as _mbsextensions  # noqa: E402,F401

@@ -24,7 +24,8 @@ Coupling the spin to other Exudyn items (free spin, DC motor or ideal drive):
   rigid: the third Rxyz angle, equal to the spin angle for small tilts). Any Exudyn connector or
   load on a coordinate marker can use it.
 * :func:`CreateSpinCoupling`: a torsional spring-damper between the spin and another coordinate
-  marker (a second shaft's spin, an ``ObjectRotationalMass1D`` on a ``Node1D``, ...).
+  marker (a second shaft's spin, a :func:`CreateRotationalMass`, ...); :func:`CreateTorsionalSpring`
+  is the same between any two coordinate markers.
 * :func:`CreateGearStage`: an ideal gear (``ObjectConnectorCoordinate``, q_other = ratio * phi);
   a constraint, so implicit solvers only; Exudyn's eigen-solution projects it out
   (:func:`~exurotor.builders.eigen.ExudynEigenvalues`).
@@ -47,7 +48,8 @@ from .registry import ROTORS_KEY
 
 __all__ = ["DRIVE_CHOICES", "ResolveDrive", "AddFlexibleSpinDrive", "SpinMarker", "CreateSpinCoupling",
            "CreateGearStage", "AddSpinTorque", "SpinCouplings", "CheckSpinLoads", "WarnSpinSampling",
-           "BuiltinMotor"]
+           "BuiltinMotor", "GroundCoordinateMarker", "HiddenVisualization", "RotorOwnItems",
+           "CreateRotationalMass", "CreateTorsionalSpring"]
 
 #: the named drive forms (besides a TorqueLaw)
 DRIVE_CHOICES = ("prescribed", "ideal", "none")
@@ -78,13 +80,14 @@ def ResolveDrive(drive, driveTorque, where):
     return drive
 
 
-def _Hidden():
+def HiddenVisualization():
     """Visualization dict of a connector that is not drawn (Exudyn needs all keys)."""
     return {"show": False, "drawSize": -1.0, "color": [-1.0, -1.0, -1.0, -1.0]}
 
 
-def _GroundCoordinateMarker(mbs):
-    """A coordinate marker on a NodePointGround (one per mbs, reused)."""
+def GroundCoordinateMarker(mbs):
+    """A coordinate marker on a NodePointGround (one per mbs, reused): the ground side of
+    coordinate connectors."""
     key = "exurotor.groundCoordinateMarker"
     if key not in mbs.variables:
         ng = mbs.AddNode(NodePointGround(name="exurotor:groundNode", referenceCoordinates=[0.0, 0.0, 0.0]))
@@ -92,7 +95,9 @@ def _GroundCoordinateMarker(mbs):
     return mbs.variables[key]
 
 
-def _OwnItems(items):
+def RotorOwnItems(items):
+    """The list of a rotor's own items made after its builder (drive, spin holds), which
+    :func:`SpinCouplings` does not count as loads on the spin."""
     return items.state.setdefault("ownItems", [])
 
 
@@ -146,14 +151,14 @@ def AddFlexibleSpinDrive(mbs, items, drive, bandwidth=1e4, form="auto", name="ro
         # constant voltage: T = s (omega_0 - omega) is the built-in damper with a velocity offset
         # (no user function; s = -dT/domega, omega_0 the no-load speed incl. the losses)
         con = mbs.AddObject(ObjectConnectorCoordinateSpringDamperExt(
-            name=f"{name}:drive", markerNumbers=[_GroundCoordinateMarker(mbs), mSpin], stiffness=0.0,
-            damping=builtin[0], velocityOffset=builtin[1], visualization=_Hidden()))
+            name=f"{name}:drive", markerNumbers=[GroundCoordinateMarker(mbs), mSpin], stiffness=0.0,
+            damping=builtin[0], velocityOffset=builtin[1], visualization=HiddenVisualization()))
         st["driveItem"] = con
-        _OwnItems(items).append(con)
+        RotorOwnItems(items).append(con)
         return con
     con = mbs.AddObject(ObjectConnectorCoordinateSpringDamper(
-        name=f"{name}:drive", markerNumbers=[_GroundCoordinateMarker(mbs), mSpin], stiffness=0.0, damping=0.0,
-        visualization=_Hidden()))
+        name=f"{name}:drive", markerNumbers=[GroundCoordinateMarker(mbs), mSpin], stiffness=0.0, damping=0.0,
+        visualization=HiddenVisualization()))
     J = st["spinInertia"]
     if drive == "ideal":
         kp, dp = J * wc * wc, 2.0 * J * wc
@@ -184,7 +189,7 @@ def AddFlexibleSpinDrive(mbs, items, drive, bandwidth=1e4, form="auto", name="ro
             uf = UFtorque
     mbs.SetObjectParameter(con, "springForceUserFunction", uf)
     st["driveItem"] = con
-    _OwnItems(items).append(con)
+    RotorOwnItems(items).append(con)
     return con
 
 
@@ -228,6 +233,53 @@ def _RaisePrescribed(items, what, where):
                      "with drive='ideal' (stiff ideal-source connector), drive='none' or a TorqueLaw")
 
 
+def CreateRotationalMass(mbs, inertia, initialAngle=0.0, initialSpeed=0.0, name=None):
+    """A second shaft, motor rotor or driven machine as one rotational coordinate.
+
+    An Exudyn ``Node1D`` with an ``ObjectRotationalMass1D``.
+
+    Args:
+        mbs: the MainSystem.
+        inertia: J (kg m^2), > 0.
+        initialAngle: (rad). initialSpeed: (rad/s).
+        name: object name (default Exudyn's).
+
+    Returns:
+        (node, marker): the NodeIndex and the MarkerNodeCoordinate of its angle.
+    """
+    from exudyn.itemInterface import Node1D, ObjectRotationalMass1D
+    w = "CreateRotationalMass"
+    J = CheckPositive("inertia", inertia, where=w)
+    a0 = CheckFinite("initialAngle", initialAngle, where=w)
+    v0 = CheckFinite("initialSpeed", initialSpeed, where=w)
+    n = mbs.AddNode(Node1D(referenceCoordinates=[0.0], initialCoordinates=[a0], initialVelocities=[v0]))
+    mbs.AddObject(ObjectRotationalMass1D(name=name or "", nodeNumber=n, inertia=J))
+    return n, mbs.AddMarker(MarkerNodeCoordinate(nodeNumber=n, coordinate=0))
+
+
+def CreateTorsionalSpring(mbs, marker0, marker1, stiffness, damping=0.0, offset=0.0, name=""):
+    """Torsional spring-damper between two coordinate markers (``CoordinateSpringDamper``).
+
+    The torque k (q1 - q0 - offset) + d (q1_t - q0_t) acts on coordinate 0 and its negative on 1.
+
+    Args:
+        mbs: the MainSystem.
+        marker0, marker1: MarkerNodeCoordinate indices.
+        stiffness: k (N m/rad), >= 0. damping: d (N m s/rad), >= 0. offset: (rad).
+        name: item name.
+
+    Returns:
+        ObjectIndex.
+    """
+    w = "CreateTorsionalSpring"
+    k = CheckNonNegative("stiffness", stiffness, where=w)
+    d = CheckNonNegative("damping", damping, where=w)
+    off = CheckFinite("offset", offset, where=w)
+    return mbs.AddObject(ObjectConnectorCoordinateSpringDamper(
+        name=name, markerNumbers=[marker0, marker1], stiffness=k, damping=d, offset=off,
+        visualization=HiddenVisualization()))
+
+
 def CreateSpinCoupling(mbs, items, marker, stiffness, damping=0.0, offset=0.0, name=None):
     """Torsional spring-damper between the rotor's spin and another coordinate marker.
 
@@ -267,14 +319,9 @@ def CreateSpinCoupling(mbs, items, marker, stiffness, damping=0.0, offset=0.0, n
     w = "CreateSpinCoupling"
     if _PrescribedFlexible(items):
         _RaisePrescribed(items, "a spin coupling", w)
-    k = CheckNonNegative("stiffness", stiffness, where=w)
-    d = CheckNonNegative("damping", damping, where=w)
-    off = CheckFinite("offset", offset, where=w)
     couplings = items.state.setdefault("couplings", [])
     name = name or f"{_RotorName(mbs, items)}:coupling{len(couplings)}"
-    con = mbs.AddObject(ObjectConnectorCoordinateSpringDamper(
-        name=name, markerNumbers=[SpinMarker(mbs, items), marker], stiffness=k, damping=d, offset=off,
-        visualization=_Hidden()))
+    con = CreateTorsionalSpring(mbs, SpinMarker(mbs, items), marker, stiffness, damping, offset, name=name)
     couplings.append(con)
     return con
 
@@ -305,7 +352,7 @@ def CreateGearStage(mbs, items, marker, ratio, name=None):
     name = name or f"{_RotorName(mbs, items)}:gear{len(couplings)}"
     # ObjectConnectorCoordinate: factor1 * q1 - q0 = offset with markers [q0, q1]
     con = mbs.AddObject(ObjectConnectorCoordinate(name=name, markerNumbers=[marker, SpinMarker(mbs, items)],
-                                                  factor1=r, visualization=_Hidden()))
+                                                  factor1=r, visualization=HiddenVisualization()))
     couplings.append(con)
     return con
 

@@ -5,11 +5,11 @@ marked with ``exudyn.misc.extensionRegistry.extends(exudyn.MainSystem)`` and bou
 ``install()`` (which refuses to overwrite an existing MainSystem method). They are thin: each
 calls the free function of the same name (:func:`~exurotor.builders.flexible.CreateFlexibleRotor`,
 :func:`~exurotor.builders.rigid.CreateRigidRotor`), imported on first call, and returns its item
-object. The binding happens on the first import of :mod:`exurotor.builders` (any builder), and on
-``import exurotor`` when exudyn is already imported, so an Exudyn script reads::
+object. The binding happens on the first import of :mod:`exurotor.builders` (any builder); a plain
+``import exurotor`` stays light and below the Exudyn layer. An Exudyn script reads::
 
     import exudyn as exu
-    import exurotor
+    import exurotor, exurotor.builders
     mbs = exu.SystemContainer().AddSystem()
     rotor = mbs.CreateFlexibleRotor(exurotor.LoadRotorModel("fe17_benchmark.toml"), speed=300.0)
 """

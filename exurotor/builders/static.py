@@ -167,7 +167,7 @@ def SolveStaticRotor(mbs, holdStiffness=None, settings=None, setInitial=False):
         ConvergenceError: the static solver did not converge.
         NumericalError: NaN/inf in the equilibrium.
     """
-    from .drive import CheckSpinLoads, _GroundCoordinateMarker, _Hidden, _OwnItems
+    from .drive import CheckSpinLoads, GroundCoordinateMarker, HiddenVisualization, RotorOwnItems
     w = "SolveStaticRotor"
     if holdStiffness is not None:
         holdStiffness = CheckPositive("holdStiffness", holdStiffness, where=w)
@@ -181,9 +181,9 @@ def SolveStaticRotor(mbs, holdStiffness=None, settings=None, setInitial=False):
         k = holdStiffness if holdStiffness is not None else 1e8 * J
         if key not in holds:
             holds[key] = mbs.AddObject(ObjectConnectorCoordinateSpringDamper(
-                name=f"exurotor:spinHold{len(holds)}", markerNumbers=[_GroundCoordinateMarker(mbs), marker],
-                stiffness=k, damping=0.0, activeConnector=False, visualization=_Hidden()))
-            _OwnItems(items).append(holds[key])
+                name=f"exurotor:spinHold{len(holds)}", markerNumbers=[GroundCoordinateMarker(mbs), marker],
+                stiffness=k, damping=0.0, activeConnector=False, visualization=HiddenVisualization()))
+            RotorOwnItems(items).append(holds[key])
         hold = holds[key]
         node = mbs.GetMarker(marker)["nodeNumber"]
         coord = int(mbs.GetMarker(marker)["coordinate"])

@@ -35,8 +35,8 @@ def test_methods_return_the_builders_items_with_the_same_model():
     np.testing.assert_allclose(np.sort(lam.imag), np.sort(np.repeat(lamRef.imag, 2)), rtol=1e-9)
 
 
-def test_import_exurotor_after_exudyn_binds_the_methods():
-    code = ("import exudyn as exu, exurotor; mbs = exu.SystemContainer().AddSystem(); "
+def test_importing_the_builders_binds_the_methods():
+    code = ("import exudyn as exu, exurotor.builders; mbs = exu.SystemContainer().AddSystem(); "
             "print(callable(mbs.CreateFlexibleRotor), callable(mbs.CreateRigidRotor), "
             "exu.MainSystem.CreateRigidRotor.__module__)")
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)

@@ -30,23 +30,20 @@ def _Model(cross=0.0, unbalance=0.0):
 
 
 def _RotationalMass(mbs, J, speed=0.0, angle=0.0):
-    from exudyn.itemInterface import MarkerNodeCoordinate, Node1D, ObjectRotationalMass1D
-    n = mbs.AddNode(Node1D(referenceCoordinates=[0.0], initialCoordinates=[angle], initialVelocities=[speed]))
-    mbs.AddObject(ObjectRotationalMass1D(nodeNumber=n, inertia=J))
-    return n, mbs.AddMarker(MarkerNodeCoordinate(nodeNumber=n, coordinate=0))
+    from ...builders.drive import CreateRotationalMass
+    return CreateRotationalMass(mbs, J, initialAngle=angle, initialSpeed=speed)
 
 
 def _TorsionalCases(quick):
     """Rigid rotor (free spin) -> torsional spring k -> second body J2: w = sqrt(k (1/Jp + 1/J2))."""
-    import exudyn as exu
     from ...builders.drive import CreateSpinCoupling
     from ...builders.eigen import ExudynEigenvalues
     from ...builders.rigid import CreateRigidRotor
     from ...builders.simulate import SimulateTime
+    from ...builders.system import NewSystem
     k, J2, speed = 300.0, 0.08, 200.0
     wRef = math.sqrt(k * (1.0 / JP + 1.0 / J2))
-    SC = exu.SystemContainer()
-    mbs = SC.AddSystem()
+    SC, mbs = NewSystem()
     rotor = CreateRigidRotor(mbs, _Model(), speed=speed, drive="none", show=False)
     twist0 = 1e-3  # rad, initial twist of the second body
     n2, m2 = _RotationalMass(mbs, J2, speed=speed, angle=twist0)
@@ -78,27 +75,26 @@ def _TorsionalCases(quick):
 
 
 def _ConstrainedCases():
-    import exudyn as exu
-    from exudyn.itemInterface import ObjectConnectorCoordinateSpringDamper
-    from ...builders.drive import CreateGearStage
+    from ...builders.drive import CreateGearStage, CreateTorsionalSpring
     from ...builders.eigen import ExudynEigenvalues
     from ...builders.flexible import CreateFlexibleRotor
     from ...builders.hinged import CreateHingedRotor
+    from ...builders.system import NewSystem
     from ...laws.linear import LinearBearingLaw
     # FE path (the 4-DOF model as GenericODE2) -> ideal gear r -> J2 -> spring k -> J3
     r, k, J2, J3 = 2.0, 500.0, 0.01, 0.02
-    mbs = exu.SystemContainer().AddSystem()
+    SC, mbs = NewSystem()
     rotor = CreateFlexibleRotor(mbs, _Model(), speed=100.0, drive="none", show=False)
     _, m2 = _RotationalMass(mbs, J2, speed=200.0)
     _, m3 = _RotationalMass(mbs, J3, speed=200.0)
     CreateGearStage(mbs, rotor, m2, ratio=r)
-    mbs.AddObject(ObjectConnectorCoordinateSpringDamper(markerNumbers=[m2, m3], stiffness=k))
+    CreateTorsionalSpring(mbs, m2, m3, stiffness=k)
     mbs.Assemble()
     wGear = float(ExudynEigenvalues(mbs)[0].imag)
     wGearRef = math.sqrt(k * (1.0 / (J2 + JP / r ** 2) + 1.0 / J3))
     # hinged rotor on an ideal spherical joint at rest: w = sqrt(k a^2 / (Jd + m zc^2))
     m, Jd, zc, zs, ks = 10.0, 0.1, 0.5, 0.3, 2e4
-    mbs = exu.SystemContainer().AddSystem()
+    SC, mbs = NewSystem()
     CreateHingedRotor(mbs, m, 0.02, Jd, centerOfMass=zc, supportPosition=zs,
                       support=LinearBearingLaw(kxx=ks, kyy=ks), speed=0.0)
     mbs.Assemble()
@@ -116,16 +112,16 @@ def _ConstrainedCases():
 
 
 def _StaticCases():
-    import exudyn as exu
     from ...builders.flexible import CreateFlexibleRotor
     from ...builders.linearmodel import Dense
     from ...builders.rigid import CreateRigidRotor
     from ...builders.static import AddRotorGravity, RotorGravityLoad, SolveStaticRotor
+    from ...builders.system import NewSystem
     from ...model.modelio import LoadRotorModel
     from ...modelfiles import ModelFile
     g = [0.0, -9.81, 0.0]
     rm = LoadRotorModel(ModelFile("fe17_benchmark.toml"))
-    mbs = exu.SystemContainer().AddSystem()
+    SC, mbs = NewSystem()
     fe = CreateFlexibleRotor(mbs, rm, speed=300.0, show=False)
     AddRotorGravity(mbs, fe, g)
     mbs.Assemble()
@@ -133,7 +129,7 @@ def _StaticCases():
     qRef = np.linalg.solve(Dense(rm.Matrices(300.0).K), RotorGravityLoad(rm, g))
     i = int(np.argmax(np.abs(qRef)))
     model = _Model(cross=1e5)
-    mbs = exu.SystemContainer().AddSystem()
+    SC, mbs = NewSystem()
     rig = CreateRigidRotor(mbs, model, speed=300.0, gravity=g, show=False)
     mbs.Assemble()
     qr = SolveStaticRotor(mbs).RotorCoordinates(rig)
@@ -150,14 +146,14 @@ def _StaticCases():
 
 def _MotorCase(quick):
     """DC motor connector on the FE path: J w' = (cm/R)(U - ce w): w(tau) = (1 - 1/e) U/ce."""
-    import exudyn as exu
     from ...builders.flexible import CreateFlexibleRotor
     from ...builders.simulate import SimulateTime
+    from ...builders.system import NewSystem
     from ...laws.dcmotor import DCMotor
     from ...model.rigidrotor import RigidRotorModel
     motor = DCMotor(torqueConstant=0.5, backEmfConstant=0.5, resistance=2.0, voltage=50.0)
     tau = JP * 2.0 / 0.25
-    mbs = exu.SystemContainer().AddSystem()
+    SC, mbs = NewSystem()
     rotor = CreateFlexibleRotor(mbs, RigidRotorModel(MASS, JP, JD, _Bearings()), speed=0.0, drive=motor,
                                 show=False)
     mbs.Assemble()
