@@ -12,4 +12,5 @@ __getattr__, __dir__, __all__ = LazyExports(__name__, {
     ".rigidrotor": ["RigidRotorModel", "StationMatrix"],
     ".modelio": ["LoadRotorModel", "SaveRotorModel", "RotorModelFromDict", "RotorModelToDict"],
     ".rossio": ["LoadRossRotor"],
+    ".reduction": ["ReducedRotorModel", "CraigBampton"],
 })
