@@ -47,6 +47,7 @@ from ..errors import InputError
 from ..laws.base import LateralLaw, TorqueLaw
 from .linearmodel import (AxialPositions, Container, Csr, Dense, ExtendedMatrices, IsIdealSource,
                           NodeLayout, SpinInertia)
+from .reduced import NodeLateralDofs, ReducedRotor
 from .registry import RegisterRotor
 from .rotorview import BEARING_FORMS, RotorWithoutConnectors
 from .speedbearings import SpeedBearingCorrection
@@ -109,7 +110,10 @@ class FlexibleRotorItems:
 
     def NodeCoordinates(self, node):
         """(nodeIndex, [ix, iy]) locating the lateral coordinates of FE ``node`` in the Exudyn nodes."""
-        ix, iy = (int(i) for i in np.asarray(self.rotorModel.lateralDofs)[node])
+        ix, iy = (int(i) for i in NodeLateralDofs(self.rotorModel)[node])
+        if ix < 0:
+            raise InputError(f"FlexibleRotorItems.NodeCoordinates: node = {node!r}: the reduced rotor keeps only "
+                             f"its stations {self.rotorModel.stationNodes} physical")
         (nx, lx), (_, ly) = self.coordinateLocations[ix], self.coordinateLocations[iy]
         return nx, [lx, ly]
 
@@ -140,7 +144,7 @@ def CreateFlexibleRotor(mbs, rotorModel, speed=0.0, driveTorque=None, stationLaw
                         sensorNodes=(), initialDisplacement=None, initialVelocity=None,
                         initialAngle=0.0, spinInertia=None, sommerfeld=True, name="rotor",
                         useSparse=True, unbalanceForm="auto", stations=None, bearingForm="auto",
-                        stationLawForm="connector", symbolic=False):
+                        stationLawForm="connector", symbolic=False, reducedModes=None):
     """Create the Exudyn items of a linear rotor model (one ObjectGenericODE2, see module docstring).
 
     Args:
@@ -183,6 +187,13 @@ def CreateFlexibleRotor(mbs, rotorModel, speed=0.0, driveTorque=None, stationLaw
             the rotor's force user function.
         symbolic: record the connector laws (station laws, cross-coupled bearings) as
             exudyn.symbolic user functions instead of Python ones.
+        reducedModes: None (default): the full FE model. An integer N >= 0: the shaft in a
+            Craig–Bampton basis (:class:`~exurotor.model.reduction.ReducedRotorModel`) in which the
+            stations keep their physical coordinates (connectors, sensors and laws attach
+            unchanged) plus N fixed-interface modes, held in the extra node; ``items.rotorModel``
+            is the reduced model (its ``cutoffFrequency``, ``firstNeglectedFrequency``,
+            ``ErrorEstimate()``, ``Expand(q)``). Initial values are given in the full model's
+            coordinates and projected. See docs/exudyn_layer.md for choosing N.
 
     Returns:
         FlexibleRotorItems.
@@ -237,6 +248,15 @@ def CreateFlexibleRotor(mbs, rotorModel, speed=0.0, driveTorque=None, stationLaw
     v0Full = _Vector(initialVelocity, fullModel.ndof, "initialVelocity", w)
     keep = getattr(rotorModel, "keep", None)
     q0, v0 = (q0Full, v0Full) if keep is None else (q0Full[keep], v0Full[keep])
+    if reducedModes is not None:
+        needStations = (set(sensorNodes) | {nd for nd, _, _ in laws + connectorLaws}
+                        | {int(b.node) for b in connectorBearings})
+        if spinInertia is None:
+            spinInertia = SpinInertia(rotorModel)
+        rotorModel = ReducedRotor(rotorModel, fullModel, stations, needStations, reducedModes, varSpeed, w)
+        n = rotorModel.ndof
+        lateral = NodeLateralDofs(rotorModel)
+        q0, v0 = rotorModel.Project(q0), rotorModel.Project(v0)
     phi0 = CheckFinite("initialAngle", initialAngle, where=w)
     if source is not None:
         phi0 = float(source.Angle(0.0))
@@ -505,6 +525,8 @@ def _AddNodes(mbs, rotorModel, name, q0, v0, phi0, speed, stationNodes):
         z = AxialPositions(rotorModel, nNodes)
         stationSet = set(stationNodes)
         for k, d in enumerate(blocks):
+            if d is None:
+                continue  # a node of a reduced rotor without physical coordinates
             if k in stationSet:
                 st = AddStationNodes(mbs, name, k, q0[d], v0[d], None if z is None else z[k])
                 stations[k] = st
@@ -517,9 +539,9 @@ def _AddNodes(mbs, rotorModel, name, q0, v0, phi0, speed, stationNodes):
                 numberOfODE2Coordinates=4))
             nodes.append(nd)
             locations += [(nd, j) for j in range(4)]
-        nExtra = n - 4 * nNodes
+        nExtra = n - 4 * sum(d is not None for d in blocks)
         if nExtra > 0:
-            sl = slice(4 * nNodes, n)
+            sl = slice(n - nExtra, n)
             extraNode = mbs.AddNode(NodeGenericODE2(
                 name=f"{name}:extra", referenceCoordinates=[0.0] * nExtra,
                 initialCoordinates=q0[sl].tolist(), initialCoordinates_t=v0[sl].tolist(),

@@ -36,16 +36,26 @@ def Container(A, sparse):
 
 
 def NodeLayout(model):
-    """Return (nodeDofs list or None, nNodes): per-node 4-coordinate blocks if the model has them."""
+    """Return (nodeDofs list or None, nNodes): per-node 4-coordinate blocks if the model has them.
+
+    The blocks are consecutive in node order; a node without coordinates of its own (the interior
+    of a reduced model, whose ``HasNode(k)`` is False) has the block None.
+    """
     nNodes = getattr(model, "nNodes", None)
     if nNodes is None or not hasattr(model, "NodeDofs"):
         return None, None
     blocks = []
+    hasNode = getattr(model, "HasNode", None)  # a reduced model keeps only some nodes physical
+    start = 0
     for k in range(int(nNodes)):
+        if hasNode is not None and not hasNode(k):
+            blocks.append(None)
+            continue
         d = [int(i) for i in model.NodeDofs(k)]
-        if d != [4 * k, 4 * k + 1, 4 * k + 2, 4 * k + 3]:
+        if d != [start, start + 1, start + 2, start + 3]:
             return None, None
         blocks.append(d)
+        start += 4
     return blocks, int(nNodes)
 
 
