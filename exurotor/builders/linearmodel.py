@@ -80,7 +80,7 @@ def SpinInertia(rotorModel):
         >>> SpinInertia(r)
         0.05
     """
-    G = Dense(rotorModel.Matrices(0.0).G)
+    G = Csr(rotorModel.Matrices(0.0).G)  # sparse: J costs O(ndof)
     blocks, nNodes = NodeLayout(rotorModel)
     if blocks is None:
         return float(G[2, 3])
