@@ -7,8 +7,8 @@ measured in the same run (full model, GA, h = 25 us, which has an amplitude erro
 run starts on its own model's harmonic solution (steady state from t = 0) and the amplitude is the
 harmonic component of the last 0.1 s. Build time (with the reduction) is given separately.
 
-Part 2, a 1088-element shaft (4356 coordinates) with two cubic supports as station connectors and
-a disc: wall and CPU time per simulated second, full (0.01 s simulated: it is slow) vs reduced.
+Part 2, a 1088-element shaft (4356 coordinates) with two cubic supports as symbolic station connectors and
+a disc: wall and CPU time per simulated second, full (0.002 s simulated, 40 steps: it is slow) vs reduced.
 
 The machine may be shared: CPU time is less sensitive to load than wall time; ratios in the same
 run are the robust numbers.
@@ -98,11 +98,15 @@ def RunLong(model, nEnd, endTime, N):
 
     def Build():
         mbs = exu.SystemContainer().AddSystem()
-        items = CreateFlexibleRotor(mbs, model, speed=SPEED, stationLaws=laws, sensorNodes=[nEnd], reducedModes=N)
+        # sparse matrices for the full model, dense ones for the small reduced model
+        items = CreateFlexibleRotor(mbs, model, speed=SPEED, stationLaws=laws, sensorNodes=[nEnd], reducedModes=N,
+                                    symbolic=True, useSparse=N is None)
         mbs.Assemble()
         return mbs, items
     tb, _, (mbs, items) = Clocks(Build)
-    tw, tc, _ = Clocks(lambda: SimulateTime(mbs, endTime, stepSize=5e-5, solver="GeneralizedAlpha", progress=False))
+    linear = "EigenSparse" if N is None else "EXUdense"
+    tw, tc, _ = Clocks(lambda: SimulateTime(mbs, endTime, stepSize=5e-5, solver="GeneralizedAlpha",
+                                            linearSolver=linear, progress=False))
     return tb, tw / endTime, tc / endTime, items
 
 
@@ -136,7 +140,7 @@ def main():
     print("target: amplitude error <= 2e-4 at >= 3x the speed of the full model (GA, h = 25 us)")
 
     longModel, nEl = LongShaft()
-    short = min(endTime, 0.01)
+    short = min(endTime, 0.002)
     print(f"\nPart 2: {nEl}-element shaft ({longModel.ndof} coordinates), two cubic supports as station "
           f"connectors, GA h = 50 us, 100 Hz")
     print(f"{'variant':40s} {'build s':>8s} {'wall/sim s':>10s} {'CPU/sim s':>10s}")
