@@ -86,10 +86,12 @@ def DirectionalModes(eigenvalues, eigenvectors, outputMatrix, zero=1e-3):
         out.setdefault(d, complex(lam[k]))
         if len(out) == 2:
             break
-    if len(out) < 2:
-        raise NumericalError(f"DirectionalModes: found oscillatory modes only for {sorted(out)}; "
-                             "need a vertical and a horizontal one")
     live = np.abs(lam) > 1e-9 * np.max(np.abs(lam))
+    if len(out) < 2:
+        worst = float(np.max(lam.real[live]))
+        raise NumericalError(f"DirectionalModes: found oscillatory modes only for {sorted(out)}; need a vertical and "
+                             f"a horizontal one (largest Re(lambda) = {worst:.4g} 1/s"
+                             + (": unstable, e.g. a static divergence)" if worst > 0 else ")"))
     return DirectionalModeSet(eigenvalues={d: out[d] for d in DIRECTIONS}, stable=bool(np.all(lam.real[live] < 0)))
 
 

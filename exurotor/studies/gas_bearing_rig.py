@@ -55,6 +55,8 @@ CASES = {"A": 2e5, "B": None, "C": -1e5, "D": -1.5e5}
 FILTER_N = 1e4
 #: piezo stack voltage range (V) of the reconstructed actuator (with gapPerInput: 15 um of pin travel)
 PIEZO_LIMIT_V = 100.0
+#: start of the damped-sinusoid fit of the impulse responses (s): after the higher, film-damped modes decayed
+IDENTIFY_START_S = 5e-3
 #: bearing amplitude (fraction of the clearance) up to which the linear film model is taken as valid
 LINEAR_FILM_FRACTION = 0.2
 
@@ -290,7 +292,7 @@ def _StepSensitivity(ctx, limits0):
     for f in factors:
         lf = float(f"{f * l0:.2g}") if f != 1.0 else l0     # round: the same l as a calibration scan point
         try:
-            p = EvaluateFeedLength(load, lf, k, FILTER_N) if f != 1.0 else None
+            p = EvaluateFeedLength(load, lf, k, FILTER_N, relTol=2e-3) if f != 1.0 else None
         except ConvergenceError as exc:   # a feed length where case B cannot be reached is a result
             rows.append({"feedLength_m": lf, "error": str(exc)})
             continue
@@ -429,7 +431,8 @@ def _StepImpulses(ctx, table):
         ident[case] = {}
         for d, sig, ax in (("vertical", r.y, axs[0]), ("horizontal", r.x, axs[1])):
             lam = pred.eigenvalues[d]
-            zi, wi = IdentifyDamping(r.t, sig, [(getattr(pred, d), lam.imag), (0.09, 2.3 * lam.imag)])
+            # one damped sinusoid after the heavily damped film modes (zeta 0.2-0.5) have decayed
+            zi, wi = IdentifyDamping(r.t, sig, [(getattr(pred, d), lam.imag)], tStart=IDENTIFY_START_S)
             ident[case][d] = {"identified": zi, "predicted": getattr(pred, d),
                               "relError": (zi - getattr(pred, d)) / getattr(pred, d), "frequency_Hz": RadPerSToHz(wi)}
             ax.plot(r.t * 1e3, sig * 1e6, col, lw=0.8, label=f"case {case}: zeta = {zi:.3f}")
@@ -571,5 +574,5 @@ def ValidationCases(quick=False, rig=None, ident=None):
             for d, v in dd.items():
                 out.append(V(f"identified (Exudyn impulse) vs predicted damping, case {case}, {d}", v["identified"],
                              v["predicted"], 5e-2, "second method", "-",
-                             "zero-order hold of the PD law at the 1e-5 s step; fit of 2 damped sinusoids"))
+                             "zero-order hold of the PD law at the 1e-5 s step; one damped sinusoid fitted after 5 ms"))
     return out

@@ -119,18 +119,19 @@ def _Misfit(limits):
     return float(np.sqrt(np.mean(np.square(r))))
 
 
-def EvaluateFeedLength(load, feedLength, initialSupport=None, N=1e4):
+def EvaluateFeedLength(load, feedLength, initialSupport=None, N=1e4, relTol=1e-4):
     """Rig at one feed length: supports calibrated to case B, then the gain limits and their misfit.
 
     Args:
         load: callable(overrides dict) -> GasBearingRig (e.g. a partial of LoadGasBearingRig).
         feedLength: l (m).
         initialSupport: start of the support root finding (N/m).
+        relTol: relative tolerance of the gain limits (bisection).
     """
     rig = load({"feedLength": float(feedLength)})
     k = CalibrateSupport(rig, initial=initialSupport, N=N)
     rig = rig.WithSupport(*k)
-    lim = GainLimits(rig, N=N)
+    lim = GainLimits(rig, N=N, relTol=relTol)
     K = rig.table.stiffness[0, 0]
     return CalibrationPoint(feedLength=float(feedLength), supportStiffness=k, gainLimits=lim, misfit=_Misfit(lim),
                             filmStiffness=(float(K[0, 0]), float(K[1, 1])), rig=rig)

@@ -62,8 +62,14 @@ def test_directional_modes_closed_form_damping_and_direction():
     # proportional feedback u = Kp (0 - y) with F = u adds stiffness Kp on each axis
     fb = ClosedLoopDamping(sysm, 0.0, np.eye(2), np.eye(2), Kp=1e6)
     assert fb.vertical == pytest.approx(c / (2 * math.sqrt((ky + 1e6) * m)), rel=1e-8)
-    # negative feedback beyond the stiffness: static divergence is reported unstable
-    assert not ClosedLoopDamping(sysm, 0.0, np.eye(2), np.eye(2), Kp=-2e6).stable
+    # negative feedback beyond the stiffness of y: the y mode diverges statically (real eigenvalue > 0);
+    # there is no vertical oscillatory mode, and the error says the loop is unstable
+    from exurotor.errors import NumericalError
+    with pytest.raises(NumericalError, match="unstable"):
+        ClosedLoopDamping(sysm, 0.0, np.eye(2), np.eye(2), Kp=-2e6)
+    # below the divergence, the y mode is softened: zeta from the reduced stiffness
+    soft = ClosedLoopDamping(sysm, 0.0, np.eye(2), np.eye(2), Kp=-5e5)
+    assert soft.vertical == pytest.approx(c / (2 * math.sqrt((ky - 5e5) * m)), rel=1e-8) and soft.stable
 
 
 def test_directional_modes_needs_both_directions():
