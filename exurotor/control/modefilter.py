@@ -1,8 +1,9 @@
 """The first vertical and horizontal modes of a closed loop (mode filter) and their damping factors.
 
 A rotor on anisotropic supports has, at low speed, modes that move mostly along x (horizontal) or
-along y (vertical, gravity -y) at the sensors. :func:`DirectionalModes` picks the lowest oscillatory
-eigenvalue of each direction from a closed (or open) loop whose first states are the plant's; the
+along y (vertical, gravity -y) at the sensors. :func:`DirectionalModes` takes the two lowest oscillatory
+eigenvalues of a closed (or open) loop whose first states are the plant's and calls vertical the one whose
+sensor motion leans more to y; the
 real poles of a frequency-dependent film's extra coordinates and of the derivative filter are not
 modes and are skipped. :func:`ClosedLoopDamping` does this for a rotor model under PD feedback.
 A closed loop with an eigenvalue in the right half-plane is reported unstable (damping < 0).
@@ -53,7 +54,7 @@ class DirectionalModeSet:
 
 
 def DirectionalModes(eigenvalues, eigenvectors, outputMatrix, zero=1e-3):
-    """The lowest oscillatory eigenvalue whose sensor motion is mostly vertical, and the same horizontal.
+    """The two lowest oscillatory eigenvalues, as the vertical (sensor motion leaning more to y) and horizontal one.
 
     Args:
         eigenvalues, eigenvectors: of a loop whose first ``outputMatrix.shape[1]`` states are the plant's.
@@ -80,12 +81,16 @@ def DirectionalModes(eigenvalues, eigenvectors, outputMatrix, zero=1e-3):
     osc = np.nonzero((lam.imag > 1.0) & (np.abs(lam) > zero) & (-lam.real < 0.5 * np.abs(lam)))[0]
     osc = osc[np.argsort(lam.imag[osc])]
     out = {}
-    for k in osc:
-        s = C @ np.asarray(eigenvectors)[:nP, k]
-        d = "vertical" if abs(s[1]) > abs(s[0]) else "horizontal"
-        out.setdefault(d, complex(lam[k]))
-        if len(out) == 2:
-            break
+    if osc.size >= 2:
+        # the two lowest modes; the one whose sensor motion leans more to y is the vertical one (at speed
+        # the gyroscopic and film coupling can make both lean to the same axis)
+        s = [C @ np.asarray(eigenvectors)[:nP, k] for k in osc[:2]]
+        ratio = [abs(v[1]) / max(abs(v[0]), 1e-300) for v in s]
+        iv = int(np.argmax(ratio))
+        out = {"vertical": complex(lam[osc[iv]]), "horizontal": complex(lam[osc[1 - iv]])}
+    elif osc.size == 1:
+        v = C @ np.asarray(eigenvectors)[:nP, osc[0]]
+        out = {"vertical" if abs(v[1]) > abs(v[0]) else "horizontal": complex(lam[osc[0]])}
     live = np.abs(lam) > 1e-9 * np.max(np.abs(lam))
     if len(out) < 2:
         worst = float(np.max(lam.real[live]))

@@ -56,7 +56,7 @@ FILTER_N = 1e4
 #: piezo stack voltage range (V) of the reconstructed actuator (with gapPerInput: 15 um of pin travel)
 PIEZO_LIMIT_V = 100.0
 #: start of the damped-sinusoid fit of the impulse responses (s): after the higher, film-damped modes decayed
-IDENTIFY_START_S = 5e-3
+IDENTIFY_START_S = 0.015
 #: bearing amplitude (fraction of the clearance) up to which the linear film model is taken as valid
 LINEAR_FILM_FRACTION = 0.2
 
@@ -459,8 +459,8 @@ def _StepLimitCycles(ctx, table):
     fig, axs = plt.subplots(1, len(runs), figsize=(6 * len(runs), 4), squeeze=False)
     out = {}
     for ax, (lbl, g) in zip(axs[0], runs):
-        T = 0.1 if ctx.quick else 0.2
-        r = SimulateImpulse(r0, g, endTime=T, forceLimit=fLim, impulse=(0.0, 1e-3))
+        T = 0.3      # case A grows at about 14 1/s: long enough to reach the limit cycle
+        r = SimulateImpulse(r0, g, endTime=T, forceLimit=fLim, impulse=(0.0, 1e-2))
         late = r.t > 0.8 * T
         amp = float(np.max(r.bearingRadius[late]))
         inside = bool(np.max(r.bearingRadius) <= LINEAR_FILM_FRACTION * C)
@@ -574,5 +574,5 @@ def ValidationCases(quick=False, rig=None, ident=None):
             for d, v in dd.items():
                 out.append(V(f"identified (Exudyn impulse) vs predicted damping, case {case}, {d}", v["identified"],
                              v["predicted"], 5e-2, "second method", "-",
-                             "zero-order hold of the PD law at the 1e-5 s step; one damped sinusoid fitted after 5 ms"))
+                             "zero-order hold of the PD law at the 1e-5 s step; one damped sinusoid fitted after 15 ms"))
     return out
