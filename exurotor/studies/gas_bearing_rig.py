@@ -426,7 +426,7 @@ def _StepImpulses(ctx, table):
     fig, axs = plt.subplots(2, 1, figsize=(10, 6), sharex=True)
     from ..progress import Progress
     for case, col in Progress(list(zip(("B", "C", "D"), ("r", "b", "g"))), desc="impulse responses"):
-        r = SimulateImpulse(ctx.rig0, CASES[case], endTime=0.04 if ctx.quick else 0.06)
+        r = SimulateImpulse(ctx.rig0, CASES[case], endTime=0.08)
         pred = table[0][case]
         ident[case] = {}
         for d, sig, ax in (("vertical", r.y, axs[0]), ("horizontal", r.x, axs[1])):
