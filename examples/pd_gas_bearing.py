@@ -17,7 +17,7 @@ from exurotor.machines.gasbearingrig import LoadGasBearingRig
 
 rig = LoadGasBearingRig()                          # rotor model incl. the gas film (Reynolds table, cached)
 pd = PDController(Kp=-1e5, Kd=0.0, N=1e4)          # seed case C; the filter corner N is reconstructed
-h, uMax, endTime = 1e-5, 10.0, 0.05                # step (s), controller output limit (V), duration (s)
+h, uMax, endTime = 1e-5, 10.0, 0.08                # step (s), controller output limit (V), duration (s)
 
 P = np.zeros(rig.rotor.ndof)                       # impulse 1e-3 N s on x, y of the disc: q'(0) = M^-1 P
 P[rig.rotor.NodeDofs(rig.sensorNode)[:2]] = 1e-3
@@ -48,8 +48,8 @@ t, _, y = items.Displacement(rig.sensorNode)
 modes = ClosedLoopDamping(rig.rotor, 0.0, rig.InputMatrix(), rig.OutputMatrix(), pd.Kp, pd.Kd, pd.N)
 lam1 = modes.eigenvalues["vertical"]
 zetaPred = modes.vertical
-# identification: two damped sinusoids (first vertical mode and the next one) fitted to the disc's y decay
-zeta, w = IdentifyDamping(t, y, [(zetaPred, lam1.imag), (0.09, 2.3 * lam1.imag)])
+# identification: one damped sinusoid fitted to the disc's y decay after the film-damped modes died out
+zeta, w = IdentifyDamping(t, y, [(zetaPred, lam1.imag)], tStart=0.015)
 print(f"Exudyn: {res.numberOfSteps} steps in {res.wallTime:.2f} s; peak disc y {1e6 * np.abs(y).max():.2f} um")
 print(f"case C, first vertical mode: predicted zeta = {zetaPred:.4f} at {lam1.imag / 2 / np.pi:.1f} Hz, "
       f"identified {zeta:.4f} at {w / 2 / np.pi:.1f} Hz, error {100 * abs(zeta / zetaPred - 1):.2f} %")
