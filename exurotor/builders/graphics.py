@@ -129,6 +129,16 @@ def _RigidGraphics(mbs, items, show, color, nTiles):
     mbs.SetObjectParameter(items.ground, "Vshow", show)
 
 
+def _HasCoordinates(items, node):
+    """True if FE ``node`` has coordinates of its own in Exudyn (every node of a full model; the
+    stations of a reduced one)."""
+    try:
+        items.NodeCoordinates(node)
+    except InputError:
+        return False
+    return True
+
+
 def _FlexibleGraphics(mbs, items, show, color, nTiles):
     model = getattr(items.rotorModel, "model", items.rotorModel)  # the full model behind a reduced view
     g = items.state["graphics"]
@@ -145,14 +155,22 @@ def _FlexibleGraphics(mbs, items, show, color, nTiles):
         bearingNodes = [int(b.node) for b in getattr(model, "bearings", []) if getattr(b, "node", None) is not None]
         rMax = max(radii)
 
-        where = [items.NodeCoordinates(k) for k in range(len(zNodes))]
+        # a reduced rotor keeps only its stations physical: the tube is drawn through them
+        physical = [k for k in range(len(zNodes)) if _HasCoordinates(items, k)]
+        where = {k: items.NodeCoordinates(k) for k in physical}
+        zPhysical = [zNodes[k] for k in physical]
 
         def Stations(scale):
-            p = []
-            for (nd, (lx, ly)), z in zip(where, zNodes):
+            xy = []
+            for k in physical:
+                nd, (lx, ly) = where[k]
                 q = np.atleast_1d(mbs.GetNodeOutput(nd, out, configuration=vis))
-                p.append([scale * float(q[lx]), scale * float(q[ly]), z])
-            return p
+                xy.append((scale * float(q[lx]), scale * float(q[ly])))
+            if len(physical) == len(zNodes):
+                return [[x, y, z] for (x, y), z in zip(xy, zNodes)]
+            xs = np.interp(zNodes, zPhysical, [v[0] for v in xy])
+            ys = np.interp(zNodes, zPhysical, [v[1] for v in xy])
+            return [[float(x), float(y), z] for x, y, z in zip(xs, ys, zNodes)]
 
         def UFgraphics(mbs, itemNumber):
             p = Stations(g["deflectionScale"])
