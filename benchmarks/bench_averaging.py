@@ -1,4 +1,4 @@
-"""Benchmark: a 500-point stationary frequency response of the seed-001 rotor (hard support, C3 = 0.1).
+"""Benchmark: a 500-point stationary frequency response of the Iskakov et al. 2022 rotor (hard support, C3 = 0.1).
 
 Method: exurotor.analysis.averaging.FrequencyResponseCurve (amplitude parametrisation, batched cubic
 roots in W^2, traced through the folds). Baseline, measured in the same run: for each of 500 speeds,
@@ -44,7 +44,7 @@ def main():
     def Res(W, a):
         return np.max(np.abs(FrequencyResponseFunction(a * a, W, par) / (par.q ** 2 * W ** 4) - 1))
 
-    print("seed 001 frequency response, 500 points, W in [0.5, 1.5], C3 = 0.1, mu3 = 0.01, kappa = 3/4")
+    print("Iskakov et al. 2022 frequency response, 500 points, W in [0.5, 1.5], C3 = 0.1, mu3 = 0.01, kappa = 3/4")
     print(f"  method  FrequencyResponseCurve : {tM * 1e3:8.2f} ms  (target <= 500 ms)  "
           f"max rel residual {Res(frc.speed, frc.amplitude):.1e}  peak {frc.amplitude.max():.6f}")
     print(f"  baseline scan + brentq        : {tB * 1e3:8.2f} ms  ({len(base)} roots)  "

@@ -1,4 +1,4 @@
-"""Benchmark: seed-001 centrifuge -- a 500-point frequency response and one slow passage in Exudyn.
+"""Benchmark: Iskakov et al. 2022 centrifuge -- a 500-point frequency response and one slow passage in Exudyn.
 
 1. Frequency response: reuses benchmarks/bench_averaging.py (FrequencyResponseCurve vs a scan +
    brentq baseline). Target <= 0.5 s.

@@ -11,6 +11,8 @@ Variants:
 * at node 17 an MRF damper, a cubic rubber support, a squeeze-film damper (Python only: the law
   branches on the state) added to the bearings: in the rotor's force user function ('object'),
   or as a connector (Python / symbolic);
+* the symbolic bearing connectors on the shaft reduced to its stations plus N = 8 or 16
+  fixed-interface modes (``reducedModes``; disc amplitude error 2.4e-5 at N = 8, see the reduced suite);
 * a frequency-dependent gas bearing at node 17 (2-pole rational fit): its states in the rotor object
   ('matrix') or in a connector object of its own; both all-C++.
 
@@ -86,6 +88,9 @@ def main():
     py = Run(rotor, endTime, bearingForm="connector")
     sy = Run(rotor, endTime, bearingForm="connector", symbolic=True)
     rows += [("bearings as connectors, Python UF (node 17)", py), ("bearings as connectors, symbolic UF", sy)]
+    for n in (8, 16):   # the same rotor with its shaft in a Craig-Bampton basis (stations kept)
+        rows.append((f"bearings as connectors, symbolic UF, reduced shaft N = {n}",
+                     Run(rotor, endTime, bearingForm="connector", symbolic=True, reducedModes=n)))
     ratios = [("linear cross-coupled bearing", py[1] / sy[1])]
     laws = {"MRF damper": MRFDamper(maxCurrent=2.0, coefficientSlope=800.0, zeroCurrentCoefficient=50.0),
             "cubic support": CubicSupport(1e5, 1e5, cubicStiffness=5e11, damping=30.0, cubicDamping=1e3),

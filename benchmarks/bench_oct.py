@@ -1,4 +1,4 @@
-"""Benchmark of the seed-000 matrix path: periodic OCT of one oscillator and the blower Campbell diagram.
+"""Benchmark of the Szolc et al. matrix path: periodic OCT of one oscillator and the blower Campbell diagram.
 
 Targets: periodic OCT (256 pieces per period) <= 0.5 s; Campbell at 145 speeds <= 50 ms.
 Baselines measured in the same run:
@@ -84,6 +84,6 @@ def BenchCampbell():
 
 
 if __name__ == "__main__":
-    BenchOct()                      # case B of seed 000 (1F at 6600 rpm)
+    BenchOct()                      # case B of Szolc et al. (1F at 6600 rpm)
     BenchOct(0.02, 0.5, 0.15)       # below resonance: more optimiser iterations
     BenchCampbell()

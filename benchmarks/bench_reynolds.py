@@ -37,7 +37,7 @@ def main():
     SolveStatic(b, pos, grid=g)  # warm-up (grid geometry, imports)
     nRep = 5 if a.quick else 20
 
-    print("== static solve, seed bearing (8 bar, 0 rpm, eps = 0.1), 72 x 24 ==")
+    print("== static solve, studied bearing (8 bar, 0 rpm, eps = 0.1), 72 x 24 ==")
     times, s = Timings(lambda: SolveStatic(b, pos, grid=g), nRep)
     tMed, tMin = statistics.median(times), min(times)
     print(f"time median {tMed * 1e3:.2f} ms (min {tMin * 1e3:.2f} ms), Newton iterations {s.iterations}; "

@@ -3,7 +3,7 @@
 measured in the same run: the way ROSS computes them (a new rotor and a full damped eigen-solution
 per stiffness or Q; a dense solve for the static case).
 
-Targets (issue 14): each < 0.5 s. Run: ``.venv/bin/python benchmarks/bench_ross_analyses.py``.
+Targets: each < 0.5 s. Run: ``.venv/bin/python benchmarks/bench_ross_analyses.py``.
 Exit status 0 if the targets are met and the fast and baseline results agree.
 """
 

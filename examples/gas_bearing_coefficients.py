@@ -1,4 +1,4 @@
-"""K(w), D(w) of the seed's hybrid gas bearing (8 bar, 0 rpm) from the Reynolds solver, and its rational fit.
+"""K(w), D(w) of the paper's hybrid gas bearing (8 bar, 0 rpm) from the Reynolds solver, and its rational fit.
 
 Headless, about 2 s.
 """

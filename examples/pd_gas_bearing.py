@@ -16,7 +16,7 @@ from exurotor.analysis.identification import IdentifyDamping
 from exurotor.machines.gasbearingrig import LoadGasBearingRig
 
 rig = LoadGasBearingRig()                          # rotor model incl. the gas film (Reynolds table, cached)
-pd = PDController(Kp=-1e5, Kd=0.0, N=1e4)          # seed case C; the filter corner N is reconstructed
+pd = PDController(Kp=-1e5, Kd=0.0, N=1e4)          # the paper's case C; the filter corner N is reconstructed
 h, uMax, endTime = 1e-5, 10.0, 0.08                # step (s), controller output limit (V), duration (s)
 
 P = np.zeros(rig.rotor.ndof)                       # impulse 1e-3 N s on x, y of the disc: q'(0) = M^-1 P

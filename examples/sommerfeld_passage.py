@@ -1,6 +1,6 @@
 """Sommerfeld effect: a DC motor runs a hinged centrifuge rotor up through its resonance (Exudyn).
 
-The seed-001 rig (models/centrifuge.toml: rigid rotor on a lower spherical joint, cubic rubber
+The Iskakov et al. 2022 rig (models/centrifuge.toml: rigid rotor on a lower spherical joint, cubic rubber
 support at 0.33 m, gravity, unbalance as a centre-of-mass offset) is built with
 CreateCentrifugeRotor (on CreateHingedRotor), a CubicSupport and a DCMotor whose voltage ramps slowly. Near the critical speed the whirl absorbs
 the motor's extra power: the spin stays "captured" below the no-load speed U/c_e, then escapes
@@ -20,9 +20,9 @@ from exurotor.laws.dcmotor import Schedule
 from exurotor.machines.centrifuge import LoadCentrifugeModel, ScaledCentrifugeModel
 
 eps = 0.1
-seed = LoadCentrifugeModel("centrifuge")
-rig = replace(ScaledCentrifugeModel(seed, eps), supportForm="radial")   # radial: exact circular whirl
-par, dim = EquivalentParameters(seed, eps, form="radial")  # dimensionless (averaged) parameters of this rig
+paperModel = LoadCentrifugeModel("centrifuge")
+rig = replace(ScaledCentrifugeModel(paperModel, eps), supportForm="radial")   # radial: exact circular whirl
+par, dim = EquivalentParameters(paperModel, eps, form="radial")  # dimensionless (averaged) parameters of this rig
 p, ce = dim.timeScale, rig.backEmfConstant                 # tau = p t; no-load speed U / c_e
 u1Start, nu, tauEnd = 0.9, 2.5e-4, 1600.0                  # slow ramp u1 = U / (c_e p) = 0.9 + nu tau
 endTime = tauEnd / p

@@ -442,8 +442,8 @@ def _CmdValidate(a):
     if a.markdown:
         from . import __version__
         from .io import WriteTextAtomic
-        WriteTextAtomic(a.markdown, "# Validation (V&V table)\n\nWritten by `exurotor validate --markdown` "
-                        f"(exurotor {__version__}). Each row compares a computed number with an independent "
+        WriteTextAtomic(a.markdown, "# Validation (V&V table)\n\nWritten by `exurotor validate --markdown"
+                        + (" --quick" if a.quick else "") + f"` (exurotor {__version__}). Each row compares a computed number with an independent "
                         "reference (closed form, published value or a second method); the relative error is "
                         "absolute where the reference is 0. Tolerances and their reasons are in the code of "
                         "each case (`exurotor/studies/`).\n\n" + ValidationTableMarkdown(cases)

@@ -1,4 +1,4 @@
-"""Seed 001 centrifuge: dimensionless parameters, critical speeds, full equations and slow passages.
+"""Iskakov et al. 2022 centrifuge: dimensionless parameters, critical speeds, full equations and slow passages.
 
 Dimensional data (:class:`exurotor.machines.centrifuge.CentrifugeModel`) -> dimensionless parameters with
 the time scale p (tau = p t)::

@@ -16,7 +16,7 @@ scaled so that its *reference* displacement ``c^T v_q`` is 1 (e.g. the x displac
 The modal mass is ``m = |1 / (2 i omega g_unit)|`` where ``g_unit`` is the modal input of a unit force
 acting at the reference point in the reference direction (generalised force ``c``); for a plain
 SDOF oscillator this returns its own mass. Then ``c_modal = 2 delta m`` and
-``k_modal = (delta^2 + omega^2) m`` (the normalisation of the seed-000 study, §2). The modal mass
+``k_modal = (delta^2 + omega^2) m`` (the normalisation of the Szolc et al. study, §2). The modal mass
 is a convention only: the energy scales with m and the control enters as u/m, so optimal controls
 and relative reductions do not depend on it.
 """

@@ -2,7 +2,7 @@
 
 Two forms of the nonlinear terms (x, y in m, vx, vy in m/s, forces in N on the rotor):
 
-* ``form="perAxis"`` (each axis on its own, as in the seed's Appendix B)::
+* ``form="perAxis"`` (each axis on its own, as in the paper's Appendix B)::
 
       fx = -kx x - k3 x^3 - c1 vx - c3 vx^3
       fy = -ky y - k3 y^3 - c1 vy - c3 vy^3

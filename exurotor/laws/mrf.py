@@ -1,6 +1,6 @@
 """Magneto-rheological fluid (MRF) damper in a bearing housing: a current-controlled viscous law.
 
-The seed-000 paper models the damper as linear in velocity, F = -u * v, with the control u equal
+The Szolc et al. paper models the damper as linear in velocity, F = -u * v, with the control u equal
 to the coil current I and I in [0, I_max]. The current-to-coefficient map is not given there; here
 it is **reconstructed** as
 

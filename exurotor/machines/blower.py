@@ -1,9 +1,9 @@
-"""The rigid overhung blower rotor with an MRF damper in bearing housing 1 (seed 000).
+"""The rigid overhung blower rotor with an MRF damper in bearing housing 1 (Szolc et al.).
 
 ``LoadBlowerModel`` reads ``models/blower_R2.toml`` or ``models/blower_R1.toml`` (layout in
 docs/blower.md and in the file headers) and returns a :class:`BlowerModel`: a
 :class:`~exurotor.model.rigidrotor.RigidRotorModel` (4 DOF, rotor axis z, q = [x, y, thetaX, thetaY])
-plus the MRF damper law and its station. The seed's x-axis model with r = [y, z, theta_z, theta_y]
+plus the MRF damper law and its station. The paper's x-axis model with r = [y, z, theta_z, theta_y]
 maps onto exurotor's as (y, z, theta_z, theta_y)_seed -> (x, y, thetaY, thetaX); the bearing stations
 a1 = -l1, a2 = -l2 measured from the mass centre become ``axialPosition`` (centre of mass at z = 0).
 

@@ -1,4 +1,4 @@
-"""The vertical gyroscopic centrifuge rotor of seed 001 (model data and its TOML loader).
+"""The vertical gyroscopic centrifuge rotor of Iskakov et al. 2022 (model data and its TOML loader).
 
 ``LoadCentrifugeModel`` reads ``models/centrifuge.toml`` (layout in docs/centrifuge.md and in the file
 header) and returns a :class:`CentrifugeModel`: the dimensional data of the rigid rotor on a lower
@@ -99,7 +99,7 @@ def ScaledCentrifugeModel(model, scale=DEFAULT_SCALE):
     """The rig whose tilt angles are ``scale`` times the dimensionless amplitudes (docs/centrifuge.md §6).
 
     Args:
-        model: :class:`CentrifugeModel` (the seed's data).
+        model: :class:`CentrifugeModel` (the paper's data).
         scale: eps in (0, 1].
 
     Returns:

@@ -4,7 +4,7 @@ All quantities SI. The film angle theta is measured from +x toward +y (the spin 
 axial coordinate z runs from 0 to L along the bearing. The film thickness of a journal at (X, Y) is
 ``h = C - X cos(theta) - Y sin(theta)`` (see docs/gas_bearing.md).
 
-Injector model (seed Eq. 2, reconstructed geometry): gas flows from the supply through an annular
+Injector model (paper's Eq. 2, reconstructed geometry): gas flows from the supply through an annular
 passage of outer diameter ``orificeDiameter`` (d0) and inner diameter d_int = d0 - 2*gap (the pin),
 of length ``feedLength``; the flow is fully developed annular Hagen-Poiseuille flow driven by
 (p_sup - p)/feedLength, scaled by the discharge coefficient. The actuator input u (V) changes the
@@ -23,7 +23,7 @@ __all__ = ["Gas", "Injector", "GasBearing", "AnnularFlowFactor"]
 
 
 def AnnularFlowFactor(outerDiameter, innerDiameter):
-    """Integral of the annular Poiseuille profile bracket of seed Eq. 2 over the annulus (m^4).
+    """Integral of the annular Poiseuille profile bracket of paper's Eq. 2 over the annulus (m^4).
 
     Q_hat = (pi/2) [ro^4 - ri^4 - (ro^2 - ri^2)^2 / ln(ro/ri)], so that the volumetric flow is
     Q = C_d/(4 mu) * dp/dx * Q_hat. Accepts complex innerDiameter (for complex-step derivatives).

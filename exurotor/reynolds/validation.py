@@ -41,7 +41,7 @@ def FiniteDifferenceStiffness(bearing, position, grid, relStep=1e-6, **kw):
 def FiniteDifferenceActiveForce(bearing, position, grid, step=1e-2, **kw):
     """dF/du by central differences of the nonlinear solver (N per unit input).
 
-    The default step (0.01 V = 1.5 nm of gap for the seed bearing) balances truncation and the
+    The default step (0.01 V = 1.5 nm of gap for the studied bearing) balances truncation and the
     1e-13 Newton round-off (measured optimum)."""
     base = SolveStatic(bearing, position, grid=grid, tolerance=1e-13, **kw)
     B = np.zeros((2, bearing.nInputs))

@@ -1,4 +1,4 @@
-"""Matrix-path parts of the blower MRF study (seed 000): Campbell diagram, modal SDOF cases, OCT.
+"""Matrix-path parts of the blower MRF study (Szolc et al.): Campbell diagram, modal SDOF cases, OCT.
 
 Pure numpy/scipy functions returning plain dicts and arrays; the Exudyn time simulations are added
 elsewhere. The two cases of the paper:

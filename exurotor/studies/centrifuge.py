@@ -1,4 +1,4 @@
-"""Study: the seed-001 centrifuge -- gyroscopic rigid rotor, cubic rubber support, non-ideal DC motor.
+"""Study: the Iskakov et al. 2022 centrifuge -- gyroscopic rigid rotor, cubic rubber support, non-ideal DC motor.
 
 Frequency responses (C3 = +-0.1, mu3 = 0.01, 0.02), the boundaries of the instability region vs mu3,
 slow passages through resonance (nu = 0.00025) up and down, ideal and non-ideal source, by three
@@ -32,7 +32,7 @@ from ..progress import Progress
 from .base import StudyResult, ValidationCase
 
 NAME = "centrifuge"
-TITLE = ("Centrifuge (seed 001): gyroscopic rigid rotor on a cubic rubber support with a DC motor -- "
+TITLE = ("Centrifuge (Iskakov et al. 2022): gyroscopic rigid rotor on a cubic rubber support with a DC motor -- "
          "resonance passage, Sommerfeld effect, averaged solutions, Exudyn model")
 
 __all__ = ["NAME", "TITLE", "Run", "ValidationCases", "Provenance", "PassageSet", "ThresholdReadings", "PASSAGE_RANGE"]

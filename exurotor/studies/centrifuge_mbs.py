@@ -1,6 +1,6 @@
-"""Exudyn multibody model of the seed-001 centrifuge, and its comparison in dimensionless variables.
+"""Exudyn multibody model of the Iskakov et al. 2022 centrifuge, and its comparison in dimensionless variables.
 
-The model (:func:`CreateCentrifugeMbs`) is the scaled seed rig built with the centrifuge builder
+The model (:func:`CreateCentrifugeMbs`) is the scaled studied rig built with the centrifuge builder
 (:func:`exurotor.builders.centrifuge.CreateCentrifugeRotor`, on the generic hinged-rotor builder);
 this module maps the dimensionless ramps and initial whirl onto it:
 
@@ -35,7 +35,7 @@ multibody model (sin alpha vs alpha, ~alpha^2/6 = 0.3 % at alpha = 0.13 rad for 
 
 The scaled rig (:func:`~exurotor.machines.centrifuge.ScaledCentrifugeModel`) and its parameters
 (:func:`~exurotor.analysis.centrifuge.EquivalentParameters`) live in the model and analysis layers and
-are re-exported here; this module maps the seed's data and dimensionless ramps onto the builder
+are re-exported here; this module maps the paper's data and dimensionless ramps onto the builder
 and reads the runs back in dimensionless variables.
 
 Default eps = 0.1: the largest tilt in the study's passages is 0.128 rad (support deflection 42 mm);
@@ -103,8 +103,8 @@ def CreateCentrifugeMbs(mbs, model, scale=DEFAULT_SCALE, source="nonIdeal", u1St
 
     Args:
         mbs: an Exudyn MainSystem.
-        model: :class:`~exurotor.machines.centrifuge.CentrifugeModel` with the seed's data (unscaled).
-        scale: eps (tilt angle = eps * dimensionless amplitude), in (0, 1]; 1 builds the seed's rig.
+        model: :class:`~exurotor.machines.centrifuge.CentrifugeModel` with the paper's data (unscaled).
+        scale: eps (tilt angle = eps * dimensionless amplitude), in (0, 1]; 1 builds the paper's rig.
         source: 'nonIdeal' (DC motor, voltage ramp u1(tau) = u1Start + rate tau) or 'ideal'
             (speed W(tau) = speedStart + rate tau).
         u1Start: dimensionless voltage at tau = 0 (non-ideal); U = c_e p u1.

@@ -1,7 +1,7 @@
-"""Study: the controllable hybrid gas journal bearing of the seed (Reynolds solver with injection).
+"""Study: the controllable hybrid gas journal bearing of the paper (Reynolds solver with injection).
 
 Pressure fields, load and attitude vs eccentricity and bearing number, K(w) and D(w) with and
-without injection, active-force coefficients B(w) against the seed's measured B, a rational fit
+without injection, active-force coefficients B(w) against the paper's measured B, a rational fit
 for the time domain, grid convergence, and the solver's validation rows (computed live).
 """
 
@@ -78,13 +78,13 @@ def Run(outDir, quick=False):
 
     notes = (
         "The geometry of the DTU rig (R, L, C, injector layout, C_d, feed length, actuator sensitivity) is not in "
-        "the seed text and is reconstructed (see provenance). The injection follows the seed's Eq. 2-3 (annular "
+        "the paper and is reconstructed (see provenance). The injection follows the paper's Eq. 2-3 (annular "
         "Hagen-Poiseuille flow, dp/dx = (p_s - p)/l). With the reconstructed 0.15 um/V sensitivity the model gives "
         f"B_xx = {bxx:.2f} N/V and B_yy = {byy:.2f} N/V at 0 rpm, 8 bar, i.e. {bxx / 9.2:.2f} and {byy / 11:.2f} "
-        "of the seed's measured 9.2 and 11 N/V; B is linear in the sensitivity, and "
+        "of the paper's measured 9.2 and 11 N/V; B is linear in the sensitivity, and "
         f"{gpi * 9.2 / bxx * 1e6:.2f} um/V would reproduce B_xx (not applied). The model gives B_xx ~ B_yy "
         "because the reconstructed load gives a small eccentricity; the model also predicts a phase lag of B "
-        "with frequency (gas film compressibility), which the seed's constant-B assumption neglects. "
+        "with frequency (gas film compressibility), which the paper's constant-B assumption neglects. "
         "Injected-case damping converges more slowly with the grid than stiffness because the 2 mm orifice "
         "spans about one cell on 72 x 24 (see hybridGridStudy).")
     return StudyResult(name=NAME, title=TITLE, summary=summary, figures=figures, validation=validation,
@@ -178,7 +178,7 @@ def _LoadMaps(st, summary):
     axs[2].plot(epsList, Wh[1], "s-", label="hybrid, 4000 rpm")
     axs[2].set_xlabel("eccentricity ratio")
     axs[2].set_ylabel("load capacity (N)")
-    axs[2].set_title("seed bearing, 8 bar, load along -y", fontsize=9)
+    axs[2].set_title("studied bearing, 8 bar, load along -y", fontsize=9)
     axs[2].legend(fontsize=7)
     figure = (_Save(fig, outDir, "load_attitude.png"),
               "Load capacity and attitude angle of the plain self-acting bearing vs eccentricity for several "
@@ -247,8 +247,8 @@ def _ActiveForceCoefficients(st, eqs, w, fHz, cases, summary):
                                "phaseBxx_1kHz_deg": float(np.degrees(np.angle(B[-1, 0, 0])))}
     axs[0].axhline(9.2, color="C0", lw=0.8, alpha=0.6)
     axs[0].axhline(11.0, color="C1", lw=0.8, alpha=0.6)
-    axs[0].text(5, 9.4, "seed measured B_xx = 9.2 N/V", fontsize=7)
-    axs[0].text(5, 11.2, "seed measured B_yy = 11 N/V", fontsize=7)
+    axs[0].text(5, 9.4, "paper's measured B_xx = 9.2 N/V", fontsize=7)
+    axs[0].text(5, 11.2, "paper's measured B_yy = 11 N/V", fontsize=7)
     axs[0].set_ylabel("|B| (N/V)")
     axs[1].set_ylabel("phase of B (deg)")
     for ax in axs:
@@ -256,7 +256,7 @@ def _ActiveForceCoefficients(st, eqs, w, fHz, cases, summary):
     _LegendAndGrid(axs, fontsize=6)
     figure = (_Save(fig, outDir, "active_force.png"),
               "Active-force coefficients B(w) (force per volt) from perturbing the injector gaps through the "
-              "reconstructed actuator map (0.15 um/V, push-pull pairs). Horizontal lines: the seed's measured "
+              "reconstructed actuator map (0.15 um/V, push-pull pairs). Horizontal lines: the paper's measured "
               "static values. The model value scales linearly with the assumed um/V sensitivity.")
     gpi = bearing.gapPerInput
     bxx = bsum["0rpm"]["Bxx_N_V"]
@@ -265,7 +265,7 @@ def _ActiveForceCoefficients(st, eqs, w, fHz, cases, summary):
         "perSpeed": bsum, "gapPerInput_m_V": gpi, "seedMeasured": {"Bxx_N_V": 9.2, "Byy_N_V": 11.0},
         "ratioModelToSeed": {"Bxx": bxx / 9.2, "Byy": byy / 11.0},
         "sensitivityThatWouldMatchSeedBxx_um_V": gpi * 9.2 / bxx * 1e6,
-        "note": "B is linear in the actuator sensitivity; no calibration to the seed values is applied"}
+        "note": "B is linear in the actuator sensitivity; no calibration to the paper's values is applied"}
     return figure, bxx, byy
 
 
@@ -416,12 +416,12 @@ def _InjectedCases(quick):
     g = Grid(48, 16) if quick else Grid(72, 24)
     pos = (0.05 * bi.clearance, -0.3 * bi.clearance)
     s = SolveStatic(bi, pos, grid=g)
-    out.append(V("mass balance: injected vs leaked (seed bearing, 8 bar, eps=0.3)", s.massFlowInjected,
+    out.append(V("mass balance: injected vs leaked (studied bearing, 8 bar, eps=0.3)", s.massFlowInjected,
                  s.massFlowLeaked, 1e-8, "second method", "kg/s", "sum of sources vs end fluxes; exact in FV"))
     Kfd, base = FiniteDifferenceStiffness(bi, pos, g)
     K = StaticStiffness(base)
     err = np.max(np.abs(K - Kfd)) / np.max(np.abs(Kfd))
-    out.append(V("K(w=0) vs FD of film force, seed bearing 0 rpm (max rel)", err, 0.0, 1e-5, "second method", "-",
+    out.append(V("K(w=0) vs FD of film force, studied bearing 0 rpm (max rel)", err, 0.0, 1e-5, "second method", "-",
                  "5 digits"))
     Bfd, base = FiniteDifferenceActiveForce(bi, pos, g)
     B = DynamicCoefficients(base, [0.0]).activeForce[0].real

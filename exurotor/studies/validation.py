@@ -15,7 +15,7 @@ Cases (each a :class:`~exurotor.studies.base.ValidationCase`):
   imaginary eigenvalues; Jeffcott critical speed from the Campbell crossing vs sqrt(k/m).
 
 ``SuiteCases`` adds the topic suites of :mod:`exurotor.studies.suites` (one module per topic);
-``AllValidationCases`` adds the fast validation subsets of the seed studies (each study module's
+``AllValidationCases`` adds the fast validation subsets of the paper studies (each study module's
 ``ValidationCases(quick)``), which is what ``exurotor validate`` prints.
 """
 

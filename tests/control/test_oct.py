@@ -1,8 +1,8 @@
-"""Seed 000: semi-active optimal control (Pontryagin) of the SDOF oscillator (items 19-28).
+"""Szolc et al.: semi-active optimal control (Pontryagin) of the SDOF oscillator (items 19-28).
 
 References: closed forms (passive energy, costate gains, the resonance theorem), second methods
 (finite differences, solve_ivp, shooting against the direct method, solve_bvp), and the recomputed
-map values of the seed-000 reference table.
+map values of the Szolc et al. reference table.
 """
 
 import math
@@ -81,7 +81,7 @@ def test_costate_closed_form():
 
 def test_adjoint_gradient_vs_finite_differences():
     # [M] item 20: exact periodic adjoint gradient vs central differences (h = 1e-6: FD error ~1e-9;
-    # tolerance 1e-5, far tighter than the seed's 1e-3 because the piece integrals are exact)
+    # tolerance 1e-5, far tighter than the paper's 1e-3 because the piece integrals are exact)
     rng = np.random.default_rng(0)
     z, r, wm = 0.02, 2.0, 0.15
     for eps in (0.0, 0.01):
@@ -149,7 +149,7 @@ def test_shooting_agrees_with_direct(zeta, rho, wMax):
 
 
 def test_shooting_failure_raises():
-    # the documented non-convergence at large authority, low rho (seed 000 §3) is an error, not a NaN
+    # the documented non-convergence at large authority, low rho (Szolc et al. §3) is an error, not a NaN
     d = PeriodicOCT(0.02, 0.25, 0.5, nPieces=64, polish=False)
     with pytest.raises(ConvergenceError, match="periodic direct"):
         PeriodicPMPShooting(0.02, 0.25, 0.5, np.concatenate([d.x0, d.lam0]), maxNewton=8)

@@ -1,6 +1,6 @@
-"""Seed 000: blower fixture, 4-DOF matrices, complex modes and the modal SDOF reduction.
+"""Szolc et al.: blower fixture, 4-DOF matrices, complex modes and the modal SDOF reduction.
 
-Reference numbers are from docs/blower.md (seed-000 reference table, items 1-18): [T] text of the
+Reference numbers are from docs/blower.md (Szolc et al. reference table, items 1-18): [T] text of the
 paper, [M] identities, [R] values of the reconstructed parameter sets recomputed independently.
 """
 
@@ -75,7 +75,7 @@ def test_matrix_identities(r2):
 
 
 def test_bearing_block_matches_seed_formula():
-    # [M] item 3: one bearing with cross terms at station a; the explicit block of the seed (its
+    # [M] item 3: one bearing with cross terms at station a; the explicit block of the paper (its
     # coordinates r = [y, z, theta_z, theta_y]) mapped onto exurotor's q = [x, y, thetaX, thetaY]
     a, kyy, kyz, kzy, kzz = -0.37, 3.1e5, 4.0e4, -2.5e4, 2.2e5
     seed = np.array([[kyy, kyz, a * kyy, -a * kyz],
@@ -87,7 +87,7 @@ def test_bearing_block_matches_seed_formula():
     b = LinearBearing(axialPosition=a, kxx=kyy, kxy=kyz, kyx=kzy, kyy=kzz)
     r = RigidRotorModel(mass=1.0, polarInertia=0.1, diametralInertia=0.2, bearings=[b])
     assert np.max(np.abs(r.Matrices(0.0).K - expected)) < 1e-12 * kyy
-    # isotropic pair: closed form of the seed, K[0,2]_seed = -k (l1 + l2) -> K[0,3] here
+    # isotropic pair: closed form of the paper, K[0,2]_seed = -k (l1 + l2) -> K[0,3] here
     k, l1, l2 = 4e5, 0.08, 0.355
     rr = BlowerRotor(60.0, 0.7, 1.2, k, l1, l2 - l1)
     K = rr.Matrices(0.0).K
@@ -203,7 +203,7 @@ def test_modal_sum_equals_full_response(r2):
     cm = ComplexModes(r2.rotor, W)
     res = ModalResponseSum(cm, r2.rotor.UnbalanceForce(W), W, T1[0])
     assert res.relativeError < 1e-10
-    # shares of case B (seed 000: 1F 54 %, 1B 24 %, 2B 19 %, 2F 3 %; 1 % abs)
+    # shares of case B (Szolc et al.: 1F 54 %, 1B 24 %, 2B 19 %, 2F 3 %; 1 % abs)
     assert res.shares == pytest.approx([0.24, 0.54, 0.19, 0.03], abs=0.01)
     # general non-symmetric, gyroscopic, overdamped-mode system: still exact
     rng = np.random.default_rng(3)

@@ -1,7 +1,7 @@
 """Stationary whirl of the averaged model: the response function G(s, W) = q^2 W^4 and its roots,
 the peak and backbone, and the phase, load torque and control parameter of a stationary point.
 
-Equation numbers (25)-(27), (50)-(53) are those of the seed-001 paper (docs/centrifuge.md).
+Equation numbers (25)-(27), (50)-(53) are those of the Iskakov et al. 2022 paper (docs/centrifuge.md).
 """
 
 import math

@@ -6,7 +6,7 @@
   the paper (closed form :func:`KononenkoThresholdClosedForm`), 'B' the det condition of the implemented
   model (:func:`NonIdealStabilityFunction`).
 
-Equation numbers are those of the seed-001 paper (docs/centrifuge.md).
+Equation numbers are those of the Iskakov et al. 2022 paper (docs/centrifuge.md).
 """
 
 import dataclasses

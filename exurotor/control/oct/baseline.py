@@ -1,4 +1,4 @@
-"""Numerical-optimisation baseline without the Pontryagin principle (the comparison of seed 000)."""
+"""Numerical-optimisation baseline without the Pontryagin principle (the comparison of Szolc et al.)."""
 
 import math
 

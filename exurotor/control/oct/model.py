@@ -1,6 +1,6 @@
 """The dimensionless semi-active OCT problem: argument checks, closed forms and the control law.
 
-Dimensional problem (seed 000, §3): ``m q'' + c q' + k q = f cos(nu t) - u(t) q'`` with the
+Dimensional problem (Szolc et al., §3): ``m q'' + c q' + k q = f cos(nu t) - u(t) q'`` with the
 semi-active control ``u in [0, uMax]`` (an MRF damper coefficient), minimising
 ``J = int (1/2 (k q^2 + m q'^2) + r u^2) dt``.
 
