@@ -267,12 +267,12 @@ def LevelOneStability(model, speed, stations, crossCouplings=None, qA=None, weig
     seed = 1 if Q[0] == 0.0 else 0
     lam0, v0 = _FirstForward(sysQ, speed, Q[seed], nModes)
     lams, vecs = [], []
-    if paper:
+    if seed:
         lam, v = tracker.At(Q[0], lam0, v0)
         lams.append(lam)
         vecs.append(v)
     lam, v = lam0, v0
-    for q in Q[paper:]:
+    for q in Q[seed:]:
         lam, v = tracker.At(q, lam, v)
         lams.append(lam)
         vecs.append(v)

@@ -220,7 +220,7 @@ def SingleShootingOCT(zeta, rho, wMax, nPeriods, lam0=None, start="passive", see
             raise InputError(f"{where}: start = {start!r}: must be one of ['passive', 'random']")
         lp = EvaluateSchedule(PieceCache(z, r, T / 64), np.full(64, 0.5 * wm), True, 0.0, True).lams[0]
         if start == "random":
-            rng = np.random.default_rng(paper)
+            rng = np.random.default_rng(seed)
             lam0 = rng.normal(size=2) * max(np.linalg.norm(lp), 1e-12)
         else:
             lam0 = lp
