@@ -25,6 +25,7 @@ from .reducedbasis import NotReducible, ReducedSolver
 from .speedgrid import CheckShapes, CheckSpeeds, CheckSystem, MatrixFeed
 from .sparseeigen import DENSE_MODAL_MAX_DOF, FullDampedModes
 from .statespace import SelectOscillatory, ZeroLevel
+from .resultio import LosslessResult
 from .whirl import TiltDofs, WhirlLabels
 
 __all__ = ["CampbellResult", "Campbell"]
@@ -34,7 +35,7 @@ _PROGRESS_DELAY = 2.0
 
 
 @dataclass
-class CampbellResult(FrequenciesInHz):
+class CampbellResult(FrequenciesInHz, LosslessResult):
     """Modal quantities over a speed grid.
 
     Columns are mode *branches*: with tracking, column j follows one physical mode across the
@@ -90,20 +91,6 @@ class CampbellResult(FrequenciesInHz):
         idx = np.nonzero(np.isfinite(wd))[0]
         return idx[np.argsort(wd[idx], kind="stable")]
 
-    def Save(self, path, units="rad/s"):
-        """Write this result as JSON, losslessly (see :mod:`exurotor.analysis.resultio`)."""
-        from .resultio import SaveResult
-        return SaveResult(self, path, units)
-
-    @classmethod
-    def Load(cls, path):
-        """Read a result written by :meth:`Save` (or the command line's ``--json``)."""
-        from .resultio import LoadResult
-        res = LoadResult(path)
-        if not isinstance(res, cls):
-            from ..errors import ModelFileError
-            raise ModelFileError(path, "kind", f"holds a {type(res).__name__}, not a {cls.__name__}")
-        return res
 
     def ToDict(self):
         """Plain-data form for JSON (per speed, modes sorted by damped frequency).

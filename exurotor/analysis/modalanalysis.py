@@ -27,6 +27,7 @@ from ..units import TWO_PI
 from .sparseeigen import FullDampedModes
 from .speedgrid import CheckShapes, CheckSystem
 from .statespace import SelectOscillatory, ZeroLevel
+from .resultio import LosslessResult
 from .whirl import TiltDofs, WhirlLabels
 
 __all__ = ["ModalResult", "ModalAnalysis", "ModalAssuranceCriterion"]
@@ -91,7 +92,7 @@ class FrequenciesInHz:
 
 
 @dataclass
-class ModalResult(FrequenciesInHz):
+class ModalResult(FrequenciesInHz, LosslessResult):
     """Damped complex modes at one speed.
 
     Attributes:
@@ -126,20 +127,6 @@ class ModalResult(FrequenciesInHz):
         """Speed in rpm."""
         return self.speed * 60.0 / TWO_PI
 
-    def Save(self, path, units="rad/s"):
-        """Write this result as JSON, losslessly (see :mod:`exurotor.analysis.resultio`)."""
-        from .resultio import SaveResult
-        return SaveResult(self, path, units)
-
-    @classmethod
-    def Load(cls, path):
-        """Read a result written by :meth:`Save` (or the command line's ``--json``)."""
-        from .resultio import LoadResult
-        res = LoadResult(path)
-        if not isinstance(res, cls):
-            from ..errors import ModelFileError
-            raise ModelFileError(path, "kind", f"holds a {type(res).__name__}, not a {cls.__name__}")
-        return res
 
 
 def _BuildModal(speed, lam, Phi, lateralDofs, nModes, tiltDofs=None, zero=0.0):

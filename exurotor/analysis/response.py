@@ -31,6 +31,7 @@ from ..model.size import CheckModelSize
 from ..progress import Progress
 from .sparselinalg import FactorSparse
 from ..units import TWO_PI
+from .resultio import LosslessResult
 from .speedgrid import CheckSpeeds, CheckSystem, MatrixFeed
 
 __all__ = ["UnbalanceResult", "UnbalanceResponse", "HarmonicResponse"]
@@ -40,7 +41,7 @@ _PROGRESS_DELAY = 2.0
 
 
 @dataclass
-class UnbalanceResult:
+class UnbalanceResult(LosslessResult):
     """Unbalance response over a speed grid at selected stations.
 
     Attributes:
@@ -59,20 +60,6 @@ class UnbalanceResult:
     def speedsRpm(self):
         return self.speeds * 60.0 / TWO_PI
 
-    def Save(self, path, units="rad/s"):
-        """Write this result as JSON, losslessly (see :mod:`exurotor.analysis.resultio`)."""
-        from .resultio import SaveResult
-        return SaveResult(self, path, units)
-
-    @classmethod
-    def Load(cls, path):
-        """Read a result written by :meth:`Save` (or the command line's ``--json``)."""
-        from .resultio import LoadResult
-        res = LoadResult(path)
-        if not isinstance(res, cls):
-            from ..errors import ModelFileError
-            raise ModelFileError(path, "kind", f"holds a {type(res).__name__}, not a {cls.__name__}")
-        return res
 
     def _Col(self, node):
         try:

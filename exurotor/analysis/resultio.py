@@ -35,7 +35,7 @@ from ..errors import InputError, ModelFileError
 from ..io import WriteTextAtomic
 from ..units import TWO_PI
 
-__all__ = ["ResultToDict", "ResultFromDict", "SaveResult", "LoadResult", "FORMAT_VERSION",
+__all__ = ["LosslessResult", "ResultToDict", "ResultFromDict", "SaveResult", "LoadResult", "FORMAT_VERSION",
            "RESULT_UNITS", "UnitNames"]
 
 #: version of the file layout
@@ -281,3 +281,20 @@ def LoadResult(path):
     except ValueError as e:
         raise ModelFileError(p, "", f"not JSON: {e}") from None
     return ResultFromDict(d, where=str(p))
+
+
+class LosslessResult:
+    """``Save(path)`` / ``Load(path)`` of a result object as a lossless JSON file (the modal, Campbell
+    and unbalance results inherit them)."""
+
+    def Save(self, path, units="rad/s"):
+        """Write this result as JSON, losslessly (see :mod:`exurotor.analysis.resultio`)."""
+        return SaveResult(self, path, units)
+
+    @classmethod
+    def Load(cls, path):
+        """Read a result written by :meth:`Save` (or the command line's ``--json``)."""
+        res = LoadResult(path)
+        if not isinstance(res, cls):
+            raise ModelFileError(path, "kind", f"holds a {type(res).__name__}, not a {cls.__name__}")
+        return res
