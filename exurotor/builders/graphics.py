@@ -19,7 +19,7 @@ import numpy as np
 
 import exudyn as exu
 
-from ..checks import CheckFinite, CheckPositive
+from ..checks import CheckPositive
 from ..errors import InputError
 
 __all__ = ["AddRotorGraphics", "SetDeflectionScale", "CheckGraphicsArguments", "ROTOR_COLOR", "DISC_COLOR",

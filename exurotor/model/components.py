@@ -11,7 +11,8 @@ import numpy as np
 from ..checks import CheckFinite, CheckInteger, CheckNonNegative, CheckPositive, CheckIncreasing
 from ..errors import InputError
 
-__all__ = ["Disc", "PointMass", "LinearBearing", "Unbalance", "Support", "BEARING_COEFFICIENTS"]
+__all__ = ["Disc", "PointMass", "LinearBearing", "Unbalance", "Support", "BEARING_COEFFICIENTS",
+           "SupportCoordinates", "CheckBearingSupports"]
 
 #: names of the eight linear bearing coefficients, row = force direction, column = displacement
 BEARING_COEFFICIENTS = ("kxx", "kxy", "kyx", "kyy", "cxx", "cxy", "cyx", "cyy")
@@ -288,3 +289,31 @@ class LinearBearing:
 
     def __repr__(self):
         return f"LinearBearing({', '.join(f'{k}={v!r}' for k, v in self.AsDict().items())})"
+
+
+def SupportCoordinates(supports, firstDof, where):
+    """Two coordinates (x, y) per pedestal support, numbered from ``firstDof``.
+
+    Returns:
+        ({name: [ix, iy]}, the dofMap rows [(name, 'x'), (name, 'y'), ...]).
+
+    Raises:
+        InputError: an entry that is not a :class:`Support`, or a repeated name.
+    """
+    dofs, rows = {}, []
+    for i, sup in enumerate(supports):
+        if not isinstance(sup, Support):
+            raise InputError(f"{where}: supports[{i}] = {sup!r}: must be a Support")
+        if sup.name in dofs:
+            raise InputError(f"{where}: supports[{i}].name = {sup.name!r}: names must be unique")
+        dofs[sup.name] = [firstDof + 2 * len(dofs), firstDof + 2 * len(dofs) + 1]
+        rows += [(sup.name, "x"), (sup.name, "y")]
+    return dofs, rows
+
+
+def CheckBearingSupports(bearings, supportNames, where):
+    """Every bearing's ``support`` names a defined support (or is None); else InputError."""
+    for i, b in enumerate(bearings):
+        if getattr(b, "support", None) is not None and b.support not in supportNames:
+            raise InputError(f"{where}: bearings[{i}].support = {b.support!r}: unknown support; defined: "
+                             f"{sorted(supportNames) or 'none'}")

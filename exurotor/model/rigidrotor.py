@@ -16,7 +16,7 @@ import numpy as np
 from ..checks import CheckFinite, CheckNonNegative, CheckPositive
 from ..errors import InputError
 from .base import SystemMatrices
-from .components import LinearBearing, Support
+from .components import CheckBearingSupports, LinearBearing, SupportCoordinates
 
 __all__ = ["RigidRotorModel", "StationMatrix"]
 
@@ -73,18 +73,9 @@ class RigidRotorModel:
         self.name = name
         self.supports = list(supports)
         self.dofMap = [("com", "x"), ("com", "y"), ("com", "thetaX"), ("com", "thetaY")]
-        self._supportDofs = {}
-        for i, sup in enumerate(self.supports):
-            if not isinstance(sup, Support):
-                raise InputError(f"{w}: supports[{i}] = {sup!r}: must be a Support")
-            if sup.name in self._supportDofs:
-                raise InputError(f"{w}: supports[{i}].name = {sup.name!r}: names must be unique")
-            self._supportDofs[sup.name] = [len(self.dofMap), len(self.dofMap) + 1]
-            self.dofMap += [(sup.name, "x"), (sup.name, "y")]
-        for i, b in enumerate(self.bearings):
-            if b.support is not None and b.support not in self._supportDofs:
-                raise InputError(f"{w}: bearings[{i}].support = {b.support!r}: unknown support; defined: "
-                                 f"{sorted(self._supportDofs) or 'none'}")
+        self._supportDofs, rows = SupportCoordinates(self.supports, len(self.dofMap), w)
+        self.dofMap += rows
+        CheckBearingSupports(self.bearings, self._supportDofs, w)
         self.ndof = len(self.dofMap)
         self.lateralDofs = np.array([[0, 1]])
 

@@ -37,7 +37,8 @@ import numpy as np
 from ..checks import CheckFinite
 from ..errors import InputError
 from .base import SystemMatrices
-from .components import Disc, LinearBearing, PointMass, Support, Unbalance
+from .components import (CheckBearingSupports, Disc, LinearBearing, PointMass, SupportCoordinates,
+                         Unbalance)
 from .material import Material
 from .shaft import LayeredShaftElement, ShaftElement
 from .size import CheckModelSize
@@ -176,20 +177,11 @@ class RotorModel:
                 self.dofMap += [(int(c.node), str(s)) for s in names]
                 nextDof += len(names)
         self.supports = list(supports)
-        self._supportDofs = {}
-        for i, sup in enumerate(self.supports):
-            if not isinstance(sup, Support):
-                raise InputError(f"{w}: supports[{i}] = {sup!r}: must be a Support")
-            if sup.name in self._supportDofs:
-                raise InputError(f"{w}: supports[{i}].name = {sup.name!r}: names must be unique")
-            self._supportDofs[sup.name] = np.array([nextDof, nextDof + 1])
-            self.dofMap += [(sup.name, "x"), (sup.name, "y")]
-            nextDof += 2
-        for i, b in enumerate(self.bearings):
-            name = getattr(b, "support", None)
-            if name is not None and name not in self._supportDofs:
-                raise InputError(f"{w}: bearings[{i}].support = {name!r}: unknown support; defined: "
-                                 f"{sorted(self._supportDofs) or 'none'}")
+        dofs, rows = SupportCoordinates(self.supports, nextDof, w)
+        self._supportDofs = {name: np.array(d) for name, d in dofs.items()}
+        self.dofMap += rows
+        nextDof += len(rows)
+        CheckBearingSupports(self.bearings, self._supportDofs, w)
         self.ndof = nextDof
         self.nShaftDofs = nShaft
         self.lateralDofs = np.arange(nShaft).reshape(self.nNodes, 4)[:, :2].copy()
