@@ -43,7 +43,8 @@ def test_smooth_field_has_no_oscillation():
 @pytest.mark.slow
 def test_stored_reference_recomputed():
     # the stored grid-converged value is reproduced by its own procedure (Richardson, 192 x 64 / 384 x 128);
-    # the table keeps 8 significant digits, so the rounding alone is up to 6e-9 relative
+    # the table keeps 8 significant digits of the load (rounding up to 6e-9 relative) and the attitude
+    # to 1e-6 deg (rounding up to 5e-7 deg)
     w, a = ra.GridConvergedReference(1.0, 0.5, 10.0)
     wRef, aRef = ra.GRID_CONVERGED[(1.0, 0.5, 10.0)]
-    assert abs(w / wRef - 1) < 2e-8 and abs(a - aRef) < 1e-7
+    assert abs(w / wRef - 1) < 2e-8 and abs(a - aRef) < 1e-6
