@@ -28,20 +28,17 @@ def _Rig():
 
 def _Forward(model, W, count):
     """Lowest ``count`` eigenvalues with positive imaginary part of the matrix path (dense)."""
-    import scipy.linalg as sl
+    from ...analysis.statespace import DampedEigenvalues
     S = model.Matrices(W).Dense()
-    n = model.ndof
-    A = np.block([[np.zeros((n, n)), np.eye(n)],
-                  [-np.linalg.solve(S.M, S.K), -np.linalg.solve(S.M, S.C + W * S.G)]])
-    lam = sl.eigvals(A)
+    lam = DampedEigenvalues(S.M, S.K, S.C + W * S.G, vectors=False)
     lam = lam[lam.imag > 0]
     return lam[np.argsort(lam.imag)][:count]
 
 
 def _Harmonic(model, W):
-    import scipy.sparse.linalg as spl
-    S = model.Matrices(W)
-    return spl.spsolve((S.K - W ** 2 * S.M + 1j * W * (S.C + W * S.G)).tocsc(), model.UnbalanceForce(W))
+    """Steady unbalance response at the spin speed W (matrix path)."""
+    from ...analysis.response import HarmonicResponse
+    return HarmonicResponse(model, W, model.UnbalanceForce(W), W)
 
 
 def EigenvalueCases():
