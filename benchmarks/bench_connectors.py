@@ -2,17 +2,22 @@
 
 The 17-element benchmark rotor (models/fe17_benchmark.toml) at a prescribed 100 Hz spin, generalized-
 alpha at the validation step h = 2.5e-5 s (amplitude error ~1e-4), started on the harmonic solution.
-Printed per variant: wall and CPU time (this process; robust when the machine is shared) per
-simulated second and the CPU-time ratio to the baseline measured in the same run (today's fast form: both bearings in the C++ matrices, symbolic unbalance loads, no Python
-in the loop). Per component the ratio Python / symbolic connector is printed as well.
+Printed per variant: CPU time of this process per simulated second (robust when the machine is
+shared), best of 3 runs, the cost per step (40 000 steps per simulated second) and the ratio to the
+baseline measured in the same run (both bearings in the C++ matrices, symbolic unbalance loads, no
+Python in the loop). Per component the ratio Python / symbolic connector is printed as well.
+
+Machine references in the same run, so that a reader can see how fast (or loaded) the machine was:
+a fixed numpy workload, and Exudyn's floor for this model: one ObjectGenericODE2 with the same
+constant matrices and nothing else (no loads, sensors, stations or connectors).
 
 Variants:
 * bearings as connectors (node 0 built-in diagonal, node 17 cross-coupled: Python or symbolic UF);
 * at node 17 an MRF damper, a cubic rubber support, a squeeze-film damper (Python only: the law
   branches on the state) added to the bearings: in the rotor's force user function ('object'),
   or as a connector (Python / symbolic);
-* the symbolic bearing connectors on the shaft reduced to its stations plus N = 8 or 16
-  fixed-interface modes (``reducedModes``; disc amplitude error 2.4e-5 at N = 8, see the reduced suite);
+* the bearing connectors on the shaft reduced to its stations plus N = 8 or 16 fixed-interface
+  modes (``reducedModes``; disc amplitude error 2.4e-5 at N = 8, see the reduced suite);
 * a frequency-dependent gas bearing at node 17 (2-pole rational fit): its states in the rotor object
   ('matrix') or in a connector object of its own; both all-C++.
 
@@ -56,17 +61,64 @@ def Harmonic(model):
                        model.UnbalanceForce(SPEED))
 
 
+REPEAT = 3
+
+
 def Run(model, endTime, laws=(), **kwargs):
+    """(wall, CPU) s per simulated second, best of REPEAT runs (the build is not timed)."""
     X = Harmonic(model)
-    mbs = exu.SystemContainer().AddSystem()
-    CreateFlexibleRotor(mbs, model, speed=SPEED, stationLaws=laws, initialDisplacement=X.real,
-                        initialVelocity=(1j * SPEED * X).real, **kwargs)
-    if any(getattr(law, "usesControl", False) for _, law in laws):
-        AddControlInput(mbs, "u", lambda mbs, t: 1.0)
-    mbs.Assemble()
-    cpu = time.process_time()
-    res = SimulateTime(mbs, endTime, stepSize=H, solver="GeneralizedAlpha", progress=False)
-    return res.wallTimePerSimulatedSecond, (time.process_time() - cpu) / endTime
+    walls, cpus = [], []
+    for _ in range(REPEAT):
+        mbs = exu.SystemContainer().AddSystem()
+        CreateFlexibleRotor(mbs, model, speed=SPEED, stationLaws=laws, initialDisplacement=X.real,
+                            initialVelocity=(1j * SPEED * X).real, **kwargs)
+        if any(getattr(law, "usesControl", False) for _, law in laws):
+            AddControlInput(mbs, "u", lambda mbs, t: 1.0)
+        mbs.Assemble()
+        cpu = time.process_time()
+        res = SimulateTime(mbs, endTime, stepSize=H, solver="GeneralizedAlpha", progress=False)
+        cpus.append((time.process_time() - cpu) / endTime)
+        walls.append(res.wallTimePerSimulatedSecond)
+    return min(walls), min(cpus)
+
+
+def ExudynFloor(model, endTime):
+    """(wall, CPU) s per simulated second of one ObjectGenericODE2 with the rotor's constant
+    matrices and nothing else: what Exudyn's generalized-alpha needs for this many coordinates."""
+    from exudyn.itemInterface import NodeGenericODE2, ObjectGenericODE2
+    from exurotor.builders.linearmodel import Container, ExtendedMatrices, SpinInertia
+    Mx, Kx, Dx, _ = ExtendedMatrices(model, SPEED, SpinInertia(model))
+    X = Harmonic(model)
+    q0 = list(X.real) + [0.0]
+    v0 = list((1j * SPEED * X).real) + [SPEED]
+    walls, cpus = [], []
+    for _ in range(REPEAT):
+        mbs = exu.SystemContainer().AddSystem()
+        nd = mbs.AddNode(NodeGenericODE2(referenceCoordinates=[0.0] * len(q0), initialCoordinates=q0,
+                                         initialCoordinates_t=v0, numberOfODE2Coordinates=len(q0)))
+        mbs.AddObject(ObjectGenericODE2(nodeNumbers=[nd], massMatrix=Container(Mx, True),
+                                        stiffnessMatrix=Container(Kx, True), dampingMatrix=Container(Dx, True),
+                                        forceVector=[0.0] * len(q0)))
+        mbs.Assemble()
+        cpu = time.process_time()
+        res = SimulateTime(mbs, endTime, stepSize=H, solver="GeneralizedAlpha", progress=False)
+        cpus.append((time.process_time() - cpu) / endTime)
+        walls.append(res.wallTimePerSimulatedSecond)
+    return min(walls), min(cpus)
+
+
+def NumpyReference():
+    """CPU ms of a fixed numpy workload (100 solves of a 200 x 200 system), best of 5."""
+    rng = np.random.default_rng(1)
+    A = rng.standard_normal((200, 200)) + 200 * np.eye(200)
+    b = rng.standard_normal(200)
+    best = math.inf
+    for _ in range(5):
+        c = time.process_time()
+        for _ in range(100):
+            np.linalg.solve(A, b)
+        best = min(best, time.process_time() - c)
+    return 1e3 * best
 
 
 def GasBearingModel(rotor):
@@ -82,15 +134,23 @@ def GasBearingModel(rotor):
 def main():
     endTime = float(sys.argv[1]) if len(sys.argv) > 1 else 0.2
     rotor = LoadRotorModel(MODEL)
-    print(f"fe17 rotor, spin 100 Hz, GA h = {H:g} s, {endTime:g} s simulated per variant (one run each)")
+    steps = 1.0 / H
+    print(f"fe17 rotor, spin 100 Hz, GA h = {H:g} s, {endTime:g} s simulated per variant, best of {REPEAT} "
+          f"(CPU); load average {os.getloadavg()[0]:.2f} (2 cores)")
+    print(f"machine reference: numpy workload {NumpyReference():.1f} ms CPU")
+    floor = ExudynFloor(rotor, endTime)
     base = Run(rotor, endTime, bearingForm="matrix")
-    rows = [("baseline: bearings in K (bearingForm='matrix')", base)]
+    rows = [("Exudyn floor: bare ObjectGenericODE2, same matrices", floor),
+            ("baseline: bearings in K (bearingForm='matrix')", base)]
     py = Run(rotor, endTime, bearingForm="connector")
     sy = Run(rotor, endTime, bearingForm="connector", symbolic=True)
     rows += [("bearings as connectors, Python UF (node 17)", py), ("bearings as connectors, symbolic UF", sy)]
     for n in (8, 16):   # the same rotor with its shaft in a Craig-Bampton basis (stations kept)
-        rows.append((f"bearings as connectors, symbolic UF, reduced shaft N = {n}",
+        rows.append((f"reduced shaft N = {n}: bearings in K", Run(rotor, endTime, bearingForm="matrix", reducedModes=n)))
+        rows.append((f"reduced shaft N = {n}: bearings as connectors, symbolic UF",
                      Run(rotor, endTime, bearingForm="connector", symbolic=True, reducedModes=n)))
+    rows.append(("reduced shaft N = 8: bearings as connectors, Python UF",
+                 Run(rotor, endTime, bearingForm="connector", reducedModes=8)))
     ratios = [("linear cross-coupled bearing", py[1] / sy[1])]
     laws = {"MRF damper": MRFDamper(maxCurrent=2.0, coefficientSlope=800.0, zeroCurrentCoefficient=50.0),
             "cubic support": CubicSupport(1e5, 1e5, cubicStiffness=5e11, damping=30.0, cubicDamping=1e3),
@@ -106,13 +166,15 @@ def main():
     gbModel = GasBearingModel(rotor)
     rows += [("gas bearing: fit states in the rotor object", Run(gbModel, endTime, bearingForm="matrix")),
              ("gas bearing: connector object with its own states", Run(gbModel, endTime, bearingForm="connector"))]
-    print(f"{'variant':62s} {'wall/sim s':>10s} {'CPU/sim s':>10s} {'/ baseline':>10s}")
+    print(f"{'variant':62s} {'wall/sim s':>10s} {'CPU/sim s':>10s} {'us/step':>8s} {'/ baseline':>10s}")
     for label, (wall, cpu) in rows:
-        print(f"{label:62s} {wall:10.3f} {cpu:10.3f} {cpu / base[1]:10.2f}")
+        print(f"{label:62s} {wall:10.3f} {cpu:10.3f} {1e6 * cpu / steps:8.2f} {cpu / base[1]:10.2f}")
     print("Python / symbolic connector, CPU time (same run):")
     for label, r in ratios:
         print(f"  {label:40s} {r:6.2f}")
-    print("target: FE rotor with station connectors <= 0.3 s per simulated second (GA, h = 2.5e-5 s)")
+    print(f"target: FE rotor with station connectors <= 0.3 s per simulated second (GA, h = {H:g} s), "
+          f"i.e. <= {0.3e6 / steps:.1f} us per step; Exudyn's floor for the full model here: "
+          f"{1e6 * floor[1] / steps:.1f} us per step")
 
 
 if __name__ == "__main__":

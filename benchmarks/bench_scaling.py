@@ -13,8 +13,8 @@ unbalance and bearings at the same axial positions). Printed, per size:
 * peak traced memory (tracemalloc) of the Campbell run, per coordinate;
 * fitted exponent t ~ n^p of the sparse paths over all sizes;
 * the crossover sizes (dense vs sparse undamped and damped eigen-solutions on small models);
-* Exudyn: set-up and per-step time of the generalized-alpha integration with sparse constant
-  matrices (68 ... 544 elements);
+* Exudyn: set-up and per-step CPU time of the generalized-alpha integration of the full FE rotor
+  (68 ... 4352 elements), against the former numerically differentiated rotor object;
 * a Dask sweep (LocalCluster, 2 workers) of 40 cases on the 4352-element model against serial.
 
 Timings are the best of a few runs on a shared, loaded 2-core machine, single BLAS thread: the
@@ -214,39 +214,60 @@ def Scaling(folder, quick, noDense=False):
 
 
 def ExudynSteps(folder):
-    """Set-up and per-step cost of Exudyn's generalized-alpha on the sparse constant matrices.
+    """Set-up and per-step CPU cost of Exudyn's generalized-alpha on the full FE rotor.
 
-    The per-step cost is the difference of a 40-step and a 10-step run over 30 steps (the set-up,
-    the first Jacobian and its factorisation, is in both).
+    ``CreateFlexibleRotor`` at a prescribed 50 Hz (sparse constant matrices, symbolic unbalance
+    loads, EigenSparse, modified Newton), h = 1e-5 s. Set-up = build + Assemble + the first
+    Jacobian and its factorisation (a 10-step run minus 10 steps); per step = the difference of a
+    110-step and a 10-step run over 100 steps; best of 2, CPU time of this process. Reference in
+    the same run: the same rotor object without its jacobianUserFunction (Exudyn then
+    differentiates the object numerically: the former default), up to 2180 coordinates.
     """
     import exudyn as exu
 
     from exurotor.builders.flexible import CreateFlexibleRotor
     from exurotor.builders.simulate import SimulateTime
     h = 1e-5
-    print(f"\nExudyn: generalized-alpha, sparse constant matrices (EigenSparse), h = {h:g} s")
-    ns, setup, step = [], [], []
-    for k in (4, 8, 16, 32):
-        rotor = LoadRotorModel(Write(folder, k))
+    print(f"\nExudyn: generalized-alpha on CreateFlexibleRotor (sparse, EigenSparse), h = {h:g} s, CPU time")
 
-        def Run(steps):
-            mbs = exu.SystemContainer().AddSystem()
-            CreateFlexibleRotor(mbs, rotor, speed=2 * np.pi * 50.0, useSparse=True)
-            mbs.Assemble()
-            t = time.perf_counter()
-            SimulateTime(mbs, steps * h, stepSize=h, solver="GeneralizedAlpha",
-                         linearSolver="EigenSparse", progress=False)
-            return time.perf_counter() - t
-        t10 = min(Run(10) for _ in range(2))
-        t40 = min(Run(40) for _ in range(2))
-        ns.append(rotor.ndof)
-        step.append(max((t40 - t10) / 30, 1e-9))
-        setup.append(max(t10 - 10 * step[-1], 1e-9))
-        print(f"{17 * k:6d} elements, n = {rotor.ndof:5d}: set-up {setup[-1]:7.3f} s, "
-              f"{step[-1] * 1e3:8.3f} ms per step", flush=True)
-    n = np.array(ns, float)
-    print(f"fitted exponent Exudyn: set-up {FitExponent(n, np.array(setup)):.2f}, "
-          f"per step {FitExponent(n, np.array(step)):.2f}")
+    def Run(rotor, steps, numericalJacobian):
+        c = time.process_time()
+        mbs = exu.SystemContainer().AddSystem()
+        items = CreateFlexibleRotor(mbs, rotor, speed=2 * np.pi * 50.0, useSparse=True)
+        if numericalJacobian:
+            mbs.SetObjectParameter(items.object, "jacobianUserFunction", 0)
+        mbs.Assemble()
+        SimulateTime(mbs, steps * h, stepSize=h, solver="GeneralizedAlpha", linearSolver="EigenSparse",
+                     progress=False)
+        return time.process_time() - c
+
+    rows = {False: [], True: []}
+    print(f"{'elements':>8s} {'n':>6s} {'set-up s':>9s} {'us/step':>8s} {'us/step/n':>9s} | "
+          f"{'former: set-up s':>16s} {'us/step':>8s}")
+    for k in (4, 8, 16, 32, 64, 256):
+        rotor = LoadRotorModel(Write(folder, k))
+        out = []
+        for numerical in (False, True):
+            if numerical and rotor.ndof > 2200:
+                out.append(None)
+                continue
+            t10 = min(Run(rotor, 10, numerical) for _ in range(2))
+            t110 = min(Run(rotor, 110, numerical) for _ in range(2))
+            step = max((t110 - t10) / 100, 1e-9)
+            setup = max(t10 - 10 * step, 1e-9)
+            rows[numerical].append((rotor.ndof, setup, step))
+            out.append((setup, step))
+        (su, st), former = out
+        fs = f"{former[0]:16.3f} {former[1] * 1e6:8.1f}" if former else f"{'-':>16s} {'-':>8s}"
+        print(f"{17 * k:8d} {rotor.ndof:6d} {su:9.3f} {st * 1e6:8.1f} {st * 1e6 / rotor.ndof:9.3f} | {fs}",
+              flush=True)
+    for numerical, label in ((False, "analytic Jacobian (default)"), (True, "numerical Jacobian (former)")):
+        r = np.array(rows[numerical], float)
+        big = r[:, 0] >= 1000
+        print(f"fitted exponent, {label}: set-up {FitExponent(r[:, 0], r[:, 1]):.2f}, per step "
+              f"{FitExponent(r[:, 0], r[:, 2]):.2f} (n >= 1000: set-up "
+              f"{FitExponent(r[big, 0], r[big, 1]) if big.sum() > 1 else float('nan'):.2f}, per step "
+              f"{FitExponent(r[big, 0], r[big, 2]) if big.sum() > 1 else float('nan'):.2f})")
 
 
 def DaskSweep(folder):

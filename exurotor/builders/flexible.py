@@ -87,7 +87,8 @@ class FlexibleRotorItems:
         spinSensors: (angle sensor, speed sensor).
         speed: reference (prescribed) speed (rad/s).
         prescribedSpin: True for the ideal source.
-        unbalanceLoads: LoadCoordinates of the symbolic unbalance form (empty for 'python').
+        unbalanceLoads: loads of the symbolic unbalance form: a LoadForceVector per unbalanced station,
+            a LoadCoordinate per other unbalanced coordinate (empty for 'python').
         useSparse: the MatrixContainers are sparse.
         state: run-time values shared with the user functions (reference speed 'speedRef' in rad/s,
             'spinInertia' in kg m^2, the IdealSource 'source', caches); changed by SetRotorSpeed.
@@ -450,12 +451,15 @@ def CreateFlexibleRotor(mbs, rotorModel, speed=0.0, driveTorque=None, stationLaw
 
     allNodes = list(nodes) + ([extraNode] if extraNode is not None else []) + [spinNode]
     needUF = bool(unb or laws or varSpeed)
+    # Always an analytic Jacobian: without one Exudyn differentiates the object numerically (n
+    # residual evaluations, a dense n x n block), which made set-up and steps grow like n^2..n^3
+    jacobianUF = UFjacobian if needUF else _ZeroJacobianUF(nTot, useSparse)
     obj = mbs.AddObject(ObjectGenericODE2(
         name=name, nodeNumbers=allNodes,
         massMatrix=Container(Mx, useSparse), stiffnessMatrix=Container(Kx, useSparse),
         dampingMatrix=Container(Dx, useSparse), forceVector=[0.0] * nTot,
         forceUserFunction=UFforce if needUF else 0, massMatrixUserFunction=massUF,
-        jacobianUserFunction=UFjacobian if needUF else 0,
+        jacobianUserFunction=jacobianUF,
         visualization={"show": False, "color": [-1.0, -1.0, -1.0, -1.0], "triangleMesh": [],
                        "showNodes": False, "graphicsDataUserFunction": 0}))
 
@@ -573,6 +577,17 @@ def _AddNodes(mbs, rotorModel, name, q0, v0, phi0, speed, stationNodes):
     return nodes, extraNode, spinNode, stations, locations
 
 
+def _ZeroJacobianUF(nTot, useSparse):
+    """jacobianUserFunction of a rotor object without force user function: the force part is zero,
+    Exudyn adds the constant K and D itself (an empty container, built once)."""
+    import scipy.sparse as sp
+    zero = Container(sp.csr_matrix((nTot, nTot)), useSparse)
+
+    def UFjacobian(mbs, t, itemNumber, q, q_t, fODE2, fODE2_t):
+        return zero
+    return UFjacobian
+
+
 def _SommerfeldMassUF(Mx, unb, iS, nTot, useSparse):
     """massMatrixUserFunction: M_e plus the unbalance coupling M[i, phi] = M[phi, i] = -Im(U_i e^{i phi})."""
     cos, sin = math.cos, math.sin
@@ -627,8 +642,13 @@ def _AddMarkersAndSensors(mbs, items, sensorNodes, name):
 
 
 def _AddSymbolicUnbalance(mbs, items, unb, speed, phi0, name):
-    """LoadCoordinate per unbalanced coordinate: f_i = W^2 (re cos(W t + phi0) - im sin(W t + phi0))."""
-    from exudyn.itemInterface import LoadCoordinate
+    """Recorded symbolic unbalance loads, f_i = W^2 (re cos(W t + phi0) - im sin(W t + phi0)).
+
+    The (x, y) pair of a station is one LoadForceVector on its position marker (one evaluation of
+    the phase per step instead of two; a load costs about as much as its evaluation); any other
+    unbalanced coordinate (tilts, a model without stations) a LoadCoordinate.
+    """
+    from exudyn.itemInterface import LoadCoordinate, LoadForceVector
     from .symbolic import RecordUserFunction, SymbolicVariable
     esym = exu.symbolic
     wVar = SymbolicVariable(mbs, f"{name}.unbalanceSpeed", speed)
@@ -640,7 +660,28 @@ def _AddSymbolicUnbalance(mbs, items, unb, speed, phi0, name):
             ph = wVar * t + phi0
             return wVar * wVar * (re * esym.cos(ph) - im * esym.sin(ph))
         return UFunbalance
-    for i, re, im in unb:
+
+    def MakeVector(ux, uy):
+        def UFunbalanceVector(mbs, t, loadVector):
+            ph = wVar * t + phi0
+            c = esym.cos(ph)
+            s = esym.sin(ph)
+            w2 = wVar * wVar
+            return [w2 * (ux[0] * c - ux[1] * s), w2 * (uy[0] * c - uy[1] * s), 0.0]
+        return UFunbalanceVector
+    byIndex = {i: (re, im) for i, re, im in unb}
+    lateral = NodeLateralDofs(items.rotorModel)
+    for node, st in sorted(items.stations.items()):
+        ix, iy = (int(v) for v in lateral[node])
+        if ix not in byIndex and iy not in byIndex:
+            continue
+        ux, uy = byIndex.pop(ix, (0.0, 0.0)), byIndex.pop(iy, (0.0, 0.0))
+        ld = mbs.AddLoad(LoadForceVector(name=f"{name}:unbalance{node}", markerNumber=st.markerPosition,
+                                         loadVector=[0.0, 0.0, 0.0]))
+        mbs.SetLoadParameter(ld, "loadVectorUserFunction",
+                             RecordUserFunction(mbs, MakeVector(ux, uy), "loadVectorUserFunction", ld))
+        items.unbalanceLoads.append(ld)
+    for i, (re, im) in sorted(byIndex.items()):
         nd, loc = items.coordinateLocations[i]
         mk = mbs.AddMarker(MarkerNodeCoordinate(nodeNumber=nd, coordinate=loc))
         ld = mbs.AddLoad(LoadCoordinate(name=f"{name}:unbalance{i}", markerNumber=mk, load=0.0))
