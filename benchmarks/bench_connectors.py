@@ -12,7 +12,8 @@ a fixed numpy workload, and Exudyn's floor for this model: one ObjectGenericODE2
 constant matrices and nothing else (no loads, sensors, stations or connectors).
 
 Variants:
-* bearings as connectors (node 0 built-in diagonal, node 17 cross-coupled: Python or symbolic UF);
+* bearings as connectors: node 0 a built-in diagonal CartesianSpringDamper, node 17 (cross-coupled)
+  the default constant-matrix ObjectGenericODE2 or, for the comparison, a Python or symbolic UF;
 * at node 17 an MRF damper, a cubic rubber support, a squeeze-film damper (Python only: the law
   branches on the state) added to the bearings: in the rotor's force user function ('object'),
   or as a connector (Python / symbolic);
@@ -39,6 +40,7 @@ import scipy.sparse.linalg as spl  # noqa: E402
 
 import exudyn as exu  # noqa: E402
 
+from exurotor.builders.connectors import CreateStationConnector  # noqa: E402
 from exurotor.builders.controls import AddControlInput  # noqa: E402
 from exurotor.builders.flexible import CreateFlexibleRotor  # noqa: E402
 from exurotor.builders.simulate import SimulateTime  # noqa: E402
@@ -64,14 +66,26 @@ def Harmonic(model):
 REPEAT = 3
 
 
-def Run(model, endTime, laws=(), **kwargs):
-    """(wall, CPU) s per simulated second, best of REPEAT runs (the build is not timed)."""
+def Run(model, endTime, laws=(), crossBearing=None, **kwargs):
+    """(wall, CPU) s per simulated second, best of REPEAT runs (the build is not timed).
+
+    ``crossBearing`` 'python' / 'symbolic': the cross-coupled bearing at node 17 as a user-function
+    connector of that kind (``CreateStationConnector(userFunction=True)``) instead of the default
+    all-C++ constant-matrix connector.
+    """
     X = Harmonic(model)
+    built = model
+    if crossBearing is not None:
+        built = RotorModel(model.shaft, discs=model.discs, bearings=[model.bearings[0]], unbalances=model.unbalances)
+        kwargs = dict(kwargs, stations=[17])
     walls, cpus = [], []
     for _ in range(REPEAT):
         mbs = exu.SystemContainer().AddSystem()
-        CreateFlexibleRotor(mbs, model, speed=SPEED, stationLaws=laws, initialDisplacement=X.real,
-                            initialVelocity=(1j * SPEED * X).real, **kwargs)
+        items = CreateFlexibleRotor(mbs, built, speed=SPEED, stationLaws=laws, initialDisplacement=X.real,
+                                    initialVelocity=(1j * SPEED * X).real, **kwargs)
+        if crossBearing is not None:
+            CreateStationConnector(mbs, items.Station(17), model.bearings[1], symbolic=crossBearing == "symbolic",
+                                   userFunction=True, name="bearing17")
         if any(getattr(law, "usesControl", False) for _, law in laws):
             AddControlInput(mbs, "u", lambda mbs, t: 1.0)
         mbs.Assemble()
@@ -142,15 +156,18 @@ def main():
     base = Run(rotor, endTime, bearingForm="matrix")
     rows = [("Exudyn floor: bare ObjectGenericODE2, same matrices", floor),
             ("baseline: bearings in K (bearingForm='matrix')", base)]
-    py = Run(rotor, endTime, bearingForm="connector")
-    sy = Run(rotor, endTime, bearingForm="connector", symbolic=True)
-    rows += [("bearings as connectors, Python UF (node 17)", py), ("bearings as connectors, symbolic UF", sy)]
+    con = Run(rotor, endTime, bearingForm="connector")
+    py = Run(rotor, endTime, bearingForm="connector", crossBearing="python")
+    sy = Run(rotor, endTime, bearingForm="connector", crossBearing="symbolic")
+    rows += [("bearings as connectors (default: all C++)", con),
+             ("bearings as connectors, node 17 Python UF", py), ("bearings as connectors, node 17 symbolic UF", sy)]
     for n in (8, 16):   # the same rotor with its shaft in a Craig-Bampton basis (stations kept)
         rows.append((f"reduced shaft N = {n}: bearings in K", Run(rotor, endTime, bearingForm="matrix", reducedModes=n)))
-        rows.append((f"reduced shaft N = {n}: bearings as connectors, symbolic UF",
-                     Run(rotor, endTime, bearingForm="connector", symbolic=True, reducedModes=n)))
-    rows.append(("reduced shaft N = 8: bearings as connectors, Python UF",
-                 Run(rotor, endTime, bearingForm="connector", reducedModes=8)))
+        rows.append((f"reduced shaft N = {n}: bearings as connectors (all C++)",
+                     Run(rotor, endTime, bearingForm="connector", reducedModes=n)))
+    for form in ("symbolic", "python"):
+        rows.append((f"reduced shaft N = 8: connectors, node 17 {form} UF",
+                     Run(rotor, endTime, bearingForm="connector", crossBearing=form, reducedModes=8)))
     ratios = [("linear cross-coupled bearing", py[1] / sy[1])]
     laws = {"MRF damper": MRFDamper(maxCurrent=2.0, coefficientSlope=800.0, zeroCurrentCoefficient=50.0),
             "cubic support": CubicSupport(1e5, 1e5, cubicStiffness=5e11, damping=30.0, cubicDamping=1e3),

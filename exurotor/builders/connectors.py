@@ -138,8 +138,62 @@ def _IsDiagonalLinear(law):
     return (type(law) is LinearBearingLaw and law.kxy == law.kyx == law.cxy == law.cyx == 0.0)
 
 
+def _PositionNode(mbs, side):
+    """The node of a station side or support side whose first two coordinates are its lateral
+    displacement (x, y) from a laterally centred reference (StationItems, a MarkerNodePosition, a
+    NodeIndex), or None."""
+    if isinstance(side, StationItems):
+        return side.positionNode
+    if isinstance(side, (SupportItems, HousingItems)):
+        node = side.node
+    elif isinstance(side, exu.NodeIndex):
+        node = side
+    elif isinstance(side, exu.MarkerIndex):
+        marker = mbs.GetMarker(side)
+        if marker.get("markerType") != "NodePosition":
+            return None
+        node = exu.NodeIndex(int(marker["nodeNumber"]))
+    else:
+        return None
+    ref = np.atleast_1d(np.asarray(mbs.GetNode(node)["referenceCoordinates"], dtype=float))
+    return node if ref.size >= 2 and ref[0] == 0.0 and ref[1] == 0.0 else None
+
+
+def _LinearNodes(mbs, station, support, localPosition):
+    """[station node] or [station node, support node] of the constant-matrix form of a linear law,
+    or None where the sides are not nodes with lateral coordinates (a body point, an offset on ground)."""
+    stationNode = _PositionNode(mbs, station)
+    if stationNode is None:
+        return None
+    if support is None:
+        offset = localPosition is not None and any(float(p) != 0.0 for p in list(localPosition)[:2])
+        return None if offset else [stationNode]
+    supportNode = _PositionNode(mbs, support)
+    return None if supportNode is None else [stationNode, supportNode]
+
+
+def _LinearConnector(mbs, nodes, law, name):
+    """A constant linear law as an ObjectGenericODE2 over the station (and support) node: force on
+    the station -K x_rel - C v_rel, its opposite on the support; K, C in C++ (no user function)."""
+    from .linearmodel import Container, ZeroJacobianUF
+    K2, C2 = law.Linearization()
+    pad = _PaddedNodes(mbs, nodes)
+    n = pad["size"]
+    T = np.zeros((2, n))
+    sel = pad["select"]
+    T[:, sel[:2]] = np.eye(2)
+    if len(nodes) > 1:
+        T[:, sel[2:4]] = -np.eye(2)
+    return mbs.AddObject(ObjectGenericODE2(
+        name=name, nodeNumbers=list(nodes), massMatrix=Container(np.zeros((n, n)), True),
+        stiffnessMatrix=Container(T.T @ K2 @ T, True), dampingMatrix=Container(T.T @ C2 @ T, True),
+        forceVector=[0.0] * n, jacobianUserFunction=ZeroJacobianUF(n, True),
+        visualization={"show": False, "color": [-1.0, -1.0, -1.0, -1.0], "triangleMesh": [], "showNodes": False,
+                       "graphicsDataUserFunction": 0}))
+
+
 def CreateStationConnector(mbs, station, component, support=None, localPosition=None, speed=0.0,
-                           symbolic=False, controlName="u", name="connector", show=False):
+                           symbolic=False, controlName="u", name="connector", show=False, userFunction=False):
     """Connect a rotor station to ground or to a support with a lateral machine component.
 
     Args:
@@ -157,9 +211,19 @@ def CreateStationConnector(mbs, station, component, support=None, localPosition=
         controlName: the control input (``AddControlInput``) read by laws with ``usesControl``.
         name: item name.
         show: Exudyn's visualisation switch of the connector.
+        userFunction: True: a user-function connector (symbolic or Python, see ``symbolic``) also
+            for constant linear coefficients, which otherwise need no user function (e.g. to
+            compare the forms).
+
+    Constant linear coefficients (a constant LinearBearing or a LinearBearingLaw) are all-C++: a
+    built-in CartesianSpringDamper when they are diagonal, else (cross-coupling) an
+    ObjectGenericODE2 with the constant 2x2 K and C over the station's node and the support's
+    node (ground, a pedestal, a housing, a NodePosition marker or a node), whatever ``symbolic``
+    says; against a body point or an offset point on ground the user function form is used.
 
     Returns:
-        ObjectIndex of the CartesianSpringDamper.
+        ObjectIndex of the CartesianSpringDamper (or of the ObjectGenericODE2 of cross-coupled
+        constant coefficients).
 
     Example:
         >>> import exudyn as exu
@@ -175,8 +239,12 @@ def CreateStationConnector(mbs, station, component, support=None, localPosition=
     w = "CreateStationConnector"
     law = LawOf(component, speed if isinstance(speed, (int, float)) else 0.0)
     m1 = _StationMarker(mbs, station, w)
+    if type(law) is LinearBearingLaw and not userFunction and not _IsDiagonalLinear(law):
+        nodes = _LinearNodes(mbs, station, support, localPosition)
+        if nodes is not None:
+            return _LinearConnector(mbs, nodes, law, name)
     m0 = SupportMarker(mbs, support, localPosition, w)
-    if _IsDiagonalLinear(law):
+    if _IsDiagonalLinear(law) and not userFunction:
         return mbs.AddObject(ObjectConnectorCartesianSpringDamper(
             name=name, markerNumbers=[m0, m1], stiffness=[law.kxx, law.kyy, 0.0],
             damping=[law.cxx, law.cyy, 0.0], visualization=_Visualization(show)))

@@ -50,7 +50,7 @@ from ..laws.base import LateralLaw, TorqueLaw
 from .drive import AddFlexibleSpinDrive, ResolveDrive, WarnSpinSampling
 from .graphics import AddRotorGraphics, CheckGraphicsArguments
 from .linearmodel import (AxialPositions, Container, Csr, Dense, ExtendedMatrices, IsIdealSource,
-                          NodeLayout, SpinInertia)
+                          NodeLayout, SpinInertia, ZeroJacobianUF)
 from .reduced import NodeLateralDofs, ReducedRotor
 from .registry import RegisterRotor, UniqueRotorName
 from .rotorview import BEARING_FORMS, RotorWithoutConnectors
@@ -453,7 +453,7 @@ def CreateFlexibleRotor(mbs, rotorModel, speed=0.0, driveTorque=None, stationLaw
     needUF = bool(unb or laws or varSpeed)
     # Always an analytic Jacobian: without one Exudyn differentiates the object numerically (n
     # residual evaluations, a dense n x n block), which made set-up and steps grow like n^2..n^3
-    jacobianUF = UFjacobian if needUF else _ZeroJacobianUF(nTot, useSparse)
+    jacobianUF = UFjacobian if needUF else ZeroJacobianUF(nTot, useSparse)
     obj = mbs.AddObject(ObjectGenericODE2(
         name=name, nodeNumbers=allNodes,
         massMatrix=Container(Mx, useSparse), stiffnessMatrix=Container(Kx, useSparse),
@@ -575,17 +575,6 @@ def _AddNodes(mbs, rotorModel, name, q0, v0, phi0, speed, stationNodes):
         name=f"{name}:spin", referenceCoordinates=[0.0], initialCoordinates=[phi0],
         initialCoordinates_t=[speed], numberOfODE2Coordinates=1))
     return nodes, extraNode, spinNode, stations, locations
-
-
-def _ZeroJacobianUF(nTot, useSparse):
-    """jacobianUserFunction of a rotor object without force user function: the force part is zero,
-    Exudyn adds the constant K and D itself (an empty container, built once)."""
-    import scipy.sparse as sp
-    zero = Container(sp.csr_matrix((nTot, nTot)), useSparse)
-
-    def UFjacobian(mbs, t, itemNumber, q, q_t, fODE2, fODE2_t):
-        return zero
-    return UFjacobian
 
 
 def _SommerfeldMassUF(Mx, unb, iS, nTot, useSparse):

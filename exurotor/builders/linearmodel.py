@@ -11,7 +11,7 @@ import numpy as np
 import exudyn as exu
 
 __all__ = ["Dense", "Csr", "Container", "NodeLayout", "AxialPositions", "SpinInertia", "BearingStations",
-           "BearingTable", "ExtendedMatrices", "IsIdealSource"]
+           "BearingTable", "ExtendedMatrices", "IsIdealSource", "ZeroJacobianUF"]
 
 
 def Dense(A):
@@ -146,3 +146,19 @@ def ExtendedMatrices(model, speed, spinInertia):
 def IsIdealSource(speed):
     """True if ``speed`` is a speed schedule (IdealSource protocol: Speed(t), Angle(t), Acceleration(t))."""
     return all(hasattr(speed, a) for a in ("Speed", "Angle", "Acceleration"))
+
+
+def ZeroJacobianUF(n, sparse):
+    """``jacobianUserFunction`` of an ObjectGenericODE2 whose force user function is absent (zero).
+
+    With it Exudyn takes the object's Jacobian from its constant K and D (added by Exudyn itself)
+    instead of differentiating the object numerically (n residual evaluations and a dense n x n
+    block per Jacobian). The empty container is built once; ``sparse`` must match the object's
+    matrices.
+    """
+    import scipy.sparse as sp
+    zero = Container(sp.csr_matrix((n, n)), sparse)
+
+    def UFjacobian(mbs, t, itemNumber, q, q_t, fODE2, fODE2_t):
+        return zero
+    return UFjacobian

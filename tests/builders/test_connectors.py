@@ -70,8 +70,32 @@ def test_rotor_on_pedestals_eigenvalues_vs_matrix_path(rotor, form):
         lam = ExudynEigenvalues(mbs)
         ref = _Reference(model, W)
         assert lam.shape == ref.shape == (model.ndof,)
-        # built-in diagonal connectors are exact; the cross-coupled ones (pedB bearing and
-        # support) go through Exudyn's numerical Jacobian of a linear force: ~1e-10 measured
+        # all connectors are constant C++ matrices (built-in diagonal ones, cross-coupled pedB
+        # bearing and support as constant-matrix objects): only the eigen-solver's round-off remains
+        assert np.max(np.abs(lam - ref) / np.abs(ref)) < 1e-8
+
+
+@pytest.mark.parametrize("form", ["builtin", "python", "symbolic"])
+def test_cross_coupled_bearing_connector_forms_vs_matrix_path(rotor, form):
+    # node 17 (kxy = 1e5, kyx = -1e5) as a connector on its station; the matrix path holds it in K
+    from exurotor.builders.connectors import CreateStationConnector
+    b0, b1 = rotor.bearings
+    mbs = exu.SystemContainer().AddSystem()
+    items = CreateFlexibleRotor(mbs, RotorModel(rotor.shaft, discs=rotor.discs, bearings=[b0],
+                                                unbalances=rotor.unbalances), speed=0.0, stations=[17])
+    con = CreateStationConnector(mbs, items.Station(17), b1, symbolic=form == "symbolic",
+                                 userFunction=form != "builtin")
+    kind = mbs.GetObject(con)["objectType"]
+    # the default needs no user function: a constant-matrix ObjectGenericODE2
+    assert kind == ("GenericODE2" if form == "builtin" else "ConnectorCartesianSpringDamper")
+    mbs.Assemble()
+    for W in (0.0, SPEED):
+        SetRotorSpeed(mbs, items, W)
+        lam = ExudynEigenvalues(mbs)
+        ref = _Reference(rotor, W)
+        assert lam.shape == ref.shape == (rotor.ndof,)
+        # flipping the cross-coupling signs moves the eigenvalues at 100 Hz by 1.1e-2 (at rest
+        # the flipped bearing is a mirror image with the same eigenvalues): far outside 1e-8
         assert np.max(np.abs(lam - ref) / np.abs(ref)) < 1e-8
 
 
