@@ -178,14 +178,17 @@ def CreateFlexibleRotor(mbs, rotorModel, speed=0.0, driveTorque=None, stationLaw
         unbalanceForm: 'python' (in the force user function, from the spin state) or 'symbolic'
             (prescribed spin only: one ``LoadCoordinate`` per unbalanced coordinate with a recorded
             symbolic load U*Omega^2*cos(Omega t + ...), evaluated in C++; identical forcing since
-            phi = phi0 + Omega t exactly). 'auto': 'symbolic' for a prescribed spin. Without station
-            laws the symbolic form leaves no Python user function in the loop (about 3x faster).
+            phi = phi0 + Omega t exactly; the (x, y) pair of a station is one LoadForceVector).
+            'auto': 'symbolic' for a prescribed spin. Without station laws the symbolic form
+            leaves no Python user function in the loop (about 3x faster).
         stations: FE nodes that get station nodes and markers (``FlexibleRotorItems.stations``,
             see :mod:`exurotor.builders.stations`) besides those made anyway (nodes with a disc,
             point mass, bearing, unbalance, sensor or station law); 'all' for every node.
         bearingForm: where the model's bearings go. 'matrix': into the constant K, C of the rotor
             object (fastest; supports become extra coordinates of the object); 'connector': every
-            LinearBearing a CartesianSpringDamper on its station, every FrequencyDependentBearing
+            LinearBearing a connector on its station (all C++ for constant coefficients: a built-in
+            CartesianSpringDamper, or a constant-matrix ObjectGenericODE2 with cross-coupling; a
+            user-function CartesianSpringDamper if tabulated), every FrequencyDependentBearing
             a gas-bearing connector (its states in a node of its own), every support a mass point
             on its own connector to ground (:mod:`exurotor.builders.connectors`); 'auto' (default):
             connectors for the bearings on supports (and the supports), K for the others.
@@ -451,9 +454,11 @@ def CreateFlexibleRotor(mbs, rotorModel, speed=0.0, driveTorque=None, stationLaw
 
     allNodes = list(nodes) + ([extraNode] if extraNode is not None else []) + [spinNode]
     needUF = bool(unb or laws or varSpeed)
-    # Always an analytic Jacobian: without one Exudyn differentiates the object numerically (n
-    # residual evaluations, a dense n x n block), which made set-up and steps grow like n^2..n^3
-    jacobianUF = UFjacobian if needUF else ZeroJacobianUF(nTot, useSparse)
+    # An analytic Jacobian also without force function: else Exudyn differentiates the object
+    # numerically (n residual evaluations, a dense n x n block), which made set-up and steps grow
+    # like n^2..n^3. Dense containers keep the numerical one: a dense Jacobian function fails in
+    # Exudyn's eigen-solver next to sparse objects (the connectors); dense is for small models.
+    jacobianUF = UFjacobian if needUF else (ZeroJacobianUF(nTot, True) if useSparse else 0)
     obj = mbs.AddObject(ObjectGenericODE2(
         name=name, nodeNumbers=allNodes,
         massMatrix=Container(Mx, useSparse), stiffnessMatrix=Container(Kx, useSparse),
