@@ -31,6 +31,8 @@ import sys
 import time
 from pathlib import Path
 
+os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")   # the numpy reference and any BLAS: one thread
+os.environ.setdefault("OMP_NUM_THREADS", "1")
 os.environ.setdefault("EXUDYN_SUPPRESS_UI_WINDOW_OPEN", "1")
 os.environ.setdefault("EXUDYN_NO_USER_SETTINGS", "1")
 os.environ.setdefault("EXUROTOR_NO_PROGRESS", "1")
@@ -51,6 +53,9 @@ from exurotor.machines.gasbearingelement import FrequencyDependentBearing  # noq
 from exurotor.model.modelio import LoadRotorModel  # noqa: E402
 from exurotor.model.rotor import RotorModel  # noqa: E402
 from exurotor.reynolds.rationalfit import RationalFit  # noqa: E402
+
+# the script's folder is on sys.path (Python adds it for `python benchmarks/<name>.py`)
+from timing import NumpyReference  # noqa: E402
 
 MODEL = Path(__file__).resolve().parents[1] / "models" / "fe17_benchmark.toml"
 SPEED = 2 * math.pi * 100.0
@@ -119,30 +124,6 @@ def ExudynFloor(model, endTime):
         cpus.append((time.process_time() - cpu) / endTime)
         walls.append(res.wallTimePerSimulatedSecond)
     return min(walls), min(cpus)
-
-
-def NumpyReference():
-    """CPU ms of a fixed numpy workload (100 solves of a 200 x 200 system), best of 5."""
-    rng = np.random.default_rng(1)
-    A = rng.standard_normal((200, 200)) + 200 * np.eye(200)
-    b = rng.standard_normal(200)
-    best = math.inf
-    for _ in range(5):
-        c = time.process_time()
-        for _ in range(100):
-            np.linalg.solve(A, b)
-        best = min(best, time.process_time() - c)
-    return 1e3 * best
-
-
-def GasBearingModel(rotor):
-    w = np.linspace(0.0, 2e4, 40)
-    s = 1j * w
-    Z = np.zeros((w.size, 2, 2), dtype=complex)
-    Z[:, 0, 0] = Z[:, 1, 1] = 1e6 + 5e5 * s / (s + 3e3) + 2e5 * s / (s + 1.2e4)
-    Z[:, 0, 1], Z[:, 1, 0] = 1e5, -1e5
-    gb = FrequencyDependentBearing(17, RationalFit.Fit(w, Z, nPoles=2))
-    return RotorModel(rotor.shaft, discs=rotor.discs, bearings=[rotor.bearings[0], gb], unbalances=rotor.unbalances)
 
 
 def main():

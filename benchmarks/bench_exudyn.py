@@ -16,6 +16,8 @@ against the harmonic solution over the last 0.1 s, and the ratio to the default 
   function, Exudyn's fast module (``EXUDYN_MODULE=fast``, no range checks, AVX2; a subprocess);
 * step sizes 1e-4 / 5e-5 / 2.5e-5 s for the accuracy–cost trade.
 
+A fixed numpy workload (``timing.NumpyReference``) shows how fast the machine was in the same run.
+
 Run: .venv/bin/python benchmarks/bench_exudyn.py
 """
 
@@ -26,6 +28,8 @@ import sys
 import time
 from pathlib import Path
 
+os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")   # the numpy reference and any BLAS: one thread
+os.environ.setdefault("OMP_NUM_THREADS", "1")
 os.environ.setdefault("EXUDYN_SUPPRESS_UI_WINDOW_OPEN", "1")
 os.environ.setdefault("EXUDYN_NO_USER_SETTINGS", "1")
 os.environ.setdefault("EXUROTOR_NO_PROGRESS", "1")
@@ -37,6 +41,9 @@ import exudyn as exu  # noqa: E402
 from exurotor.builders.flexible import CreateFlexibleRotor  # noqa: E402
 from exurotor.builders.simulate import HarmonicComponent, SimulateTime  # noqa: E402
 from exurotor.model.modelio import LoadRotorModel  # noqa: E402
+
+# the script's folder is on sys.path (Python adds it for `python benchmarks/<name>.py`)
+from timing import NumpyReference  # noqa: E402
 
 MODEL = Path(__file__).resolve().parents[1] / "models" / "fe17_benchmark.toml"
 SPEED = 2 * math.pi * 100.0
@@ -130,6 +137,7 @@ def main():
         return
     print(f"fe17 benchmark: {model.ndof} FE coordinates + spin, 100 Hz, GA rho_inf = 0.9, {END_TIME:g} s "
           f"simulated per run, best of {REPEAT} (CPU); load average {os.getloadavg()[0]:.2f} (2 cores)")
+    print(f"machine reference: numpy workload {NumpyReference():.1f} ms CPU (100 solves 200 x 200, one thread)")
     print(f"harmonic disc amplitude |X| = {abs(X[4 * DISC]):.6e} m, |Y| = {abs(X[4 * DISC + 1]):.6e} m")
     floor = Floor(model, X)
     base = Run(model, X)

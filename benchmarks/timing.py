@@ -12,7 +12,7 @@ Example:
 
 import time
 
-__all__ = ["Timings", "BestOf"]
+__all__ = ["Timings", "BestOf", "NumpyReference"]
 
 
 def Timings(function, repeat):
@@ -42,3 +42,19 @@ def BestOf(function, repeat):
     """
     times, result = Timings(function, repeat)
     return min(times), result
+
+
+def NumpyReference():
+    """CPU ms of a fixed numpy workload (100 solves of one 200 x 200 system), best of 5: a machine
+    speed reference printed next to a benchmark's figures (set the BLAS thread count first)."""
+    import numpy as np
+    rng = np.random.default_rng(1)
+    A = rng.standard_normal((200, 200)) + 200 * np.eye(200)
+    b = rng.standard_normal(200)
+    best = float("inf")
+    for _ in range(5):
+        c = time.process_time()
+        for _ in range(100):
+            np.linalg.solve(A, b)
+        best = min(best, time.process_time() - c)
+    return 1e3 * best

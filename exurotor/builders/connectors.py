@@ -12,8 +12,9 @@ Forms of the force (:func:`CreateStationConnector`):
 
 * built in (C++, no user function): constant, diagonal linear coefficients;
 * constant cross-coupled linear coefficients: an ``ObjectGenericODE2`` with the constant 2x2 K and
-  C over the station's node and the support's node (all C++, no user function; about 1/7 the cost
-  of a Python and 0.6 of a symbolic user function); ``userFunction=True`` keeps the connector form;
+  C over the station's node and the support's node (all C++, no user function; measured 0.8 us
+  per step against 5.6 us for a Python and 1.3 us for a symbolic user function);
+  ``userFunction=True`` keeps the user-function connector;
 * ``symbolic=True``: the law recorded as an ``exudyn.symbolic`` user function (C++; a control
   input through a named symbolic variable set in the pre-step, the spin speed frozen or a named
   variable);

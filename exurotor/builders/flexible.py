@@ -176,9 +176,9 @@ def CreateFlexibleRotor(mbs, rotorModel, speed=0.0, driveTorque=None, stationLaw
         name: item name prefix; default 'rotor', 'rotor1', ... (the first one free in ``mbs``).
         useSparse: sparse MatrixContainers (use the EigenSparse linear solver) or dense ones.
         unbalanceForm: 'python' (in the force user function, from the spin state) or 'symbolic'
-            (prescribed spin only: one ``LoadCoordinate`` per unbalanced coordinate with a recorded
-            symbolic load U*Omega^2*cos(Omega t + ...), evaluated in C++; identical forcing since
-            phi = phi0 + Omega t exactly; the (x, y) pair of a station is one LoadForceVector).
+            (prescribed spin only: recorded symbolic loads U*Omega^2*cos(Omega t + ...), one
+            ``LoadForceVector`` per unbalanced station and a ``LoadCoordinate`` per other unbalanced
+            coordinate, evaluated in C++; identical forcing since phi = phi0 + Omega t exactly).
             'auto': 'symbolic' for a prescribed spin. Without station laws the symbolic form
             leaves no Python user function in the loop (about 3x faster).
         stations: FE nodes that get station nodes and markers (``FlexibleRotorItems.stations``,
@@ -286,6 +286,8 @@ def CreateFlexibleRotor(mbs, rotorModel, speed=0.0, driveTorque=None, stationLaw
             raise InputError(f"{w}: the model has no polar inertia; give spinInertia (> 0) for a free spin")
 
     Mx, Kx, Dx, mats = ExtendedMatrices(rotorModel, speed, J)
+    if useSparse:
+        Mx, Kx, Dx = (_DropRoundOff(A) for A in (Mx, Kx, Dx))
     Gd = Dense(mats.G)
     Gs = Csr(mats.G)
     iS = n
@@ -580,6 +582,21 @@ def _AddNodes(mbs, rotorModel, name, q0, v0, phi0, speed, stationNodes):
         name=f"{name}:spin", referenceCoordinates=[0.0], initialCoordinates=[phi0],
         initialCoordinates_t=[speed], numberOfODE2Coordinates=1))
     return nodes, extraNode, spinNode, stations, locations
+
+
+#: entries below this fraction of a matrix's largest one are round-off (a reduced model's
+#: projections leave ~1e-18..1e-13 where the exact value is zero; its real entries are > 1e-8)
+ROUND_OFF = 1e-12
+
+
+def _DropRoundOff(A):
+    """CSR ``A`` without its round-off entries (|a_ij| <= ROUND_OFF max|A|): every stored entry costs
+    a multiply-add in each of Exudyn's two residual evaluations per step."""
+    A = A.tocsr(copy=True)
+    if A.nnz:
+        A.data[np.abs(A.data) <= ROUND_OFF * np.max(np.abs(A.data))] = 0.0
+        A.eliminate_zeros()
+    return A
 
 
 def _SommerfeldMassUF(Mx, unb, iS, nTot, useSparse):
