@@ -288,8 +288,12 @@ def CreateFlexibleRotor(mbs, rotorModel, speed=0.0, driveTorque=None, stationLaw
     Mx, Kx, Dx, mats = ExtendedMatrices(rotorModel, speed, J)
     if useSparse:
         Mx, Kx, Dx = (_DropRoundOff(A) for A in (Mx, Kx, Dx))
-    Gd = Dense(mats.G)
     Gs = Csr(mats.G)
+    useCsrGyro = n > 400
+    # dense G only where the free-spin force function multiplies with it (small models): an n x n
+    # array of a large shaft is O(n^2) time and memory (2.4 GB at 17 412 coordinates)
+    Gd = Dense(mats.G) if varSpeed and not useCsrGyro else None
+    Gcoo = Gs.tocoo()
     iS = n
     nTot = n + 1
 
@@ -316,7 +320,6 @@ def CreateFlexibleRotor(mbs, rotorModel, speed=0.0, driveTorque=None, stationLaw
     tabulatedOnly = bearingCorrection is not None and not bearingCorrection.generic
     variables = mbs.variables
     cos, sin = math.cos, math.sin
-    useCsrGyro = n > 400
     lateralIdx = [(int(a), int(b)) for a, b in lateral]
 
     def SpinState(t, q, q_t):
@@ -421,13 +424,13 @@ def CreateFlexibleRotor(mbs, rotorModel, speed=0.0, driveTorque=None, stationLaw
             dw = wS - state["speedRef"]
             qt = np.asarray(q_t[:n])
             if spinCol:
-                gq = Gd @ qt
+                gq = Gs @ qt
                 for i in np.flatnonzero(gq):
                     Add(int(i), iS, 0.0, -float(gq[i]))
             if dw != 0.0:
-                gr, gc = np.nonzero(Gd)
-                for i, j in zip(gr, gc):
-                    Add(int(i), int(j), 0.0, -dw * float(Gd[i, j]))
+                for i, j, g in zip(Gcoo.row, Gcoo.col, Gcoo.data):
+                    if g != 0.0:
+                        Add(int(i), int(j), 0.0, -dw * float(g))
                 if bearingCorrection is not None:
                     dK, dC = bearingCorrection.Matrices(wS)
                     for (i, j) in zip(*np.nonzero(dK)):
