@@ -213,13 +213,20 @@ def Scaling(folder, quick, noDense=False):
           f"{FitExponent(n[n >= 1000], peak[n >= 1000]) if (n >= 1000).sum() > 1 else float('nan'):.2f}")
 
 
+#: Newton tolerance of the Exudyn rows (see ExudynSteps)
+NEWTON_TOLERANCE = 1e-8
+
+
 def ExudynSteps(folder):
     """Set-up and per-step CPU cost of Exudyn's generalized-alpha on the full FE rotor.
 
     ``CreateFlexibleRotor`` at a prescribed 50 Hz (sparse constant matrices, symbolic unbalance
     loads, EigenSparse, modified Newton), h = 1e-5 s. Set-up = build + Assemble + the first
     Jacobian and its factorisation (a 10-step run minus 10 steps); per step = the difference of a
-    110-step and a 10-step run over 100 steps; best of 2, CPU time of this process. Reference in
+    110-step and a 10-step run over 100 steps; best of 2, CPU time of this process. Newton tolerance
+    1e-8 (Exudyn's default): SimulateTime's 1e-10 lies below the residual's round-off on the finest
+    meshes (0.23 mm elements, stiffness entries ~1e16 N/m), where Newton then fails and Exudyn
+    halves the step again and again (one Newton iteration per step at 1e-8). Reference in
     the same run: the same rotor object without its jacobianUserFunction (Exudyn then
     differentiates the object numerically: the former default), up to 2180 coordinates.
     """
@@ -238,7 +245,7 @@ def ExudynSteps(folder):
             mbs.SetObjectParameter(items.object, "jacobianUserFunction", 0)
         mbs.Assemble()
         SimulateTime(mbs, steps * h, stepSize=h, solver="GeneralizedAlpha", linearSolver="EigenSparse",
-                     progress=False)
+                     newtonTolerance=NEWTON_TOLERANCE, progress=False)
         return time.process_time() - c
 
     rows = {False: [], True: []}
@@ -263,6 +270,7 @@ def ExudynSteps(folder):
               flush=True)
     for numerical, label in ((False, "analytic Jacobian (default)"), (True, "numerical Jacobian (former)")):
         r = np.array(rows[numerical], float)
+        r = r[r[:, 2] > 1e-8]   # a step cost below the run-to-run scatter of the set-up is not resolved
         big = r[:, 0] >= 1000
         print(f"fitted exponent, {label}: set-up {FitExponent(r[:, 0], r[:, 1]):.2f}, per step "
               f"{FitExponent(r[:, 0], r[:, 2]):.2f} (n >= 1000: set-up "
