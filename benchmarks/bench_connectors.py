@@ -126,6 +126,16 @@ def ExudynFloor(model, endTime):
     return min(walls), min(cpus)
 
 
+def GasBearingModel(rotor):
+    w = np.linspace(0.0, 2e4, 40)
+    s = 1j * w
+    Z = np.zeros((w.size, 2, 2), dtype=complex)
+    Z[:, 0, 0] = Z[:, 1, 1] = 1e6 + 5e5 * s / (s + 3e3) + 2e5 * s / (s + 1.2e4)
+    Z[:, 0, 1], Z[:, 1, 0] = 1e5, -1e5
+    gb = FrequencyDependentBearing(17, RationalFit.Fit(w, Z, nPoles=2))
+    return RotorModel(rotor.shaft, discs=rotor.discs, bearings=[rotor.bearings[0], gb], unbalances=rotor.unbalances)
+
+
 def main():
     endTime = float(sys.argv[1]) if len(sys.argv) > 1 else 0.2
     rotor = LoadRotorModel(MODEL)
