@@ -231,7 +231,7 @@ def ExudynSteps(folder):
 
         def Run(steps):
             mbs = exu.SystemContainer().AddSystem()
-            CreateFlexibleRotor(mbs, rotor, speed=2 * np.pi * 50.0, useSparse=True)
+            CreateFlexibleRotor(mbs, rotor, speed=2 * np.pi * 50.0, useSparse=True, reducedModes=None)
             mbs.Assemble()
             t = time.perf_counter()
             SimulateTime(mbs, steps * h, stepSize=h, solver="GeneralizedAlpha",

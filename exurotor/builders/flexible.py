@@ -51,7 +51,7 @@ from .drive import AddFlexibleSpinDrive, ResolveDrive, WarnSpinSampling
 from .graphics import AddRotorGraphics, CheckGraphicsArguments
 from .linearmodel import (AxialPositions, Container, Csr, Dense, ExtendedMatrices, IsIdealSource,
                           NodeLayout, SpinInertia)
-from .reduced import NodeLateralDofs, ReducedRotor
+from .reduced import AutoReducedRotor, NodeLateralDofs, ReducedRotor, ReductionReport
 from .registry import RegisterRotor, UniqueRotorName
 from .rotorview import BEARING_FORMS, RotorWithoutConnectors
 from .speedbearings import SpeedBearingCorrection
@@ -83,6 +83,7 @@ class FlexibleRotorItems:
         connectors: (component, ObjectIndex) of the bearings, gas bearings and station laws made as
             connectors (:mod:`exurotor.builders.connectors`).
         supports: dict support name -> SupportItems of the pedestals made as mass points.
+        reduction: the :class:`~exurotor.builders.reduced.ReductionReport` of a reduced rotor, else None.
         sensors: dict node -> SensorNode (node coordinates, stored internally).
         spinSensors: (angle sensor, speed sensor).
         speed: reference (prescribed) speed (rad/s).
@@ -111,6 +112,7 @@ class FlexibleRotorItems:
     coordinateLocations: list = field(default_factory=list, repr=False)
     connectors: list = field(default_factory=list)
     supports: dict = field(default_factory=dict)
+    reduction: Any = None
 
     def NodeCoordinates(self, node):
         """(nodeIndex, [ix, iy]) locating the lateral coordinates of FE ``node`` in the Exudyn nodes."""
@@ -150,7 +152,7 @@ def CreateFlexibleRotor(mbs, rotorModel, speed=0.0, driveTorque=None, stationLaw
                         initialAngle=0.0, spinInertia=None, sommerfeld=True, name=None,
                         useSparse=True, unbalanceForm="auto", stations=None, bearingForm="auto",
                         stationLawForm="connector", symbolic=False, drive=None, driveBandwidth=1e4,
-                        show=True, color=None, reducedModes=None):
+                        show=True, color=None, reducedModes="auto", reducedBandwidth=None):
     """Create the Exudyn items of a linear rotor model (one ObjectGenericODE2, see module docstring).
 
     Args:
@@ -199,13 +201,21 @@ def CreateFlexibleRotor(mbs, rotorModel, speed=0.0, driveTorque=None, stationLaw
         driveBandwidth: bandwidth wc (rad/s) of the 'ideal' drive connector.
         show, color: graphics in Exudyn's renderer (:mod:`exurotor.builders.graphics`): False hides
             the rotor; color [r, g, b, alpha] of the shaft/body.
-        reducedModes: None (default): the full FE model. An integer N >= 0: the shaft in a
+        reducedModes: 'auto' (default), None or an integer N >= 0. N: the shaft in a
             Craig–Bampton basis (:class:`~exurotor.model.reduction.ReducedRotorModel`) in which the
             stations keep their physical coordinates (connectors, sensors and laws attach
             unchanged) plus N fixed-interface modes, held in the extra node; ``items.rotorModel``
-            is the reduced model (its ``cutoffFrequency``, ``firstNeglectedFrequency``,
-            ``ErrorEstimate()``, ``Expand(q)``). Initial values are given in the full model's
-            coordinates and projected. See docs/exudyn_layer.md for choosing N.
+            is the reduced model (its ``Expand(q)``, ``ErrorEstimate()``) and ``items.reduction``
+            a :class:`~exurotor.builders.reduced.ReductionReport` (N, cut-off and first neglected
+            frequency in Hz, error estimate of the lowest modes). Initial values are given in the
+            full model's coordinates and projected. None: the full FE model. 'auto': reduced
+            for a model of at least :data:`~exurotor.builders.reduced.AUTO_MIN_COORDINATES`
+            (100) coordinates at a constant prescribed speed, N the fewest modes whose cut-off
+            reaches 15x max(spin frequency, ``reducedBandwidth``, 100 Hz); the full model
+            otherwise (smaller models keep exactly their full-model results). See
+            docs/exudyn_layer.md for choosing N.
+        reducedBandwidth: the highest frequency (Hz) of the laws or controllers acting on the
+            rotor, covered by the 'auto' rule (None: the spin frequency alone).
 
     Returns:
         FlexibleRotorItems.
@@ -263,12 +273,12 @@ def CreateFlexibleRotor(mbs, rotorModel, speed=0.0, driveTorque=None, stationLaw
     v0Full = _Vector(initialVelocity, fullModel.ndof, "initialVelocity", w)
     keep = getattr(rotorModel, "keep", None)
     q0, v0 = (q0Full, v0Full) if keep is None else (q0Full[keep], v0Full[keep])
-    if reducedModes is not None:
-        needStations = (set(sensorNodes) | {nd for nd, _, _ in laws + connectorLaws}
-                        | {int(b.node) for b in connectorBearings})
+    reduced, reduction = _Reduction(rotorModel, fullModel, reducedModes, reducedBandwidth, stations, sensorNodes,
+                                    laws + connectorLaws, connectorBearings, speed, varSpeed, w)
+    if reduced is not None:
         if spinInertia is None:
             spinInertia = SpinInertia(rotorModel)
-        rotorModel = ReducedRotor(rotorModel, fullModel, stations, needStations, reducedModes, varSpeed, w)
+        rotorModel = reduced
         n = rotorModel.ndof
         lateral = NodeLateralDofs(rotorModel)
         q0, v0 = rotorModel.Project(q0), rotorModel.Project(v0)
@@ -463,7 +473,7 @@ def CreateFlexibleRotor(mbs, rotorModel, speed=0.0, driveTorque=None, stationLaw
                                spinNode=spinNode, object=obj, spinCoordinate=iS, markers={},
                                sensors={}, spinSensors=(), speed=speed, prescribedSpin=prescribed,
                                useSparse=useSparse, state=state, stations=stationItems,
-                               coordinateLocations=locations)
+                               coordinateLocations=locations, reduction=reduction)
     items.state["spinInertia"] = J
     items.state["source"] = source
     _AddMarkersAndSensors(mbs, items, sensorNodes, name)
@@ -476,6 +486,23 @@ def CreateFlexibleRotor(mbs, rotorModel, speed=0.0, driveTorque=None, stationLaw
     RegisterRotor(mbs, items, [(spinNode, 0)])
     AddRotorGraphics(mbs, items, show=show, color=color)
     return items
+
+
+def _Reduction(rotorModel, fullModel, reducedModes, bandwidth, stations, sensorNodes, laws, connectorBearings,
+               speed, varSpeed, where):
+    """(ReducedRotorModel, ReductionReport) for ``reducedModes`` (None, 'auto' or N), or (None, None)
+    for the full model (:mod:`exurotor.builders.reduced`)."""
+    if bandwidth is not None:
+        CheckPositive("reducedBandwidth", bandwidth, where=where)
+    if reducedModes is None:
+        return None, None
+    needStations = set(sensorNodes) | {nd for nd, _, _ in laws} | {int(b.node) for b in connectorBearings}
+    if isinstance(reducedModes, str):
+        CheckChoice("reducedModes", reducedModes, ("auto",), where=where)
+        reduced, f = AutoReducedRotor(rotorModel, fullModel, stations, needStations, speed, varSpeed, bandwidth, where)
+        return (None, None) if reduced is None else (reduced, ReductionReport.Of(reduced, f))
+    reduced = ReducedRotor(rotorModel, fullModel, stations, needStations, reducedModes, varSpeed, where)
+    return reduced, ReductionReport.Of(reduced)
 
 
 def _ConnectorBearings(model, bearingForm, where):

@@ -36,12 +36,20 @@ from ..checks import CheckInteger
 from ..errors import InputError, NumericalError
 from .base import SystemMatrices
 
-__all__ = ["CraigBamptonBasis", "CraigBampton", "ReducedRotorModel", "ReductionErrorEstimate"]
+__all__ = ["CraigBamptonBasis", "CraigBampton", "ReducedRotorModel", "ReductionErrorEstimate", "AutoModeCount",
+           "AUTO_CUTOFF_FACTOR", "AUTO_MIN_FREQUENCY"]
 
 #: below this many interior coordinates the fixed-interface modes come from a dense eigen-solution
 DENSE_LIMIT = 400
 #: shift (rad^2/s^2) of K in the error estimate, (2 pi 0.1 Hz)^2: negligible against any flexible mode
 ESTIMATE_SHIFT = (2 * np.pi * 0.1) ** 2
+#: the automatic rule keeps fixed-interface modes up to this multiple of the frequency of interest:
+#: on the 17-element rig a cut-off of 15x the 100 Hz spin (N = 8) gives the unbalance amplitude to
+#: 2.6e-5 and the lowest four eigenvalues to 8.6e-5 (docs/exudyn_layer.md)
+AUTO_CUTOFF_FACTOR = 15.0
+#: lowest frequency of interest (Hz) of the automatic rule, so that a rotor at rest (impulse
+#: responses, run-ups from 0) keeps a cut-off of at least 1.5 kHz
+AUTO_MIN_FREQUENCY = 100.0
 
 
 @dataclass
@@ -158,6 +166,34 @@ def CraigBampton(M, K, boundaryDofs, nModes, where="CraigBampton"):
     T = (T + P @ Ti).tocsr()
     return CraigBamptonBasis(T=T, boundaryDofs=bd, interiorDofs=ii, modeFrequencies=np.sqrt(lam),
                              firstNeglectedFrequency=float(np.sqrt(lamNext)))
+
+
+def AutoModeCount(modeFrequencies, frequencyOfInterest, factor=AUTO_CUTOFF_FACTOR):
+    """The automatic choice of N: the fewest fixed-interface modes whose highest one reaches
+    ``factor * frequencyOfInterest``, with a pair of equal frequencies (the x/y planes of an axisymmetric
+    shaft) kept whole.
+
+    Args:
+        modeFrequencies: ascending fixed-interface frequencies (any unit, the same as the next).
+        frequencyOfInterest: the highest frequency that drives the rotor or that is looked at.
+        factor: cut-off over frequency of interest.
+
+    Returns:
+        N, or None if even all given modes stay below the cut-off.
+
+    Example:
+        >>> AutoModeCount([434.0, 434.0, 1170.0, 1170.0, 2233.0, 2233.0, 3585.0], 100.0)
+        6
+    """
+    f = np.asarray(modeFrequencies, dtype=float)
+    target = factor * float(frequencyOfInterest)
+    above = np.flatnonzero(f >= target)
+    if above.size == 0:
+        return None
+    n = int(above[0]) + 1
+    while n < f.size and abs(f[n] - f[n - 1]) <= 1e-6 * f[n - 1]:
+        n += 1
+    return n
 
 
 class ReducedRotorModel:

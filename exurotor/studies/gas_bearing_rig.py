@@ -87,7 +87,7 @@ class ImpulseResponse:
 
 
 def SimulateImpulse(rig, Kp=None, Kd=0.0, N=FILTER_N, speedRpm=0.0, impulse=(1e-3, 1e-3), endTime=0.06,
-                    stepSize=1e-5, forceLimit=None, source="measured"):
+                    stepSize=1e-5, forceLimit=None, source="measured", reducedModes=None):
     """Impulse response of the rig in Exudyn with the digital PD law and an actuator force limit.
 
     The impulse (N s, on x and y of the sensor node) is the initial velocity ``q'(0) = M^-1 P``. Each
@@ -98,6 +98,8 @@ def SimulateImpulse(rig, Kp=None, Kd=0.0, N=FILTER_N, speedRpm=0.0, impulse=(1e-
     Args:
         forceLimit: largest actuator force (N) per axis (x, y), e.g. :func:`ActuatorForceLimit`;
             None: no limit.
+        reducedModes: None (the full FE shaft) or N: the shaft reduced to its stations plus N
+            fixed-interface modes (``CreateFlexibleRotor(reducedModes=N)``).
 
     Returns:
         :class:`ImpulseResponse`.
@@ -126,7 +128,8 @@ def SimulateImpulse(rig, Kp=None, Kd=0.0, N=FILTER_N, speedRpm=0.0, impulse=(1e-
     laws = [] if Kp is None else [(rig.gasNode, ActuatorForce(float(gains[0]), "x"), "ux"),
                                   (rig.gasNode, ActuatorForce(float(gains[1]), "y"), "uy")]
     items = CreateFlexibleRotor(mbs, rotor, speed=RpmToRadPerS(speedRpm), stationLaws=laws, bearingForm="connector",
-                                sensorNodes=[rig.sensorNode, rig.gasNode], initialVelocity=v0)
+                                sensorNodes=[rig.sensorNode, rig.gasNode], initialVelocity=v0,
+                                reducedModes=reducedModes)
     log = {"t": [], "ux": [], "uy": []}
     laws = [DigitalPD(pd, stepSize, uLim[0]), DigitalPD(pd, stepSize, uLim[1])]
     if Kp is not None:
