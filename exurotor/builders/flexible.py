@@ -51,7 +51,7 @@ from .drive import AddFlexibleSpinDrive, ResolveDrive, WarnSpinSampling
 from .graphics import AddRotorGraphics, CheckGraphicsArguments
 from .linearmodel import (AxialPositions, Container, Csr, Dense, ExtendedMatrices, IsIdealSource,
                           NodeLayout, SpinInertia)
-from .reduced import AutoReducedRotor, NodeLateralDofs, ReducedRotor, ReductionReport
+from .reduced import REDUCED_SLOPES, AutoReducedRotor, NodeLateralDofs, ReducedRotor, ReductionReport
 from .registry import RegisterRotor, UniqueRotorName
 from .rotorview import BEARING_FORMS, RotorWithoutConnectors
 from .speedbearings import SpeedBearingCorrection
@@ -152,7 +152,7 @@ def CreateFlexibleRotor(mbs, rotorModel, speed=0.0, driveTorque=None, stationLaw
                         initialAngle=0.0, spinInertia=None, sommerfeld=True, name=None,
                         useSparse=True, unbalanceForm="auto", stations=None, bearingForm="auto",
                         stationLawForm="connector", symbolic=False, drive=None, driveBandwidth=1e4,
-                        show=True, color=None, reducedModes="auto", reducedBandwidth=None):
+                        show=True, color=None, reducedModes="auto", reducedBandwidth=None, reducedSlopes="all"):
     """Create the Exudyn items of a linear rotor model (one ObjectGenericODE2, see module docstring).
 
     Args:
@@ -216,6 +216,10 @@ def CreateFlexibleRotor(mbs, rotorModel, speed=0.0, driveTorque=None, stationLaw
             docs/exudyn_layer.md for choosing N.
         reducedBandwidth: the highest frequency (Hz) of the laws or controllers acting on the
             rotor, covered by the 'auto' rule (None: the spin frequency alone).
+        reducedSlopes: which stations of a reduced rotor keep their slopes (thetaX, thetaY) and
+            slope node: 'all' (default) or 'discs' (the disc stations and the nodes listed in
+            ``stations``; the others, which take lateral forces only, keep (x, y): this drops
+            the stiff slope interface modes, so that explicit solvers take larger steps).
 
     Returns:
         FlexibleRotorItems.
@@ -273,8 +277,8 @@ def CreateFlexibleRotor(mbs, rotorModel, speed=0.0, driveTorque=None, stationLaw
     v0Full = _Vector(initialVelocity, fullModel.ndof, "initialVelocity", w)
     keep = getattr(rotorModel, "keep", None)
     q0, v0 = (q0Full, v0Full) if keep is None else (q0Full[keep], v0Full[keep])
-    reduced, reduction = _Reduction(rotorModel, fullModel, reducedModes, reducedBandwidth, stations, sensorNodes,
-                                    laws + connectorLaws, connectorBearings, speed, varSpeed, w)
+    reduced, reduction = _Reduction(rotorModel, fullModel, reducedModes, reducedBandwidth, reducedSlopes, stations,
+                                    sensorNodes, laws + connectorLaws, connectorBearings, speed, varSpeed, w)
     if reduced is not None:
         if spinInertia is None:
             spinInertia = SpinInertia(rotorModel)
@@ -488,20 +492,22 @@ def CreateFlexibleRotor(mbs, rotorModel, speed=0.0, driveTorque=None, stationLaw
     return items
 
 
-def _Reduction(rotorModel, fullModel, reducedModes, bandwidth, stations, sensorNodes, laws, connectorBearings,
-               speed, varSpeed, where):
+def _Reduction(rotorModel, fullModel, reducedModes, bandwidth, slopes, stations, sensorNodes, laws,
+               connectorBearings, speed, varSpeed, where):
     """(ReducedRotorModel, ReductionReport) for ``reducedModes`` (None, 'auto' or N), or (None, None)
     for the full model (:mod:`exurotor.builders.reduced`)."""
     if bandwidth is not None:
         CheckPositive("reducedBandwidth", bandwidth, where=where)
+    slopes = CheckChoice("reducedSlopes", slopes, REDUCED_SLOPES, where=where)
     if reducedModes is None:
         return None, None
     needStations = set(sensorNodes) | {nd for nd, _, _ in laws} | {int(b.node) for b in connectorBearings}
     if isinstance(reducedModes, str):
         CheckChoice("reducedModes", reducedModes, ("auto",), where=where)
-        reduced, f = AutoReducedRotor(rotorModel, fullModel, stations, needStations, speed, varSpeed, bandwidth, where)
+        reduced, f = AutoReducedRotor(rotorModel, fullModel, stations, needStations, speed, varSpeed, bandwidth, where,
+                                      slopes)
         return (None, None) if reduced is None else (reduced, ReductionReport.Of(reduced, f))
-    reduced = ReducedRotor(rotorModel, fullModel, stations, needStations, reducedModes, varSpeed, where)
+    reduced = ReducedRotor(rotorModel, fullModel, stations, needStations, reducedModes, varSpeed, where, slopes)
     return reduced, ReductionReport.Of(reduced)
 
 
@@ -568,8 +574,11 @@ def _AddNodes(mbs, rotorModel, name, q0, v0, phi0, speed, stationNodes):
             if k in stationSet:
                 st = AddStationNodes(mbs, name, k, q0[d], v0[d], None if z is None else z[k])
                 stations[k] = st
-                nodes += [st.positionNode, st.slopeNode]
-                locations += [(st.positionNode, 0), (st.positionNode, 1), (st.slopeNode, 0), (st.slopeNode, 1)]
+                nodes.append(st.positionNode)
+                locations += [(st.positionNode, 0), (st.positionNode, 1)]
+                if st.slopeNode is not None:  # None: a reduced rotor's station without its slopes
+                    nodes.append(st.slopeNode)
+                    locations += [(st.slopeNode, 0), (st.slopeNode, 1)]
                 continue
             nd = mbs.AddNode(NodeGenericODE2(
                 name=f"{name}:node{k}", referenceCoordinates=[0.0] * 4,
@@ -577,7 +586,7 @@ def _AddNodes(mbs, rotorModel, name, q0, v0, phi0, speed, stationNodes):
                 numberOfODE2Coordinates=4))
             nodes.append(nd)
             locations += [(nd, j) for j in range(4)]
-        nExtra = n - 4 * sum(d is not None for d in blocks)
+        nExtra = n - sum(len(d) for d in blocks if d is not None)
         if nExtra > 0:
             sl = slice(n - nExtra, n)
             extraNode = mbs.AddNode(NodeGenericODE2(

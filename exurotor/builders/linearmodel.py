@@ -39,7 +39,8 @@ def NodeLayout(model):
     """Return (nodeDofs list or None, nNodes): per-node 4-coordinate blocks if the model has them.
 
     The blocks are consecutive in node order; a node without coordinates of its own (the interior
-    of a reduced model, whose ``HasNode(k)`` is False) has the block None.
+    of a reduced model, whose ``HasNode(k)`` is False) has the block None, and a station of a
+    reduced model whose slopes are not kept has the 2-coordinate block of (x, y).
     """
     nNodes = getattr(model, "nNodes", None)
     if nNodes is None or not hasattr(model, "NodeDofs"):
@@ -52,10 +53,10 @@ def NodeLayout(model):
             blocks.append(None)
             continue
         d = [int(i) for i in model.NodeDofs(k)]
-        if d != [start, start + 1, start + 2, start + 3]:
+        if d != list(range(start, start + len(d))) or len(d) not in ((2, 4) if hasNode is not None else (4,)):
             return None, None
         blocks.append(d)
-        start += 4
+        start += len(d)
     return blocks, int(nNodes)
 
 

@@ -27,7 +27,12 @@ from ..units import TWO_PI
 from .linearmodel import NodeLayout
 from .stations import StationNodes
 
-__all__ = ["ReducedRotor", "AutoReducedRotor", "NodeLateralDofs", "ReductionReport", "AUTO_MIN_COORDINATES"]
+__all__ = ["ReducedRotor", "AutoReducedRotor", "NodeLateralDofs", "ReductionReport", "SlopeNodes",
+           "AUTO_MIN_COORDINATES", "REDUCED_SLOPES"]
+
+#: ``reducedSlopes`` choices: every station keeps its slopes, or only the disc stations and the
+#: nodes asked for in ``stations`` (the others take lateral forces only)
+REDUCED_SLOPES = ("all", "discs")
 
 #: the automatic reduction applies from this many model coordinates on. Measured at equal accuracy
 #: (benchmarks/bench_reduced_crossover.py, docs/benchmarks.md) the reduced rotor is faster from
@@ -79,7 +84,15 @@ def _Checked(rotorModel, fullModel, stations, needStations, nModes, varSpeed, wh
     return nodes, 4 * (nNodes - len(nodes))
 
 
-def ReducedRotor(rotorModel, fullModel, stations, needStations, nModes, varSpeed, where):
+def SlopeNodes(fullModel, stations, slopes):
+    """The station nodes whose slopes stay physical for ``reducedSlopes`` = ``slopes``: None (all)
+    for 'all'; for 'discs' the disc nodes and the nodes listed in ``stations``."""
+    if slopes == "all" or isinstance(stations, str):
+        return None
+    return {int(d.node) for d in getattr(fullModel, "discs", [])} | {int(k) for k in (stations or ())}
+
+
+def ReducedRotor(rotorModel, fullModel, stations, needStations, nModes, varSpeed, where, slopes="all"):
     """The ReducedRotorModel of ``rotorModel`` whose physical nodes are the rotor's stations.
 
     Args:
@@ -91,16 +104,25 @@ def ReducedRotor(rotorModel, fullModel, stations, needStations, nModes, varSpeed
         nModes: number N of fixed-interface modes.
         varSpeed: True if the spin speed changes in time.
         where: function name for error messages.
+        slopes: ``reducedSlopes`` ('all' or 'discs', :func:`SlopeNodes`).
     """
     CheckInteger("reducedModes", nModes, low=0, where=where)
     nodes, nInterior = _Checked(rotorModel, fullModel, stations, needStations, nModes, varSpeed, where)
+    slopeNodes = _Slopes(fullModel, stations, slopes, nodes)
+    if slopeNodes is not None:
+        nInterior += 2 * (len(nodes) - len(slopeNodes))
     if nModes > nInterior:
-        raise InputError(f"{where}: reducedModes = {nModes}: allowed range [0, {nInterior}] (interior coordinates "
-                         f"of the {nInterior // 4} nodes that are not stations)")
-    return ReducedRotorModel(rotorModel, nodes, nModes)
+        raise InputError(f"{where}: reducedModes = {nModes}: allowed range [0, {nInterior}] (the interior "
+                         "coordinates: those of the nodes that are not stations and the slopes not kept)")
+    return ReducedRotorModel(rotorModel, nodes, nModes, slopeNodes)
 
 
-def AutoReducedRotor(rotorModel, fullModel, stations, needStations, speed, varSpeed, bandwidth, where):
+def _Slopes(fullModel, stations, slopes, nodes):
+    chosen = SlopeNodes(fullModel, stations, slopes)
+    return None if chosen is None else sorted(chosen & set(nodes))
+
+
+def AutoReducedRotor(rotorModel, fullModel, stations, needStations, speed, varSpeed, bandwidth, where, slopes="all"):
     """``reducedModes='auto'``: (ReducedRotorModel, frequency of interest in Hz), or (None, None) where
     the full model stays (module docstring).
 
@@ -115,13 +137,16 @@ def AutoReducedRotor(rotorModel, fullModel, stations, needStations, speed, varSp
     nodes, nInterior = _Checked(rotorModel, fullModel, stations, needStations, "auto", varSpeed, where)
     if nInterior == 0:
         return None, None
+    slopeNodes = _Slopes(fullModel, stations, slopes, nodes)
+    if slopeNodes is not None:
+        nInterior += 2 * (len(nodes) - len(slopeNodes))
     count = min(_AUTO_FIRST_COUNT, nInterior)
     while True:
-        probe = ReducedRotorModel(rotorModel, nodes, count)
+        probe = ReducedRotorModel(rotorModel, nodes, count, slopeNodes)
         n = AutoModeCount(np.r_[probe.basis.modeFrequencies, probe.basis.firstNeglectedFrequency] / TWO_PI, f)
         if n is not None and n <= count:
-            return (probe if n == count else ReducedRotorModel(rotorModel, nodes, n)), f
-        if count >= nInterior or 2 * (4 * len(nodes) + count) >= rotorModel.ndof:
+            return (probe if n == count else ReducedRotorModel(rotorModel, nodes, n, slopeNodes)), f
+        if count >= nInterior or 2 * (probe.basis.nBoundary + count) >= rotorModel.ndof:
             return None, None   # the cut-off needs half the model's coordinates or more: no gain
         count = min(2 * count, nInterior)
 

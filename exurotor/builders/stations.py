@@ -39,7 +39,8 @@ class StationItems:
         node: FE node index.
         axialPosition: z of the node (m), or None if the model gives no node positions.
         positionNode: the NodePoint2D of (x, y).
-        slopeNode: the 2-coordinate NodeGenericODE2 of (thetaX, thetaY).
+        slopeNode: the 2-coordinate NodeGenericODE2 of (thetaX, thetaY); None for a station of a
+            reduced rotor whose slopes are not kept (``CreateFlexibleRotor(reducedSlopes='discs')``).
         markerX, markerY: MarkerNodeCoordinate of x and y.
         markerCoordinates: MarkerNodeCoordinates of (x, y).
         markerPosition: MarkerNodePosition of the station.
@@ -81,14 +82,17 @@ def StationNodes(rotorModel, stations, extraNodes, nNodes, where):
 
 
 def AddStationNodes(mbs, name, node, q0, v0, axialPosition):
-    """Create the two nodes and the markers of one station; q0, v0: the node's 4 initial values."""
+    """Create the nodes and the markers of one station; q0, v0: the node's 4 initial values, or 2
+    (x, y) for a station without its slopes (then no slope node)."""
     pos = mbs.AddNode(NodePoint2D(name=f"{name}:station{node}", referenceCoordinates=[0.0, 0.0],
                                   initialCoordinates=[float(q0[0]), float(q0[1])],
                                   initialVelocities=[float(v0[0]), float(v0[1])]))
-    slope = mbs.AddNode(NodeGenericODE2(name=f"{name}:slope{node}", referenceCoordinates=[0.0, 0.0],
-                                        initialCoordinates=[float(q0[2]), float(q0[3])],
-                                        initialCoordinates_t=[float(v0[2]), float(v0[3])],
-                                        numberOfODE2Coordinates=2))
+    slope = None
+    if len(q0) == 4:
+        slope = mbs.AddNode(NodeGenericODE2(name=f"{name}:slope{node}", referenceCoordinates=[0.0, 0.0],
+                                            initialCoordinates=[float(q0[2]), float(q0[3])],
+                                            initialCoordinates_t=[float(v0[2]), float(v0[3])],
+                                            numberOfODE2Coordinates=2))
     st = StationItems(node=int(node), axialPosition=axialPosition, positionNode=pos, slopeNode=slope)
     st.markerX = mbs.AddMarker(MarkerNodeCoordinate(name=f"{name}:station{node}.x", nodeNumber=pos, coordinate=0))
     st.markerY = mbs.AddMarker(MarkerNodeCoordinate(name=f"{name}:station{node}.y", nodeNumber=pos, coordinate=1))
