@@ -1,9 +1,10 @@
 """Exudyn time integration of the reduced (Craig–Bampton) FE rotor against the full FE model.
 
 Part 1, the 17-element rig (models/fe17_benchmark.toml) at 100 Hz spin: per variant (model,
-integrator, step), the wall and CPU time (``time.process_time``) of the simulation, the disc
+integrator, step, reducedSlopes), the wall and CPU time (``time.process_time``) of the simulation, the disc
 amplitude error against the full model's harmonic solution, and the ratios against the baseline
-measured in the same run (full model, GA, h = 25 us, which has an amplitude error of ~2e-4). Each
+measured in the same run (full model, GA, h = 25 us, the baseline of the issue) and against the
+full model at its own largest step meeting the 2e-4 amplitude error (GA, h = 40 us: equal accuracy). Each
 run starts on its own model's harmonic solution (steady state from t = 0) and the amplitude is the
 harmonic component of the last 0.1 s. Build time (with the reduction) is given separately.
 
@@ -58,16 +59,17 @@ def Clocks(function):
     return time.perf_counter() - w, time.process_time() - c, out
 
 
-def Run(model, Xfull, endTime, solver, h, N=None, useSparse=True):
+def Run(model, Xfull, endTime, solver, h, N=None, useSparse=True, slopes="all"):
     """(build wall s, wall s, CPU s, amplitude error) of one 100 Hz run of the fe17 rig."""
     def Build():
         mbs = exu.SystemContainer().AddSystem()
         probe = None
         if N is not None:
-            probe = CreateFlexibleRotor(exu.SystemContainer().AddSystem(), model, speed=SPEED, reducedModes=N)
+            probe = CreateFlexibleRotor(exu.SystemContainer().AddSystem(), model, speed=SPEED, reducedModes=N,
+                                        reducedSlopes=slopes)
         X0 = Xfull if probe is None else probe.rotorModel.Expand(Harmonic(probe.rotorModel))
         items = CreateFlexibleRotor(mbs, model, speed=SPEED, sensorNodes=[DISC], useSparse=useSparse,
-                                    reducedModes=N, initialDisplacement=X0.real,
+                                    reducedModes=N, reducedSlopes=slopes, initialDisplacement=X0.real,
                                     initialVelocity=(1j * SPEED * X0).real)
         mbs.Assemble()
         return mbs, items
@@ -115,28 +117,37 @@ def main():
     model = LoadRotorModel(MODEL)
     Xfull = Harmonic(model)
     print(f"Part 1: fe17 rig, {model.ndof} FE coordinates + spin, spin 100 Hz, {endTime:g} s simulated")
+    # (label, solver, h, N, sparse, reducedSlopes); the first is the stated baseline, the third the
+    # full model at its largest step meeting 2e-4 (the equal-accuracy reference)
     variants = [
-        ("full, GA, h = 25 us (baseline)", "GeneralizedAlpha", 2.5e-5, None, True),
-        ("full, GA, h = 25 us, dense", "GeneralizedAlpha", 2.5e-5, None, False),
-        ("full, GA, h = 40 us", "GeneralizedAlpha", 4e-5, None, True),
-        ("reduced N = 8, GA, h = 25 us", "GeneralizedAlpha", 2.5e-5, 8, True),
-        ("reduced N = 8, GA, h = 25 us, dense", "GeneralizedAlpha", 2.5e-5, 8, False),
-        ("reduced N = 8, GA, h = 40 us, dense", "GeneralizedAlpha", 4e-5, 8, False),
-        ("reduced N = 16, GA, h = 25 us, dense", "GeneralizedAlpha", 2.5e-5, 16, False),
-        ("reduced N = 8, RK44, h = 40 us", "RK44", 4e-5, 8, True),
-        ("reduced N = 8, RK44, h = 50 us", "RK44", 5e-5, 8, True),
-        ("reduced N = 8, RK44, h = 40 us, dense", "RK44", 4e-5, 8, False),
-        ("reduced N = 16, RK44, h = 16 us, dense", "RK44", 1.6e-5, 16, False),
+        ("full, GA, h = 25 us (baseline)", "GeneralizedAlpha", 2.5e-5, None, True, "all"),
+        ("full, GA, h = 25 us, dense", "GeneralizedAlpha", 2.5e-5, None, False, "all"),
+        ("full, GA, h = 40 us (equal accuracy)", "GeneralizedAlpha", 4e-5, None, True, "all"),
+        ("reduced N = 8, GA, h = 25 us", "GeneralizedAlpha", 2.5e-5, 8, True, "all"),
+        ("reduced N = 8, GA, h = 25 us, dense", "GeneralizedAlpha", 2.5e-5, 8, False, "all"),
+        ("reduced N = 8, GA, h = 40 us, dense", "GeneralizedAlpha", 4e-5, 8, False, "all"),
+        ("reduced N = 16, GA, h = 25 us, dense", "GeneralizedAlpha", 2.5e-5, 16, False, "all"),
+        ("reduced N = 8, RK44, h = 40 us", "RK44", 4e-5, 8, True, "all"),
+        ("reduced N = 8, RK44, h = 50 us", "RK44", 5e-5, 8, True, "all"),
+        ("reduced N = 8, RK44, h = 40 us, dense", "RK44", 4e-5, 8, False, "all"),
+        ("reduced N = 8 discs, GA, h = 40 us, dense", "GeneralizedAlpha", 4e-5, 8, False, "discs"),
+        ("reduced N = 8 discs, RK44, h = 125 us, dense", "RK44", 1.25e-4, 8, False, "discs"),
+        ("reduced N = 8 discs, RK44, h = 160 us, dense", "RK44", 1.6e-4, 8, False, "discs"),
     ]
-    print(f"{'variant':40s} {'build s':>8s} {'wall s':>8s} {'CPU s':>8s} {'amp. err':>9s} "
-          f"{'wall x':>7s} {'CPU x':>7s}")
-    base = None
-    for label, solver, h, N, sparse in variants:
-        tb, tw, tc, err = Run(model, Xfull, endTime, solver, h, N, sparse)
+    print("'discs': reducedSlopes='discs' (only the disc station keeps its slopes)")
+    print(f"{'variant':46s} {'build s':>8s} {'wall s':>8s} {'CPU s':>8s} {'amp. err':>9s} "
+          f"{'wall x':>7s} {'CPU x':>7s} {'CPU x eq.':>9s}")
+    base = equal = None
+    for label, solver, h, N, sparse, slopes in variants:
+        tb, tw, tc, err = Run(model, Xfull, endTime, solver, h, N, sparse, slopes)
         if base is None:
             base = (tw, tc)
-        print(f"{label:40s} {tb:8.3f} {tw:8.3f} {tc:8.3f} {err:9.2e} {base[0] / tw:7.2f} {base[1] / tc:7.2f}",
+        if equal is None and "equal accuracy" in label:
+            equal = tc
+        eq = f"{equal / tc:9.2f}" if equal is not None else f"{'':9s}"
+        print(f"{label:46s} {tb:8.3f} {tw:8.3f} {tc:8.3f} {err:9.2e} {base[0] / tw:7.2f} {base[1] / tc:7.2f} {eq}",
               flush=True)
+    print("x: against the baseline; x eq.: CPU against the full model at its largest step meeting 2e-4 (h = 40 us)")
     print("target: amplitude error <= 2e-4 at >= 3x the speed of the full model (GA, h = 25 us)")
 
     longModel, nEl = LongShaft()

@@ -19,6 +19,7 @@ from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
+import scipy.linalg as sla
 
 from ..checks import CheckInteger
 from ..errors import InputError
@@ -55,20 +56,29 @@ class ReductionReport:
         frequencyOfInterest: the frequency the automatic rule covered (Hz); None for a given N.
         errorEstimate: :class:`~exurotor.model.reduction.ReductionErrorEstimate` of the four lowest
             undamped non-rotating modes (relative eigenvalue bound and estimate).
+        highestFrequency: the highest undamped non-rotating natural frequency of the reduced model
+            (Hz), the stations' interface modes: it bounds the step of explicit solvers (RK44:
+            h < 2.8 / (2 pi highestFrequency) without damping).
     """
     nModes: int
     cutoffFrequency: float
     firstNeglectedFrequency: float
     frequencyOfInterest: Any
     errorEstimate: Any
+    highestFrequency: float = float("nan")
 
     @classmethod
     def Of(cls, reduced, frequencyOfInterest=None):
         """The report of a ReducedRotorModel."""
+        S = reduced.Matrices(0.0)
+        K, M = S.K.toarray(), S.M.toarray()
+        n = K.shape[0]
+        top = sla.eigh(0.5 * (K + K.T), 0.5 * (M + M.T), eigvals_only=True, subset_by_index=[n - 1, n - 1])
         return cls(nModes=reduced.nModes, cutoffFrequency=reduced.cutoffFrequency,
                    firstNeglectedFrequency=reduced.firstNeglectedFrequency,
                    frequencyOfInterest=frequencyOfInterest,
-                   errorEstimate=reduced.ErrorEstimate(min(4, reduced.ndof)))
+                   errorEstimate=reduced.ErrorEstimate(min(4, reduced.ndof)),
+                   highestFrequency=float(np.sqrt(max(top[0], 0.0))) / TWO_PI)
 
 
 def _Checked(rotorModel, fullModel, stations, needStations, nModes, varSpeed, where):

@@ -1,8 +1,9 @@
 """Craig–Bampton reduction of a linear FE rotor model that keeps its stations physical.
 
-The coordinates q of the model are split into boundary coordinates q_b (all four coordinates of
-the station nodes, i.e. the nodes that carry connectors, sensors, supports, bearings or laws, and
-the model's extra coordinates after the shaft's) and interior coordinates q_i. The basis
+The coordinates q of the model are split into boundary coordinates q_b (the four coordinates of
+the station nodes, i.e. the nodes that carry connectors, sensors, supports, bearings or laws, or
+only their (x, y) for stations whose slopes are not kept, and the model's extra coordinates after
+the shaft's) and interior coordinates q_i. The basis
 (Craig and Bampton 1968)
 
     q = T [q_b; eta],   T = [[I, 0], [Psi, Phi]]   (rows: boundary, interior)

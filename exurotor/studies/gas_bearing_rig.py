@@ -98,8 +98,12 @@ def SimulateImpulse(rig, Kp=None, Kd=0.0, N=FILTER_N, speedRpm=0.0, impulse=(1e-
     Args:
         forceLimit: largest actuator force (N) per axis (x, y), e.g. :func:`ActuatorForceLimit`;
             None: no limit.
-        reducedModes: None (the full FE shaft) or N: the shaft reduced to its stations plus N
-            fixed-interface modes (``CreateFlexibleRotor(reducedModes=N)``).
+        reducedModes: None (the full FE shaft) or N: the shaft reduced to its stations (nodes 0,
+            6, 17) plus N fixed-interface modes (``CreateFlexibleRotor(reducedModes=N)``).
+            Measured (docs/benchmarks.md): N = 16 (cut-off 33 kHz, 13x the highest film pole
+            2.5 kHz and 21x the 1.6 kHz PD filter corner) gives the identified damping of cases
+            B, C, D unchanged to 5 digits at 0.8-0.9x the CPU time; the cost at h = 10 us is in
+            the control pre-step and the film connector, not in the shaft.
 
     Returns:
         :class:`ImpulseResponse`.

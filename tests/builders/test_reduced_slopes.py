@@ -42,6 +42,9 @@ def test_stations_without_slopes_and_a_large_explicit_step(rotor):
     assert red.ndof == 16 and red.slopeNodes == [DISC]
     assert len(red.NodeDofs(0)) == 2 and len(red.NodeDofs(DISC)) == 4
     assert probe.stations[0].slopeNode is None and probe.stations[DISC].slopeNode is not None
+    # the reported highest frequency (2371 Hz from the matrix path) sets the explicit step limit
+    assert 2.0e3 < probe.reduction.highestFrequency < 2.6e3
+    assert 2 * math.pi * probe.reduction.highestFrequency * 1.6e-4 < 2.8
     X0 = red.Expand(_Harmonic(red))
     mbs = exu.SystemContainer().AddSystem()
     items = CreateFlexibleRotor(mbs, rotor, speed=SPEED, reducedModes=8, reducedSlopes="discs", sensorNodes=[DISC],
