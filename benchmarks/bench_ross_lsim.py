@@ -9,7 +9,7 @@ e.g. ``python3.13 -m venv /tmp/ross && /tmp/ross/bin/pip install ross-rotordynam
 skips with a message when it is not there. ROSS's sample step is the largest of SAMPLES meeting
 the amplitude error 2e-4 (lsim interpolates the force linearly between samples, an amplitude error
 of about (Omega dt)^2 / 12). Times: the time-response call alone (ROSS) and ``SimulateTime``
-alone (Exudyn), CPU (``time.process_time``, one BLAS thread on both sides) and wall; set-up times
+alone (Exudyn; the reduced rotor with GA, and with reducedSlopes='discs' and RK44), CPU (``time.process_time``, one BLAS thread on both sides) and wall; set-up times
 apart. Ratios in the same run are the robust figures on a shared machine.
 
 Run: .venv/bin/python benchmarks/bench_ross_lsim.py
@@ -51,7 +51,7 @@ def RossRun(outFile, dt):
     F = np.zeros(n, dtype=complex)
     F[ix], F[iy] = UNBALANCE * SPEED ** 2, -1j * UNBALANCE * SPEED ** 2
     X = np.linalg.solve(K - SPEED ** 2 * M + 1j * SPEED * (C + SPEED * G), F)
-    t = np.arange(int(round(SIMULATED / dt)) + 1) * dt
+    t = np.linspace(0.0, SIMULATED, int(round(SIMULATED / dt)) + 1)
     Ft = np.zeros((t.size, n))
     Ft[:, ix] = UNBALANCE * SPEED ** 2 * np.cos(SPEED * t)
     Ft[:, iy] = UNBALANCE * SPEED ** 2 * np.sin(SPEED * t)
@@ -76,13 +76,13 @@ def _Ross(python, dt, folder):
         raise RuntimeError(f"ROSS run failed: {proc.stderr.strip().splitlines()[-1:]}")
     info = json.loads(proc.stdout.strip().splitlines()[-1])
     d = np.load(out)
-    win = (SIMULATED - 0.1, SIMULATED)
+    win = (d["t"][-1] - 0.1, d["t"][-1])
     err = max(abs(abs(HarmonicComponent(d["t"], s, SPEED, window=win)) / abs(X) - 1)
               for s, X in ((d["x"], d["X"][0]), (d["y"], d["X"][1])))
     return info, err
 
 
-def _Exudyn(N, h, useSparse):
+def _Exudyn(N, h, useSparse, solver="GeneralizedAlpha", slopes="all"):
     """(CPU s, wall s, amplitude error) of 1 s of the Exudyn rotor (N: reduced modes, None: full)."""
     import exudyn as exu
     import scipy.sparse.linalg as spl
@@ -98,14 +98,16 @@ def _Exudyn(N, h, useSparse):
     Xf = Harmonic(model)
     X0 = Xf
     if N is not None:
-        probe = CreateFlexibleRotor(exu.SystemContainer().AddSystem(), model, speed=SPEED, reducedModes=N)
+        probe = CreateFlexibleRotor(exu.SystemContainer().AddSystem(), model, speed=SPEED, reducedModes=N,
+                                    reducedSlopes=slopes)
         X0 = probe.rotorModel.Expand(Harmonic(probe.rotorModel))
     mbs = exu.SystemContainer().AddSystem()
     items = CreateFlexibleRotor(mbs, model, speed=SPEED, sensorNodes=[DISC], useSparse=useSparse, reducedModes=N,
-                                initialDisplacement=X0.real, initialVelocity=(1j * SPEED * X0).real)
+                                reducedSlopes=slopes, initialDisplacement=X0.real,
+                                initialVelocity=(1j * SPEED * X0).real)
     mbs.Assemble()
     c, w = time.process_time(), time.perf_counter()
-    SimulateTime(mbs, SIMULATED, stepSize=h, solver="GeneralizedAlpha",
+    SimulateTime(mbs, SIMULATED, stepSize=h, solver=solver,
                  linearSolver="EigenSparse" if useSparse else "EXUdense", progress=False)
     cpu, wall = time.process_time() - c, time.perf_counter() - w
     t, x, y = items.Displacement(DISC)
@@ -125,32 +127,33 @@ def main():
     with tempfile.TemporaryDirectory() as folder:
         chosen = None
         print(f"1 s at 100 Hz unbalance, fe17 rig, amplitude error <= {TOLERANCE:g}")
-        print(f"{'variant':48s} {'CPU s':>7s} {'wall s':>7s} {'amp. err':>9s}")
+        print(f"{'variant':52s} {'CPU s':>7s} {'wall s':>7s} {'amp. err':>9s}")
         for dt in SAMPLES:
             info, err = _Ross(python, dt, folder)
             label = f"ROSS {info['version']} time_response (lsim), dt = {dt * 1e6:g} us"
-            print(f"{label:48s} {info['cpu']:7.3f} "
+            print(f"{label:52s} {info['cpu']:7.3f} "
                   f"{info['wall']:7.3f} {err:9.2e}   ({info['ndof']} coordinates; set-up {info['setupCpu']:.3f} s CPU)",
                   flush=True)
             if err <= TOLERANCE:
                 chosen = (dt, info, err)
                 break
-        runs = [("Exudyn reduced N = 8, GA h = 40 us, dense", 8, 4e-5, False),
-                ("Exudyn full, GA h = 40 us, sparse", None, 4e-5, True),
-                ("Exudyn full, GA h = 25 us, sparse", None, 2.5e-5, True)]
+        runs = [("Exudyn reduced N = 8, GA h = 40 us, dense", (8, 4e-5, False)),
+                ("Exudyn reduced N = 8 discs, RK44 h = 160 us, dense", (8, 1.6e-4, False, "RK44", "discs")),
+                ("Exudyn full, GA h = 40 us, sparse", (None, 4e-5, True)),
+                ("Exudyn full, GA h = 25 us, sparse", (None, 2.5e-5, True))]
         ex = {}
-        for label, N, h, sparse in runs:
-            ex[label] = _Exudyn(N, h, sparse)
+        for label, args in runs:
+            ex[label] = _Exudyn(*args)
             cpu, wall, err = ex[label]
-            print(f"{label:48s} {cpu:7.3f} {wall:7.3f} {err:9.2e}", flush=True)
+            print(f"{label:52s} {cpu:7.3f} {wall:7.3f} {err:9.2e}", flush=True)
     if chosen is None:
         print("ROSS met the tolerance at none of the sample steps")
         return
     dt, info, err = chosen
-    cpu, wall, _ = ex[runs[0][0]]
-    print(f"ROSS lsim (dt = {dt * 1e6:g} us) / reduced Exudyn: CPU {info['cpu'] / cpu:.2f}x, wall {info['wall'] / wall:.2f}x")
-    cpuF, wallF, _ = ex[runs[1][0]]
-    print(f"ROSS lsim / full Exudyn (h = 40 us): CPU {info['cpu'] / cpuF:.2f}x, wall {info['wall'] / wallF:.2f}x")
+    print(f"ROSS lsim at dt = {dt * 1e6:g} us against each Exudyn run (CPU ratio ROSS / Exudyn, wall ratio):")
+    for label, _ in runs:
+        cpu, wall, _ = ex[label]
+        print(f"  {label:52s} CPU {info['cpu'] / cpu:5.2f}x, wall {info['wall'] / wall:5.2f}x")
 
 
 if __name__ == "__main__":

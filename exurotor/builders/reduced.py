@@ -39,7 +39,7 @@ REDUCED_SLOPES = ("all", "discs")
 #: (benchmarks/bench_reduced_crossover.py, docs/benchmarks.md) the reduced rotor is faster from
 #: about 8 elements (36 coordinates) on; the default threshold sits above the 17-element models
 #: (72-78 coordinates), whose results then stay those of the full FE model, and below the
-#: 34-element shaft (140 coordinates), where the reduced rotor was 1.8x faster
+#: 34-element shaft (140 coordinates), where the reduced rotor was 1.8-2.9x faster
 AUTO_MIN_COORDINATES = 100
 #: fixed-interface modes computed first by the automatic rule (doubled until the cut-off is reached)
 _AUTO_FIRST_COUNT = 16
