@@ -79,20 +79,27 @@ def OrbitCases(quick):
     from ...builders.system import NewSystem
     rig = _Rig()
     end = 0.02 if quick else 0.05
-    SC, probeMbs = NewSystem()
-    probe = CreateFlexibleRotor(probeMbs, rig, speed=_SPEED, reducedModes=8).rotorModel
-    X0 = probe.Expand(_Harmonic(probe, _SPEED))
-    SC, mbs = NewSystem()
-    items = CreateFlexibleRotor(mbs, rig, speed=_SPEED, reducedModes=8, sensorNodes=[_DISC],
-                                initialDisplacement=X0.real, initialVelocity=(1j * _SPEED * X0).real)
-    mbs.Assemble()
-    SimulateTime(mbs, end, stepSize=4e-5, solver="RK44", progress=False)
-    t, x, y = items.Displacement(_DISC)
     Xf = _Harmonic(rig, _SPEED)
-    amp = abs(HarmonicComponent(t, x, _SPEED, window=(end / 2, end)))
+
+    def Amplitude(slopes, h):
+        SC, probeMbs = NewSystem()
+        probe = CreateFlexibleRotor(probeMbs, rig, speed=_SPEED, reducedModes=8, reducedSlopes=slopes).rotorModel
+        X0 = probe.Expand(_Harmonic(probe, _SPEED))
+        SC, mbs = NewSystem()
+        items = CreateFlexibleRotor(mbs, rig, speed=_SPEED, reducedModes=8, reducedSlopes=slopes, sensorNodes=[_DISC],
+                                    useSparse=False, initialDisplacement=X0.real,
+                                    initialVelocity=(1j * _SPEED * X0).real)
+        mbs.Assemble()
+        SimulateTime(mbs, end, stepSize=h, solver="RK44", progress=False)
+        t, x, y = items.Displacement(_DISC)
+        return abs(HarmonicComponent(t, x, _SPEED, window=(end / 2, end)))
     return [ValidationCase("reduced rotor N = 8, RK44 h = 40 us: disc x amplitude at 100 Hz vs full harmonic solution",
-                           amp, abs(Xf[4 * _DISC]), 1e-4, "second method", "m",
-                           "reduction error (measured 2.6e-5) plus RK44 error (1e-8); the full model needs h < 7.6 us with RK44")]
+                           Amplitude("all", 4e-5), abs(Xf[4 * _DISC]), 1e-4, "second method", "m",
+                           "reduction error (measured 2.6e-5) plus RK44 error (1e-8); the full model needs h < 7.6 us with RK44"),
+            ValidationCase("reduced rotor N = 8, slopes at the disc only, RK44 h = 160 us: disc x amplitude at 100 Hz vs "
+                           "full harmonic solution", Amplitude("discs", 1.6e-4), abs(Xf[4 * _DISC]), 1e-4,
+                           "second method", "m", "reducedSlopes='discs': highest frequency 2.4 kHz (8.2 kHz with all "
+                           "slopes); reduction error 3.5e-5 (matrix path) plus RK44 error (~1e-6)")]
 
 
 def CubicSupportCases(quick):
