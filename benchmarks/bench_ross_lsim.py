@@ -9,8 +9,9 @@ e.g. ``python3.13 -m venv /tmp/ross && /tmp/ross/bin/pip install ross-rotordynam
 skips with a message when it is not there. ROSS's sample step is the largest of SAMPLES meeting
 the amplitude error 2e-4 (lsim interpolates the force linearly between samples, an amplitude error
 of about (Omega dt)^2 / 12). Times: the time-response call alone (ROSS) and ``SimulateTime``
-alone (Exudyn; the reduced rotor with GA, and with reducedSlopes='discs' and RK44), CPU (``time.process_time``, one BLAS thread on both sides) and wall; set-up times
-apart. Ratios in the same run are the robust figures on a shared machine.
+alone (Exudyn: the reduced rotor with GA, and with reducedSlopes='discs' and RK44; the full
+model), CPU (``time.process_time``, one BLAS thread on both sides) and wall; set-up times apart.
+Ratios in the same run are the robust figures on a shared machine.
 
 Run: .venv/bin/python benchmarks/bench_ross_lsim.py
 """
@@ -23,6 +24,8 @@ import sys
 import tempfile
 import time
 from pathlib import Path
+
+os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")   # one BLAS thread, as for the ROSS process
 
 SPEED = 2 * math.pi * 100.0
 DISC = 6
@@ -119,7 +122,8 @@ def _Exudyn(N, h, useSparse, solver="GeneralizedAlpha", slopes="all"):
 
 def main():
     python = os.environ.get("ROSS_PYTHON", "/tmp/ross/bin/python")
-    if not (Path(python).exists() and subprocess.run([python, "-c", "import ross"], capture_output=True).returncode == 0):
+    found = Path(python).exists() and subprocess.run([python, "-c", "import ross"], capture_output=True).returncode == 0
+    if not found:
         print(f"ROSS not found (ROSS_PYTHON = {python}): skipped")
         return
     os.environ.setdefault("EXUDYN_SUPPRESS_UI_WINDOW_OPEN", "1")
