@@ -81,7 +81,8 @@ def _LoadModel(path, rpm):
     """The rotor model of a model file (a machine file linearised at its operating point), or the
     one-line pointer to the loader a machine file needs."""
     from .machinefiles import LoadLinearModel
-    return LoadLinearModel(path, speedRangeRpm=(float(rpm[0]), float(rpm[-1])), log=_Log)
+    return LoadLinearModel(path, speedRangeRpm=(float(rpm[0]), float(rpm[-1])), log=_Log,
+                           speedsRpm=[float(v) for v in rpm], progress=True)
 
 
 class _SpeedTicker:
@@ -127,17 +128,32 @@ def _CmdCampbell(a):
     model = _LoadModel(a.model, rpm)
     if a.modes > model.ndof:
         raise InputError(f"--modes = {a.modes}: allowed range [1, {model.ndof}] for {a.model} ({model.ndof} coordinates)")
-    res = _Campbell(model, rpm * RPM, a.modes)
+    nFilm = _FilmCoordinates(model)
+    res = _Campbell(model, rpm * RPM, min(a.modes + nFilm, model.ndof))
     if res.nModes == 0 or not (res.dampedFrequencies == res.dampedFrequencies).any():
         raise NumericalError(f"{a.model}: no oscillatory mode at any speed of the grid (all eigenvalues "
                              f"real): nothing to draw in a Campbell diagram")
 
-    _WarnUnstable(res)
+    _WarnUnstable(res)  # film states included: negative damping is flagged wherever it is
+    extra = None
+    if nFilm:
+        from .analysis.resultio import ResultToDict
+        from .plots import FILM_STATE_DAMPING_RATIO, SplitFilmStates
+        res, film = SplitFilmStates(res, nModes=a.modes)
+        filmData = ResultToDict(film, units=a.units)
+        filmData.pop("criticalSpeeds", None)  # a film state crossing 1X is no critical speed
+        extra = {"filmStates": filmData, "filmStateDampingRatio": FILM_STATE_DAMPING_RATIO}
 
     def Plot(path):
         from .plots import PlotCampbell
         PlotCampbell(res, path=path, units=a.units, damping="logdec" if a.color == "logdec" else "ratio")
-    return _Output(a, res, Plot, _PrintCampbell)
+    return _Output(a, res, Plot, _PrintCampbell, extra=extra)
+
+
+def _FilmCoordinates(model):
+    """Number of extra (rational-fit) coordinates of the model's frequency-dependent bearings."""
+    return sum(len(b.ExtraCoordinates()) for b in getattr(model, "bearings", [])
+               if callable(getattr(b, "ExtraCoordinates", None)))
 
 
 def _Output(a, res, Plot, Print, extra=None):
@@ -160,16 +176,16 @@ def _Output(a, res, Plot, Print, extra=None):
 
 
 def _Cell(v, fmt):
-    return "-" if v is None or isinstance(v, str) else format(v, fmt)
+    return "-".rjust(int(fmt.split(".")[0])) if v is None or isinstance(v, str) else format(v, fmt)
 
 
-def _PrintCampbell(d):
+def _PrintCampbell(d, label="mode"):
     """One row per speed, one column group per tracked mode (a column follows one mode branch)."""
     sN = "rpm" if d["units"] == "rpm" else "rad_s"
     fN = "Hz" if d["units"] == "rpm" else "rad_s"
     f = d[f"dampedFrequencies_{fN}"]
     nCols = len(f[0]) if f else 0
-    print(f"speed_{sN:<5} " + " ".join(f"| mode{j + 1}_{fN:<5} damping_ratio log_dec whirl " for j in range(nCols)))
+    print(f"speed_{sN:<5} " + " ".join(f"| {label}{j + 1}_{fN:<5} damping_ratio log_dec whirl " for j in range(nCols)))
     for k, s in enumerate(d[f"speeds_{sN}"]):
         cells = []
         for j in range(nCols):
@@ -181,6 +197,11 @@ def _PrintCampbell(d):
     for c in d.get("criticalSpeeds", []):
         print(f"critical speed (1X): {c[f'speed_{sN}']:.2f} {sN.replace('_', '/')}, mode {c['mode'] + 1}, "
               f"{c['whirl']} whirl")
+    film = d.get("filmStates")
+    if film and film[f"dampedFrequencies_{fN}"] and film[f"dampedFrequencies_{fN}"][0]:
+        print(f"film states: poles of the gas bearings' rational-fit coordinates (damping ratio >= "
+              f"{d['filmStateDampingRatio']:g}), not vibration modes:")
+        _PrintCampbell(dict(film, criticalSpeeds=[], filmStates=None), label="state")
 
 
 def _IsUnstable(logDecrement):

@@ -1,7 +1,8 @@
 """Any shipped model file as a linear rotor for the command line's Campbell and unbalance commands.
 
 A rotor model file (docs/models.md) loads with :func:`exurotor.model.modelio.LoadRotorModel`; its
-nonlinear laws (``[[law]]``) are linearised at their operating point
+nonlinear laws (``[[law]]``) are linearised at their operating point and its gas bearings
+(``[[gasBearing]]``) get their Reynolds coefficients at the speeds of the analysis
 (:func:`exurotor.machines.modellaws.LinearisedRotor`). The
 machine files of the studies have layouts of their own; this module recognises them by their
 tables and either builds the linear rotor at its operating point or says in one line which
@@ -55,7 +56,7 @@ def _RigTableSpeeds(topRpm):
     return out if len(out) > 1 or out[0] > 0 else [0.0]
 
 
-def LoadLinearModel(path, speedRangeRpm=(0.0, 0.0), log=None):
+def LoadLinearModel(path, speedRangeRpm=(0.0, 0.0), log=None, speedsRpm=None, progress=False):
     """A linear rotor system (matrix path) from any shipped kind of model file.
 
     Args:
@@ -63,6 +64,9 @@ def LoadLinearModel(path, speedRangeRpm=(0.0, 0.0), log=None):
         speedRangeRpm: (lowest, highest) speed (rpm) the model will be analysed at; the gas-bearing
             rig tabulates its bearing coefficients over it.
         log: function taking one line, told how a machine file was linearised (or None).
+        speedsRpm: the speeds (rpm) of the analysis: a rotor file's ``[[gasBearing]]`` entries get
+            their Reynolds coefficients at each of them (default the two ends of ``speedRangeRpm``).
+        progress: progress over those Reynolds solutions.
 
     Returns:
         a LinearRotorSystem (RotorModel or RigidRotorModel).
@@ -85,7 +89,9 @@ def LoadLinearModel(path, speedRangeRpm=(0.0, 0.0), log=None):
         for e in getattr(model, "laws", None) or []:
             op = ", ".join(f"{k} = {v:g}" for k, v in e["operatingPoint"].items()) or "centred, zero input"
             say(f"{p}: {e['key']} ({e['kind']}, node {e['node']}) linearised at its operating point ({op})")
-        return LinearisedRotor(model, source=str(p))
+        if getattr(model, "gasBearings", None) and speedsRpm is None:
+            speedsRpm = sorted({float(speedRangeRpm[0]), float(speedRangeRpm[1])})
+        return LinearisedRotor(model, source=str(p), speedsRpm=speedsRpm, progress=progress, log=log)
     if kind == "blower":
         from .machines.blower import LoadBlowerModel
         blower = LoadBlowerModel(p)

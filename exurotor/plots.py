@@ -20,7 +20,7 @@ from .units import TWO_PI
 
 __all__ = ["PlotCampbell", "PlotModeShape", "PlotBode", "PlotPolar", "PlotOrbit",
            "PlotTimeHistory", "Pyplot", "SaveFigure", "SaveFigureInto", "FinishFigure", "RotorStudyFigures",
-           "FIGURE_SUFFIXES", "UNITS", "CheckUnits"]
+           "FIGURE_SUFFIXES", "UNITS", "CheckUnits", "SplitFilmStates", "FILM_STATE_DAMPING_RATIO"]
 
 #: file endings a figure can be written as (the format follows the ending)
 FIGURE_SUFFIXES = (".png", ".pdf", ".svg", ".eps", ".ps")
@@ -368,20 +368,83 @@ class _ReferenceUnbalance:
         return F
 
 
-def _LightlyDamped(cr, maxDampingRatio, nModes):
-    """The Campbell columns that are vibration modes (median damping ratio over the speeds where
-    the branch exists below the limit), at most ``nModes`` of them, lowest first."""
+#: damping ratio from which a Campbell branch of a rotor with frequency-dependent bearings is taken as a
+#: pole of the bearings' extra (rational-fit) coordinates, a "film state", not a vibration mode: the
+#: limit of the gas-bearing rig study's Campbell figure (its film states have damping ratios of
+#: 0.5-1, its rotor modes below 0.3)
+FILM_STATE_DAMPING_RATIO = 0.5
+
+
+def _Columns(cr, columns):
+    """CampbellResult of ``columns`` [(column of cr, boolean mask of the speeds kept)]; empty cells are NaN."""
     from .analysis.campbell import CampbellResult
+    nS = cr.speeds.size
+
+    def Pick(A):
+        out = np.full((nS, len(columns)) + A.shape[2:], np.nan, dtype=A.dtype) if A.ndim == 2 else \
+            np.full((nS, A.shape[1], len(columns)), np.nan, dtype=A.dtype)
+        for c, (j, m) in enumerate(columns):
+            if A.ndim == 2:
+                out[m, c] = A[m, j]
+            else:
+                out[m, :, c] = A[m, :, j]
+        return out
+    whirl = [[cr.whirl[i][j] if m[i] else "" for j, m in columns] for i in range(nS)]
+    return CampbellResult(cr.speeds, Pick(cr.eigenvalues), Pick(cr.naturalFrequencies), Pick(cr.dampedFrequencies),
+                          Pick(cr.dampingRatios), Pick(cr.logDecrements), whirl,
+                          None if cr.modeShapes is None else Pick(cr.modeShapes),
+                          None if cr.trackingMac is None else Pick(cr.trackingMac), cr.method, dict(cr.info))
+
+
+def SplitFilmStates(cr, maxDampingRatio=FILM_STATE_DAMPING_RATIO, nModes=None):
+    """Split a Campbell result into vibration modes and the poles of extra coordinates.
+
+    A column (a tracked branch) whose median damping ratio over the speeds where it exists is at
+    or above ``maxDampingRatio`` is a film state (the rational-fit coordinates of a
+    frequency-dependent bearing). Of the other columns, the cells at or above the limit are film
+    states too (a film state that enters the lowest modes at some speed takes over the column of a
+    mode that left them) and form film-state columns of their own; the rest are vibration modes.
+    Both parts are ordered by their lowest damped frequency.
+
+    Args:
+        cr: a CampbellResult.
+        maxDampingRatio: the limit (-), default :data:`FILM_STATE_DAMPING_RATIO`.
+        nModes: keep at most this many vibration modes (default all).
+
+    Returns:
+        (modes, filmStates): two CampbellResults.
+
+    Example:
+        >>> from exurotor.analysis.campbell import Campbell
+        >>> from exurotor.model.components import LinearBearing
+        >>> from exurotor.model.rigidrotor import RigidRotorModel
+        >>> b = [LinearBearing(axialPosition=z, kxx=1e6, kyy=1e6, cxx=c, cyy=c) for z, c in ((-0.2, 10.), (0.2, 4e3))]
+        >>> modes, film = SplitFilmStates(Campbell(RigidRotorModel(10.0, 0.05, 0.025, b), [0.0], nModes=4))
+        >>> modes.nModes, film.nModes
+        (3, 1)
+    """
     z = cr.dampingRatios
-    keep = [j for j in range(cr.nModes)
-            if np.isfinite(z[:, j]).any() and np.nanmedian(z[:, j]) < maxDampingRatio]
-    keep.sort(key=lambda j: np.nanmin(cr.dampedFrequencies[:, j]))
-    keep = keep[:nModes]
-    return CampbellResult(cr.speeds, cr.eigenvalues[:, keep], cr.naturalFrequencies[:, keep],
-                          cr.dampedFrequencies[:, keep], cr.dampingRatios[:, keep], cr.logDecrements[:, keep],
-                          [[row[j] for j in keep] for row in cr.whirl],
-                          None if cr.modeShapes is None else cr.modeShapes[:, :, keep],
-                          None if cr.trackingMac is None else cr.trackingMac[:, keep], cr.method, dict(cr.info))
+    with np.errstate(invalid="ignore"):
+        high = np.nan_to_num(z, nan=-1.0) >= maxDampingRatio
+    exists = np.isfinite(z)
+    modes, film = [], []
+    for j in range(cr.nModes):
+        if not exists[:, j].any():
+            continue
+        if np.nanmedian(z[:, j]) >= maxDampingRatio:
+            film.append((j, exists[:, j]))
+            continue
+        if (exists[:, j] & ~high[:, j]).any():
+            modes.append((j, exists[:, j] & ~high[:, j]))
+        if high[:, j].any():
+            film.append((j, high[:, j]))
+
+    def Lowest(col):
+        j, m = col
+        return float(np.min(cr.dampedFrequencies[m, j]))
+    modes.sort(key=Lowest)
+    film.sort(key=Lowest)
+    return _Columns(cr, modes[:nModes] if nModes is not None else modes), _Columns(cr, film)
 
 
 def RotorStudyFigures(folder, system, speeds, probes, nModes=6, prefix="rotor", label="", units="rpm",
@@ -432,7 +495,7 @@ def RotorStudyFigures(folder, system, speeds, probes, nModes=6, prefix="rotor", 
     extra = 0 if maxDampingRatio is None else 3 * nModes
     cr = Campbell(system, speeds, nModes=nModes + extra, method=method)
     if maxDampingRatio is not None:
-        cr = _LightlyDamped(cr, float(maxDampingRatio), nModes)
+        cr = SplitFilmStates(cr, float(maxDampingRatio), nModes)[0]
     crit = CriticalSpeeds(cr)
     name = f"{prefix}_campbell.png"
     PlotCampbell(cr, path=folder / name, units=units, criticalSpeeds=crit, damping="logdec",

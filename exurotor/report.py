@@ -19,8 +19,10 @@ from .model.provenance import FIELDS as PROVENANCE_COLUMNS
 
 __all__ = ["WriteReport", "ValidationTableMarkdown", "ProvenanceTableMarkdown", "PublicText", "PAPERS"]
 
-#: the papers behind the studies, as an engineer cites them (internal source labels -> authors, year)
-PAPERS = {"000": "Szolc et al.", "001": "Iskakov et al. 2022", "002": "Pierart & Santos"}
+#: the papers behind the studies, as an engineer cites them (internal source labels -> authors, year).
+#: Szolc et al.: Vibrations in Physical Systems 27 (2016), the journal header of the paper's text;
+#: Pierart & Santos: no year in the paper's text (DTU, about 2015-16), so none is given.
+PAPERS = {"000": "Szolc et al. 2016", "001": "Iskakov et al. 2022", "002": "Pierart & Santos"}
 
 _PUBLIC = [
     # a numbered source: the paper's authors

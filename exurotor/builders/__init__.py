@@ -5,6 +5,7 @@ from .._lazy import LazyExports
 
 __getattr__, __dir__, __all__ = LazyExports(__name__, {
     ".flexible": ["CreateFlexibleRotor", "FlexibleRotorItems"],
+    ".fromfile": ["CreateRotorFromModel"],
     ".controls": ["AddControlInput", "ControlSymbol", "SetPreStepUserFunction"],
     ".rigid": ["CreateRigidRotor", "RigidRotorItems"],
     ".hinged": ["CreateHingedRotor", "HingedRotorEigenvalues"],

@@ -1,4 +1,5 @@
-"""``mbs.CreateFlexibleRotor(...)`` and ``mbs.CreateRigidRotor(...)`` on Exudyn's MainSystem.
+"""``mbs.CreateFlexibleRotor(...)``, ``mbs.CreateRigidRotor(...)`` and ``mbs.CreateRotorFromModel(...)``
+(a model file's rotor with its laws, motor and gas bearings) on Exudyn's MainSystem.
 
 Bound the way Exudyn binds its own ``mbs.CreateRigidBody``: functions named ``MainSystem<Name>``
 marked with ``exudyn.misc.extensionRegistry.extends(exudyn.MainSystem)`` and bound by its
@@ -19,7 +20,7 @@ import warnings
 import exudyn
 from exudyn.misc.extensionRegistry import extends, install
 
-__all__ = ["MainSystemCreateFlexibleRotor", "MainSystemCreateRigidRotor", "Install"]
+__all__ = ["MainSystemCreateFlexibleRotor", "MainSystemCreateRigidRotor", "MainSystemCreateRotorFromModel", "Install"]
 
 
 @extends(exudyn.MainSystem)
@@ -68,6 +69,19 @@ def MainSystemCreateRigidRotor(mbs, rotorModel=None, **kwargs):
     """
     from .rigid import CreateRigidRotor
     return CreateRigidRotor(mbs, rotorModel, **kwargs)
+
+
+@extends(exudyn.MainSystem)
+def MainSystemCreateRotorFromModel(mbs, rotorModel, **kwargs):
+    """Create a rotor model file's rotor with its ``[[law]]`` entries as station connectors, its
+    ``[motor]`` as the drive and its ``[[gasBearing]]`` entries as gas bearings:
+    ``exurotor.builders.fromfile.CreateRotorFromModel(mbs, ...)`` (same arguments, see there).
+
+    Returns:
+        :class:`~exurotor.builders.flexible.FlexibleRotorItems`.
+    """
+    from .fromfile import CreateRotorFromModel
+    return CreateRotorFromModel(mbs, rotorModel, **kwargs)
 
 
 def Install():

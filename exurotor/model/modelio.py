@@ -431,13 +431,48 @@ def _ReadMotor(path, data):
     return {"kind": kind, "parameters": {k: v for k, v in params.items() if v is not None}}
 
 
+#: optional keys of [[gasBearing]]: how its Reynolds coefficients are computed (machines.modellaws)
+_GAS_BEARING_OPTIONS = ("staticLoad", "grid", "frequenciesHz", "nPoles")
+
+
+def _ReadGasBearingOptions(r, tab):
+    """The optional keys of one [[gasBearing]] table, checked (only those given)."""
+    out = {}
+    if r.Has("staticLoad"):
+        v = tab["staticLoad"]
+        if not isinstance(v, list) or len(v) != 2:
+            raise r.Error("staticLoad", f"= {v!r}: must be [Wx, Wy] (N)")
+        out["staticLoad"] = [r.Number(f"staticLoad[{j}]", x, -_MASS, _MASS, unit="N") for j, x in enumerate(v)]
+    if r.Has("grid"):
+        v = tab["grid"]
+        if not isinstance(v, list) or len(v) != 2 or not all(isinstance(x, int) and not isinstance(x, bool)
+                                                             and 8 <= x <= 2000 for x in v):
+            raise r.Error("grid", f"= {v!r}: must be [nTheta, nZ], integers in [8, 2000]")
+        out["grid"] = [int(x) for x in v]
+    if r.Has("frequenciesHz"):
+        v = tab["frequenciesHz"]
+        ok = isinstance(v, list) and len(v) == 3 and isinstance(v[2], int) and not isinstance(v[2], bool)
+        if ok:
+            f0 = r.Number("frequenciesHz[0]", v[0], 0.0, 1e6, unit="Hz")
+            f1 = r.Number("frequenciesHz[1]", v[1], 0.0, 1e6, lowOpen=True, unit="Hz")
+            ok = f1 > f0 and 2 <= v[2] <= 1000
+        if not ok:
+            raise r.Error("frequenciesHz", f"= {v!r}: must be [start, stop, count] with 0 <= start < stop "
+                                           f"<= 1e6 Hz and count an integer in [2, 1000]")
+        out["frequenciesHz"] = [f0, f1, int(v[2])]
+    if r.Has("nPoles"):
+        out["nPoles"] = r.Int("nPoles", low=1, high=12)
+    return out
+
+
 def _ReadGasBearings(path, data, nNodes):
-    """[[gasBearing]] -> list of dicts {node, file (absolute), model}; the bearing file must exist."""
+    """[[gasBearing]] -> list of dicts {node, file (absolute), model, and the optional keys given};
+    the bearing file must exist."""
     out = []
     here = Path(str(path)).resolve().parent
     for i, tab in enumerate(_Tables(path, data, "gasBearing")):
         key = f"gasBearing[{i}]"
-        r = _Reader(path, tab, key, ("node", "file", "model"))
+        r = _Reader(path, tab, key, ("node", "file", "model") + _GAS_BEARING_OPTIONS)
         node = _Node(r, nNodes)
         f = Path(r.Str("file"))
         f = f if f.is_absolute() else here / f
@@ -446,7 +481,7 @@ def _ReadGasBearings(path, data, nNodes):
         model = r.Str("model", "frequency")
         if model not in ("frequency", "synchronous"):
             raise r.Error("model", f"= {model!r}: must be one of ['frequency', 'synchronous']")
-        out.append({"node": node, "file": str(f), "model": model})
+        out.append({"node": node, "file": str(f), "model": model, **_ReadGasBearingOptions(r, tab)})
     return out
 
 

@@ -102,7 +102,7 @@ def test_laws_motor_and_gas_bearing_reference_are_written_back(tmp_path):
     assert [(e["kind"], e["parameters"], e["operatingPoint"]) for e in again.laws] == \
         [(e["kind"], e["parameters"], e["operatingPoint"]) for e in model.laws]
     assert again.motor == model.motor and again.gasBearings == model.gasBearings
-    with pytest.raises(InputError, match="LoadGasBearingRig"):
+    with pytest.raises(InputError, match="need the speeds of the analysis for their Reynolds coefficients"):
         LinearisedRotor(model)
 
 

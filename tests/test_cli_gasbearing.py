@@ -1,0 +1,86 @@
+"""`exurotor campbell` on a rotor file with a [[gasBearing]]: the Reynolds coefficients solved per
+speed of the grid give the eigenvalues of the gas-bearing rig study's loader on the same rig, and
+the rational-fit coordinates' poles (film states) are listed apart from the vibration modes."""
+
+import json
+import tomllib
+
+import numpy as np
+import pytest
+import tomli_w
+
+from exurotor.analysis.campbell import Campbell
+from exurotor.cli import main
+from exurotor.machines.gasbearingrig import LoadGasBearingRig
+from exurotor.modelfiles import ModelFile
+from exurotor.reynolds.grid import Grid
+from exurotor.units import RPM
+
+RPM_GRID = [0.0, 2000.0, 4000.0]
+GRID = (36, 12)  # coarse Reynolds grid: a fast test; both paths use it
+
+
+@pytest.fixture(scope="module")
+def rig(tmp_path_factory):
+    """The study's rig and the same rig as a plain rotor file with a [[gasBearing]] entry."""
+    tmp = tmp_path_factory.mktemp("rig")
+    mp = pytest.MonkeyPatch()
+    mp.setenv("EXUROTOR_CACHE_DIR", str(tmp / "cache"))
+    ref = LoadGasBearingRig(speedsRpm=RPM_GRID, grid=Grid(*GRID, 0.0))
+    raw = tomllib.loads(ModelFile("gas_bearing_rig.toml").read_text())
+    rigRaw = raw.pop("gasBearingRig")
+    raw.pop("provenance")
+    # the rig's overrides of its bearing file written into a bearing file of its own
+    b = tomllib.loads(ModelFile(rigRaw["gasBearingFile"]).read_text())
+    b["bearing"]["clearance"] = rigRaw["clearance"]
+    b["injectorDefaults"]["feedLength"] = rigRaw["feedLength"]
+    (tmp / "bearing.toml").write_text(tomli_w.dumps(b))
+    f0, f1, nf = rigRaw["frequenciesHz"]
+    raw["gasBearing"] = [{"node": rigRaw["gasBearingNode"], "file": "bearing.toml", "staticLoad": list(ref.staticLoad),
+                          "grid": list(GRID), "frequenciesHz": [f0, f1, nf], "nPoles": rigRaw["nPoles"]}]
+    path = tmp / "rotor.toml"
+    path.write_text(tomli_w.dumps(raw))
+    yield ref, path, tmp
+    mp.undo()
+
+
+def _Campbell(path, tmp, modes, capsys):
+    out = tmp / f"campbell{modes}.json"
+    assert main(["campbell", str(path), "--rpm", "0", "4000", "3", "--modes", str(modes), "--json", str(out)]) == 0
+    return json.loads(out.read_text()), capsys.readouterr().err
+
+
+def _Cells(d):
+    """All (speed index, eigenvalue) of a JSON Campbell result."""
+    re, im = d["eigenvalues_1_s"]["real"], d["eigenvalues_1_s"]["imag"]
+    return [(k, complex(a, b)) for k in range(len(re)) for a, b in zip(re[k], im[k]) if a is not None]
+
+
+def test_cli_gas_bearing_entry_gives_the_rig_loaders_eigenvalues(rig, capsys):
+    ref, path, tmp = rig
+    d, err = _Campbell(path, tmp, 6, capsys)
+    assert "gasBearing[0] (node 6): Reynolds coefficients at 3 speed(s)" in err
+    exact = Campbell(ref.rotor, np.array(RPM_GRID) * RPM, nModes=14, method="dense", track=False).eigenvalues
+    cells = _Cells(d) + _Cells(dict(d["filmStates"]))
+    assert len(cells) >= 3 * 7
+    for k, lam in cells:
+        # the same Reynolds solutions (per speed instead of one table) and fit; the command's Campbell
+        # takes the reduced modal path (accepted eigenvalue error 1e-5), the reference the dense one
+        assert np.min(np.abs(exact[k] - lam)) < 1e-5 * abs(lam)
+
+
+def test_film_states_are_listed_apart_from_the_modes(rig, capsys):
+    ref, path, tmp = rig
+    d, _ = _Campbell(path, tmp, 4, capsys)
+    z = np.array([[np.nan if v is None else v for v in row] for row in d["dampingRatios"]])
+    assert np.all(z < 0.5) and z.shape == (3, 4)
+    film = np.array([[np.nan if v is None else v for v in row] for row in d["filmStates"]["dampingRatios"]])
+    assert np.nanmin(film) >= 0.5 and np.isfinite(film).sum() >= 4
+    # independent check that what is left are the rotor's modes: the rig with the film's synchronous
+    # coefficients (no extra coordinates) has its two lowest modes within 1 % of them at 0 rpm
+    sync = LoadGasBearingRig(speedsRpm=RPM_GRID, grid=Grid(*GRID, 0.0), model="synchronous")
+    fs = Campbell(sync.rotor, np.array(RPM_GRID) * RPM, nModes=2, method="dense").dampedFrequencies[0] / (2 * np.pi)
+    np.testing.assert_allclose(sorted(d["dampedFrequencies_Hz"][0][:2]), sorted(fs), rtol=0.01)
+    assert main(["campbell", str(path), "--rpm", "0", "4000", "3", "--modes", "4"]) == 0
+    table = capsys.readouterr().out
+    assert "film states: poles of the gas bearings' rational-fit coordinates" in table and "state1_Hz" in table
