@@ -415,13 +415,16 @@ def SplitFilmStates(cr, maxDampingRatio=FILM_STATE_DAMPING_RATIO, nModes=None):
         (modes, filmStates): two CampbellResults.
 
     Example:
-        >>> from exurotor.analysis.campbell import Campbell
-        >>> from exurotor.model.components import LinearBearing
-        >>> from exurotor.model.rigidrotor import RigidRotorModel
-        >>> b = [LinearBearing(axialPosition=z, kxx=1e6, kyy=1e6, cxx=c, cyy=c) for z, c in ((-0.2, 10.), (0.2, 4e3))]
-        >>> modes, film = SplitFilmStates(Campbell(RigidRotorModel(10.0, 0.05, 0.025, b), [0.0], nModes=4))
-        >>> modes.nModes, film.nModes
-        (3, 1)
+        >>> from exurotor.analysis.campbell import CampbellResult
+        >>> from exurotor.analysis.modalanalysis import ModalQuantities
+        >>> lam = np.array([[-5 + 100j, -80 + 60j, -10 + 300j], [-5 + 99j, -70 + 70j, -10 + 290j],
+        ...                 [-5 + 98j, -70 + 70j, -90 + 20j]])
+        >>> cr = CampbellResult(np.array([0.0, 50.0, 100.0]), lam, *ModalQuantities(lam), [["forward"] * 3] * 3)
+        >>> modes, film = SplitFilmStates(cr)   # the third column holds a film state at 100 rad/s
+        >>> modes.dampedFrequencies.tolist()
+        [[100.0, 300.0], [99.0, 290.0], [98.0, nan]]
+        >>> film.dampedFrequencies.tolist()
+        [[nan, 60.0], [nan, 70.0], [20.0, 70.0]]
     """
     z = cr.dampingRatios
     with np.errstate(invalid="ignore"):

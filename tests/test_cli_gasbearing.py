@@ -3,17 +3,15 @@ speed of the grid give the eigenvalues of the gas-bearing rig study's loader on 
 the rational-fit coordinates' poles (film states) are listed apart from the vibration modes."""
 
 import json
-import tomllib
 
 import numpy as np
 import pytest
-import tomli_w
 
 from exurotor.analysis.campbell import Campbell
 from exurotor.cli import main
 from exurotor.machines.gasbearingrig import LoadGasBearingRig
-from exurotor.modelfiles import ModelFile
 from exurotor.reynolds.grid import Grid
+from exurotor.studies.suites.modelfiles import WriteRigAsRotorFile
 from exurotor.units import RPM
 
 RPM_GRID = [0.0, 2000.0, 4000.0]
@@ -27,19 +25,7 @@ def rig(tmp_path_factory):
     mp = pytest.MonkeyPatch()
     mp.setenv("EXUROTOR_CACHE_DIR", str(tmp / "cache"))
     ref = LoadGasBearingRig(speedsRpm=RPM_GRID, grid=Grid(*GRID, 0.0))
-    raw = tomllib.loads(ModelFile("gas_bearing_rig.toml").read_text())
-    rigRaw = raw.pop("gasBearingRig")
-    raw.pop("provenance")
-    # the rig's overrides of its bearing file written into a bearing file of its own
-    b = tomllib.loads(ModelFile(rigRaw["gasBearingFile"]).read_text())
-    b["bearing"]["clearance"] = rigRaw["clearance"]
-    b["injectorDefaults"]["feedLength"] = rigRaw["feedLength"]
-    (tmp / "bearing.toml").write_text(tomli_w.dumps(b))
-    f0, f1, nf = rigRaw["frequenciesHz"]
-    raw["gasBearing"] = [{"node": rigRaw["gasBearingNode"], "file": "bearing.toml", "staticLoad": list(ref.staticLoad),
-                          "grid": list(GRID), "frequenciesHz": [f0, f1, nf], "nPoles": rigRaw["nPoles"]}]
-    path = tmp / "rotor.toml"
-    path.write_text(tomli_w.dumps(raw))
+    path = WriteRigAsRotorFile(tmp, ref.staticLoad, GRID)
     yield ref, path, tmp
     mp.undo()
 

@@ -11,73 +11,10 @@ from exurotor.analysis.modalanalysis import ModalAnalysis
 from exurotor.builders.eigen import ExudynEigenvalues, SetRotorSpeed
 from exurotor.errors import InputError
 from exurotor.machines.modellaws import LinearisedRotor
+from exurotor.model.components import LinearBearing
 from exurotor.model.modelio import LoadRotorModel
-
-# the rotor file with laws of tests/machines/test_modellaws.py and its tangents written by hand
-BASE = """
-name = "rotor with laws"
-[materials.steel]
-density = 7810.0
-youngsModulus = 211e9
-shearModulus = 81.2e9
-[[shaft]]
-length = 0.25
-outerDiameter = 0.05
-material = "steel"
-count = 6
-[[disc]]
-node = 2
-mass = 32.59
-polarInertia = 0.3296
-diametralInertia = 0.1781
-"""
-
-LAWS = """
-[[law]]
-node = 0
-kind = "cubicSupport"
-stiffnessX = 1e6
-stiffnessY = 1.2e6
-cubicStiffness = 1e13
-damping = 100.0
-x0 = 1e-4
-[[law]]
-node = 6
-kind = "mrf"
-maxCurrent = 2.0
-coefficientSlope = 200.0
-zeroCurrentCoefficient = 50.0
-current = 0.5
-[[bearing]]
-node = 6
-kxx = 1e6
-kyy = 1.2e6
-[motor]
-kind = "dc"
-torqueConstant = 0.5
-backEmfConstant = 0.5
-resistance = 1.0
-voltage = 50.0
-"""
-
-# the same tangents by hand: cubic (per axis) k = kx + 3 k3 x0^2 along x at x0 = 0.1 mm, ky along y;
-# MRF c = c0 + s I = 50 + 200 * 0.5 N s/m in both directions
-BY_HAND = """
-[[bearing]]
-node = 0
-kxx = 1.3e6
-kyy = 1.2e6
-cxx = 100.0
-cyy = 100.0
-[[bearing]]
-node = 6
-kxx = 1e6
-kyy = 1.2e6
-[[bearing]]
-node = 6
-cxx = 150.0
-cyy = 150.0
-"""
+from exurotor.model.rotor import RotorModel
+from exurotor.modelfiles import ModelFile
 
 # Exudyn differentiates the connector user functions numerically (measured 4e-7 relative)
 TOL = 1e-5
@@ -87,6 +24,16 @@ def _Write(tmp_path, text, name="m.toml"):
     p = tmp_path / name
     p.write_text(text)
     return p
+
+
+def _FileAndTangents():
+    """models/example_rotor_laws.toml and the same rotor with the laws' tangents by hand: cubic
+    support k = kx + 3 k3 x0^2 = 1e6 + 3e13 * 1e-8 = 1.3e6 N/m along x at x0 = 0.1 mm, ky = 1.2e6
+    N/m, c = 100 N s/m; MRF c = c0 + s I = 50 + 200 * 0.5 = 150 N s/m."""
+    model = LoadRotorModel(ModelFile("example_rotor_laws.toml"))
+    ref = RotorModel(model.shaft, discs=model.discs, bearings=list(model.bearings) + [
+        LinearBearing(node=0, kxx=1.3e6, kyy=1.2e6, cxx=100.0, cyy=100.0), LinearBearing(node=6, cxx=150.0, cyy=150.0)])
+    return model, ref
 
 
 def _ExudynModes(model, speeds, **kw):
@@ -101,9 +48,8 @@ def _ExudynModes(model, speeds, **kw):
 
 
 @pytest.mark.parametrize("drive", [None, "prescribed"])  # None: the file's DC motor drives a free spin
-def test_file_laws_in_exudyn_equal_the_hand_written_tangents(tmp_path, drive):
-    model = LoadRotorModel(_Write(tmp_path, BASE + LAWS))
-    ref = LoadRotorModel(_Write(tmp_path, BASE + BY_HAND, "ref.toml"))
+def test_file_laws_in_exudyn_equal_the_hand_written_tangents(drive):
+    model, ref = _FileAndTangents()
     speeds = [0.0, 400.0]
     mbs, items, lams = _ExudynModes(model, speeds, drive=drive)
     kinds = [mbs.GetObject(obj)["objectType"] for _, obj in items.connectors]
@@ -117,11 +63,10 @@ def test_file_laws_in_exudyn_equal_the_hand_written_tangents(tmp_path, drive):
                                    rtol=TOL)
 
 
-def test_without_the_operating_point_the_cubic_tangent_is_the_linear_one(tmp_path):
+def test_without_the_operating_point_the_cubic_tangent_is_the_linear_one():
     # starting at the centre, the cubic support's tangent is k = stiffnessX (1e6, not 1.3e6 N/m):
     # the first mode moves far beyond the tolerance, so the test above sees the operating point
-    model = LoadRotorModel(_Write(tmp_path, BASE + LAWS))
-    ref = LoadRotorModel(_Write(tmp_path, BASE + BY_HAND, "ref.toml"))
+    model, ref = _FileAndTangents()
     _, _, (lam,) = _ExudynModes(model, [0.0], atOperatingPoint=False)
     exact = ModalAnalysis(ref, 0.0, method="dense").eigenvalues[:8]
     assert np.max(np.abs(lam - exact) / np.abs(exact)) > 100 * TOL
@@ -130,8 +75,8 @@ def test_without_the_operating_point_the_cubic_tangent_is_the_linear_one(tmp_pat
 def test_gas_bearing_entry_in_exudyn_equals_the_matrix_path(tmp_path, monkeypatch):
     monkeypatch.setenv("EXUROTOR_CACHE_DIR", str(tmp_path / "cache"))
     (tmp_path / "gb.toml").write_text(GAS_BEARING_FILE)
-    model = LoadRotorModel(_Write(tmp_path, BASE + '[[bearing]]\nnode = 6\nkxx = 1e6\nkyy = 1e6\n'
-                                  '[[gasBearing]]\nnode = 0\nfile = "gb.toml"\nstaticLoad = [0.0, -20.0]\n'
+    base = ModelFile("example_rotor.toml").read_text()
+    model = LoadRotorModel(_Write(tmp_path, base + '\n[[gasBearing]]\nnode = 0\nfile = "gb.toml"\nstaticLoad = [0.0, -20.0]\n'
                                   'grid = [24, 8]\nfrequenciesHz = [0.0, 1000.0, 11]\n'))
     speed = 300.0
     mbs = exu.SystemContainer().AddSystem()
