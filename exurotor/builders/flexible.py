@@ -227,6 +227,7 @@ def CreateFlexibleRotor(mbs, rotorModel, speed=0.0, driveTorque=None, stationLaw
         True
     """
     w = "CreateFlexibleRotor"
+    _WarnFileEntriesNotBuilt(rotorModel, stationLaws, w)
     name = UniqueRotorName(mbs, name, w)
     drive = ResolveDrive(drive, driveTorque, w)
     CheckGraphicsArguments(show, color, w)
@@ -476,6 +477,16 @@ def CreateFlexibleRotor(mbs, rotorModel, speed=0.0, driveTorque=None, stationLaw
     RegisterRotor(mbs, items, [(spinNode, 0)])
     AddRotorGraphics(mbs, items, show=show, color=color)
     return items
+
+
+def _WarnFileEntriesNotBuilt(model, stationLaws, where):
+    """Warn for a model file's [[law]] / [[gasBearing]] entries that this builder would leave out."""
+    import warnings
+    left = [k for k, has in (("[[law]]", getattr(model, "laws", None) and not stationLaws),
+                             ("[[gasBearing]]", getattr(model, "gasBearings", None))) if has]
+    if left:
+        warnings.warn(f"{where}: the model's {' and '.join(left)} entries are not built (give stationLaws, or "
+                      f"build the file's rotor with mbs.CreateRotorFromModel)", stacklevel=3)
 
 
 def _ConnectorBearings(model, bearingForm, where):

@@ -123,3 +123,10 @@ angleDeg = 180.0
 [[injectors]]
 angleDeg = 270.0
 """
+
+
+def test_create_flexible_rotor_warns_that_it_leaves_the_file_laws_out():
+    model, _ = _FileAndTangents()
+    mbs = exu.SystemContainer().AddSystem()
+    with pytest.warns(UserWarning, match=r"\[\[law\]\] entries are not built .* mbs.CreateRotorFromModel"):
+        mbs.CreateFlexibleRotor(model, speed=100.0)
