@@ -199,8 +199,8 @@ def _PrintCampbell(d, label="mode"):
               f"{c['whirl']} whirl")
     film = d.get("filmStates")
     if film and film[f"dampedFrequencies_{fN}"] and film[f"dampedFrequencies_{fN}"][0]:
-        print(f"film states: poles of the gas bearings' rational-fit coordinates (damping ratio >= "
-              f"{d['filmStateDampingRatio']:g}), not vibration modes:")
+        print(f"film states: poles of the gas bearings' rational-fit coordinates (tracked branches of median "
+              f"damping ratio >= {d['filmStateDampingRatio']:g}, and single values >= it), not vibration modes:")
         _PrintCampbell(dict(film, criticalSpeeds=[], filmStates=None), label="state")
 
 

@@ -20,7 +20,7 @@ from .units import TWO_PI
 
 __all__ = ["PlotCampbell", "PlotModeShape", "PlotBode", "PlotPolar", "PlotOrbit",
            "PlotTimeHistory", "Pyplot", "SaveFigure", "SaveFigureInto", "FinishFigure", "RotorStudyFigures",
-           "FIGURE_SUFFIXES", "UNITS", "CheckUnits", "SplitFilmStates", "FILM_STATE_DAMPING_RATIO"]
+           "FIGURE_SUFFIXES", "UNITS", "CheckUnits", "SplitFilmStates", "FILM_STATE_DAMPING_RATIO", "BRANCH_MAC"]
 
 #: file endings a figure can be written as (the format follows the ending)
 FIGURE_SUFFIXES = (".png", ".pdf", ".svg", ".eps", ".ps")
@@ -396,20 +396,44 @@ def _Columns(cr, columns):
                           None if cr.trackingMac is None else Pick(cr.trackingMac), cr.method, dict(cr.info))
 
 
+#: tracking MAC below which a Campbell column changes branch (a mode that entered the lowest ones
+#: took the column of one that left them; the same branch from one speed to the next has MAC near 1)
+BRANCH_MAC = 0.1
+
+
+def _Branches(cr):
+    """[(column, boolean mask of speeds)]: each column cut where it changes branch."""
+    z = cr.dampingRatios
+    mac = cr.trackingMac
+    out = []
+    for j in range(cr.nModes):
+        mask = None
+        for k in range(cr.speeds.size):
+            if not np.isfinite(z[k, j]):
+                mask = None
+                continue
+            if mask is None or (mac is not None and k > 0 and not mac[k, j] >= BRANCH_MAC):
+                mask = np.zeros(cr.speeds.size, dtype=bool)
+                out.append((j, mask))
+            mask[k] = True
+    return out
+
+
 def SplitFilmStates(cr, maxDampingRatio=FILM_STATE_DAMPING_RATIO, nModes=None):
     """Split a Campbell result into vibration modes and the poles of extra coordinates.
 
-    A column (a tracked branch) whose median damping ratio over the speeds where it exists is at
-    or above ``maxDampingRatio`` is a film state (the rational-fit coordinates of a
-    frequency-dependent bearing). Of the other columns, the cells at or above the limit are film
-    states too (a film state that enters the lowest modes at some speed takes over the column of a
-    mode that left them) and form film-state columns of their own; the rest are vibration modes.
-    Both parts are ordered by their lowest damped frequency.
+    Each column is first cut into branches where its tracking MAC drops below
+    :data:`BRANCH_MAC` (a mode entering the lowest ones at some speed takes the column of one that
+    left them). A branch whose median damping ratio is at or above ``maxDampingRatio`` is a film
+    state (the rational-fit coordinates of a frequency-dependent bearing); of the other branches,
+    the cells at or above the limit are film states too, the rest vibration modes. Each branch is
+    a column of its own (empty where it does not exist); both parts are ordered by their lowest
+    damped frequency.
 
     Args:
         cr: a CampbellResult.
         maxDampingRatio: the limit (-), default :data:`FILM_STATE_DAMPING_RATIO`.
-        nModes: keep at most this many vibration modes (default all).
+        nModes: keep at most this many vibration-mode columns (default all).
 
     Returns:
         (modes, filmStates): two CampbellResults.
@@ -429,18 +453,15 @@ def SplitFilmStates(cr, maxDampingRatio=FILM_STATE_DAMPING_RATIO, nModes=None):
     z = cr.dampingRatios
     with np.errstate(invalid="ignore"):
         high = np.nan_to_num(z, nan=-1.0) >= maxDampingRatio
-    exists = np.isfinite(z)
     modes, film = [], []
-    for j in range(cr.nModes):
-        if not exists[:, j].any():
+    for j, m in _Branches(cr):
+        if np.median(z[m, j]) >= maxDampingRatio:
+            film.append((j, m))
             continue
-        if np.nanmedian(z[:, j]) >= maxDampingRatio:
-            film.append((j, exists[:, j]))
-            continue
-        if (exists[:, j] & ~high[:, j]).any():
-            modes.append((j, exists[:, j] & ~high[:, j]))
-        if high[:, j].any():
-            film.append((j, high[:, j]))
+        if (m & ~high[:, j]).any():
+            modes.append((j, m & ~high[:, j]))
+        if (m & high[:, j]).any():
+            film.append((j, m & high[:, j]))
 
     def Lowest(col):
         j, m = col
