@@ -35,7 +35,8 @@ NAME = "centrifuge"
 TITLE = ("Centrifuge (Iskakov et al. 2022): gyroscopic rigid rotor on a cubic rubber support with a DC motor -- "
          "resonance passage, Sommerfeld effect, averaged solutions, Exudyn model")
 
-__all__ = ["NAME", "TITLE", "Run", "ValidationCases", "Provenance", "PassageSet", "ThresholdReadings", "PASSAGE_RANGE"]
+__all__ = ["NAME", "TITLE", "Run", "ValidationCases", "Provenance", "PassageSet", "ThresholdReadings", "PASSAGE_RANGE",
+           "RotorFigures"]
 
 #: u1 (or W) range of the slow passages, up and down
 PASSAGE_RANGE = (0.9, 1.3)
@@ -413,7 +414,8 @@ def Run(outDir, quick=False):
     summary = {"omega1_rad_s": w1, "omega2_rad_s": w2, "e_over_r": d.q, "JP1": d.j, "timeScale_1_s": d.timeScale,
                "chi": d.chi, "paper": dict(_PAPER)}
     figures = []
-    steps = ["frequency response", "boundaries", "passages", "anisotropic", "critical speeds", "phase plane"]
+    steps = ["frequency response", "boundaries", "passages", "anisotropic", "critical speeds", "phase plane",
+             "rotor figures"]
     bar = Progress(total=len(steps), desc="centrifuge")
 
     # --- frequency responses ----------------------------------------------------------------------
@@ -476,6 +478,9 @@ def Run(outDir, quick=False):
     figure, summary["phasePlane"] = _PhasePlaneFigure(base, quick, outDir)
     figures.append(figure)
     bar.update(1)
+
+    figures += RotorFigures(model, outDir, quick)
+    bar.update(1)
     bar.close()
 
     summary["quick"] = bool(quick)
@@ -483,6 +488,34 @@ def Run(outDir, quick=False):
     notes = _Notes(summary, d, quick, rate)
     return StudyResult(name=NAME, title=TITLE, summary=summary, figures=figures, validation=validation,
                        provenance=Provenance(model), notes=notes)
+
+
+def RotorFigures(model, outDir, quick=False):
+    """The standard rotor figures (:func:`~exurotor.plots.RotorStudyFigures`: Campbell diagram with
+    1X and log decrement, Bode and polar plots, orbits, mode shapes) of the rig's Exudyn hinged
+    model linearised upright at each speed (:class:`~exurotor.studies.centrifuge_mbs.CentrifugeLinearSystem`,
+    anisotropic support, the rig's unbalance): a second method beside the averaged analysis.
+
+    Returns:
+        [(file, caption)].
+    """
+    from ..analysis.centrifuge import CentrifugeCriticalSpeeds
+    from ..plots import RotorStudyFigures
+    from .centrifuge_mbs import CentrifugeLinearSystem
+    system = CentrifugeLinearSystem(model)
+    w2 = CentrifugeCriticalSpeeds(model)[1]
+    speeds = np.linspace(0.0, 1.4 * w2, 29 if quick else 57)
+    where = (f" Station 0 is the axis at the support height ({model.supportHeight:g} m above the hinge), station 1 "
+             f"the disc centre ({model.diskHeight:g} m); Exudyn's linearisation of the hinged rigid body at each "
+             f"speed (penalty hinge prestressed by the weight, prescribed spin), the rig's unbalance m e = "
+             f"{model.mass * model.eccentricity:.4g} kg m.")
+    out = RotorStudyFigures(outDir, system, speeds, probes=[0, 1], nModes=2, prefix="centrifuge_rotor",
+                            label="Exudyn hinged model, linearised upright", nShapes=2)
+    linear = (" A linear response: the support enters with its tangent at the centre (c11, c12, b1), so near the "
+              "critical speeds the whirl grows far beyond the range where the cubic hardening may be neglected; the "
+              "nonlinear response is the frequency-response figure of the averaged model.")
+    return [(name, caption + where + (linear if any(k in name for k in ("bode", "polar", "orbit")) else ""))
+            for name, caption in out]
 
 
 def ValidationCases(quick=False, _sets=None):

@@ -63,7 +63,7 @@ from ..machines.centrifuge import DEFAULT_SCALE, ScaledCentrifugeModel
 
 __all__ = ["DEFAULT_SCALE", "ScaledCentrifugeModel", "EquivalentParameters", "CentrifugeMbs",
            "CreateCentrifugeMbs", "MbsPassage", "SimulateCentrifugeMbs", "CentrifugeEigenvalues",
-           "CentrifugeCriticalSpeedsMbs"]
+           "CentrifugeCriticalSpeedsMbs", "CentrifugeLinearSystem"]
 
 
 @dataclass
@@ -321,3 +321,89 @@ def CentrifugeCriticalSpeedsMbs(model, isotropic=False, jointStiffness=1e9, tol=
             W = Wn
         out.append(W)
     return tuple(out)
+
+
+class CentrifugeLinearSystem:
+    """The Exudyn hinged rotor of ``model`` linearised upright at each speed, as a linear rotor
+    system (:mod:`exurotor.model.base`) for the matrix-path analyses and the standard rotor figures.
+
+    At each speed Omega the rig (no unbalance; penalty joint prestressed by m g, as
+    :func:`CentrifugeEigenvalues`) is built with the spin prescribed at Omega and linearised by
+    Exudyn (``mbs.ComputeLinearizedSystem``): M, K and D (the gyroscopic terms of the spinning body
+    included; ``G`` is zero). The body node's coordinates q = [x, y, z, thetaX, thetaY, phi] (at the
+    disc centre z_c) are mapped onto p = [x_s, y_s, x_c, y_c, z, phi], the axis points at the support
+    height z_s and at the disc (stations 0 and 1, ``nodePositions`` = [z_s, z_c]):
+    x(z) = x + (z - z_c) thetaY, y(z) = y - (z - z_c) thetaX. The axial coordinate (the stiff joint)
+    and the prescribed spin (its stiff drive) do not couple to the tilt in the upright linearisation
+    and are left out: the system has the 4 lateral coordinates. The unbalance m e acts at the disc
+    centre: F = m e Omega^2 (1, -i) on (x_c, y_c), its phase reference t = 0 along +x.
+
+    Args:
+        model: a :class:`~exurotor.machines.centrifuge.CentrifugeModel`.
+        isotropic: support with c12 = c11 (else the rig's anisotropic support).
+        jointStiffness: penalty stiffness of the hinge (N/m).
+
+    Example:
+        >>> from exurotor.machines.centrifuge import LoadCentrifugeModel
+        >>> from exurotor.analysis.modalanalysis import ModalAnalysis
+        >>> s = CentrifugeLinearSystem(LoadCentrifugeModel("centrifuge"))
+        >>> [round(float(f), 2) for f in ModalAnalysis(s, 0.0, nModes=2).dampedFrequencies]
+        [65.01, 71.2]
+    """
+
+    def __init__(self, model, isotropic=False, jointStiffness=1e9):
+        w = "CentrifugeLinearSystem"
+        if not all(hasattr(model, a) for a in ("mass", "polarInertia", "transverseInertia", "Support")):
+            raise InputError(f"{w}: model = {model!r}: must be a CentrifugeModel")
+        self.model = model
+        self.isotropic = bool(isotropic)
+        self.jointStiffness = CheckPositive("jointStiffness", jointStiffness, where=w)
+        self.ndof = 4
+        self.lateralDofs = np.array([[0, 1], [2, 3]])
+        self.nodePositions = np.array([float(model.supportHeight), float(model.diskHeight)])
+        self.isSpeedDependent = True
+        arm = float(model.supportHeight) - float(model.diskHeight)
+        # q = T p: x = x_c, y = y_c, thetaY = (x_s - x_c) / arm, thetaX = -(y_s - y_c) / arm
+        T = np.zeros((6, 6))
+        T[0, 2] = T[1, 3] = T[2, 4] = T[5, 5] = 1.0
+        T[4, 0], T[4, 2] = 1.0 / arm, -1.0 / arm
+        T[3, 1], T[3, 3] = -1.0 / arm, 1.0 / arm
+        self._T = T
+        self._cache = {}
+
+    def Matrices(self, speed):
+        """:class:`~exurotor.model.base.SystemMatrices` of Exudyn's linearisation at ``speed`` (rad/s)."""
+        from ..builders.hinged import CreateHingedRotor
+        from ..builders.system import NewSystem
+        from ..model.base import SystemMatrices
+        speed = CheckFinite("speed", speed, where="CentrifugeLinearSystem.Matrices")
+        if speed not in self._cache:
+            m = self.model
+            SC, mbs = NewSystem()
+            items = CreateHingedRotor(mbs, m.mass, m.polarInertia, m.transverseInertia, m.diskHeight,
+                                      m.supportHeight, m.Support(isotropic=self.isotropic), speed=speed,
+                                      gravity=[0.0, 0.0, -m.gravity], gravityAt="centerOfMass",
+                                      jointStiffness=self.jointStiffness, name="centrifuge")
+            mbs.Assemble()
+            M, K, D = (np.asarray(A, dtype=float) for A in mbs.ComputeLinearizedSystem()[:3])
+            i0 = int(mbs.GetNodeODE2Index(items.node))
+            if M.shape != (6, 6) or i0 != 0:
+                raise InputError(f"CentrifugeLinearSystem: the Exudyn model has {M.shape[0]} coordinates, "
+                                 f"expected the 6 of its one rigid body")
+            T = self._T
+            mats = [T.T @ A @ T for A in (M, K, D)]
+            for A, what in zip(mats, ("mass", "stiffness", "damping")):
+                # the left-out axial and spin coordinates must not couple to the lateral ones
+                scale = np.max(np.abs(A[:4, :4]))
+                if np.max(np.abs(A[:4, 4:])) > 1e-9 * scale or np.max(np.abs(A[4:, :4])) > 1e-9 * scale:
+                    raise InputError(f"CentrifugeLinearSystem: the {what} matrix couples the tilt to the axial "
+                                     f"or spin coordinate at {speed:g} rad/s: not an upright linearisation")
+            self._cache[speed] = SystemMatrices(*(A[:4, :4] for A in mats), np.zeros((4, 4)))
+        return self._cache[speed]
+
+    def UnbalanceForce(self, speed):
+        """Complex (4,) unbalance force (N) of f(t) = Re(F e^{i speed t}) on (x_s, y_s, x_c, y_c)."""
+        U = float(self.model.mass) * float(self.model.eccentricity)
+        f = np.zeros(6, dtype=complex)
+        f[0], f[1] = U * speed ** 2, -1j * U * speed ** 2   # on the node (disc centre): q coordinates
+        return (self._T.T @ f)[:4]

@@ -94,3 +94,26 @@ def test_validation_cases_standalone():
     names = [r.name for r in rows]
     assert len(names) == len(set(names))
     assert all(r.passed for r in rows), [(r.name, r.computed, r.reference) for r in rows if not r.passed]
+
+
+def test_linearised_exudyn_centrifuge_gives_its_critical_speeds_as_response_peaks():
+    """CentrifugeLinearSystem (Exudyn's linearisation mapped onto support and disc stations): its
+    eigenvalues are Exudyn's hinged-rotor eigenvalues, and its unbalance response peaks at the
+    closed-form critical speeds (x at omega1 with c11, y at omega2 with c12)."""
+    import numpy as np
+    from scipy.optimize import minimize_scalar
+    from exurotor.analysis.centrifuge import CentrifugeCriticalSpeeds
+    from exurotor.analysis.modalanalysis import ModalAnalysis
+    from exurotor.analysis.response import UnbalanceResponse
+    from exurotor.machines.centrifuge import LoadCentrifugeModel
+    from exurotor.studies.centrifuge_mbs import CentrifugeEigenvalues, CentrifugeLinearSystem
+    model = LoadCentrifugeModel("centrifuge")
+    system = CentrifugeLinearSystem(model)
+    np.testing.assert_allclose(ModalAnalysis(system, 50.0, nModes=2).eigenvalues, CentrifugeEigenvalues(model, 50.0),
+                               rtol=1e-9)
+    w1, w2 = CentrifugeCriticalSpeeds(model)
+    for w, amplitude in ((w1, "AmplitudeX"), (w2, "AmplitudeY")):
+        peak = minimize_scalar(lambda s: -getattr(UnbalanceResponse(system, [s], nodes=[0]), amplitude)(0)[0],
+                               bounds=(0.98 * w, 1.02 * w), method="bounded", options={"xatol": 1e-6 * w})
+        # damping ratio 0.005 moves the peak by about zeta^2 = 2.5e-5; the joint compliance by 1e-7
+        assert peak.x == pytest.approx(w, rel=1e-4)
