@@ -42,15 +42,15 @@ def HandWrittenTangents(model):
 
 
 def _LawCases():
-    import exudyn as exu
     from ...analysis.modalanalysis import ModalAnalysis
     from ...builders.eigen import ExudynEigenvalues
     from ...builders.fromfile import CreateRotorFromModel
+    from ...builders.system import NewSystem
     from ...model.modelio import LoadRotorModel
     from ...modelfiles import ModelFile
     model = LoadRotorModel(ModelFile("example_rotor_laws.toml"))
     speed = 400.0  # rad/s, the initial spin speed of the motor-driven rotor
-    mbs = exu.SystemContainer().AddSystem()
+    SC, mbs = NewSystem()
     CreateRotorFromModel(mbs, model, speed=speed)  # drive: the file's DC motor
     mbs.Assemble()
     lam = ExudynEigenvalues(mbs)[:8]
