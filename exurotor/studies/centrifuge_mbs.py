@@ -287,7 +287,7 @@ def CentrifugeEigenvalues(model, speed=0.0, isotropic=False, jointStiffness=1e9)
         >>> from exurotor.machines.centrifuge import LoadCentrifugeModel
         >>> lam = CentrifugeEigenvalues(LoadCentrifugeModel("centrifuge"))   # doctest: +SKIP
         >>> [round(float(v.imag), 2) for v in lam]                            # doctest: +SKIP
-        [65.01, 71.2]
+        [65.01, 71.24]
     """
     from ..builders.hinged import HingedRotorEigenvalues
     w = "CentrifugeEigenvalues"
@@ -348,7 +348,7 @@ class CentrifugeLinearSystem:
         >>> from exurotor.analysis.modalanalysis import ModalAnalysis
         >>> s = CentrifugeLinearSystem(LoadCentrifugeModel("centrifuge"))
         >>> [round(float(f), 2) for f in ModalAnalysis(s, 0.0, nModes=2).dampedFrequencies]
-        [65.01, 71.2]
+        [65.01, 71.24]
     """
 
     def __init__(self, model, isotropic=False, jointStiffness=1e9):
