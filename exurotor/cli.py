@@ -11,7 +11,11 @@
     exurotor sweep SPEC.toml [--out FILE.csv] [--executor serial|processes|dask] [--workers N] ...
 
 MODEL.toml is an exurotor model file (docs/models.md), a shipped machine file (linearised at its
-operating point) or a rotor file saved by ROSS (docs/ross.md), told apart by its content.
+operating point) or a rotor file saved by ROSS (docs/ross.md), told apart by its content. A model
+file's nonlinear laws are linearised at their operating point; its gas bearings get their Reynolds
+coefficients at every speed of --rpm (progress shown, each speed cached). The Campbell table and
+JSON list the poles of frequency-dependent bearings' extra coordinates ("film states") apart from
+the vibration modes.
 Bad input (wrong file, missing key, out-of-range value, an output path that cannot be written)
 prints one line naming the file or argument, the value and the allowed range, and exits with
 status 2 (no traceback) before any computation starts. Numerical trouble prints one line and exits
