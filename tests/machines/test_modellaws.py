@@ -1,6 +1,8 @@
 """Nonlinear laws, motor and gas-bearing references in a model file: read, written back, and the
 linearised rotor equal to the same rotor with the tangent coefficients written by hand."""
 
+from pathlib import Path
+
 import numpy as np
 import pytest
 
@@ -172,3 +174,36 @@ def test_any_law_value_gives_a_rotor_or_a_model_file_error(changes):
         return
     S = rotor.Matrices(0.0).Dense()
     assert np.all(np.isfinite(S.K)) and np.all(np.isfinite(S.C))
+
+
+_GAS_VALUES = st.one_of(_SCALARS, st.lists(_SCALARS, max_size=4))
+_GAS_KEYS = st.sampled_from(["staticLoad", "grid", "frequenciesHz", "nPoles", "model", "node"])
+
+
+@settings(max_examples=60, deadline=None, database=None, suppress_health_check=[HealthCheck.too_slow])
+@given(st.lists(st.tuples(_GAS_KEYS, _GAS_VALUES), min_size=1, max_size=3))
+def test_any_gas_bearing_option_gives_a_record_or_a_model_file_error(changes):
+    import tempfile
+    import tomllib
+    import warnings
+    with tempfile.TemporaryDirectory() as tmp:
+        (Path(tmp) / "gb.toml").write_text("# a bearing file\n")
+        data = tomllib.loads(BASE)
+        entry = {"node": 3, "file": str(Path(tmp) / "gb.toml")}
+        entry.update(dict(changes))
+        data["gasBearing"] = [entry]
+        try:
+            with warnings.catch_warnings():
+                warnings.simplefilter("ignore")
+                model = RotorModelFromDict(data, source="m.toml")
+        except ModelFileError as e:
+            assert str(e).startswith("m.toml") and "\n" not in str(e)
+            return
+    rec = model.gasBearings[0]
+    if "grid" in rec:
+        assert all(8 <= v <= 2000 for v in rec["grid"])
+    if "frequenciesHz" in rec:
+        f0, f1, n = rec["frequenciesHz"]
+        assert 0 <= f0 < f1 and 2 <= n <= 1000
+    if "staticLoad" in rec:
+        assert all(np.isfinite(rec["staticLoad"]))
