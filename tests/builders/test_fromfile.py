@@ -130,3 +130,19 @@ def test_create_flexible_rotor_warns_that_it_leaves_the_file_laws_out():
     mbs = exu.SystemContainer().AddSystem()
     with pytest.warns(UserWarning, match=r"\[\[law\]\] entries are not built .* mbs.CreateRotorFromModel"):
         mbs.CreateFlexibleRotor(model, speed=100.0)
+
+
+def test_the_file_motor_spins_the_rotor_up_as_the_closed_form():
+    # DC motor as the drive of a free spin: J w' = (c_m / R)(U - c_e w), so w(t) = w_nl - (w_nl - w0) e^(-t/tau),
+    # w_nl = U / c_e = 100 rad/s, tau = J R / (c_m c_e); the laws act laterally and do not load the spin
+    from exurotor.builders.simulate import SimulateTime
+    model, _ = _FileAndTangents()
+    mbs = exu.SystemContainer().AddSystem()
+    items = mbs.CreateRotorFromModel(model, speed=50.0)
+    mbs.Assemble()
+    SimulateTime(mbs, 0.5, stepSize=1e-3, solver="GeneralizedAlpha", progress=False)
+    t, _, w = items.Spin()
+    tau = items.state["spinInertia"] * 1.0 / (0.5 * 0.5)
+    ref = 100.0 - 50.0 * np.exp(-t / tau)
+    # implicit integration error at 1 ms against tau = 1.35 s (measured 6e-8)
+    np.testing.assert_allclose(w, ref, rtol=1e-6)

@@ -4,7 +4,8 @@ by a second path:
 * ``models/example_rotor_laws.toml`` (cubic support, MRF damper, DC motor) built in Exudyn by
   :func:`~exurotor.builders.fromfile.CreateRotorFromModel`: Exudyn's eigenvalues (its numerical
   linearisation of the law connectors at the operating point) against the matrix path of the same
-  rotor with the tangent coefficients written out by hand (k = k1 + 3 k3 x0^2, c = c0 + s I);
+  rotor with the tangent coefficients written out by hand (k = k1 + 3 k3 x0^2, c = c0 + s I), and
+  the motor's spin-up in time against its closed form;
 * the gas-bearing rig written as a plain rotor file with a ``[[gasBearing]]`` entry (Reynolds
   coefficients solved per speed, as ``exurotor campbell`` does) against the rig study's loader
   :func:`~exurotor.machines.gasbearingrig.LoadGasBearingRig` on the same rig.
@@ -69,6 +70,30 @@ def _LawCases():
     ]
 
 
+def _MotorCase():
+    """The file's DC motor as the drive: spin-up from 50 rad/s against the closed form."""
+    import math
+    from ...builders.fromfile import CreateRotorFromModel
+    from ...builders.simulate import SimulateTime
+    from ...builders.system import NewSystem
+    from ...model.modelio import LoadRotorModel
+    from ...modelfiles import ModelFile
+    model = LoadRotorModel(ModelFile("example_rotor_laws.toml"))
+    p = model.motor["parameters"]
+    w0, tEnd = 50.0, 1.0
+    SC, mbs = NewSystem()
+    items = CreateRotorFromModel(mbs, model, speed=w0)
+    mbs.Assemble()
+    SimulateTime(mbs, tEnd, stepSize=1e-3, solver="GeneralizedAlpha", progress=False)
+    w = float(items.Spin()[2][-1])
+    # J w' = (c_m / R)(U - c_e w): w(t) = w_nl - (w_nl - w0) exp(-t / tau), tau = J R / (c_m c_e)
+    wNl = p["voltage"] / p["backEmfConstant"]
+    tau = items.state["spinInertia"] * p["resistance"] / (p["torqueConstant"] * p["backEmfConstant"])
+    ref = wNl - (wNl - w0) * math.exp(-tEnd / tau)
+    return [ValidationCase("file motor as the drive: spin speed 1 s after 50 rad/s", w, ref, 1e-6, "closed form",
+                           "rad/s", "implicit integration at 1 ms against tau = 1.35 s (measured 6e-8)")]
+
+
 def WriteRigAsRotorFile(folder, staticLoad, grid=RIG_GRID):
     """The gas-bearing rig (``models/gas_bearing_rig.toml``) as a plain rotor file with a
     ``[[gasBearing]]`` entry (and its bearing file with the rig's overrides) in ``folder``; returns its path.
@@ -125,4 +150,4 @@ def _GasBearingCases():
 
 def ValidationCases(quick=False):
     """The rows of this suite (the same in quick mode: they take about 2 s)."""
-    return _LawCases() + _GasBearingCases()
+    return _LawCases() + _MotorCase() + _GasBearingCases()
