@@ -20,7 +20,7 @@ from .units import TWO_PI
 
 __all__ = ["PlotCampbell", "PlotModeShape", "PlotBode", "PlotPolar", "PlotOrbit",
            "PlotTimeHistory", "Pyplot", "SaveFigure", "SaveFigureInto", "FinishFigure", "RotorStudyFigures",
-           "FIGURE_SUFFIXES", "UNITS", "CheckUnits"]
+           "FIGURE_SUFFIXES", "UNITS", "CheckUnits", "SplitFilmStates", "FILM_STATE_DAMPING_RATIO", "BRANCH_MAC"]
 
 #: file endings a figure can be written as (the format follows the ending)
 FIGURE_SUFFIXES = (".png", ".pdf", ".svg", ".eps", ".ps")
@@ -368,20 +368,107 @@ class _ReferenceUnbalance:
         return F
 
 
-def _LightlyDamped(cr, maxDampingRatio, nModes):
-    """The Campbell columns that are vibration modes (median damping ratio over the speeds where
-    the branch exists below the limit), at most ``nModes`` of them, lowest first."""
+#: damping ratio from which a Campbell branch of a rotor with frequency-dependent bearings is taken as a
+#: pole of the bearings' extra (rational-fit) coordinates, a "film state", not a vibration mode: the
+#: limit of the gas-bearing rig study's Campbell figure (its film states have damping ratios of
+#: 0.5-1, its rotor modes below 0.3)
+FILM_STATE_DAMPING_RATIO = 0.5
+
+
+def _Columns(cr, columns):
+    """CampbellResult of ``columns`` [(column of cr, boolean mask of the speeds kept)]; empty cells are NaN."""
     from .analysis.campbell import CampbellResult
+    nS = cr.speeds.size
+
+    def Pick(A):
+        out = np.full((nS, len(columns)) + A.shape[2:], np.nan, dtype=A.dtype) if A.ndim == 2 else \
+            np.full((nS, A.shape[1], len(columns)), np.nan, dtype=A.dtype)
+        for c, (j, m) in enumerate(columns):
+            if A.ndim == 2:
+                out[m, c] = A[m, j]
+            else:
+                out[m, :, c] = A[m, :, j]
+        return out
+    whirl = [[cr.whirl[i][j] if m[i] else "" for j, m in columns] for i in range(nS)]
+    return CampbellResult(cr.speeds, Pick(cr.eigenvalues), Pick(cr.naturalFrequencies), Pick(cr.dampedFrequencies),
+                          Pick(cr.dampingRatios), Pick(cr.logDecrements), whirl,
+                          None if cr.modeShapes is None else Pick(cr.modeShapes),
+                          None if cr.trackingMac is None else Pick(cr.trackingMac), cr.method, dict(cr.info))
+
+
+#: tracking MAC below which a Campbell column changes branch (a mode that entered the lowest ones
+#: took the column of one that left them; the same branch from one speed to the next has MAC near 1)
+BRANCH_MAC = 0.1
+
+
+def _Branches(cr):
+    """[(column, boolean mask of speeds)]: each column cut where it changes branch."""
     z = cr.dampingRatios
-    keep = [j for j in range(cr.nModes)
-            if np.isfinite(z[:, j]).any() and np.nanmedian(z[:, j]) < maxDampingRatio]
-    keep.sort(key=lambda j: np.nanmin(cr.dampedFrequencies[:, j]))
-    keep = keep[:nModes]
-    return CampbellResult(cr.speeds, cr.eigenvalues[:, keep], cr.naturalFrequencies[:, keep],
-                          cr.dampedFrequencies[:, keep], cr.dampingRatios[:, keep], cr.logDecrements[:, keep],
-                          [[row[j] for j in keep] for row in cr.whirl],
-                          None if cr.modeShapes is None else cr.modeShapes[:, :, keep],
-                          None if cr.trackingMac is None else cr.trackingMac[:, keep], cr.method, dict(cr.info))
+    mac = cr.trackingMac
+    out = []
+    for j in range(cr.nModes):
+        mask = None
+        for k in range(cr.speeds.size):
+            if not np.isfinite(z[k, j]):
+                mask = None
+                continue
+            if mask is None or (mac is not None and k > 0 and not mac[k, j] >= BRANCH_MAC):
+                mask = np.zeros(cr.speeds.size, dtype=bool)
+                out.append((j, mask))
+            mask[k] = True
+    return out
+
+
+def SplitFilmStates(cr, maxDampingRatio=FILM_STATE_DAMPING_RATIO, nModes=None):
+    """Split a Campbell result into vibration modes and the poles of extra coordinates.
+
+    Each column is first cut into branches where its tracking MAC drops below
+    :data:`BRANCH_MAC` (a mode entering the lowest ones at some speed takes the column of one that
+    left them). A branch whose median damping ratio is at or above ``maxDampingRatio`` is a film
+    state (the rational-fit coordinates of a frequency-dependent bearing); of the other branches,
+    the cells at or above the limit are film states too, the rest vibration modes. Each branch is
+    a column of its own (empty where it does not exist); both parts are ordered by their lowest
+    damped frequency.
+
+    Args:
+        cr: a CampbellResult.
+        maxDampingRatio: the limit (-), default :data:`FILM_STATE_DAMPING_RATIO`.
+        nModes: keep at most this many vibration-mode columns (default all).
+
+    Returns:
+        (modes, filmStates): two CampbellResults.
+
+    Example:
+        >>> from exurotor.analysis.campbell import CampbellResult
+        >>> from exurotor.analysis.modalanalysis import ModalQuantities
+        >>> lam = np.array([[-5 + 100j, -80 + 60j, -10 + 300j], [-5 + 99j, -70 + 70j, -10 + 290j],
+        ...                 [-5 + 98j, -70 + 70j, -90 + 20j]])
+        >>> cr = CampbellResult(np.array([0.0, 50.0, 100.0]), lam, *ModalQuantities(lam), [["forward"] * 3] * 3)
+        >>> modes, film = SplitFilmStates(cr)   # the third column holds a film state at 100 rad/s
+        >>> modes.dampedFrequencies.tolist()
+        [[100.0, 300.0], [99.0, 290.0], [98.0, nan]]
+        >>> film.dampedFrequencies.tolist()
+        [[nan, 60.0], [nan, 70.0], [20.0, 70.0]]
+    """
+    z = cr.dampingRatios
+    with np.errstate(invalid="ignore"):
+        high = np.nan_to_num(z, nan=-1.0) >= maxDampingRatio
+    modes, film = [], []
+    for j, m in _Branches(cr):
+        if np.median(z[m, j]) >= maxDampingRatio:
+            film.append((j, m))
+            continue
+        if (m & ~high[:, j]).any():
+            modes.append((j, m & ~high[:, j]))
+        if (m & high[:, j]).any():
+            film.append((j, m & high[:, j]))
+
+    def Lowest(col):
+        j, m = col
+        return float(np.min(cr.dampedFrequencies[m, j]))
+    modes.sort(key=Lowest)
+    film.sort(key=Lowest)
+    return _Columns(cr, modes[:nModes] if nModes is not None else modes), _Columns(cr, film)
 
 
 def RotorStudyFigures(folder, system, speeds, probes, nModes=6, prefix="rotor", label="", units="rpm",
@@ -432,7 +519,7 @@ def RotorStudyFigures(folder, system, speeds, probes, nModes=6, prefix="rotor", 
     extra = 0 if maxDampingRatio is None else 3 * nModes
     cr = Campbell(system, speeds, nModes=nModes + extra, method=method)
     if maxDampingRatio is not None:
-        cr = _LightlyDamped(cr, float(maxDampingRatio), nModes)
+        cr = SplitFilmStates(cr, float(maxDampingRatio), nModes)[0]
     crit = CriticalSpeeds(cr)
     name = f"{prefix}_campbell.png"
     PlotCampbell(cr, path=folder / name, units=units, criticalSpeeds=crit, damping="logdec",
