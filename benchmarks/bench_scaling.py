@@ -240,7 +240,7 @@ def ExudynSteps(folder):
     def Run(rotor, steps, numericalJacobian):
         c = time.process_time()
         mbs = exu.SystemContainer().AddSystem()
-        items = CreateFlexibleRotor(mbs, rotor, speed=2 * np.pi * 50.0, useSparse=True)
+        items = CreateFlexibleRotor(mbs, rotor, speed=2 * np.pi * 50.0, useSparse=True, reducedModes=None)
         if numericalJacobian:
             mbs.SetObjectParameter(items.object, "jacobianUserFunction", 0)
         mbs.Assemble()
