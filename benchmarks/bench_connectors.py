@@ -18,7 +18,8 @@ Variants:
   branches on the state) added to the bearings: in the rotor's force user function ('object'),
   or as a connector (Python / symbolic);
 * the bearing connectors on the shaft reduced to its stations plus N = 8 or 16 fixed-interface
-  modes (``reducedModes``; disc amplitude error 2.4e-5 at N = 8, see the reduced suite);
+  modes (``reducedModes``; disc amplitude error 2.4e-5 at N = 8, see the reduced suite), also with
+  slopes kept at the disc station only (``reducedSlopes='discs'``);
 * a frequency-dependent gas bearing at node 17 (2-pole rational fit): its states in the rotor object
   ('matrix') or in a connector object of its own; both all-C++.
 
@@ -156,6 +157,11 @@ def main():
         rows.append((f"reduced shaft N = {n}: bearings in K", Run(rotor, endTime, bearingForm="matrix", reducedModes=n)))
         rows.append((f"reduced shaft N = {n}: bearings as connectors (all C++)",
                      Run(rotor, endTime, bearingForm="connector", reducedModes=n)))
+    # slopes kept only at the disc: the bearing stations take lateral forces only (fewer coordinates)
+    rows.append(("reduced N = 8, reducedSlopes='discs': bearings in K",
+                 Run(rotor, endTime, bearingForm="matrix", reducedModes=8, reducedSlopes="discs")))
+    rows.append(("reduced N = 8, reducedSlopes='discs': connectors (all C++)",
+                 Run(rotor, endTime, bearingForm="connector", reducedModes=8, reducedSlopes="discs")))
     for form in ("symbolic", "python"):
         rows.append((f"reduced shaft N = 8: connectors, node 17 {form} UF",
                      Run(rotor, endTime, bearingForm="connector", crossBearing=form, reducedModes=8)))
