@@ -1,0 +1,358 @@
+"""Transient compressible Reynolds equation with injection: the gas film stepped in time with the journal.
+
+Dimensionless form (P = p/p_a, H = h/C, zeta = z/R, t in s), docs/transient_film.md:
+
+    d/dtheta(P H^3 dP/dtheta) + d/dzeta(P H^3 dP/dzeta) - Lambda d(PH)/dtheta + Gamma P (P_s - P)
+        = sigma_1 d(PH)/dt,        sigma_1 = 12 mu R^2 / (p_a C^2)  (s)
+
+on the finite volumes of the static solver (:class:`~exurotor.reynolds.static.FilmOperator`: the
+same fluxes, Couette schemes and injector footprints), so that its steady state is the static
+solution on the same grid and its linearisation is the Lund perturbation of
+:mod:`~exurotor.reynolds.perturbation`. Per control volume of area A (the residual R of the static
+solver)::
+
+    sigma_1 A (H dP/dt + P dH/dt) = R(P; X, Omega, gaps),   H = 1 - (X cos + Y sin)/C,
+                                                            dH/dt = -(X' cos + Y' sin)/C
+
+with the film thickness from the journal position and its rate from the journal velocity.
+
+Time integration (one implicit step per :meth:`TransientFilm.Advance`): the rate is written
+dP/dt = alpha P - beta with
+
+* "trapezoidal" (the default): alpha = 2/dt, beta = 2 P_n/dt + (dP/dt)_n (Crank-Nicolson; second
+  order, A-stable, no numerical damping: a harmonic motion sees the film impedance at the
+  frequency 2 tan(w dt/2)/dt, a pure frequency shift);
+* "bdf2": variable-step BDF2 (second order, L-stable, numerically dissipative),
+
+and the nonlinear step equation is solved by a modified Newton method with a stored sparse LU
+factorisation (refactored only when the contraction of the Newton steps becomes slow).
+"""
+
+import math
+
+import numpy as np
+import scipy.sparse as sp
+import scipy.sparse.linalg as spla
+
+from ..checks import CheckChoice, CheckFinite, CheckPositive
+from ..errors import ConvergenceError, InputError, NumericalError
+from .geometry import GasBearing
+from .grid import Grid
+from .static import SCHEMES, SUPERLU_ORDERING, DefaultGrid, FilmGridFor, FilmOperator, SolveStatic, _Newton
+
+__all__ = ["TransientFilm", "TIME_SCHEMES", "CoarseGrid"]
+
+#: implicit time schemes of :class:`TransientFilm` (module docstring); "trapezoidal" is the default
+TIME_SCHEMES = ("trapezoidal", "bdf2")
+
+
+def CoarseGrid(bearing):
+    """The coarse preset for quick runs: 36 x 12 with the clustering of :func:`DefaultGrid`.
+
+    Example:
+        >>> from exurotor.reynolds.geometry import GasBearing
+        >>> CoarseGrid(GasBearing(radius=0.02, length=0.04, clearance=25e-6))
+        Grid(nTheta=36, nZ=12, clustering=0.7)
+    """
+    return Grid(36, 12, DefaultGrid(bearing).clustering)
+
+
+class TransientFilm:
+    """The gas film of one bearing, stepped in time with the journal motion.
+
+    Args:
+        bearing: :class:`~exurotor.reynolds.geometry.GasBearing`.
+        grid: :class:`~exurotor.reynolds.grid.Grid`, None (:func:`DefaultGrid`, 72 x 24) or "coarse"
+            (:func:`CoarseGrid`, 36 x 12).
+        scheme: Couette face value of the static solver (:data:`~exurotor.reynolds.static.SCHEMES`).
+        timeScheme: "trapezoidal" (default) or "bdf2" (:data:`TIME_SCHEMES`).
+        tolerance: Newton step tolerance on max |dP| (relative to max P).
+        maxIterations: Newton iterations per step before :class:`ConvergenceError`.
+
+    Attributes:
+        force: film force on the journal (Fx, Fy) at :attr:`time` (N), docs/conventions.md.
+        pressure: P = p/p_a at :attr:`time`, (nZ, nTheta) array (rows zeta, columns theta).
+        time: time of the stored state (s), 0 at :meth:`Start`.
+        position, velocity: journal position (m) and velocity (m/s) of the stored state.
+        eccentricityRatio: |position| / C.
+        stats: counters (steps, Newton iterations, factorisations).
+
+    Example:
+        >>> from exurotor.reynolds.geometry import GasBearing
+        >>> film = TransientFilm(GasBearing(radius=0.02, length=0.04, clearance=25e-6), grid="coarse")
+        >>> f0 = film.Start((0.0, -5e-6), speed=2000.0)
+        >>> f1 = film.Advance(1e-5, (0.0, -5e-6), (0.0, 0.0), 2000.0)
+        >>> bool(abs(f1[1] - f0[1]) < 1e-6 * abs(f0[1]))
+        True
+    """
+
+    #: refactor when a Newton step shrinks by less than this factor against the previous one
+    CONTRACTION_LIMIT = 0.3
+
+    def __init__(self, bearing, grid=None, scheme="auto", timeScheme="trapezoidal", tolerance=1e-10,
+                 maxIterations=25):
+        if not isinstance(bearing, GasBearing):
+            raise InputError(f"TransientFilm: bearing = {bearing!r}: must be a GasBearing")
+        if grid is None:
+            grid = DefaultGrid(bearing)
+        elif isinstance(grid, str) and grid == "coarse":
+            grid = CoarseGrid(bearing)
+        if not isinstance(grid, Grid):
+            raise InputError(f"TransientFilm: grid = {grid!r}: must be a Grid, None (72 x 24) or 'coarse' (36 x 12)")
+        CheckChoice("scheme", scheme, SCHEMES, "TransientFilm")
+        CheckChoice("timeScheme", timeScheme, TIME_SCHEMES, "TransientFilm")
+        self.tolerance = CheckPositive("tolerance", tolerance, "TransientFilm")
+        if isinstance(maxIterations, bool) or not isinstance(maxIterations, int) or maxIterations < 1:
+            raise InputError(f"TransientFilm: maxIterations = {maxIterations!r}: allowed range [1, inf) (integer)")
+        self.maxIterations = maxIterations
+        self.bearing, self.grid, self.scheme, self.timeScheme = bearing, grid, scheme, timeScheme
+        self.fg = FilmGridFor(bearing, grid)
+        fg = self.fg
+        inter = fg.interior
+        self._area = fg.areaFlat[inter]
+        self._cos, self._sin = fg.nodeCos[inter], fg.nodeSin[inter]
+        self._sigma1 = bearing.SqueezeNumber(1.0)                       # s
+        self._forceScale = bearing.gas.ambientPressure * bearing.radius ** 2
+        self._lu = None
+        self._last = None
+        self._state = None
+        self.stats = {"steps": 0, "iterations": 0, "factorisations": 0}
+
+    # --- state ------------------------------------------------------------------------------------
+    @property
+    def force(self):
+        self._Started("force")
+        return self._state["force"].copy()
+
+    @property
+    def pressure(self):
+        self._Started("pressure")
+        fg = self.fg
+        p = np.ones(fg.nZ * fg.nT)
+        p[fg.interior] = self._state["P"]
+        return p.reshape(fg.nZ, fg.nT)
+
+    @property
+    def time(self):
+        self._Started("time")
+        return self._state["time"]
+
+    @property
+    def position(self):
+        self._Started("position")
+        return self._state["position"].copy()
+
+    @property
+    def velocity(self):
+        self._Started("velocity")
+        return self._state["velocity"].copy()
+
+    @property
+    def eccentricityRatio(self):
+        self._Started("eccentricityRatio")
+        return float(np.hypot(*self._state["position"])) / self.bearing.clearance
+
+    def _Started(self, what):
+        if self._state is None:
+            raise InputError(f"TransientFilm.{what}: call Start(position, speed) first")
+
+    # --- input checks -------------------------------------------------------------------------------
+    def _Vector(self, name, value, where):
+        v = np.asarray(value, dtype=float).reshape(-1) if value is not None else None
+        if v is None or v.size != 2 or not np.all(np.isfinite(v)):
+            raise InputError(f"TransientFilm.{where}: {name} = {value!r}: must be two finite numbers (x, y)")
+        return v
+
+    def _Gaps(self, gaps, where):
+        b = self.bearing
+        if gaps is None:
+            return b.InjectorGaps()
+        g = np.asarray(gaps, dtype=float).reshape(-1)
+        if g.size != len(b.injectors):
+            raise InputError(f"TransientFilm.{where}: gaps has {g.size} values: the bearing has "
+                             f"{len(b.injectors)} injectors")
+        for k, inj in enumerate(b.injectors):
+            if not (math.isfinite(g[k]) and 0.0 < g[k] < inj.orificeDiameter / 2.0):
+                raise InputError(f"TransientFilm.{where}: gaps[{k}] = {g[k]!r} m: allowed range "
+                                 f"(0, {inj.orificeDiameter / 2.0:g}) m")
+        return g
+
+    def _Eccentricity(self, position, where):
+        eps = float(np.hypot(*position)) / self.bearing.clearance
+        if eps >= 1.0:
+            t = self._state["time"] if self._state is not None else 0.0
+            raise NumericalError(f"TransientFilm.{where}: journal at or beyond the clearance: eccentricity ratio "
+                                 f"{eps:.6g} >= 1 at position {tuple(position)} m (t = {t:.6g} s)")
+        return eps
+
+    # --- API ------------------------------------------------------------------------------------------
+    def Start(self, position, speed, gaps=None):
+        """Set the state to the static solution at a journal position and spin speed (time 0).
+
+        Args:
+            position: journal centre (X_J, Y_J) relative to the bearing centre (m), |position| < C.
+            speed: spin Omega (rad/s).
+            gaps: injector gaps (m), default the bearing's nominal gaps.
+
+        Returns:
+            The film force on the journal (N), shape (2,).
+        """
+        pos = self._Vector("position", position, "Start")
+        eps = float(np.hypot(*pos)) / self.bearing.clearance
+        if eps >= 1.0:
+            raise InputError(f"TransientFilm.Start: position = {tuple(pos)} m: eccentricity ratio {eps:.6g}, "
+                             f"allowed range [0, 1)")
+        speed = CheckFinite("speed", speed, "TransientFilm.Start")
+        g = self._Gaps(gaps, "Start")
+        op = FilmOperator(self.bearing, self.fg, self.bearing.BearingNumber(speed), pos[0] / self.bearing.clearance,
+                          pos[1] / self.bearing.clearance, g, self.scheme)
+        sol = SolveStatic(self.bearing, pos, speed, self.grid, scheme=self.scheme, tolerance=1e-12)
+        pInt = sol.pressure.ravel()[self.fg.interior].copy()
+        if len(g) and not np.array_equal(g, self.bearing.InjectorGaps()):
+            pInt = _Newton(op, pInt, 1e-12, 60)[0]               # other gaps: warm start from the nominal field
+        n = pInt.size
+        self._state = {"P": pInt, "rate": np.zeros(n), "Pold": pInt.copy(), "dtOld": None, "time": 0.0,
+                       "position": pos, "velocity": np.zeros(2), "speed": speed, "gaps": g,
+                       "force": self._Force(pInt)}
+        self._lu = None
+        self._last = None
+        return self._state["force"].copy()
+
+    def Advance(self, dt, position, velocity, speed, gaps=None, commit=True):
+        """One implicit time step.
+
+        Args:
+            dt: time step (s), > 0.
+            position: journal centre at the end of the step (m), shape (2,).
+            velocity: journal velocity at the end of the step (m/s), shape (2,).
+            speed: spin Omega during the step (rad/s).
+            gaps: injector gaps during the step (m), default nominal.
+            commit: store the new state (False: evaluate only, e.g. inside the rotor's Newton iterations).
+
+        Returns:
+            The film force on the journal at t + dt (N), shape (2,).
+
+        Raises:
+            NumericalError: eccentricity ratio >= 1, P <= 0, or a non-finite field.
+            ConvergenceError: Newton did not converge.
+        """
+        self._Started("Advance")
+        dt = CheckPositive("dt", dt, "TransientFilm.Advance")
+        pos = self._Vector("position", position, "Advance")
+        vel = self._Vector("velocity", velocity, "Advance")
+        speed = CheckFinite("speed", speed, "TransientFilm.Advance")
+        g = self._Gaps(gaps, "Advance")
+        self._Eccentricity(pos, "Advance")
+        st = self._state
+        b = self.bearing
+        c = b.clearance
+        op = FilmOperator(b, self.fg, b.BearingNumber(speed), pos[0] / c, pos[1] / c, g, self.scheme)
+        alpha, beta = self._History(dt)
+        h = op.hNode[self.fg.interior]
+        hDot = -(vel[0] * self._cos + vel[1] * self._sin) / c
+        sa = self._sigma1 * self._area
+        diag = sa * (alpha * h + hDot)
+
+        def Residual(p):
+            return sa * h * (alpha * p - beta) + sa * p * hDot - op.Residual(p)
+
+        pInt = self._Newton(op, Residual, diag, st["P"] + dt * st["rate"], dt)
+        force = self._Force(pInt)
+        self._last = {"op": op, "P": pInt, "diag": diag, "sa": sa, "h": h, "alpha": alpha, "beta": beta}
+        if commit:
+            st["Pold"], st["dtOld"] = st["P"], dt
+            st.update(P=pInt, rate=alpha * pInt - beta, time=st["time"] + dt, position=pos, velocity=vel,
+                      speed=speed, gaps=g, force=force)
+            self.stats["steps"] += 1
+        return force.copy()
+
+    def _History(self, dt):
+        """(alpha, beta) of dP/dt = alpha P - beta at the end of the step."""
+        st = self._state
+        if self.timeScheme == "trapezoidal":
+            return 2.0 / dt, 2.0 / dt * st["P"] + st["rate"]
+        # variable-step BDF2; after Start the history is steady (P_{n-1} = P_n) and any ratio is exact
+        w = dt / (st["dtOld"] or dt)
+        a0, a1, a2 = (1.0 + 2.0 * w) / (1.0 + w), -(1.0 + w), w * w / (1.0 + w)
+        return a0 / dt, -(a1 * st["P"] + a2 * st["Pold"]) / dt
+
+    def _Newton(self, op, Residual, diag, p, dt):
+        """Modified Newton: reuse the stored LU while each step contracts by CONTRACTION_LIMIT."""
+        hist = []
+        prevStep = None
+        fresh = False
+        for it in range(1, self.maxIterations + 1):
+            r = Residual(p)
+            rn = float(np.max(np.abs(r)))
+            hist.append(rn)
+            if not math.isfinite(rn):
+                raise NumericalError(f"TransientFilm.Advance: non-finite film residual at t = "
+                                     f"{self._state['time'] + dt:.6g} s (eccentricity ratio {self._EpsOf(op):.4g})")
+            if self._lu is None:
+                self._Factor(op, p, diag)
+                fresh = True
+            dp = self._lu.solve(-r)
+            step = float(np.max(np.abs(dp)))
+            if prevStep is not None and not fresh and step > self.CONTRACTION_LIMIT * prevStep:
+                self._Factor(op, p, diag)                       # convergence slowed: refresh the Jacobian
+                fresh = True
+                dp = self._lu.solve(-r)
+                step = float(np.max(np.abs(dp)))
+            neg = dp < 0
+            scale = 1.0
+            if np.any(neg):                                      # keep P > 0: at most 80 % of the way to zero
+                scale = min(1.0, 0.8 * float(np.min(p[neg] / -dp[neg])))
+            p = p + scale * dp
+            self.stats["iterations"] += 1
+            prevStep = step
+            fresh = False
+            if scale == 1.0 and step < self.tolerance * max(1.0, float(np.max(p))):
+                if np.min(p) <= 0.0:
+                    raise NumericalError(f"TransientFilm.Advance: pressure P <= 0 at t = {self._state['time'] + dt:.6g} s")
+                return p
+        raise ConvergenceError(f"TransientFilm.Advance: Newton did not converge in {self.maxIterations} iterations "
+                               f"at t = {self._state['time'] + dt:.6g} s (dt = {dt:g} s, eccentricity ratio "
+                               f"{self._EpsOf(op):.4g})", hist)
+
+    def _EpsOf(self, op):
+        return math.hypot(op.x, op.y)
+
+    def _Factor(self, op, p, diag):
+        jac = (sp.diags(diag) - op.Jacobian(p)).tocsc()
+        try:
+            self._lu = spla.splu(jac, permc_spec=SUPERLU_ORDERING)
+        except RuntimeError as exc:
+            raise NumericalError(f"TransientFilm.Advance: singular step Jacobian ({exc})") from None
+        self._jac = jac
+        self.stats["factorisations"] += 1
+
+    def _Force(self, pInt):
+        q = self._area * (pInt - 1.0)
+        return -self._forceScale * np.array([q @ self._cos, q @ self._sin])
+
+    def Sensitivity(self):
+        """Derivatives of the force of the last :meth:`Advance` with respect to its end position and velocity.
+
+        Returns:
+            (dF/dposition (N/m), dF/dvelocity (N s/m)), each 2x2 (row = force, column = motion).
+        """
+        if self._last is None:
+            raise InputError("TransientFilm.Sensitivity: call Advance first")
+        L = self._last
+        op, p, sa = L["op"], L["P"], L["sa"]
+        c = self.bearing.clearance
+        q = L["alpha"] * p - L["beta"]
+        # d(step residual)/dX_j and /dV_j (per metre, per m/s)
+        dX = (-op.PositionDerivatives(p) + (sa * q)[:, None] * np.column_stack([-self._cos, -self._sin])) / c
+        dV = (sa * p)[:, None] * np.column_stack([-self._cos, -self._sin]) / c
+        rhs = -np.column_stack([dX, dV])
+        jac = sp.diags(L["diag"]) - op.Jacobian(p)
+        x = self._lu.solve(rhs)
+        for _ in range(50):                                      # refine against the current Jacobian
+            res = rhs - jac @ x
+            if np.max(np.abs(res)) <= 1e-12 * np.max(np.abs(rhs)):
+                break
+            x = x + self._lu.solve(res)
+        a = self._area
+        dF = -self._forceScale * np.stack([(a * self._cos) @ x, (a * self._sin) @ x])
+        return dF[:, :2], dF[:, 2:]

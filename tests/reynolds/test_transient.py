@@ -1,0 +1,128 @@
+"""Transient film (exurotor.reynolds.transient) against the static and the perturbation solvers.
+
+Coarse 36 x 12 grids: both references are computed on the same grid, so the comparison measures the
+time integration, not the spatial discretisation.
+"""
+
+import numpy as np
+import pytest
+
+from exurotor.errors import InputError, NumericalError
+from exurotor.reynolds.geometry import GasBearing
+from exurotor.reynolds.modelfile import LoadGasBearing
+from exurotor.reynolds.perturbation import DynamicCoefficients
+from exurotor.reynolds.static import SolveStatic
+from exurotor.reynolds.transient import TransientFilm
+from exurotor.units import RpmToRadPerS
+
+from pathlib import Path
+
+MODELS = Path(__file__).resolve().parents[2] / "models"
+SPEED = RpmToRadPerS(20000.0)
+
+
+def PlainBearing():
+    return GasBearing(radius=0.02, length=0.04, clearance=25e-6)
+
+
+def HarmonicImpedance(film, position, speed, frequency, amplitude, direction, stepsPerPeriod=64, periods=10):
+    """Column `direction` of Z = -dF/dX from the steady-periodic force of X = X0 + a cos(w t) e_direction."""
+    film.Start(position, speed)
+    e = np.zeros(2)
+    e[direction] = 1.0
+    dt = 2.0 * np.pi / frequency / stepsPerPeriod
+    acc = np.zeros(2, dtype=complex)
+    for k in range(1, stepsPerPeriod * periods + 1):
+        t = k * dt
+        f = film.Advance(dt, position + amplitude * np.cos(frequency * t) * e,
+                         -amplitude * frequency * np.sin(frequency * t) * e, speed)
+        if k > stepsPerPeriod * (periods - 1):        # last period: Fourier coefficient of the force
+            acc += f * np.exp(-1j * frequency * t)
+    return -2.0 * acc / stepsPerPeriod / amplitude
+
+
+def test_steady_state_is_the_static_solution_plain():
+    b = PlainBearing()
+    film = TransientFilm(b, grid="coarse")
+    film.Start((0.0, -5e-6), SPEED)
+    target = np.array([3e-6, -8e-6])
+    dt = 2.0 * np.pi / SPEED / 64
+    for _ in range(300):                              # hold at the new position: the film relaxes
+        f = film.Advance(dt, target, (0.0, 0.0), SPEED)
+    ref = SolveStatic(b, target, SPEED, film.grid).force
+    assert np.linalg.norm(f - ref) <= 1e-6 * np.linalg.norm(ref)
+    assert film.time == pytest.approx(300 * dt)
+    assert film.eccentricityRatio == pytest.approx(np.hypot(*target) / b.clearance)
+
+
+def test_steady_state_is_the_static_solution_injected_with_other_gaps():
+    b = LoadGasBearing(MODELS / "gas_bearing.toml")
+    film = TransientFilm(b, grid="coarse")
+    film.Start((0.0, -5e-6), 0.0)
+    gaps = b.InjectorGaps((3.0, -2.0))                 # actuator inputs in V -> gaps
+    dt = 2e-5
+    for _ in range(300):
+        f = film.Advance(dt, (0.0, -5e-6), (0.0, 0.0), 0.0, gaps=gaps)
+    ref = SolveStatic(b, (0.0, -5e-6), 0.0, film.grid, inputs=(3.0, -2.0)).force
+    assert np.linalg.norm(f - ref) <= 1e-6 * np.linalg.norm(ref)
+
+
+@pytest.mark.parametrize("ratio", [0.5, 2.0])
+def test_impedance_equals_perturbation(ratio):
+    """1 % of |Z| (the V&V requirement); a flipped squeeze sign turns the damping negative (error >> 1),
+    a wrong rotation direction flips the cross-coupling (error ~ 2 on the off-diagonal term)."""
+    b = PlainBearing()
+    film = TransientFilm(b, grid="coarse")
+    pos = np.array([0.0, -10e-6])
+    w = ratio * SPEED
+    zx = HarmonicImpedance(film, pos, SPEED, w, 0.01 * b.clearance, 0)
+    ref = DynamicCoefficients(SolveStatic(b, pos, SPEED, film.grid), [w]).impedance[0][:, 0]
+    assert np.all(np.abs(zx - ref) <= 1e-2 * np.abs(ref))
+    assert zx[0].imag > 0                               # direct damping positive
+
+
+def test_sensitivity_matches_finite_differences():
+    b = PlainBearing()
+    film = TransientFilm(b, grid="coarse")
+    pos, vel = np.array([1e-6, -8e-6]), np.array([0.01, -0.02])
+    film.Start((0.0, -8e-6), SPEED)
+    dt = 1e-5
+    film.Advance(dt, pos, vel, SPEED)                  # commit: the reference step
+    film.Advance(dt, pos + [2e-7, 0], vel + [0.0, 0.01], SPEED, commit=False)
+    dFdX, dFdV = film.Sensitivity()
+    hX, hV = 1e-9, 1e-4
+    for j in range(2):
+        e = np.zeros(2)
+        e[j] = 1.0
+        p0 = pos + [2e-7, 0]
+        v0 = vel + [0.0, 0.01]
+        fdX = (film.Advance(dt, p0 + hX * e, v0, SPEED, commit=False)
+               - film.Advance(dt, p0 - hX * e, v0, SPEED, commit=False)) / (2 * hX)
+        fdV = (film.Advance(dt, p0, v0 + hV * e, SPEED, commit=False)
+               - film.Advance(dt, p0, v0 - hV * e, SPEED, commit=False)) / (2 * hV)
+        assert np.allclose(dFdX[:, j], fdX, rtol=1e-5, atol=1e-6 * np.abs(dFdX).max())
+        assert np.allclose(dFdV[:, j], fdV, rtol=1e-5, atol=1e-6 * np.abs(dFdV).max())
+    assert dFdV[0, 0] < 0 and dFdV[1, 1] < 0             # squeeze film damps: F = -D v
+
+
+def test_commit_false_keeps_the_state():
+    film = TransientFilm(PlainBearing(), grid="coarse")
+    f0 = film.Start((0.0, -5e-6), SPEED)
+    film.Advance(1e-5, (1e-6, -5e-6), (0.1, 0.0), SPEED, commit=False)
+    assert film.time == 0.0
+    assert np.array_equal(film.force, f0)
+
+
+def test_errors():
+    film = TransientFilm(PlainBearing(), grid="coarse")
+    with pytest.raises(InputError, match="Start"):
+        film.Advance(1e-5, (0.0, 0.0), (0.0, 0.0), SPEED)
+    with pytest.raises(InputError, match="eccentricity ratio"):
+        film.Start((0.0, -25e-6), SPEED)
+    film.Start((0.0, -5e-6), SPEED)
+    with pytest.raises(InputError, match="dt"):
+        film.Advance(0.0, (0.0, -5e-6), (0.0, 0.0), SPEED)
+    with pytest.raises(NumericalError, match="eccentricity ratio 1.04"):
+        film.Advance(1e-5, (0.0, -26e-6), (0.0, 0.0), SPEED)
+    with pytest.raises(InputError, match="timeScheme"):
+        TransientFilm(PlainBearing(), timeScheme="euler")
