@@ -31,13 +31,13 @@ factorisation (refactored only when the contraction of the Newton steps becomes 
 import math
 
 import numpy as np
-import scipy.sparse as sp
 import scipy.sparse.linalg as spla
 
 from ..checks import CheckChoice, CheckFinite, CheckPositive
 from ..errors import ConvergenceError, InputError, NumericalError
 from .geometry import GasBearing
 from .grid import Grid
+from .transientoperator import FastFilmOperator
 from .static import SCHEMES, SUPERLU_ORDERING, DefaultGrid, FilmGridFor, FilmOperator, SolveStatic, _Newton
 
 __all__ = ["TransientFilm", "TIME_SCHEMES", "CoarseGrid"]
@@ -66,7 +66,7 @@ class TransientFilm:
             (:func:`CoarseGrid`, 36 x 12).
         scheme: Couette face value of the static solver (:data:`~exurotor.reynolds.static.SCHEMES`).
         timeScheme: "trapezoidal" (default) or "bdf2" (:data:`TIME_SCHEMES`).
-        tolerance: Newton step tolerance on max |dP| (relative to max P).
+        tolerance: Newton tolerance on the estimated error of P (relative to max P).
         maxIterations: Newton iterations per step before :class:`ConvergenceError`.
 
     Attributes:
@@ -89,7 +89,7 @@ class TransientFilm:
     #: refactor when a Newton step shrinks by less than this factor against the previous one
     CONTRACTION_LIMIT = 0.3
 
-    def __init__(self, bearing, grid=None, scheme="auto", timeScheme="trapezoidal", tolerance=1e-10,
+    def __init__(self, bearing, grid=None, scheme="auto", timeScheme="trapezoidal", tolerance=1e-8,
                  maxIterations=25):
         if not isinstance(bearing, GasBearing):
             raise InputError(f"TransientFilm: bearing = {bearing!r}: must be a GasBearing")
@@ -113,7 +113,9 @@ class TransientFilm:
         self._cos, self._sin = fg.nodeCos[inter], fg.nodeSin[inter]
         self._sigma1 = bearing.SqueezeNumber(1.0)                       # s
         self._forceScale = bearing.gas.ambientPressure * bearing.radius ** 2
+        self._op = FastFilmOperator(bearing, self.fg, scheme)
         self._lu = None
+        self._theta = 0.5
         self._last = None
         self._state = None
         self.stats = {"steps": 0, "iterations": 0, "factorisations": 0}
@@ -211,11 +213,13 @@ class TransientFilm:
         if len(g) and not np.array_equal(g, self.bearing.InjectorGaps()):
             pInt = _Newton(op, pInt, 1e-12, 60)[0]               # other gaps: warm start from the nominal field
         n = pInt.size
-        self._state = {"P": pInt, "rate": np.zeros(n), "Pold": pInt.copy(), "dtOld": None, "time": 0.0,
+        self._state = {"P": pInt, "rate": np.zeros(n), "rateOld": np.zeros(n), "Pold": pInt.copy(), "dtOld": None,
+                       "time": 0.0,
                        "position": pos, "velocity": np.zeros(2), "speed": speed, "gaps": g,
                        "force": self._Force(pInt)}
         self._lu = None
         self._last = None
+        self.stats["steps"] = 0
         return self._state["force"].copy()
 
     def Advance(self, dt, position, velocity, speed, gaps=None, commit=True):
@@ -244,26 +248,38 @@ class TransientFilm:
         g = self._Gaps(gaps, "Advance")
         self._Eccentricity(pos, "Advance")
         st = self._state
-        b = self.bearing
-        c = b.clearance
-        op = FilmOperator(b, self.fg, b.BearingNumber(speed), pos[0] / c, pos[1] / c, g, self.scheme)
+        c = self.bearing.clearance
+        op = self._op
+        op.Update(self.bearing.BearingNumber(speed), pos[0] / c, pos[1] / c, g)
         alpha, beta = self._History(dt)
-        h = op.hNode[self.fg.interior]
+        h = op.hNode
         hDot = -(vel[0] * self._cos + vel[1] * self._sin) / c
         sa = self._sigma1 * self._area
         diag = sa * (alpha * h + hDot)
+        shb = sa * h * beta
 
         def Residual(p):
-            return sa * h * (alpha * p - beta) + sa * p * hDot - op.Residual(p)
+            return diag * p - shb - op.Residual(p)
 
-        pInt = self._Newton(op, Residual, diag, st["P"] + dt * st["rate"], dt)
+        last = self._last
+        if last is not None and last["base"] == self.stats["steps"] and last["dt"] == dt:
+            guess = last["P"]                                    # the previous evaluation of this step
+        else:
+            guess = st["P"] + dt * st["rate"]
+            if st["dtOld"] is not None:                          # quadratic extrapolation of the history
+                guess = guess + (0.5 * dt * dt / st["dtOld"]) * (st["rate"] - st["rateOld"])
+        pInt = self._Newton(Residual, diag, guess, dt)
         force = self._Force(pInt)
-        self._last = {"op": op, "P": pInt, "diag": diag, "sa": sa, "h": h, "alpha": alpha, "beta": beta}
+        self._last = {"base": self.stats["steps"], "dt": dt, "P": pInt, "diag": diag, "sa": sa,
+                      "rate": alpha * pInt - beta,
+                      "x": op.x, "y": op.y, "lam": op.lam, "gaps": g}
         if commit:
-            st["Pold"], st["dtOld"] = st["P"], dt
-            st.update(P=pInt, rate=alpha * pInt - beta, time=st["time"] + dt, position=pos, velocity=vel,
+            st["Pold"], st["dtOld"], st["rateOld"] = st["P"], dt, st["rate"]
+            st.update(P=pInt, rate=self._last["rate"], time=st["time"] + dt, position=pos, velocity=vel,
                       speed=speed, gaps=g, force=force)
             self.stats["steps"] += 1
+            self._last["base"] = self.stats["steps"]
+            self._last["dt"] = None                              # the next step starts from the history
         return force.copy()
 
     def _History(self, dt):
@@ -276,28 +292,36 @@ class TransientFilm:
         a0, a1, a2 = (1.0 + 2.0 * w) / (1.0 + w), -(1.0 + w), w * w / (1.0 + w)
         return a0 / dt, -(a1 * st["P"] + a2 * st["Pold"]) / dt
 
-    def _Newton(self, op, Residual, diag, p, dt):
-        """Modified Newton: reuse the stored LU while each step contracts by CONTRACTION_LIMIT."""
+    def _Newton(self, Residual, diag, p, dt):
+        """Modified Newton on the step equation with the stored LU (the Jacobian reuse policy).
+
+        The LU is refactored only when a Newton step shrinks by less than CONTRACTION_LIMIT against
+        the previous one (or grows); convergence when the estimated remaining error
+        theta/(1 - theta) |dP| (theta: the observed contraction) is below the tolerance.
+        """
         hist = []
         prevStep = None
-        fresh = False
+        theta = self._theta
+        tol = self.tolerance * max(1.0, float(np.max(p)))
         for it in range(1, self.maxIterations + 1):
             r = Residual(p)
             rn = float(np.max(np.abs(r)))
             hist.append(rn)
             if not math.isfinite(rn):
                 raise NumericalError(f"TransientFilm.Advance: non-finite film residual at t = "
-                                     f"{self._state['time'] + dt:.6g} s (eccentricity ratio {self._EpsOf(op):.4g})")
+                                     f"{self._state['time'] + dt:.6g} s (eccentricity ratio {self._EpsNow():.4g})")
             if self._lu is None:
-                self._Factor(op, p, diag)
-                fresh = True
+                self._Factor(p, diag)
+                prevStep = None
             dp = self._lu.solve(-r)
             step = float(np.max(np.abs(dp)))
-            if prevStep is not None and not fresh and step > self.CONTRACTION_LIMIT * prevStep:
-                self._Factor(op, p, diag)                       # convergence slowed: refresh the Jacobian
-                fresh = True
+            if prevStep is not None and step > self.CONTRACTION_LIMIT * prevStep and step > tol:
+                self._Factor(p, diag)                            # convergence slowed: refresh the Jacobian
                 dp = self._lu.solve(-r)
                 step = float(np.max(np.abs(dp)))
+                prevStep = None
+            elif prevStep is not None and prevStep > 0.0:
+                theta = step / prevStep
             neg = dp < 0
             scale = 1.0
             if np.any(neg):                                      # keep P > 0: at most 80 % of the way to zero
@@ -305,25 +329,28 @@ class TransientFilm:
             p = p + scale * dp
             self.stats["iterations"] += 1
             prevStep = step
-            fresh = False
-            if scale == 1.0 and step < self.tolerance * max(1.0, float(np.max(p))):
+            if scale == 1.0 and (step < 1e-3 * tol or (theta < 1.0 and theta / (1.0 - theta) * step < tol)):
+                self._theta = max(theta, 1e-3)
                 if np.min(p) <= 0.0:
-                    raise NumericalError(f"TransientFilm.Advance: pressure P <= 0 at t = {self._state['time'] + dt:.6g} s")
+                    raise NumericalError(f"TransientFilm.Advance: pressure P = {np.min(p):.3g} <= 0 at t = "
+                                         f"{self._state['time'] + dt:.6g} s (eccentricity ratio {self._EpsNow():.4g})")
                 return p
         raise ConvergenceError(f"TransientFilm.Advance: Newton did not converge in {self.maxIterations} iterations "
                                f"at t = {self._state['time'] + dt:.6g} s (dt = {dt:g} s, eccentricity ratio "
-                               f"{self._EpsOf(op):.4g})", hist)
+                               f"{self._EpsNow():.4g})", hist)
 
-    def _EpsOf(self, op):
-        return math.hypot(op.x, op.y)
+    def _EpsNow(self):
+        return math.hypot(self._op.x, self._op.y)
 
-    def _Factor(self, op, p, diag):
-        jac = (sp.diags(diag) - op.Jacobian(p)).tocsc()
+    def _Factor(self, p, diag):
+        op = self._op
+        data = -op.JacobianData(p, -diag)                        # step Jacobian diag(sigma A (alpha H + H')) - dR/dP
         try:
-            self._lu = spla.splu(jac, permc_spec=SUPERLU_ORDERING)
+            self._lu = spla.splu(op.Matrix(data), permc_spec=SUPERLU_ORDERING)
         except RuntimeError as exc:
-            raise NumericalError(f"TransientFilm.Advance: singular step Jacobian ({exc})") from None
-        self._jac = jac
+            raise NumericalError(f"TransientFilm.Advance: singular step Jacobian ({exc}) at eccentricity ratio "
+                                 f"{self._EpsNow():.4g}") from None
+        self._theta = 0.5                                         # unknown contraction until measured
         self.stats["factorisations"] += 1
 
     def _Force(self, pInt):
@@ -333,25 +360,37 @@ class TransientFilm:
     def Sensitivity(self):
         """Derivatives of the force of the last :meth:`Advance` with respect to its end position and velocity.
 
+        The exact derivatives of the discrete step (the implicit function theorem on the step equation),
+        solved with the stored LU and refined against the current Jacobian.
+
         Returns:
             (dF/dposition (N/m), dF/dvelocity (N s/m)), each 2x2 (row = force, column = motion).
         """
         if self._last is None:
             raise InputError("TransientFilm.Sensitivity: call Advance first")
         L = self._last
-        op, p, sa = L["op"], L["P"], L["sa"]
+        op = self._op
         c = self.bearing.clearance
-        q = L["alpha"] * p - L["beta"]
-        # d(step residual)/dX_j and /dV_j (per metre, per m/s)
-        dX = (-op.PositionDerivatives(p) + (sa * q)[:, None] * np.column_stack([-self._cos, -self._sin])) / c
-        dV = (sa * p)[:, None] * np.column_stack([-self._cos, -self._sin]) / c
+        op.Update(L["lam"], L["x"], L["y"], L["gaps"])
+        p, sa, diag = L["P"], L["sa"], L["diag"]
+        nxy = np.column_stack([-self._cos, -self._sin])           # dH/dx_j
+        # d(step residual)/dX_j (1/m) and /dV_j (s/m) at fixed P
+        dX = (-op.PositionDerivatives(p) + (sa * L["rate"])[:, None] * nxy) / c
+        dV = (sa * p)[:, None] * nxy / c
         rhs = -np.column_stack([dX, dV])
-        jac = sp.diags(L["diag"]) - op.Jacobian(p)
+
+        def Apply(v):
+            return diag[:, None] * v - op.JacobianProduct(p, v)
+
         x = self._lu.solve(rhs)
-        for _ in range(50):                                      # refine against the current Jacobian
-            res = rhs - jac @ x
-            if np.max(np.abs(res)) <= 1e-12 * np.max(np.abs(rhs)):
+        scale = float(np.max(np.abs(rhs)))
+        for k in range(40):                                      # refine: the LU may be of an earlier Jacobian
+            res = rhs - Apply(x)
+            rn = float(np.max(np.abs(res)))
+            if rn <= 1e-12 * scale:
                 break
+            if k == 8:                                            # slow: factor the current Jacobian
+                self._Factor(p, diag)
             x = x + self._lu.solve(res)
         a = self._area
         dF = -self._forceScale * np.stack([(a * self._cos) @ x, (a * self._sin) @ x])

@@ -83,7 +83,7 @@ def test_impedance_equals_perturbation(ratio):
 
 def test_sensitivity_matches_finite_differences():
     b = PlainBearing()
-    film = TransientFilm(b, grid="coarse")
+    film = TransientFilm(b, grid="coarse", tolerance=1e-13)     # tight: the finite differences need it
     pos, vel = np.array([1e-6, -8e-6]), np.array([0.01, -0.02])
     film.Start((0.0, -8e-6), SPEED)
     dt = 1e-5

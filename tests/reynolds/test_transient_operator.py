@@ -1,0 +1,36 @@
+"""FastFilmOperator evaluates exactly the static solver's FilmOperator (same physics, other data layout)."""
+
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from exurotor.reynolds.grid import Grid
+from exurotor.reynolds.modelfile import LoadGasBearing
+from exurotor.reynolds.static import FilmGridFor, FilmOperator
+from exurotor.reynolds.transientoperator import FastFilmOperator
+
+MODELS = Path(__file__).resolve().parents[2] / "models"
+
+
+@pytest.mark.parametrize("scheme", ["auto", "upwind", "hybrid"])
+def test_fast_operator_equals_film_operator(scheme):
+    b = LoadGasBearing(MODELS / "gas_bearing.toml")              # injection-fed: the source terms count too
+    fg = FilmGridFor(b, Grid(20, 9, 0.3))
+    gaps = b.InjectorGaps((4.0, -3.0))
+    x, y, lam = 0.3, -0.4, 12.0
+    ref = FilmOperator(b, fg, lam, x, y, gaps, scheme)
+    fast = FastFilmOperator(b, fg, scheme)
+    fast.Update(lam, x, y, gaps)
+    rng = np.random.default_rng(1)
+    p = 1.0 + rng.random(fg.grid.nUnknowns)
+    scale = np.max(np.abs(ref.Residual(p)))
+    assert np.allclose(fast.Residual(p), ref.Residual(p), rtol=0, atol=1e-13 * scale)
+    J = ref.Jacobian(p).toarray()
+    Jf = fast.Matrix(fast.JacobianData(p)).toarray()
+    assert np.allclose(Jf, J, rtol=0, atol=1e-13 * np.abs(J).max())
+    v = rng.standard_normal((p.size, 2))
+    assert np.allclose(fast.JacobianProduct(p, v), J @ v, rtol=0, atol=1e-12 * np.abs(J @ v).max())
+    assert np.allclose(fast.PositionDerivatives(p), ref.PositionDerivatives(p), rtol=0,
+                       atol=1e-13 * np.abs(ref.PositionDerivatives(p)).max())
+    assert np.allclose(fast.hNode, ref.hNode[fg.interior])
