@@ -86,10 +86,10 @@ class TransientFilm:
         True
     """
 
-    #: refactor when a Newton step shrinks by less than this factor against the previous one
+    #: refactor when a Newton iteration reduces the residual by less than this factor
     CONTRACTION_LIMIT = 0.3
 
-    def __init__(self, bearing, grid=None, scheme="auto", timeScheme="trapezoidal", tolerance=1e-8,
+    def __init__(self, bearing, grid=None, scheme="auto", timeScheme="trapezoidal", tolerance=1e-7,
                  maxIterations=25):
         if not isinstance(bearing, GasBearing):
             raise InputError(f"TransientFilm: bearing = {bearing!r}: must be a GasBearing")
@@ -115,7 +115,6 @@ class TransientFilm:
         self._forceScale = bearing.gas.ambientPressure * bearing.radius ** 2
         self._op = FastFilmOperator(bearing, self.fg, scheme)
         self._lu = None
-        self._theta = 0.5
         self._last = None
         self._state = None
         self.stats = {"steps": 0, "iterations": 0, "factorisations": 0}
@@ -295,49 +294,57 @@ class TransientFilm:
     def _Newton(self, Residual, diag, p, dt):
         """Modified Newton on the step equation with the stored LU (the Jacobian reuse policy).
 
-        The LU is refactored only when a Newton step shrinks by less than CONTRACTION_LIMIT against
-        the previous one (or grows); convergence when the estimated remaining error
-        theta/(1 - theta) |dP| (theta: the observed contraction) is below the tolerance.
+        Each iteration measures the contraction rho = |r_new| / |r| of the residual (max norm). The
+        LU is refactored (at the current iterate) only when rho exceeds CONTRACTION_LIMIT; a step
+        that raises the residual is undone first. Converged when the estimated remaining error
+        rho/(1 - rho) |dP| is below the tolerance (one solve per step while the Jacobian is good).
         """
         hist = []
-        prevStep = None
-        theta = self._theta
         tol = self.tolerance * max(1.0, float(np.max(p)))
+        r = Residual(p)
+        rn = self._Norm(r, dt)
+        hist.append(rn)
+        fresh = False
         for it in range(1, self.maxIterations + 1):
-            r = Residual(p)
-            rn = float(np.max(np.abs(r)))
-            hist.append(rn)
-            if not math.isfinite(rn):
-                raise NumericalError(f"TransientFilm.Advance: non-finite film residual at t = "
-                                     f"{self._state['time'] + dt:.6g} s (eccentricity ratio {self._EpsNow():.4g})")
             if self._lu is None:
                 self._Factor(p, diag)
-                prevStep = None
+                fresh = True
             dp = self._lu.solve(-r)
-            step = float(np.max(np.abs(dp)))
-            if prevStep is not None and step > self.CONTRACTION_LIMIT * prevStep and step > tol:
-                self._Factor(p, diag)                            # convergence slowed: refresh the Jacobian
-                dp = self._lu.solve(-r)
-                step = float(np.max(np.abs(dp)))
-                prevStep = None
-            elif prevStep is not None and prevStep > 0.0:
-                theta = step / prevStep
-            neg = dp < 0
+            step = max(dp.max(), -dp.min())
+            pNew = p + dp
             scale = 1.0
-            if np.any(neg):                                      # keep P > 0: at most 80 % of the way to zero
+            if pNew.min() <= 0.2 * p.min():                      # keep P > 0: at most 80 % of the way to zero
+                neg = dp < 0
                 scale = min(1.0, 0.8 * float(np.min(p[neg] / -dp[neg])))
-            p = p + scale * dp
+                pNew = p + scale * dp
+            rNew = Residual(pNew)
+            rnNew = self._Norm(rNew, dt)
             self.stats["iterations"] += 1
-            prevStep = step
-            if scale == 1.0 and (step < 1e-3 * tol or (theta < 1.0 and theta / (1.0 - theta) * step < tol)):
-                self._theta = max(theta, 1e-3)
+            rho = rnNew / rn if rn > 0.0 else 0.0
+            if rho >= 1.0 and not fresh and step > tol:          # the stale Jacobian fails: undo, refactor
+                self._Factor(p, diag)
+                fresh = True
+                continue
+            p, r, rn = pNew, rNew, rnNew
+            hist.append(rn)
+            if scale == 1.0 and (rn == 0.0 or (rho < 1.0 and rho / (1.0 - rho) * step < tol)):
                 if np.min(p) <= 0.0:
                     raise NumericalError(f"TransientFilm.Advance: pressure P = {np.min(p):.3g} <= 0 at t = "
                                          f"{self._state['time'] + dt:.6g} s (eccentricity ratio {self._EpsNow():.4g})")
                 return p
+            if rho > self.CONTRACTION_LIMIT and not fresh:        # convergence slowed: refresh the Jacobian
+                self._Factor(p, diag)
+            fresh = False
         raise ConvergenceError(f"TransientFilm.Advance: Newton did not converge in {self.maxIterations} iterations "
                                f"at t = {self._state['time'] + dt:.6g} s (dt = {dt:g} s, eccentricity ratio "
                                f"{self._EpsNow():.4g})", hist)
+
+    def _Norm(self, r, dt):
+        rn = max(r.max(), -r.min())
+        if not math.isfinite(rn):
+            raise NumericalError(f"TransientFilm.Advance: non-finite film residual at t = "
+                                 f"{self._state['time'] + dt:.6g} s (eccentricity ratio {self._EpsNow():.4g})")
+        return rn
 
     def _EpsNow(self):
         return math.hypot(self._op.x, self._op.y)
@@ -350,7 +357,6 @@ class TransientFilm:
         except RuntimeError as exc:
             raise NumericalError(f"TransientFilm.Advance: singular step Jacobian ({exc}) at eccentricity ratio "
                                  f"{self._EpsNow():.4g}") from None
-        self._theta = 0.5                                         # unknown contraction until measured
         self.stats["factorisations"] += 1
 
     def _Force(self, pInt):

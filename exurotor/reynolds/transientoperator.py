@@ -17,6 +17,8 @@ from ..errors import NumericalError
 
 __all__ = ["FastFilmOperator"]
 
+_CENTRAL = 0.5      # the face weight of the central scheme (identity-tested to take the factored flux)
+
 
 class FastFilmOperator:
     """R(P), dR/dP and dR/dx_j of :class:`~exurotor.reynolds.static.FilmOperator` on fixed index arrays.
@@ -62,6 +64,7 @@ class FastFilmOperator:
         self._indptr = np.searchsorted(uniq // n, np.arange(n + 1)).astype(np.int32)
         self._gapsKey = None
         self.gamma = np.zeros(n)
+        self._injected = len(bearing.injectors) > 0
 
     def Update(self, bearingNumber, x, y, gaps):
         """Set the operating point: Lambda, journal position / C (x, y) and injector gaps (m)."""
@@ -72,10 +75,11 @@ class FastFilmOperator:
             raise NumericalError(f"film thickness <= 0 at (x, y) = ({x:.6g}, {y:.6g}) C: eccentricity ratio "
                                  f"{np.hypot(x, y):.6g} (must be < 1)")
         self.hFace = hF
-        self.A = self._diffCoef * hF ** 3
+        self.A = self._diffCoef * (hF * hF * hF)          # (h * h * h: numpy pow is ~15x slower)
         self.B = self._convCoef * (self.lam * hF)
+        self._halfB = 0.5 * self.B
         if self.scheme in ("auto", "central"):
-            self.w = 0.5
+            self.w = _CENTRAL
         else:
             wUp = 1.0 if self.lam >= 0 else 0.0
             if self.scheme == "upwind":
@@ -104,9 +108,15 @@ class FastFilmOperator:
     def Residual(self, pInt):
         """R(P) on the interior nodes (as FilmOperator.Residual)."""
         pa, pb = self._Faces(pInt)
-        w = self.w
-        phi = self.A * (pb * pb - pa * pa) - self.B * (w * pa + (1.0 - w) * pb)
-        return self._sum @ phi + self.gamma * pInt * (self.ps - pInt)
+        if self.w is _CENTRAL:                                          # central: A (pb^2 - pa^2) - B (pa + pb)/2, factored
+            phi = (pa + pb) * (self.A * (pb - pa) - self._halfB)
+        else:
+            w = self.w
+            phi = self.A * (pb * pb - pa * pa) - self.B * (w * pa + (1.0 - w) * pb)
+        r = self._sum @ phi
+        if self._injected:
+            r += self.gamma * pInt * (self.ps - pInt)
+        return r
 
     def JacobianData(self, pInt, diagonal=0.0):
         """Values of dR/dP + diag(diagonal) in the fixed CSC pattern (:meth:`Matrix`)."""
@@ -144,5 +154,5 @@ class FastFilmOperator:
         d2 = pb * pb - pa * pa
         pf = w * pa + (1.0 - w) * pb
         # d(phi)/dx_j = -(dA/dH d2 - dB/dH P_f) n_j with dH/dx_j = -n_j (n = cos, sin)
-        g = -3.0 * self._diffCoef * self.hFace ** 2 * d2 + self._convCoef * self.lam * pf
+        g = -3.0 * self._diffCoef * (self.hFace * self.hFace) * d2 + self._convCoef * self.lam * pf
         return np.column_stack([self._sum @ (g * self.cosF), self._sum @ (g * self.sinF)])
