@@ -86,10 +86,15 @@ class TransientFilm:
         True
     """
 
-    #: refactor when a Newton iteration reduces the residual by less than this factor
-    CONTRACTION_LIMIT = 0.3
+    #: refactor at once when a Newton iteration reduces the residual by less than this factor
+    CONTRACTION_LIMIT = 0.5
+    #: refactor when a factorisation has cost this many Newton iterations beyond one per step (about the
+    #: cost of a factorisation in back-substitutions and residuals, measured on 72 x 24)
+    EXCESS_ITERATIONS = 20
+    #: factorisations kept (at different journal positions); the nearest to the journal is used
+    CACHE_SIZE = 16
 
-    def __init__(self, bearing, grid=None, scheme="auto", timeScheme="trapezoidal", tolerance=1e-7,
+    def __init__(self, bearing, grid=None, scheme="auto", timeScheme="trapezoidal", tolerance=1e-6,
                  maxIterations=25):
         if not isinstance(bearing, GasBearing):
             raise InputError(f"TransientFilm: bearing = {bearing!r}: must be a GasBearing")
@@ -114,6 +119,7 @@ class TransientFilm:
         self._sigma1 = bearing.SqueezeNumber(1.0)                       # s
         self._forceScale = bearing.gas.ambientPressure * bearing.radius ** 2
         self._op = FastFilmOperator(bearing, self.fg, scheme)
+        self._adjoint, self._adjointRhs = None, None
         self._lu = None
         self._last = None
         self._state = None
@@ -216,7 +222,7 @@ class TransientFilm:
                        "time": 0.0,
                        "position": pos, "velocity": np.zeros(2), "speed": speed, "gaps": g,
                        "force": self._Force(pInt)}
-        self._lu = None
+        self._lu, self._active, self._cache = None, None, []
         self._last = None
         self.stats["steps"] = 0
         return self._state["force"].copy()
@@ -267,6 +273,7 @@ class TransientFilm:
             guess = st["P"] + dt * st["rate"]
             if st["dtOld"] is not None:                          # quadratic extrapolation of the history
                 guess = guess + (0.5 * dt * dt / st["dtOld"]) * (st["rate"] - st["rateOld"])
+        self._Select(op.x, op.y, alpha, guess, diag)
         pInt = self._Newton(Residual, diag, guess, dt)
         force = self._Force(pInt)
         self._last = {"base": self.stats["steps"], "dt": dt, "P": pInt, "diag": diag, "sa": sa,
@@ -306,9 +313,6 @@ class TransientFilm:
         hist.append(rn)
         fresh = False
         for it in range(1, self.maxIterations + 1):
-            if self._lu is None:
-                self._Factor(p, diag)
-                fresh = True
             dp = self._lu.solve(-r)
             step = max(dp.max(), -dp.min())
             pNew = p + dp
@@ -322,18 +326,20 @@ class TransientFilm:
             self.stats["iterations"] += 1
             rho = rnNew / rn if rn > 0.0 else 0.0
             if rho >= 1.0 and not fresh and step > tol:          # the stale Jacobian fails: undo, refactor
-                self._Factor(p, diag)
+                self._Refactor(p, diag)
                 fresh = True
                 continue
             p, r, rn = pNew, rNew, rnNew
             hist.append(rn)
-            if scale == 1.0 and (rn == 0.0 or (rho < 1.0 and rho / (1.0 - rho) * step < tol)):
+            # converged: the step is negligible, or the estimated remaining error is below the tolerance
+            if scale == 1.0 and (step < 1e-2 * tol or (rho < 1.0 and rho / (1.0 - rho) * step < tol)):
                 if np.min(p) <= 0.0:
                     raise NumericalError(f"TransientFilm.Advance: pressure P = {np.min(p):.3g} <= 0 at t = "
                                          f"{self._state['time'] + dt:.6g} s (eccentricity ratio {self._EpsNow():.4g})")
+                self._active["excess"] += it - 1
                 return p
             if rho > self.CONTRACTION_LIMIT and not fresh:        # convergence slowed: refresh the Jacobian
-                self._Factor(p, diag)
+                self._Refactor(p, diag)
             fresh = False
         raise ConvergenceError(f"TransientFilm.Advance: Newton did not converge in {self.maxIterations} iterations "
                                f"at t = {self._state['time'] + dt:.6g} s (dt = {dt:g} s, eccentricity ratio "
@@ -349,55 +355,92 @@ class TransientFilm:
     def _EpsNow(self):
         return math.hypot(self._op.x, self._op.y)
 
-    def _Factor(self, p, diag):
+    def _Select(self, x, y, alpha, p, diag):
+        """Use the stored factorisation nearest to the journal (same time step within 25 %); factor a new
+        one here when that has cost more than EXCESS_ITERATIONS extra Newton iterations."""
+        best, dist = None, math.inf
+        for e in self._cache:
+            d = math.hypot(e["x"] - x, e["y"] - y)
+            if abs(e["alpha"] / alpha - 1.0) < 0.25 and d < dist:
+                best, dist = e, d
+        if best is None or best["excess"] > self.EXCESS_ITERATIONS:
+            if best is not None:
+                best["excess"] = 0                                # it stays good near its own position
+            self._Factor(p, diag, alpha)
+        else:
+            self._cache.remove(best)                              # most recently used last
+            self._cache.append(best)
+            self._active, self._lu = best, best["lu"]
+
+    def _Refactor(self, p, diag):
+        """A new factorisation at the current iterate (same time step) when the active one converges slowly."""
+        self._Factor(p, diag, self._active["alpha"])
+
+    def _Factor(self, p, diag, alpha):
         op = self._op
         data = -op.JacobianData(p, -diag)                        # step Jacobian diag(sigma A (alpha H + H')) - dR/dP
         try:
-            self._lu = spla.splu(op.Matrix(data), permc_spec=SUPERLU_ORDERING)
+            lu = spla.splu(op.Matrix(data), permc_spec=SUPERLU_ORDERING)
         except RuntimeError as exc:
             raise NumericalError(f"TransientFilm.Advance: singular step Jacobian ({exc}) at eccentricity ratio "
                                  f"{self._EpsNow():.4g}") from None
+        self._active = {"lu": lu, "x": op.x, "y": op.y, "alpha": alpha, "excess": 0}
+        self._cache.append(self._active)
+        if len(self._cache) > self.CACHE_SIZE:                    # drop the least recently used
+            self._cache.pop(0)
+        self._lu = lu
         self.stats["factorisations"] += 1
 
     def _Force(self, pInt):
         q = self._area * (pInt - 1.0)
         return -self._forceScale * np.array([q @ self._cos, q @ self._sin])
 
-    def Sensitivity(self):
+    def Sensitivity(self, tolerance=1e-6):
         """Derivatives of the force of the last :meth:`Advance` with respect to its end position and velocity.
 
-        The exact derivatives of the discrete step (the implicit function theorem on the step equation),
-        solved with the stored LU and refined against the current Jacobian.
+        The derivatives of the discrete step (implicit function theorem on the step equation G(P) = 0):
+        dF = lambda^T dG/d(X, V) with the two adjoint fields J^T lambda = dF/dP (J = dG/dP), solved with
+        the stored LU and refined against the current Jacobian, starting from the previous call's
+        fields (they change little from step to step: usually one or two back-substitutions).
+
+        Args:
+            tolerance: on the adjoint residual, relative to dF/dP (max norm); about the relative
+                accuracy of the result.
 
         Returns:
             (dF/dposition (N/m), dF/dvelocity (N s/m)), each 2x2 (row = force, column = motion).
         """
         if self._last is None:
             raise InputError("TransientFilm.Sensitivity: call Advance first")
+        tol = CheckPositive("tolerance", tolerance, "TransientFilm.Sensitivity")
         L = self._last
         op = self._op
         c = self.bearing.clearance
-        op.Update(L["lam"], L["x"], L["y"], L["gaps"])
+        if (op.x, op.y, op.lam) != (L["x"], L["y"], L["lam"]):
+            op.Update(L["lam"], L["x"], L["y"], L["gaps"])
         p, sa, diag = L["P"], L["sa"], L["diag"]
+        if self._adjointRhs is None:
+            self._adjointRhs = np.asfortranarray(-self._forceScale * np.column_stack([self._area * self._cos,
+                                                                                       self._area * self._sin]))
+        rhs = self._adjointRhs                                    # dF/dP (F = -p_a R^2 sum A (P - 1) n)
+        jacT = op.Matrix(-op.JacobianData(p, -diag)).T            # the step Jacobian at the last step, transposed
+        lam = self._adjoint
+        if lam is None:
+            lam = self._lu.solve(rhs, trans="T")
+        scale = float(np.max(np.abs(rhs)))
+        for k in range(1, 31):
+            res = rhs - jacT @ lam
+            if float(np.max(np.abs(res))) <= tol * scale:
+                break
+            if k == 8:                                            # slow: factor the current Jacobian
+                self._Refactor(p, diag)
+            lam = lam + self._lu.solve(np.asfortranarray(res), trans="T")
+        else:
+            raise ConvergenceError("TransientFilm.Sensitivity: the adjoint refinement did not converge")
+        self._adjoint = lam
         nxy = np.column_stack([-self._cos, -self._sin])           # dH/dx_j
         # d(step residual)/dX_j (1/m) and /dV_j (s/m) at fixed P
         dX = (-op.PositionDerivatives(p) + (sa * L["rate"])[:, None] * nxy) / c
         dV = (sa * p)[:, None] * nxy / c
-        rhs = -np.column_stack([dX, dV])
-
-        def Apply(v):
-            return diag[:, None] * v - op.JacobianProduct(p, v)
-
-        x = self._lu.solve(rhs)
-        scale = float(np.max(np.abs(rhs)))
-        for k in range(40):                                      # refine: the LU may be of an earlier Jacobian
-            res = rhs - Apply(x)
-            rn = float(np.max(np.abs(res)))
-            if rn <= 1e-12 * scale:
-                break
-            if k == 8:                                            # slow: factor the current Jacobian
-                self._Factor(p, diag)
-            x = x + self._lu.solve(res)
-        a = self._area
-        dF = -self._forceScale * np.stack([(a * self._cos) @ x, (a * self._sin) @ x])
+        dF = -lam.T @ np.column_stack([dX, dV])
         return dF[:, :2], dF[:, 2:]

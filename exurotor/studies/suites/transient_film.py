@@ -55,7 +55,8 @@ def SteadyStateError(bearing, position, speed, grid=None, inputs=None, holdTimeC
     12 mu R^2/(p_a C^2) and is held for ``holdTimeConstants`` more; steps of sigma_1/25.
 
     Returns:
-        (load error, attitude error, static solution).
+        (load error, attitude error, static solution); the attitude error is relative, or absolute in
+        rad where the static attitude is below 1e-3 deg (an aerostatic bearing at 0 rpm: attitude 0).
     """
     from ...reynolds.static import SolveStatic
     from ...reynolds.transient import TransientFilm
@@ -77,7 +78,9 @@ def SteadyStateError(bearing, position, speed, grid=None, inputs=None, holdTimeC
     wT, wS = np.hypot(*f), ref.loadCapacity
     e, load = target, -f
     att = math.degrees(math.acos(max(-1.0, min(1.0, float(e @ load) / (np.linalg.norm(e) * np.linalg.norm(load))))))
-    return abs(wT - wS) / wS, abs(att - ref.attitudeAngle) / ref.attitudeAngle, ref
+    dAtt = abs(att - ref.attitudeAngle)
+    eAtt = dAtt / ref.attitudeAngle if ref.attitudeAngle > 1e-3 else math.radians(dAtt)
+    return abs(wT - wS) / wS, eAtt, ref
 
 
 def ImpedanceError(bearing, position, speed, ratio, grid=None, stepsPerPeriod=STEPS_PER_PERIOD,
