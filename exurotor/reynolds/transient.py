@@ -120,10 +120,11 @@ class TransientFilm:
         self._forceScale = bearing.gas.ambientPressure * bearing.radius ** 2
         self._op = FastFilmOperator(bearing, self.fg, scheme)
         self._adjoint, self._adjointRhs = None, None
+        self._nominalGaps = bearing.InjectorGaps()
         self._lu = None
         self._last = None
         self._state = None
-        self.stats = {"steps": 0, "iterations": 0, "factorisations": 0}
+        self.stats = {"steps": 0, "iterations": 0, "factorisations": 0, "adjointSolves": 0}
 
     # --- state ------------------------------------------------------------------------------------
     @property
@@ -165,15 +166,21 @@ class TransientFilm:
 
     # --- input checks -------------------------------------------------------------------------------
     def _Vector(self, name, value, where):
-        v = np.asarray(value, dtype=float).reshape(-1) if value is not None else None
-        if v is None or v.size != 2 or not np.all(np.isfinite(v)):
+        if isinstance(value, np.ndarray) and value.shape == (2,) and value.dtype == float:
+            v = value.copy()                                     # the common case, checked cheaply
+        else:
+            try:
+                v = np.asarray(value, dtype=float).reshape(-1)
+            except (TypeError, ValueError):
+                v = np.zeros(0)
+        if v.size != 2 or not (math.isfinite(v[0]) and math.isfinite(v[1])):
             raise InputError(f"TransientFilm.{where}: {name} = {value!r}: must be two finite numbers (x, y)")
         return v
 
     def _Gaps(self, gaps, where):
         b = self.bearing
         if gaps is None:
-            return b.InjectorGaps()
+            return self._nominalGaps
         g = np.asarray(gaps, dtype=float).reshape(-1)
         if g.size != len(b.injectors):
             raise InputError(f"TransientFilm.{where}: gaps has {g.size} values: the bearing has "
@@ -185,7 +192,7 @@ class TransientFilm:
         return g
 
     def _Eccentricity(self, position, where):
-        eps = float(np.hypot(*position)) / self.bearing.clearance
+        eps = math.hypot(position[0], position[1]) / self.bearing.clearance
         if eps >= 1.0:
             t = self._state["time"] if self._state is not None else 0.0
             raise NumericalError(f"TransientFilm.{where}: journal at or beyond the clearance: eccentricity ratio "
@@ -221,7 +228,7 @@ class TransientFilm:
         self._state = {"P": pInt, "rate": np.zeros(n), "rateOld": np.zeros(n), "Pold": pInt.copy(), "dtOld": None,
                        "time": 0.0,
                        "position": pos, "velocity": np.zeros(2), "speed": speed, "gaps": g,
-                       "force": self._Force(pInt)}
+                       "force": self._Force(pInt), "pMax": max(1.0, float(pInt.max())), "pMin": float(pInt.min())}
         self._lu, self._active, self._cache = None, None, []
         self._last = None
         self.stats["steps"] = 0
@@ -264,7 +271,10 @@ class TransientFilm:
         shb = sa * h * beta
 
         def Residual(p):
-            return diag * p - shb - op.Residual(p)
+            r = diag * p
+            r -= shb
+            r -= op.Residual(p)
+            return r
 
         last = self._last
         if last is not None and last["base"] == self.stats["steps"] and last["dt"] == dt:
@@ -282,6 +292,7 @@ class TransientFilm:
         if commit:
             st["Pold"], st["dtOld"], st["rateOld"] = st["P"], dt, st["rate"]
             st.update(P=pInt, rate=self._last["rate"], time=st["time"] + dt, position=pos, velocity=vel,
+                      pMax=max(1.0, float(pInt.max())), pMin=float(pInt.min()),
                       speed=speed, gaps=g, force=force)
             self.stats["steps"] += 1
             self._last["base"] = self.stats["steps"]
@@ -307,17 +318,18 @@ class TransientFilm:
         rho/(1 - rho) |dP| is below the tolerance (one solve per step while the Jacobian is good).
         """
         hist = []
-        tol = self.tolerance * max(1.0, float(np.max(p)))
+        tol = self.tolerance * self._state["pMax"]
         r = Residual(p)
         rn = self._Norm(r, dt)
         hist.append(rn)
+        pMin = self._state["pMin"]
         fresh = False
         for it in range(1, self.maxIterations + 1):
             dp = self._lu.solve(-r)
             step = max(dp.max(), -dp.min())
             pNew = p + dp
             scale = 1.0
-            if pNew.min() <= 0.2 * p.min():                      # keep P > 0: at most 80 % of the way to zero
+            if pNew.min() <= 0.2 * pMin:                         # keep P > 0: at most 80 % of the way to zero
                 neg = dp < 0
                 scale = min(1.0, 0.8 * float(np.min(p[neg] / -dp[neg])))
                 pNew = p + scale * dp
@@ -395,7 +407,7 @@ class TransientFilm:
         q = self._area * (pInt - 1.0)
         return -self._forceScale * np.array([q @ self._cos, q @ self._sin])
 
-    def Sensitivity(self, tolerance=1e-6):
+    def Sensitivity(self, tolerance=1e-4):
         """Derivatives of the force of the last :meth:`Advance` with respect to its end position and velocity.
 
         The derivatives of the discrete step (implicit function theorem on the step equation G(P) = 0):
@@ -435,6 +447,7 @@ class TransientFilm:
             if k == 8:                                            # slow: factor the current Jacobian
                 self._Refactor(p, diag)
             lam = lam + self._lu.solve(np.asfortranarray(res), trans="T")
+            self.stats["adjointSolves"] += 1
         else:
             raise ConvergenceError("TransientFilm.Sensitivity: the adjoint refinement did not converge")
         self._adjoint = lam

@@ -10,6 +10,8 @@ source), so the physics is the static solver's; tests/reynolds/test_transient_op
 the two against each other to round-off.
 """
 
+import math
+
 import numpy as np
 import scipy.sparse as sp
 
@@ -65,19 +67,35 @@ class FastFilmOperator:
         self._gapsKey = None
         self.gamma = np.zeros(n)
         self._injected = len(bearing.injectors) > 0
+        # the FilmGrid numbering (theta faces of the interior rows, then axial faces) lets the central
+        # residual work on (nZ, nTheta) views instead of gathering and scattering face values
+        node = np.arange(nZ * nT).reshape(nZ, nT)
+        self._nTF = nTF = nT * (nZ - 2)
+        self._structured = (nf == nTF + nT * (nZ - 1)
+                            and np.array_equal(fg.faceA[:nTF], node[1:-1].ravel())
+                            and np.array_equal(fg.faceB[:nTF], np.roll(node[1:-1], -1, axis=1).ravel())
+                            and np.array_equal(fg.faceA[nTF:], node[:-1].ravel())
+                            and np.array_equal(fg.faceB[nTF:], node[1:].ravel())
+                            and not np.any(self._convCoef[nTF:]))
+        self._ext = np.ones((nZ, nT + 1))                         # nodal field with a periodic ghost column
+        self._shapeT, self._shapeZ = (nZ - 2, nT), (nZ - 1, nT)
 
     def Update(self, bearingNumber, x, y, gaps):
         """Set the operating point: Lambda, journal position / C (x, y) and injector gaps (m)."""
         self.lam, self.x, self.y = float(bearingNumber), float(x), float(y)
+        eps = math.hypot(self.x, self.y)
+        if not eps < 1.0:                                          # H >= 1 - eps on every node and face
+            raise NumericalError(f"film thickness <= 0 at (x, y) = ({x:.6g}, {y:.6g}) C: eccentricity ratio "
+                                 f"{eps:.6g} (must be < 1)")
         hF = 1.0 - x * self.cosF - y * self.sinF
         self.hNode = 1.0 - x * self.cosN - y * self.sinN
-        if hF.min() <= 0.0 or self.hNode.min() <= 0.0:
-            raise NumericalError(f"film thickness <= 0 at (x, y) = ({x:.6g}, {y:.6g}) C: eccentricity ratio "
-                                 f"{np.hypot(x, y):.6g} (must be < 1)")
         self.hFace = hF
-        self.A = self._diffCoef * (hF * hF * hF)          # (h * h * h: numpy pow is ~15x slower)
-        self.B = self._convCoef * (self.lam * hF)
-        self._halfB = 0.5 * self.B
+        self.A = self._diffCoef * (hF * hF * hF)                  # (h * h * h: numpy pow is ~15x slower)
+        self._halfB = (0.5 * self.lam) * self._convCoef * hF     # B/2, B = convCoef Lambda H
+        if self._structured:
+            self._AT = self.A[:self._nTF].reshape(self._shapeT)
+            self._AZ = self.A[self._nTF:].reshape(self._shapeZ)
+            self._halfBT = self._halfB[:self._nTF].reshape(self._shapeT)
         if self.scheme in ("auto", "central"):
             self.w = _CENTRAL
         else:
@@ -88,6 +106,11 @@ class FastFilmOperator:
                 pe = abs(self.lam) * self._spacing / hF ** 2
                 self.w = np.where(pe > 2.0, wUp, 0.5)
         self._SetGaps(gaps)
+
+    @property
+    def B(self):
+        """Couette coefficient B = convCoef Lambda H per face."""
+        return 2.0 * self._halfB
 
     def _SetGaps(self, gaps):
         b = self.bearing
@@ -107,16 +130,38 @@ class FastFilmOperator:
 
     def Residual(self, pInt):
         """R(P) on the interior nodes (as FilmOperator.Residual)."""
-        pa, pb = self._Faces(pInt)
-        if self.w is _CENTRAL:                                          # central: A (pb^2 - pa^2) - B (pa + pb)/2, factored
-            phi = (pa + pb) * (self.A * (pb - pa) - self._halfB)
+        if self.w is _CENTRAL and self._structured:
+            r = self._CentralResidual(pInt)
         else:
-            w = self.w
-            phi = self.A * (pb * pb - pa * pa) - self.B * (w * pa + (1.0 - w) * pb)
-        r = self._sum @ phi
+            pa, pb = self._Faces(pInt)
+            if self.w is _CENTRAL:                                 # A (pb^2 - pa^2) - B (pa + pb)/2, factored
+                phi = (pa + pb) * (self.A * (pb - pa) - self._halfB)
+            else:
+                w = self.w
+                phi = self.A * (pb * pb - pa * pa) - self.B * (w * pa + (1.0 - w) * pb)
+            r = self._sum @ phi
         if self._injected:
             r += self.gamma * pInt * (self.ps - pInt)
         return r
+
+    def _CentralResidual(self, pInt):
+        """The central residual on (nZ, nTheta) views: theta faces (i, i+1) with a periodic ghost column,
+        axial faces (j, j+1); each node gains the flux of the faces it starts and loses that of the
+        faces it ends."""
+        e = self._ext
+        nT = self._shapeT[1]
+        P = pInt.reshape(self._shapeT)
+        e[1:-1, :nT] = P
+        e[1:-1, nT] = P[:, 0]
+        pbT = e[1:-1, 1:]
+        phiT = (P + pbT) * (self._AT * (pbT - P) - self._halfBT)
+        paZ, pbZ = e[:-1, :nT], e[1:, :nT]
+        phiZ = (paZ + pbZ) * (self._AZ * (pbZ - paZ))
+        r = phiZ[1:] - phiZ[:-1]
+        r += phiT
+        r[:, 1:] -= phiT[:, :-1]
+        r[:, 0] -= phiT[:, -1]
+        return r.reshape(-1)
 
     def JacobianData(self, pInt, diagonal=0.0):
         """Values of dR/dP + diag(diagonal) in the fixed CSC pattern (:meth:`Matrix`)."""
@@ -154,5 +199,5 @@ class FastFilmOperator:
         d2 = pb * pb - pa * pa
         pf = w * pa + (1.0 - w) * pb
         # d(phi)/dx_j = -(dA/dH d2 - dB/dH P_f) n_j with dH/dx_j = -n_j (n = cos, sin)
-        g = -3.0 * self._diffCoef * (self.hFace * self.hFace) * d2 + self._convCoef * self.lam * pf
+        g = -3.0 * self._diffCoef * (self.hFace * self.hFace) * d2 + (self._convCoef * self.lam) * pf
         return np.column_stack([self._sum @ (g * self.cosF), self._sum @ (g * self.sinF)])

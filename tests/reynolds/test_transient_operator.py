@@ -22,6 +22,7 @@ def test_fast_operator_equals_film_operator(scheme):
     ref = FilmOperator(b, fg, lam, x, y, gaps, scheme)
     fast = FastFilmOperator(b, fg, scheme)
     fast.Update(lam, x, y, gaps)
+    assert fast._structured                                     # the view-based central residual is the one checked
     rng = np.random.default_rng(1)
     p = 1.0 + rng.random(fg.grid.nUnknowns)
     scale = np.max(np.abs(ref.Residual(p)))
