@@ -1,6 +1,7 @@
 """Compressible Reynolds solver with injection for hybrid gas journal bearings (numpy/scipy only):
 static pressure (Newton), film forces and equilibrium, Lund perturbation coefficients K(w), D(w),
-active-force coefficients, coefficient tables with an on-disk cache, rational fits.
+active-force coefficients, coefficient tables with an on-disk cache, rational fits, the transient film
+(docs/transient_film.md).
 See docs/gas_bearing.md."""
 
 from .._lazy import LazyExports
@@ -13,6 +14,8 @@ __getattr__, __dir__, __all__ = LazyExports(__name__, {
     ".perturbation": ["DynamicCoefficients", "DynamicCoefficientsResult", "ActiveForceCoefficients"],
     ".tables": ["CoefficientTable", "CacheDirectory"],
     ".rationalfit": ["RationalFit"],
+    ".transient": ["TransientFilm", "CoarseGrid"],
+    ".transientimpedance": ["HarmonicImpedance"],
     ".closedform": ["SmallEccentricityForce", "SmallEccentricityLoad", "ConcentricImpedance", "OcvirkLoad",
                     "OcvirkCoefficients", "SommerfeldLoad", "HighBearingNumberLoad"],
 })

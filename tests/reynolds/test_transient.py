@@ -89,7 +89,7 @@ def test_sensitivity_matches_finite_differences():
     dt = 1e-5
     film.Advance(dt, pos, vel, SPEED)                  # commit: the reference step
     film.Advance(dt, pos + [2e-7, 0], vel + [0.0, 0.01], SPEED, commit=False)
-    dFdX, dFdV = film.Sensitivity()
+    dFdX, dFdV = film.Sensitivity(tolerance=1e-10)
     hX, hV = 1e-9, 1e-4
     for j in range(2):
         e = np.zeros(2)
