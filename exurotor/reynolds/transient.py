@@ -24,8 +24,10 @@ dP/dt = alpha P - beta with
   frequency 2 tan(w dt/2)/dt, a pure frequency shift);
 * "bdf2": variable-step BDF2 (second order, L-stable, numerically dissipative),
 
-and the nonlinear step equation is solved by a modified Newton method with a stored sparse LU
-factorisation (refactored only when the contraction of the Newton steps becomes slow).
+and the nonlinear step equation is solved by a modified Newton method with stored sparse LU
+factorisations of the step Jacobian, kept at the journal positions where they were made and
+renewed only when Newton converges slowly (docs/transient_film.md, "Newton and the Jacobian reuse
+policy").
 """
 
 import math
@@ -33,12 +35,12 @@ import math
 import numpy as np
 import scipy.sparse.linalg as spla
 
-from ..checks import CheckChoice, CheckFinite, CheckPositive
+from ..checks import CheckChoice, CheckFinite, CheckInteger, CheckPositive
 from ..errors import ConvergenceError, InputError, NumericalError
 from .geometry import GasBearing
 from .grid import Grid
-from .transientoperator import FastFilmOperator
 from .static import SCHEMES, SUPERLU_ORDERING, DefaultGrid, FilmGridFor, FilmOperator, SolveStatic, _Newton
+from .transientoperator import FastFilmOperator
 
 __all__ = ["TransientFilm", "TIME_SCHEMES", "CoarseGrid"]
 
@@ -107,9 +109,7 @@ class TransientFilm:
         CheckChoice("scheme", scheme, SCHEMES, "TransientFilm")
         CheckChoice("timeScheme", timeScheme, TIME_SCHEMES, "TransientFilm")
         self.tolerance = CheckPositive("tolerance", tolerance, "TransientFilm")
-        if isinstance(maxIterations, bool) or not isinstance(maxIterations, int) or maxIterations < 1:
-            raise InputError(f"TransientFilm: maxIterations = {maxIterations!r}: allowed range [1, inf) (integer)")
-        self.maxIterations = maxIterations
+        self.maxIterations = CheckInteger("maxIterations", maxIterations, low=1, where="TransientFilm")
         self.bearing, self.grid, self.scheme, self.timeScheme = bearing, grid, scheme, timeScheme
         self.fg = FilmGridFor(bearing, grid)
         fg = self.fg
@@ -121,7 +121,7 @@ class TransientFilm:
         self._op = FastFilmOperator(bearing, self.fg, scheme)
         self._adjoint, self._adjointRhs = None, None
         self._nominalGaps = bearing.InjectorGaps()
-        self._lu = None
+        self._lu, self._active, self._cache = None, None, []
         self._last = None
         self._state = None
         self.stats = {"steps": 0, "iterations": 0, "factorisations": 0, "adjointSolves": 0}
@@ -212,18 +212,19 @@ class TransientFilm:
             The film force on the journal (N), shape (2,).
         """
         pos = self._Vector("position", position, "Start")
-        eps = float(np.hypot(*pos)) / self.bearing.clearance
+        eps = math.hypot(pos[0], pos[1]) / self.bearing.clearance
         if eps >= 1.0:
             raise InputError(f"TransientFilm.Start: position = {tuple(pos)} m: eccentricity ratio {eps:.6g}, "
                              f"allowed range [0, 1)")
         speed = CheckFinite("speed", speed, "TransientFilm.Start")
         g = self._Gaps(gaps, "Start")
-        op = FilmOperator(self.bearing, self.fg, self.bearing.BearingNumber(speed), pos[0] / self.bearing.clearance,
-                          pos[1] / self.bearing.clearance, g, self.scheme)
         sol = SolveStatic(self.bearing, pos, speed, self.grid, scheme=self.scheme, tolerance=1e-12)
         pInt = sol.pressure.ravel()[self.fg.interior].copy()
-        if len(g) and not np.array_equal(g, self.bearing.InjectorGaps()):
-            pInt = _Newton(op, pInt, 1e-12, 60)[0]               # other gaps: warm start from the nominal field
+        if len(g) and not np.array_equal(g, self._nominalGaps):  # other gaps: Newton from the nominal field
+            c = self.bearing.clearance
+            op = FilmOperator(self.bearing, self.fg, self.bearing.BearingNumber(speed), pos[0] / c, pos[1] / c, g,
+                              self.scheme)
+            pInt = _Newton(op, pInt, 1e-12, 60)[0]
         n = pInt.size
         self._state = {"P": pInt, "rate": np.zeros(n), "rateOld": np.zeros(n), "Pold": pInt.copy(), "dtOld": None,
                        "time": 0.0,
