@@ -39,7 +39,7 @@ from ..checks import CheckChoice, CheckFinite, CheckInteger, CheckPositive
 from ..errors import ConvergenceError, InputError, NumericalError
 from .geometry import GasBearing
 from .grid import Grid
-from .static import SCHEMES, SUPERLU_ORDERING, DefaultGrid, FilmGridFor, FilmOperator, SolveStatic, _Newton
+from .static import SCHEMES, SUPERLU_ORDERING, DefaultGrid, FilmGridFor, SolveStatic
 from .transientoperator import FastFilmOperator
 
 __all__ = ["TransientFilm", "TIME_SCHEMES", "CoarseGrid"]
@@ -221,10 +221,7 @@ class TransientFilm:
         sol = SolveStatic(self.bearing, pos, speed, self.grid, scheme=self.scheme, tolerance=1e-12)
         pInt = sol.pressure.ravel()[self.fg.interior].copy()
         if len(g) and not np.array_equal(g, self._nominalGaps):  # other gaps: Newton from the nominal field
-            c = self.bearing.clearance
-            op = FilmOperator(self.bearing, self.fg, self.bearing.BearingNumber(speed), pos[0] / c, pos[1] / c, g,
-                              self.scheme)
-            pInt = _Newton(op, pInt, 1e-12, 60)[0]
+            pInt = self._StaticWithGaps(pInt, pos, speed, g)
         n = pInt.size
         self._state = {"P": pInt, "rate": np.zeros(n), "rateOld": np.zeros(n), "Pold": pInt.copy(), "dtOld": None,
                        "time": 0.0,
@@ -234,6 +231,24 @@ class TransientFilm:
         self._last = None
         self.stats["steps"] = 0
         return self._state["force"].copy()
+
+    def _StaticWithGaps(self, pInt, pos, speed, gaps):
+        """Static field for other injector gaps: damped Newton on R(P) = 0 from a nearby field."""
+        op = self._op
+        c = self.bearing.clearance
+        op.Update(self.bearing.BearingNumber(speed), pos[0] / c, pos[1] / c, gaps)
+        r = op.Residual(pInt)
+        hist = [float(np.max(np.abs(r)))]
+        for _ in range(40):
+            dp = spla.splu(op.Matrix(op.JacobianData(pInt)), permc_spec=SUPERLU_ORDERING).solve(-r)
+            neg = dp < 0
+            scale = min(1.0, 0.8 * float(np.min(pInt[neg] / -dp[neg]))) if np.any(neg) else 1.0
+            pInt = pInt + scale * dp
+            r = op.Residual(pInt)
+            hist.append(float(np.max(np.abs(r))))
+            if scale == 1.0 and float(np.max(np.abs(dp))) < 1e-12 * float(np.max(pInt)):
+                return pInt
+        raise ConvergenceError("TransientFilm.Start: the static field for the given gaps did not converge", hist)
 
     def Advance(self, dt, position, velocity, speed, gaps=None, commit=True):
         """One implicit time step.

@@ -126,3 +126,11 @@ def test_errors():
         film.Advance(1e-5, (0.0, -26e-6), (0.0, 0.0), SPEED)
     with pytest.raises(InputError, match="timeScheme"):
         TransientFilm(PlainBearing(), timeScheme="euler")
+
+
+def test_start_with_other_gaps_is_their_static_solution():
+    b = LoadGasBearing(MODELS / "gas_bearing.toml")
+    film = TransientFilm(b, grid="coarse")
+    f = film.Start((0.0, -5e-6), 0.0, gaps=b.InjectorGaps((10.0, 5.0)))
+    ref = SolveStatic(b, (0.0, -5e-6), 0.0, film.grid, inputs=(10.0, 5.0)).force
+    assert np.linalg.norm(f - ref) <= 1e-9 * np.linalg.norm(ref)

@@ -30,6 +30,8 @@ TITLE = "Transient gas film: steady state = static solution, impedance = Lund pe
 STEADY_TOLERANCE = 1e-6       # relative, load and attitude (issue #17)
 IMPEDANCE_TOLERANCE = 1e-2    # max |Z_transient - Z_perturbation| / max |Z| (issue #17)
 ONSET_TOLERANCE = 2e-3        # a tenth of the 2 % onset budget of the rotor study
+COARSE_LOAD_TOLERANCE = 0.05  # the accuracy docs/transient_film.md states for the 36 x 12 preset
+COARSE_IMPEDANCE_TOLERANCE = 0.05
 WHIRL_RATIOS = (0.25, 0.5, 1.0, 1.5, 2.0)
 STEPS_PER_PERIOD = 64
 AMPLITUDE = 0.01              # of the clearance
@@ -244,25 +246,20 @@ def _CoarseCases(quick):
     from ...units import RpmToRadPerS
     V = ValidationCase
     out = []
-    for label, b, pos, speed in (("plain bearing, eps = 0.3, 20000 rpm", _Plain(), (0.0, -0.3 * 25e-6),
-                                  RpmToRadPerS(SPEED_RPM)),
-                                 ("injection-fed bearing, eps = 0.3, 4000 rpm", _Injected(), (0.0, -0.3 * 25e-6),
-                                  RpmToRadPerS(4000.0))):
+    for label, b, speed in (("plain bearing, eps = 0.3, 20000 rpm", _Plain(), RpmToRadPerS(SPEED_RPM)),
+                            ("injection-fed bearing, eps = 0.3, 4000 rpm", _Injected(), RpmToRadPerS(4000.0))):
+        pos = (0.0, -0.3 * b.clearance)
         sc, sd = SolveStatic(b, pos, speed, CoarseGrid(b)), SolveStatic(b, pos, speed, DefaultGrid(b))
         out.append(V(f"coarse preset 36 x 12 vs default 72 x 24: load, {label}", sc.loadCapacity, sd.loadCapacity,
                      COARSE_LOAD_TOLERANCE, "default grid", "N", "the accuracy stated for the coarse preset "
                      "(docs/transient_film.md)"))
-        w = 0.5 * speed if speed > 0 else RpmToRadPerS(2000.0)
+        w = 0.5 * speed
         zc = DynamicCoefficients(sc, [w]).impedance[0]
         zd = DynamicCoefficients(sd, [w]).impedance[0]
         out.append(V(f"coarse preset 36 x 12 vs default 72 x 24: impedance at w = {w:.4g} rad/s, {label}",
                      float(np.max(np.abs(zc - zd)) / np.max(np.abs(zd))), 0.0, COARSE_IMPEDANCE_TOLERANCE, "default grid",
                      "-", "max_ij |dZ_ij| / max |Z_ij|; the accuracy stated for the coarse preset"))
     return out
-
-
-COARSE_LOAD_TOLERANCE = 0.05
-COARSE_IMPEDANCE_TOLERANCE = 0.05
 
 
 def ValidationCases(quick=False):
