@@ -423,7 +423,7 @@ class TransientFilm:
         q = self._area * (pInt - 1.0)
         return -self._forceScale * np.array([q @ self._cos, q @ self._sin])
 
-    def Sensitivity(self, tolerance=1e-4):
+    def Sensitivity(self, tolerance=1e-3):
         """Derivatives of the force of the last :meth:`Advance` with respect to its end position and velocity.
 
         The derivatives of the discrete step (implicit function theorem on the step equation G(P) = 0):
@@ -432,8 +432,9 @@ class TransientFilm:
         fields (they change little from step to step: usually one or two back-substitutions).
 
         Args:
-            tolerance: on the adjoint residual, relative to dF/dP (max norm); about the relative
-                accuracy of the result.
+            tolerance: on the adjoint residual, relative to dF/dP (max norm). The default 1e-3 gives
+                about 1e-4 relative accuracy (measured on a whirl orbit), enough for a linear correction
+                of the force inside a rotor step; 1e-10 for finite-difference-grade derivatives.
 
         Returns:
             (dF/dposition (N/m), dF/dvelocity (N s/m)), each 2x2 (row = force, column = motion).
@@ -451,13 +452,13 @@ class TransientFilm:
             self._adjointRhs = np.asfortranarray(-self._forceScale * np.column_stack([self._area * self._cos,
                                                                                        self._area * self._sin]))
         rhs = self._adjointRhs                                    # dF/dP (F = -p_a R^2 sum A (P - 1) n)
-        jacT = op.Matrix(-op.JacobianData(p, -diag)).T            # the step Jacobian at the last step, transposed
+        jac = -op.JacobianData(p, -diag)                          # values of the step Jacobian at the last step
         lam = self._adjoint
         if lam is None:
             lam = self._lu.solve(rhs, trans="T")
         scale = float(np.max(np.abs(rhs)))
         for k in range(1, 31):
-            res = rhs - jacT @ lam
+            res = rhs - op.TransposedProduct(jac, lam)
             if float(np.max(np.abs(res))) <= tol * scale:
                 break
             if k == 8:                                            # slow: factor the current Jacobian

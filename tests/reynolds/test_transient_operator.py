@@ -35,3 +35,17 @@ def test_fast_operator_equals_film_operator(scheme):
     assert np.allclose(fast.PositionDerivatives(p), ref.PositionDerivatives(p), rtol=0,
                        atol=1e-13 * np.abs(ref.PositionDerivatives(p)).max())
     assert np.allclose(fast.hNode, ref.hNode[fg.interior])
+
+
+def test_transposed_product():
+    b = LoadGasBearing(MODELS / "gas_bearing.toml")
+    fg = FilmGridFor(b, Grid(16, 7))
+    fast = FastFilmOperator(b, fg)
+    fast.Update(3.0, 0.2, 0.1, b.InjectorGaps())
+    p = 1.0 + np.random.default_rng(2).random(fg.grid.nUnknowns)
+    data = fast.JacobianData(p, 0.3)
+    M = fast.Matrix(data).toarray()
+    v = np.random.default_rng(3).standard_normal((p.size, 2))
+    for _ in range(2):                                          # the kept matrix object takes new values
+        assert np.allclose(fast.TransposedProduct(data, v), M.T @ v, rtol=0, atol=1e-12 * np.abs(M.T @ v).max())
+        data, M = 2.0 * data, 2.0 * M
