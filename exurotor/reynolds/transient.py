@@ -258,7 +258,9 @@ class TransientFilm:
             position: journal centre at the end of the step (m), shape (2,).
             velocity: journal velocity at the end of the step (m/s), shape (2,).
             speed: spin Omega during the step (rad/s).
-            gaps: injector gaps during the step (m), default nominal.
+            gaps: injector gaps during the step (m), default nominal. Like the position, spin and gaps
+                enter the residual at the end of the step (the trapezoidal rule averages it with the
+                start's): give their end-of-step values, for a value held during the step the same.
             commit: store the new state (False: evaluate only, e.g. inside the rotor's Newton iterations).
 
         Returns:

@@ -134,3 +134,25 @@ def test_start_with_other_gaps_is_their_static_solution():
     f = film.Start((0.0, -5e-6), 0.0, gaps=b.InjectorGaps((10.0, 5.0)))
     ref = SolveStatic(b, (0.0, -5e-6), 0.0, film.grid, inputs=(10.0, 5.0)).force
     assert np.linalg.norm(f - ref) <= 1e-9 * np.linalg.norm(ref)
+
+
+def test_harmonic_injector_gaps_give_the_active_force_coefficients():
+    """Time-varying gaps feed the film as in the perturbation solver: the force of a small harmonic
+    actuator input du cos(w t) is Re(B(w) du e^{iwt}) with B from ActiveForceCoefficients (1 %)."""
+    from exurotor.reynolds.perturbation import ActiveForceCoefficients
+    b = LoadGasBearing(MODELS / "gas_bearing.toml")
+    film = TransientFilm(b, grid="coarse")
+    pos, speed, w, du = np.array([0.0, -5e-6]), RpmToRadPerS(4000.0), 2.0 * np.pi * 300.0, 1.0
+    ref = ActiveForceCoefficients(SolveStatic(b, pos, speed, film.grid), [w])[0][:, 0]   # N/V, input ux
+    film.Start(pos, speed)
+    n, periods = 64, 8
+    dt = 2.0 * np.pi / w / n
+    acc = np.zeros(2, dtype=complex)
+    for k in range(1, n * periods + 1):
+        t = k * dt
+        f = film.Advance(dt, pos, (0.0, 0.0), speed, gaps=b.InjectorGaps((du * np.cos(w * t), 0.0)))
+        if k > n * (periods - 1):
+            acc += f * np.exp(-1j * w * t)
+    got = 2.0 * acc / n / du
+    assert np.all(np.abs(got - ref) <= 1e-2 * np.max(np.abs(ref)))
+    assert abs(got[0]) > 0.5 * np.max(np.abs(ref))            # +ux pushes along x (the push-pull pair on x)
