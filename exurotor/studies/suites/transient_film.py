@@ -9,6 +9,8 @@
   period, trapezoidal rule), Fourier coefficient of the steady-periodic force, against
   K(w) + i w D(w) of the Lund perturbation on the same grid at whirl frequency ratios 0.25 ... 2
   (sub- and super-synchronous), plain and injection-fed; requirement 1 % of max |Z_ij|.
+* Active force: a harmonic actuator input moves the injector gaps; the force's Fourier coefficient
+  against B(w) of the perturbation solver (1 %).
 * Time scheme: the shift of the linear whirl-onset speed of a rigid rotor (mass chosen neutrally
   stable at 20 000 rpm) caused by the time discretisation of the film at 64 steps per revolution,
   from the discrete impedance error (first-order perturbation of the neutral condition).
@@ -22,7 +24,7 @@ import numpy as np
 
 from ..base import ValidationCase
 
-__all__ = ["TITLE", "ValidationCases", "SteadyStateError", "ImpedanceError", "WhirlOnsetShift",
+__all__ = ["TITLE", "ValidationCases", "SteadyStateError", "ImpedanceError", "ActiveForceError", "WhirlOnsetShift",
            "STEADY_TOLERANCE", "IMPEDANCE_TOLERANCE", "WHIRL_RATIOS", "STEPS_PER_PERIOD", "AMPLITUDE"]
 
 TITLE = "Transient gas film: steady state = static solution, impedance = Lund perturbation, time-scheme onset shift"
@@ -101,6 +103,36 @@ def ImpedanceError(bearing, position, speed, ratio, grid=None, stepsPerPeriod=ST
     zt = HarmonicImpedance(film, position, speed, w, amplitude * bearing.clearance, stepsPerPeriod, periods)
     zp = DynamicCoefficients(SolveStatic(bearing, position, speed, film.grid), [w]).impedance[0]
     return float(np.max(np.abs(zt - zp)) / np.max(np.abs(zp))), zt, zp
+
+
+def ActiveForceError(bearing, position, speed, frequency, grid=None, stepsPerPeriod=STEPS_PER_PERIOD, periods=8,
+                     amplitude=1.0):
+    """max_i |B_transient - B_perturbation| / max |B| for a harmonic input u_0 = amplitude cos(w t).
+
+    The injector gaps follow the actuator map (gap_k = g_k + gapPerInput inputMap[k, 0] u_0); B (N per
+    unit input) from the Fourier coefficient of the force over the last period, against
+    :func:`~exurotor.reynolds.perturbation.ActiveForceCoefficients` on the same grid.
+
+    Returns:
+        (relative error, B_transient (2,), B_perturbation (2,)) complex.
+    """
+    from ...reynolds.perturbation import ActiveForceCoefficients
+    from ...reynolds.static import SolveStatic
+    from ...reynolds.transient import TransientFilm
+    film = TransientFilm(bearing, grid=grid)
+    ref = ActiveForceCoefficients(SolveStatic(bearing, position, speed, film.grid), [frequency])[0][:, 0]
+    film.Start(position, speed)
+    dt = 2.0 * math.pi / frequency / stepsPerPeriod
+    u = np.zeros(bearing.nInputs)
+    acc = np.zeros(2, dtype=complex)
+    for k in range(1, stepsPerPeriod * periods + 1):
+        t = k * dt
+        u[0] = amplitude * math.cos(frequency * t)
+        f = film.Advance(dt, position, (0.0, 0.0), speed, gaps=bearing.InjectorGaps(u))
+        if k > stepsPerPeriod * (periods - 1):
+            acc += f * np.exp(-1j * frequency * t)
+    got = 2.0 * acc / stepsPerPeriod / amplitude
+    return float(np.max(np.abs(got - ref)) / np.max(np.abs(ref))), got, ref
 
 
 def WhirlOnsetShift(bearing, position, speed, timeScheme="trapezoidal", stepsPerRevolution=64, grid=None,
@@ -223,6 +255,21 @@ def _ImpedanceCases(quick):
     return out
 
 
+def _ActiveForceCases(quick):
+    from ...units import HzToRadPerS, RpmToRadPerS
+    V = ValidationCase
+    b = _Injected()
+    grid = _Grid(b, "coarse") if quick else None
+    out = []
+    for hz in ((300.0,) if quick else (100.0, 300.0, 1000.0)):
+        err, got, ref = ActiveForceError(b, (0.0, -0.2 * b.clearance), RpmToRadPerS(4000.0), HzToRadPerS(hz), grid=grid)
+        out.append(V(f"active force from harmonic injector gaps vs perturbation B(w), injection-fed bearing, eps = 0.2, "
+                     f"4000 rpm, {hz:g} Hz", err, 0.0, IMPEDANCE_TOLERANCE, "second method", "-",
+                     f"max_i |B_i - B_i,Lund| / max |B_i| (|B_x| = {abs(ref[0]):.4g} N/V); input ux = 1 V, "
+                     f"{STEPS_PER_PERIOD} steps per period, last of 8 periods"))
+    return out
+
+
 def _SchemeCases(quick):
     from ...units import RpmToRadPerS
     V = ValidationCase
@@ -263,5 +310,7 @@ def _CoarseCases(quick):
 
 
 def ValidationCases(quick=False):
-    """Rows: steady state, impedance at five whirl ratios, time-scheme onset shift, coarse preset."""
-    return _SteadyCases(quick) + _ImpedanceCases(quick) + _SchemeCases(quick) + _CoarseCases(quick)
+    """Rows: steady state, impedance at five whirl ratios, active force of harmonic gaps, time-scheme onset
+    shift, coarse preset."""
+    return (_SteadyCases(quick) + _ImpedanceCases(quick) + _ActiveForceCases(quick) + _SchemeCases(quick)
+            + _CoarseCases(quick))
