@@ -77,7 +77,7 @@ class TransientFilm:
         time: time of the stored state (s), 0 at :meth:`Start`.
         position, velocity: journal position (m) and velocity (m/s) of the stored state.
         eccentricityRatio: |position| / C.
-        stats: counters (steps, Newton iterations, factorisations).
+        stats: counters: steps (since Start), iterations (Newton), factorisations, adjointSolves (cumulative).
 
     Example:
         >>> from exurotor.reynolds.geometry import GasBearing
