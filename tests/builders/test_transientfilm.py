@@ -1,0 +1,124 @@
+"""The transient-film bearing connector (exurotor.builders.transientfilm).
+
+Wiring and coupling are checked with a film of the TransientFilm interface whose force is linear,
+F = -K x - D v: with it the implicit coupling must reproduce the same rotor on the built-in linear
+bearing law (CreateStationConnector path of CreateRigidRotor) to the Newton tolerance, and the
+explicit coupling only to its one-step lag. The real film is checked in the gas-whirl suite.
+"""
+
+import numpy as np
+import pytest
+
+import exudyn as exu
+
+from exurotor.builders.rigid import CreateRigidRotor
+from exurotor.builders.simulate import SimulateTime
+from exurotor.builders.transientfilm import (CreateTransientGasBearing, FilmLimitError, RotorPointMarker,
+                                            SimulateTransient)
+from exurotor.errors import InputError
+from exurotor.laws.linear import LinearBearingLaw
+from exurotor.reynolds.geometry import GasBearing
+
+KXX, KXY, KYY, CXX = 2.0e6, 4.0e5, 1.5e6, 300.0
+Z = (-0.1, 0.1)
+X0 = 5e-6     # initial journal offset (m), both bearings; at rest (a film's force depends on its state only)
+BEARING = GasBearing(radius=0.02, length=0.04, clearance=25e-6)
+
+
+class LinearFilm:
+    """TransientFilm interface with F = -K x - D v (no film dynamics)."""
+
+    def __init__(self):
+        self.K = np.array([[KXX, KXY], [-KXY, KYY]])
+        self.D = np.eye(2) * CXX
+        self.time, self.force = 0.0, np.zeros(2)
+
+    def Start(self, position, speed, gaps=None):
+        self.time, self.force = 0.0, -self.K @ np.asarray(position, float)
+
+    def Advance(self, dt, position, velocity, speed, gaps=None, commit=True):
+        f = -self.K @ np.asarray(position, float) - self.D @ np.asarray(velocity, float)
+        if commit:
+            self.time += dt
+            self.force = f
+        return f
+
+
+def Rotor(mbs, bearings):
+    return CreateRigidRotor(mbs, mass=4.0, polarInertia=2e-3, diametralInertia=1.5e-2, bearings=bearings,
+                            axialStiffness=1e6, speed=1000.0, sensorPositions=[Z[1]],
+                            initialDisplacement=[X0, 0.0, 0.0, 0.0], show=False)
+
+
+def Reference(h, endTime, solver="GeneralizedAlpha"):
+    law = LinearBearingLaw(kxx=KXX, kxy=KXY, kyx=-KXY, kyy=KYY, cxx=CXX, cyy=CXX)
+    mbs = exu.SystemContainer().AddSystem()
+    r = Rotor(mbs, [(Z[0], law), (Z[1], law)])
+    mbs.Assemble()
+    SimulateTime(mbs, endTime, stepSize=h, solver=solver, spectralRadius=1.0, progress=False)
+    return r.Displacement(Z[1])
+
+
+def WithFilms(h, endTime, coupling, solver="GeneralizedAlpha"):
+    mbs = exu.SystemContainer().AddSystem()
+    r = Rotor(mbs, [(Z[0], LinearBearingLaw())])          # the axial spring; no lateral force
+    films = [CreateTransientGasBearing(mbs, RotorPointMarker(mbs, r, z), BEARING, 1000.0,
+                                       localPosition=(0.0, 0.0, z), coupling=coupling, startPosition=(X0, 0.0),
+                                       film=LinearFilm())
+             for z in Z]
+    mbs.Assemble()
+    SimulateTransient(mbs, endTime, h, solver=solver, progress=False)
+    return r.Displacement(Z[1]), films
+
+
+@pytest.mark.parametrize("solver", ["GeneralizedAlpha", "RK44"])
+def test_implicit_coupling_reproduces_the_linear_bearing(solver):
+    h, T = 2e-5, 0.01
+    t, x, y = Reference(h, T, solver)
+    (t2, x2, y2), films = WithFilms(h, T, "implicit", solver)
+    scale = np.max(np.abs(x))
+    # the same equations with the same solver: equal to its Newton tolerance (RK44: to round-off)
+    assert np.max(np.abs(x2 - x)) < 1e-8 * scale and np.max(np.abs(y2 - y)) < 1e-8 * scale
+    # every step committed once, at the end of the step before
+    tc, eps = films[1].EccentricityHistory()
+    assert tc[-1] == pytest.approx(T - h, rel=1e-9) and eps.size == round(T / h)
+
+
+def test_explicit_coupling_has_a_first_order_lag_error():
+    T = 0.01
+    e = []
+    for h in (4e-5, 2e-5):
+        t, x, y = Reference(h, T)
+        (t2, x2, _), _ = WithFilms(h, T, "explicit")
+        e.append(np.max(np.abs(x2 - x)) / np.max(np.abs(x)))
+    assert 1e-5 < e[1] < e[0]
+    assert e[0] / e[1] == pytest.approx(2.0, rel=0.35)          # O(h): halving h halves the error
+
+
+def test_stop_at_the_stated_fraction_of_the_clearance():
+    mbs = exu.SystemContainer().AddSystem()
+    r = CreateRigidRotor(mbs, mass=4.0, polarInertia=2e-3, diametralInertia=1.5e-2,
+                         bearings=[(Z[0], LinearBearingLaw())], axialStiffness=1e6, speed=1000.0,
+                         initialVelocity=[0.05, 0.0, 0.0, 0.0], show=False)    # 50 mm/s: leaves the film fast
+    for z in Z:
+        CreateTransientGasBearing(mbs, RotorPointMarker(mbs, r, z), BEARING, 1000.0, localPosition=(0.0, 0.0, z),
+                                  stopFraction=0.5, film=LinearFilm())
+    mbs.Assemble()
+    with pytest.raises(FilmLimitError, match="stopFraction 0.5") as err:
+        SimulateTransient(mbs, 0.01, 2e-5, progress=False)
+    t, eps = err.value.history
+    assert eps[-1] >= 0.5 > eps[-2] and np.all(np.diff(t) > 0)
+
+
+def test_bad_input_is_refused():
+    mbs = exu.SystemContainer().AddSystem()
+    r = Rotor(mbs, [(Z[0], LinearBearingLaw())])
+    m = RotorPointMarker(mbs, r, Z[0])
+    with pytest.raises(InputError, match="coupling"):
+        CreateTransientGasBearing(mbs, m, BEARING, 1000.0, coupling="ode1", film=LinearFilm())
+    with pytest.raises(InputError, match="stopFraction"):
+        CreateTransientGasBearing(mbs, m, BEARING, 1000.0, stopFraction=1.0, film=LinearFilm())
+    with pytest.raises(InputError, match="startPosition"):
+        CreateTransientGasBearing(mbs, m, BEARING, 1000.0, startPosition=(30e-6, 0.0), film=LinearFilm())
+    with pytest.raises(InputError, match="bearing"):
+        CreateTransientGasBearing(mbs, m, "bearing", 1000.0, film=LinearFilm())
