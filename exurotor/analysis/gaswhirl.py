@@ -41,7 +41,7 @@ from ..units import RadPerSToRpm
 from .whirl import ForwardRatio
 
 __all__ = ["GasRotor", "FilmImpedance", "DynamicStiffness", "WhirlEigenvalues", "GrowthRate",
-           "OnsetResult", "WhirlOnset"]
+           "OnsetResult", "WhirlOnset", "OrbitGrowth", "ZeroCrossing"]
 
 
 class FilmImpedance:
@@ -104,7 +104,7 @@ class GasRotor:
         ...     w = np.atleast_1d(w)
         ...     return np.array([[[1e6 + 100j * x, 50.0 * speed], [-50.0 * speed, 1e6 + 100j * x]] for x in w])
         >>> r = GasRotor(2.0, 0.001, 0.01, [-0.1, 0.1], [Film, Film])
-        >>> abs(np.linalg.det(DynamicStiffness(r, 0.0, 1000.0))) > 0
+        >>> bool(abs(np.linalg.det(DynamicStiffness(r, 0.0, 1000.0))) > 0)
         True
     """
     mass: float
@@ -314,3 +314,57 @@ def WhirlOnset(rotor, speeds, nPoles=3, nFrequencies=16, tolerance=1e-9):
     return OnsetResult(speed=float(speed), whirlFrequency=float(wS), whirlFrequencyRatio=float(wS / abs(speed)),
                        direction=direction, forwardRatio=fr, fitSpeed=float(s0), scanSpeeds=sp,
                        scanGrowthRates=rates, scanWhirlFrequencies=freqs, fitError=float(err), residual=res)
+
+
+def OrbitGrowth(t, x, y, start=0.25):
+    """Growth rate and whirl frequency of a (nearly circular or elliptic) orbit about its centre.
+
+    The growth rate is the slope of log r at the local maxima of the radius r = |(x, y)| (the
+    envelope), by least squares; the whirl frequency is the mean rate of the unwrapped angle
+    atan2(y, x) (positive = counter-clockwise about +z, i.e. forward for a spin about +z).
+
+    Args:
+        t: times (s), increasing; x, y: orbit about the equilibrium (m).
+        start: fraction of the record skipped at the beginning (the transient of faster modes), [0, 1).
+
+    Returns:
+        (growth rate (1/s), whirl frequency (rad/s, signed)).
+
+    Example:
+        >>> t = np.linspace(0.0, 1.0, 4001)
+        >>> g, w = OrbitGrowth(t, np.exp(2 * t) * np.cos(60 * t), np.exp(2 * t) * 0.5 * np.sin(60 * t))
+        >>> round(g, 2), round(w, 1)
+        (2.0, 60.0)
+    """
+    from scipy.signal import find_peaks
+    t, x, y = (np.asarray(v, dtype=float).reshape(-1) for v in (t, x, y))
+    if not (t.size == x.size == y.size) or t.size < 16 or np.any(np.diff(t) <= 0):
+        raise InputError(f"OrbitGrowth: t, x, y must have the same length >= 16 with t increasing (got {t.size}, "
+                         f"{x.size}, {y.size})")
+    if not 0.0 <= start < 1.0:
+        raise InputError(f"OrbitGrowth: start = {start!r}: allowed range [0, 1)")
+    sel = t >= t[0] + start * (t[-1] - t[0])
+    t, x, y = t[sel], x[sel], y[sel]
+    r = np.hypot(x, y)
+    k, _ = find_peaks(r)
+    if k.size < 3 or np.any(r[k] <= 0):
+        raise InputError(f"OrbitGrowth: only {k.size} envelope maxima in the analysed record: run longer")
+    growth = float(np.polyfit(t[k], np.log(r[k]), 1)[0])
+    ang = np.unwrap(np.arctan2(y, x))
+    whirl = float(np.polyfit(t, ang, 1)[0])
+    return growth, whirl
+
+
+def ZeroCrossing(speeds, rates):
+    """Speed where the growth rate changes sign from < 0 to >= 0, by linear interpolation (rad/s or rpm).
+
+    Example:
+        >>> ZeroCrossing([1.0, 2.0, 3.0], [-2.0, -1.0, 1.0])
+        2.5
+    """
+    s, r = np.asarray(speeds, float), np.asarray(rates, float)
+    i = np.nonzero((r[:-1] < 0) & (r[1:] >= 0))[0]
+    if s.size < 2 or s.size != r.size or i.size == 0:
+        raise InputError(f"ZeroCrossing: no sign change from < 0 to >= 0 in rates {r.tolist()} at speeds {s.tolist()}")
+    i = int(i[0])
+    return float(s[i] - r[i] * (s[i + 1] - s[i]) / (r[i + 1] - r[i]))

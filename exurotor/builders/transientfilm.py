@@ -10,7 +10,13 @@ object, stepped once per rotor step from exurotor's chained pre-step function
 (:func:`~exurotor.builders.controls.PreStepTasks`). Couplings (measured in docs/transient_film.md,
 section "The film in the Exudyn rotor"):
 
-* ``"implicit"`` (the default): the force user function advances the film from its last committed
+* ``"linearised"`` (the default): the pre-step commits the last step with the converged journal
+  state, then advances the film once more (``commit=False``) to the predicted journal state at the
+  end of the coming step (x + h v, v) and takes its force sensitivities (``Sensitivity``); the
+  force user function returns that force corrected linearly to the solver's iterate. The rotor
+  sees the film force at its end-of-step state to second order in the prediction error (O(h^4)):
+  two film steps per rotor step, meant for implicit rotor solvers (generalized-alpha).
+* ``"implicit"``: the force user function advances the film from its last committed
   state to the solver's time at the solver's iterate (``Advance(..., commit=False)``), so the film
   force is consistent with the rotor state at the end of the step (Newton iterates of an implicit
   solver, stages of an explicit one); the pre-step of the next step commits the step with the
@@ -46,7 +52,7 @@ __all__ = ["TransientBearingItems", "CreateTransientGasBearing", "FilmLimitError
            "RotorPointMarker", "COUPLINGS"]
 
 #: couplings of the film to the rotor step (module docstring)
-COUPLINGS = ("implicit", "explicit")
+COUPLINGS = ("linearised", "implicit", "explicit")
 _FILMS_KEY = "exurotor.transientFilms"
 
 
@@ -111,7 +117,7 @@ def _SpeedFunction(speed, where):
 
 
 def CreateTransientGasBearing(mbs, station, bearing, speed, support=None, localPosition=None, grid=None,
-                              scheme="auto", coupling="implicit", stopFraction=0.9, startPosition=(0.0, 0.0),
+                              scheme="auto", coupling="linearised", stopFraction=0.9, startPosition=(0.0, 0.0),
                               gaps=None, film=None, name=None):
     """A gas bearing whose force is the transient Reynolds film, as an Exudyn connector.
 
@@ -206,6 +212,32 @@ def CreateTransientGasBearing(mbs, station, bearing, speed, support=None, localP
 
         def UFfilm(mbs, t, itemNumber, displacement, velocity, stiffness, damping, offset):
             f = st["held"]
+            return [-f[0], -f[1], stiffness[2] * displacement[2] + damping[2] * velocity[2]]
+    elif coupling == "linearised":
+        def TaskLinearised(mbs, t):
+            Commit(mbs, st["tPrev"])
+            st["tPrev"] = t
+            dt = t - film.time
+            if dt <= 0.0:
+                return
+            x, v = JournalState(mbs)
+            xp = x + dt * v
+            f = Advance(dt, xp, v, speedOf(mbs, t), False)
+            sx, sv = film.Sensitivity()
+            st["lin"] = (f, xp, v, np.asarray(sx, float), np.asarray(sv, float))
+        st["lin"] = None
+        PreStepTasks(mbs).append(TaskLinearised)
+
+        def UFfilm(mbs, t, itemNumber, displacement, velocity, stiffness, damping, offset):
+            lin = st["lin"]
+            if lin is None:
+                f = st["held"]
+            else:
+                f0, xp, vp, sx, sv = lin
+                dx0, dx1 = displacement[0] - xp[0], displacement[1] - xp[1]
+                dv0, dv1 = velocity[0] - vp[0], velocity[1] - vp[1]
+                f = (f0[0] + sx[0, 0] * dx0 + sx[0, 1] * dx1 + sv[0, 0] * dv0 + sv[0, 1] * dv1,
+                     f0[1] + sx[1, 0] * dx0 + sx[1, 1] * dx1 + sv[1, 0] * dv0 + sv[1, 1] * dv1)
             return [-f[0], -f[1], stiffness[2] * displacement[2] + damping[2] * velocity[2]]
     else:
         def TaskCommit(mbs, t):

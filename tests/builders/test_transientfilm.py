@@ -1,7 +1,7 @@
 """The transient-film bearing connector (exurotor.builders.transientfilm).
 
 Wiring and coupling are checked with a film of the TransientFilm interface whose force is linear,
-F = -K x - D v: with it the implicit coupling must reproduce the same rotor on the built-in linear
+F = -K x - D v: with it the implicit and linearised couplings must reproduce the same rotor on the built-in linear
 bearing law (CreateStationConnector path of CreateRigidRotor) to the Newton tolerance, and the
 explicit coupling only to its one-step lag. The real film is checked in the gas-whirl suite.
 """
@@ -43,6 +43,9 @@ class LinearFilm:
             self.force = f
         return f
 
+    def Sensitivity(self):
+        return -self.K, -self.D
+
 
 def Rotor(mbs, bearings):
     return CreateRigidRotor(mbs, mass=4.0, polarInertia=2e-3, diametralInertia=1.5e-2, bearings=bearings,
@@ -71,11 +74,12 @@ def WithFilms(h, endTime, coupling, solver="GeneralizedAlpha"):
     return r.Displacement(Z[1]), films
 
 
-@pytest.mark.parametrize("solver", ["GeneralizedAlpha", "RK44"])
-def test_implicit_coupling_reproduces_the_linear_bearing(solver):
+@pytest.mark.parametrize("coupling, solver", [("implicit", "GeneralizedAlpha"), ("implicit", "RK44"),
+                                              ("linearised", "GeneralizedAlpha")])
+def test_implicit_couplings_reproduce_the_linear_bearing(coupling, solver):
     h, T = 2e-5, 0.01
     t, x, y = Reference(h, T, solver)
-    (t2, x2, y2), films = WithFilms(h, T, "implicit", solver)
+    (t2, x2, y2), films = WithFilms(h, T, coupling, solver)
     scale = np.max(np.abs(x))
     # the same equations with the same solver: equal to its Newton tolerance (RK44: to round-off)
     assert np.max(np.abs(x2 - x)) < 1e-8 * scale and np.max(np.abs(y2 - y)) < 1e-8 * scale
