@@ -300,7 +300,8 @@ def WhirlOnset(rotor, speeds, nPoles=3, nFrequencies=16, tolerance=1e-9):
         return [d.real, d.imag]
     v, info, ok, msg = fsolve(F, [1.0, 1.0], full_output=True, xtol=tolerance)
     res = float(np.hypot(*F(v)))
-    if ok != 1 or res > 1e-6:
+    # the films' static solves are converged to ~1e-9: fsolve may stop there short of xtol (ok != 1)
+    if res > 1e-6 or not np.all(np.isfinite(v)):
         raise ConvergenceError(f"{wh}: det S(w, Omega) = 0 not solved near Omega = {s0:g} rad/s, "
                                f"w = {w0:g} rad/s ({msg.strip()}; residual {res:.3g})")
     speed, wS = s0 * v[0], abs(w0 * v[1])

@@ -14,6 +14,7 @@ STUDIES = {
     "centrifuge": "exurotor.studies.centrifuge",
     "gas_bearing": "exurotor.studies.gas_bearing",
     "gas_bearing_rig": "exurotor.studies.gas_bearing_rig",
+    "gas_bearing_transient": "exurotor.studies.gas_bearing_transient",
 }
 
 __all__ = ["STUDIES", "AvailableStudies"]
