@@ -19,7 +19,8 @@ import warnings
 import exudyn
 from exudyn.misc.extensionRegistry import extends, install
 
-__all__ = ["MainSystemCreateFlexibleRotor", "MainSystemCreateRigidRotor", "Install"]
+__all__ = ["MainSystemCreateFlexibleRotor", "MainSystemCreateRigidRotor", "MainSystemCreateTransientGasBearing",
+           "Install"]
 
 
 @extends(exudyn.MainSystem)
@@ -70,12 +71,25 @@ def MainSystemCreateRigidRotor(mbs, rotorModel=None, **kwargs):
     return CreateRigidRotor(mbs, rotorModel, **kwargs)
 
 
+@extends(exudyn.MainSystem)
+def MainSystemCreateTransientGasBearing(mbs, station, bearing, speed, **kwargs):
+    """Create a gas bearing whose force is the transient Reynolds film:
+    ``exurotor.builders.transientfilm.CreateTransientGasBearing(mbs, ...)`` (same arguments, see there).
+
+    Returns:
+        :class:`~exurotor.builders.transientfilm.TransientBearingItems` (connector, markers, film).
+    """
+    from .transientfilm import CreateTransientGasBearing
+    return CreateTransientGasBearing(mbs, station, bearing, speed, **kwargs)
+
+
 def Install():
     """Bind the functions above to exudyn.MainSystem (again harmless; a clash warns and skips)."""
     try:
         install()
     except AttributeError as err:  # a MainSystem method of that name exists already (newer Exudyn)
-        warnings.warn(f"exurotor: mbs.CreateFlexibleRotor / mbs.CreateRigidRotor not bound: {err}",
+        warnings.warn(f"exurotor: mbs.CreateFlexibleRotor / mbs.CreateRigidRotor / mbs.CreateTransientGasBearing "
+                      f"not bound: {err}",
                       RuntimeWarning, stacklevel=2)
 
 

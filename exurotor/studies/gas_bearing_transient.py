@@ -345,18 +345,15 @@ def _FigureTable(outDir, comp):
     return SaveFigureInto(fig, outDir, "threshold_table.png")
 
 
-def _FilmChecks(model, grid):
+def _FilmChecks(model, grid, speed, ratios):
     """(impedance, static) largest relative errors of the transient film against the perturbation and
-    static solvers on the study's grid (the film's validation suite when present)."""
-    try:
-        from .suites import transient_film as tf
-    except ImportError:
-        return float("nan"), float("nan")
-    fn = getattr(tf, "FilmAccuracy", None)
-    if fn is None:
-        return float("nan"), float("nan")
-    acc = fn(model.plain, grid)
-    return float(acc["impedanceMaxRelError"]), float(acc["staticMaxRelError"])
+    the static solver at the plain bearing's equilibrium at ``speed`` (rad/s) on the study's grid,
+    computed with the functions of the film's validation suite (whirl frequency ratios ``ratios``)."""
+    from .suites.transient_film import ImpedanceError, SteadyStateError
+    pos = Equilibrium(model, model.plain, speed, grid)
+    load, att, _ = SteadyStateError(model.plain, pos, speed, grid=grid)
+    imp = max(ImpedanceError(model.plain, pos, speed, r, grid=grid)[0] for r in ratios)
+    return float(imp), float(max(load, att))
 
 
 def Run(outDir, quick=False):
@@ -381,7 +378,8 @@ def Run(outDir, quick=False):
         source = IdealSource(([0.0, T], [RpmToRadPerS(r0), RpmToRadPerS(r1)]))
         runUp = SimulateWhirl(m, m.plain, source, T, plainGrid, unbalance=sim["runUpUnbalance"])
         bar.update(1)
-        impErr, staticErr = _FilmChecks(m, plainGrid)
+        ratios = (0.25, 0.5, 1.0, 1.5, 2.0) if not quick else (0.5, 1.0)
+        impErr, staticErr = _FilmChecks(m, plainGrid, comp["plain"]["linear"].speed, ratios)
         bar.update(1)
     finally:
         bar.close()

@@ -83,3 +83,15 @@ def test_bad_input_is_refused():
     from exurotor.reynolds.geometry import GasBearing
     with pytest.raises(InputError, match="load"):
         FilmImpedance(GasBearing(radius=0.02, length=0.04, clearance=25e-6), load=(1.0,))
+
+
+def test_orbit_growth_and_direction_of_a_decaying_ellipse():
+    from exurotor.analysis.gaswhirl import OrbitGrowth, ZeroCrossing
+    t = np.linspace(0.0, 0.5, 5001)
+    env = 1e-6 * np.exp(-3.0 * t)
+    g, w = OrbitGrowth(t, env * 2.0 * np.cos(400.0 * t + 0.3), -env * np.sin(400.0 * t + 0.3))
+    assert g == pytest.approx(-3.0, rel=0.02)       # envelope maxima of an ellipse: the decay itself
+    assert w == pytest.approx(-400.0, rel=1e-3)     # clockwise about +z
+    assert ZeroCrossing([8900.0, 9800.0], [-9.0, 9.0]) == pytest.approx(9350.0)
+    with pytest.raises(InputError, match="sign change"):
+        ZeroCrossing([1.0, 2.0], [1.0, 2.0])
