@@ -177,11 +177,13 @@ def SimulateWhirl(model, bearing, speed, endTime, grid, perturbation=None, unbal
     t, x, y = rotor.Displacement(zs[-1])
     center = np.zeros(2) if ramp else eq
     spd = np.array([float(speed.Speed(v)) for v in t]) if ramp else np.full(t.size, s0)
-    te, e0 = films[0].EccentricityHistory()
-    e1 = films[1].EccentricityHistory()[1]
-    n = min(e0.size, e1.size)
+    # the film that stopped the run has one committed step more than the other
+    hist = sorted((f.EccentricityHistory() for f in films), key=lambda h: -h[0].size)
+    te, eps = hist[0][0], hist[0][1].copy()
+    for _, e in hist[1:]:
+        eps[:e.size] = np.maximum(eps[:e.size], e)
     return WhirlRun(t=t, x=x - center[0], y=y - center[1], center=center, speed=spd, stopped=stopped,
-                    message=message, eccentricity=(te[:n], np.maximum(e0[:n], e1[:n])), wallTime=wall,
+                    message=message, eccentricity=(te, eps), wallTime=wall,
                     steps=int(round(t[-1] / h)) if t.size else 0)
 
 
@@ -280,32 +282,34 @@ def _FigureOrbits(outDir, below, above, limit, rpmBelow, rpmAbove, rpmLimit, cle
     return SaveFigureInto(fig, outDir, "orbits.png")
 
 
-def _FigureWaterfall(outDir, run, onsetRpm):
+def _FigureWaterfall(outDir, run, onsetRpm, window=0.04, nWindows=18):
     from ..plots import Pyplot, SaveFigureInto
     plt = Pyplot()
     t, x, spd = run.t, run.x - np.mean(run.x), run.speed
-    n = max(64, int(len(t) / 12))
-    fig, ax = plt.subplots(figsize=(7, 5))
-    starts = np.linspace(0, len(t) - n, 14).astype(int)
     dt = float(np.mean(np.diff(t)))
-    peak = 0.0
+    n = min(len(t), int(round(window / dt)))
+    starts = np.linspace(0, len(t) - n, nWindows).astype(int)
+    nfft = 8 * int(2 ** math.ceil(math.log2(n)))            # zero padding: smooth lines, same resolution 1/window
+    f = np.fft.rfftfreq(nfft, dt)
     spectra = []
     for k in starts:
-        seg = x[k:k + n] * np.hanning(n)
-        a = 2.0 * np.abs(np.fft.rfft(seg)) / np.sum(np.hanning(n))
-        f = np.fft.rfftfreq(n, dt)
-        spectra.append((RadPerSToRpm(np.mean(spd[k:k + n])), f, a))
-        peak = max(peak, a.max())
-    for rpm, f, a in spectra:
-        keep = f < 1.5 * rpm / 60.0
-        ax.plot(f[keep], rpm + 0.9 * (spectra[1][0] - spectra[0][0]) * a[keep] / peak, "k", lw=0.8)
-    fr = np.array([s[0] for s in spectra])
-    ax.plot(fr / 60.0, fr, "b--", lw=0.8, label="1X")
-    ax.plot(0.5 * fr / 60.0, fr, "g:", lw=0.8, label="0.5X")
+        w = np.hanning(n)
+        seg = x[k:k + n] - np.polyval(np.polyfit(t[k:k + n], x[k:k + n], 1), t[k:k + n])   # the drifting equilibrium
+        a = 2.0 * np.abs(np.fft.rfft(seg * w, nfft)) / np.sum(w)
+        spectra.append((RadPerSToRpm(np.mean(spd[k:k + n])), a))
+    peak = max(a.max() for _, a in spectra)
+    rows = np.array([r for r, _ in spectra])
+    gap = float(np.mean(np.diff(rows))) if rows.size > 1 else 1.0
+    fig, ax = plt.subplots(figsize=(7, 5.5))
+    keep = f < 1.3 * rows.max() / 60.0
+    for rpm, a in spectra:
+        ax.plot(f[keep], rpm + 3.0 * gap * a[keep] / peak, "k", lw=0.7)
+    ax.plot(rows / 60.0, rows, "b--", lw=0.8, label="1X (unbalance)")
+    ax.plot(0.5 * rows / 60.0, rows, "g:", lw=0.8, label="0.5X")
     ax.axhline(onsetRpm, color="r", lw=0.8, label=f"linear onset {onsetRpm:.0f} rpm")
     ax.set_xlabel("frequency (Hz)")
-    ax.set_ylabel("spin speed (rpm)")
-    ax.set_title("Run-up through the onset: spectra of the horizontal journal motion", fontsize=10)
+    ax.set_ylabel(f"spin speed (rpm); amplitude: 3 rows = {peak * 1e6:.2g} um")
+    ax.set_title(f"Run-up through the onset: horizontal journal motion, {window * 1e3:.0f} ms windows", fontsize=10)
     ax.legend(fontsize=8, loc="lower right")
     fig.tight_layout()
     return SaveFigureInto(fig, outDir, "waterfall.png")
