@@ -45,8 +45,9 @@ from exudyn.itemInterface import ObjectConnectorCartesianSpringDamper
 
 from ..checks import CheckChoice, CheckFinite, CheckRange
 from ..errors import ConvergenceError, InputError, NumericalError
-from .connectors import SupportMarker, _StationMarker
+from .connectors import SupportMarker
 from .controls import PreStepTasks
+from .stations import StationItems
 
 __all__ = ["TransientBearingItems", "CreateTransientGasBearing", "FilmLimitError", "SimulateTransient",
            "RotorPointMarker", "COUPLINGS"]
@@ -158,7 +159,13 @@ def CreateTransientGasBearing(mbs, station, bearing, speed, support=None, localP
     speedOf = _SpeedFunction(speed, w)
     if name is None:
         name = f"transientGasBearing{len(mbs.variables.get(_FILMS_KEY, []))}"
-    m1 = _StationMarker(mbs, station, w)
+    if isinstance(station, StationItems):
+        m1 = station.markerPosition
+    elif isinstance(station, exu.MarkerIndex):
+        m1 = station
+    else:
+        raise InputError(f"{w}: station = {station!r}: must be a position MarkerIndex (e.g. RotorPointMarker) or "
+                         "StationItems")
     m0 = SupportMarker(mbs, support, localPosition, w)
     if film is None:
         from ..reynolds.transient import TransientFilm

@@ -143,7 +143,7 @@ def SimulateWhirl(model, bearing, speed, endTime, grid, perturbation=None, unbal
     Returns:
         :class:`WhirlRun` (a stop at the clearance fraction is a result, not an error).
     """
-    import exudyn as exu
+    from ..builders import NewSystem
     from ..builders.rigid import CreateRigidRotor
     from ..builders.transientfilm import (CreateTransientGasBearing, FilmLimitError, RotorPointMarker,
                                           SimulateTransient)
@@ -156,7 +156,7 @@ def SimulateWhirl(model, bearing, speed, endTime, grid, perturbation=None, unbal
     eq = Equilibrium(model, bearing, s0, grid)
     zs, zc = r["bearingPositions"], r["centerOfMass"]
     v0 = sim["perturbationVelocity"] if perturbation is None else float(perturbation)
-    mbs = exu.SystemContainer().AddSystem()
+    SC, mbs = NewSystem()          # SC owns the system: kept alive while mbs is used here
     # the axial spring of the rotor sits at the first bearing (its lateral law is zero: the films carry the rotor)
     rotor = CreateRigidRotor(mbs, mass=r["mass"], polarInertia=r["polarInertia"], diametralInertia=r["diametralInertia"],
                              centerOfMass=zc, bearings=[(zs[0], LinearBearingLaw())], axialStiffness=1e6,
