@@ -126,3 +126,23 @@ def test_bad_input_is_refused():
         CreateTransientGasBearing(mbs, m, BEARING, 1000.0, startPosition=(30e-6, 0.0), film=LinearFilm())
     with pytest.raises(InputError, match="bearing"):
         CreateTransientGasBearing(mbs, m, "bearing", 1000.0, film=LinearFilm())
+
+
+def test_real_film_holds_the_rotor_at_its_static_equilibrium():
+    # reference: the static solver's equilibrium under the weight share; a film started there must hold
+    # the rotor still (its force = the load to the static Newton tolerance), whatever the coupling
+    from exurotor.reynolds.static import EquilibriumPosition
+    from exurotor.reynolds.transient import CoarseGrid
+    grid, speed, m = CoarseGrid(BEARING), 1000.0, 4.0
+    eq = EquilibriumPosition(BEARING, (0.0, -m * 9.81 / 2), speed, grid=grid).position
+    mbs = exu.SystemContainer().AddSystem()
+    r = CreateRigidRotor(mbs, mass=m, polarInertia=2e-3, diametralInertia=1.5e-2, bearings=[(Z[0], LinearBearingLaw())],
+                         axialStiffness=1e6, speed=speed, gravity=[0.0, -9.81, 0.0], sensorPositions=[Z[1]],
+                         initialDisplacement=[eq[0], eq[1], 0.0, 0.0], show=False)
+    films = [CreateTransientGasBearing(mbs, RotorPointMarker(mbs, r, z), BEARING, speed, localPosition=(0.0, 0.0, z),
+                                       grid=grid, startPosition=eq) for z in Z]
+    mbs.Assemble()
+    SimulateTransient(mbs, 0.01, 2e-4, progress=False)
+    t, x, y = r.Displacement(Z[1])
+    assert np.max(np.hypot(x - eq[0], y - eq[1])) < 1e-4 * BEARING.clearance
+    assert films[0].film.time == pytest.approx(0.01 - 2e-4, rel=1e-9)
