@@ -83,7 +83,9 @@ class FilmImpedance:
 
     def __call__(self, speed, frequencies):
         from ..reynolds.perturbation import DynamicCoefficients
-        return DynamicCoefficients(self.Solution(speed), np.abs(frequencies), includeInputs=False).impedance
+        w = np.atleast_1d(np.asarray(frequencies, dtype=float))
+        Z = DynamicCoefficients(self.Solution(speed), np.abs(w), includeInputs=False).impedance
+        return np.where((w < 0)[:, None, None], Z.conj(), Z)        # a real film: Z(-w) = conj Z(w)
 
 
 @dataclass

@@ -95,3 +95,12 @@ def test_orbit_growth_and_direction_of_a_decaying_ellipse():
     assert ZeroCrossing([8900.0, 9800.0], [-9.0, 9.0]) == pytest.approx(9350.0)
     with pytest.raises(InputError, match="sign change"):
         ZeroCrossing([1.0, 2.0], [1.0, 2.0])
+
+
+def test_film_impedance_of_a_negative_frequency_is_the_conjugate():
+    from exurotor.reynolds.geometry import GasBearing
+    from exurotor.reynolds.grid import Grid
+    f = FilmImpedance(GasBearing(radius=0.02, length=0.04, clearance=25e-6), load=(0.0, -10.0), grid=Grid(24, 8, 0.7))
+    Z = f(1000.0, [-300.0, 300.0])
+    assert np.allclose(Z[0], Z[1].conj(), rtol=0, atol=1e-12 * np.abs(Z).max())
+    assert abs(Z[1, 0, 1].imag) > 1e-3 * np.abs(Z).max()      # not trivially real
