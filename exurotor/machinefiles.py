@@ -26,7 +26,7 @@ __all__ = ["LoadLinearModel", "FileKind"]
 
 
 def FileKind(data):
-    """The kind of a parsed model file: 'rotor', 'blower', 'gasBearingRig', 'centrifuge', 'gasBearing'.
+    """The kind of a parsed model file: 'rotor', 'blower', 'gasBearingRig', 'centrifuge', 'gasWhirl', 'gasBearing'.
 
     Example:
         >>> FileKind({"shaft": [], "bearing": []}), FileKind({"rotor": {}, "mrf": {}})
@@ -38,6 +38,8 @@ def FileKind(data):
         return "blower"
     if "geometry" in data and "support" in data and "motor" in data:
         return "centrifuge"
+    if "rotor" in data and "hybrid" in data and "gas" in data:
+        return "gasWhirl"
     if "gas" in data and isinstance(data.get("bearing"), dict):
         return "gasBearing"
     return "rotor"
@@ -104,6 +106,11 @@ def LoadLinearModel(path, speedRangeRpm=(0.0, 0.0), log=None):
                          f"matrix-path rotor; load it with exurotor.machines.centrifuge.LoadCentrifugeModel "
                          f"(critical speeds: exurotor.analysis.centrifuge.CriticalSpeeds; study: exurotor "
                          f"reproduce --study centrifuge)")
+    if kind == "gasWhirl":
+        raise InputError(f"{p}: a rigid rotor on transient gas films (no constant-coefficient bearings): load it "
+                         f"with exurotor.studies.gas_bearing_transient.LoadWhirlModel (onset of whirl: "
+                         f"exurotor.analysis.gaswhirl.WhirlOnset; study: exurotor reproduce --study "
+                         f"gas_bearing_transient)")
     raise InputError(f"{p}: a gas-bearing file (a bearing, not a rotor): load it with "
                      f"exurotor.reynolds.modelfile.LoadGasBearing; a rotor refers to it (see "
                      f"models/gas_bearing_rig.toml)")
