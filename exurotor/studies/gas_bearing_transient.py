@@ -325,13 +325,13 @@ def _FigureTable(outDir, comp):
                      f"{lin.whirlFrequencyRatio:.3f}", f"{nl['whirlFrequencyRatio']:.3f}"])
     fig, axs = plt.subplots(1, 2, figsize=(12, 4.2), gridspec_kw={"width_ratios": [1.3, 1]})
     axs[0].axis("off")
-    tab = axs[0].table(cellText=rows, colLabels=["bearings", "linear onset (rpm)", "nonlinear onset (rpm)", "diff (%)",
-                                                 "WFR linear", "WFR nonlinear"], loc="center")
+    tab = axs[0].table(cellText=rows, colLabels=["bearings", "linear\n(rpm)", "nonlinear\n(rpm)", "diff.\n(%)",
+                                                 "WFR\nlinear", "WFR\nnonlinear"], loc="center")
     tab.auto_set_font_size(False)
     tab.set_fontsize(8)
-    tab.scale(1.0, 1.6)
+    tab.scale(1.0, 2.0)
     g = comp["plain"]["grid"]
-    axs[0].set_title(f"Onset of whirl, film grid {g.nTheta} x {g.nZ}", fontsize=10)
+    axs[0].set_title(f"Onset of whirl, film grid {g.nTheta} x {g.nZ} (WFR: whirl frequency ratio)", fontsize=10)
     ax = axs[1]
     for key, mk in (("plain", "o"), ("hybrid", "s")):
         lin, nl = comp[key]["linear"], comp[key]["nonlinear"]
