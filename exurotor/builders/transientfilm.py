@@ -294,14 +294,19 @@ def SimulateTransient(mbs, endTime, stepSize, solver="GeneralizedAlpha", **kwarg
     """:func:`~exurotor.builders.simulate.SimulateTime` of a model with transient gas bearings.
 
     Raises the :class:`FilmLimitError` of a bearing that stopped the run (Exudyn reports it only as a
-    failed pre-step user function). Other arguments as in SimulateTime (``spectralRadius`` 1 by
+    failed pre-step user function); refuses an explicit solver with the 'linearised' coupling. Other arguments as in SimulateTime (``spectralRadius`` 1 by
     default here: generalized-alpha without numerical damping, which would shift a stability threshold).
 
     Returns:
         TimeResult of SimulateTime.
     """
-    from .simulate import SimulateTime
+    from .simulate import EXPLICIT_SOLVERS, SimulateTime
     kwargs.setdefault("spectralRadius", 1.0)
+    for items in mbs.variables.get(_FILMS_KEY, []):
+        if items.coupling == "linearised" and solver in EXPLICIT_SOLVERS:
+            raise InputError(f"SimulateTransient: solver = {solver!r} with the 'linearised' coupling of {items.name}: "
+                             "its force is linearised about the end of the step, which the stages of an explicit "
+                             "solver do not sit at; use an implicit solver (GeneralizedAlpha) or coupling='implicit'")
     try:
         return SimulateTime(mbs, endTime, stepSize=stepSize, solver=solver, **kwargs)
     except (ConvergenceError, NumericalError) as err:

@@ -126,6 +126,10 @@ def test_bad_input_is_refused():
         CreateTransientGasBearing(mbs, m, BEARING, 1000.0, startPosition=(30e-6, 0.0), film=LinearFilm())
     with pytest.raises(InputError, match="bearing"):
         CreateTransientGasBearing(mbs, m, "bearing", 1000.0, film=LinearFilm())
+    CreateTransientGasBearing(mbs, m, BEARING, 1000.0, film=LinearFilm())
+    mbs.Assemble()
+    with pytest.raises(InputError, match="explicit solver"):
+        SimulateTransient(mbs, 1e-3, 1e-4, solver="RK44", progress=False)
 
 
 def test_real_film_holds_the_rotor_at_its_static_equilibrium():
