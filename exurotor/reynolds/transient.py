@@ -39,7 +39,7 @@ from ..checks import CheckChoice, CheckFinite, CheckInteger, CheckPositive
 from ..errors import ConvergenceError, InputError, NumericalError
 from .geometry import GasBearing
 from .grid import Grid
-from .static import SCHEMES, SUPERLU_ORDERING, DefaultGrid, FilmGridFor, FilmOperator, SolveStatic, _Newton
+from .static import SCHEMES, SUPERLU_ORDERING, DefaultGrid, FilmGridFor, SolveStatic
 from .transientoperator import FastFilmOperator
 
 __all__ = ["TransientFilm", "TIME_SCHEMES", "CoarseGrid"]
@@ -77,7 +77,7 @@ class TransientFilm:
         time: time of the stored state (s), 0 at :meth:`Start`.
         position, velocity: journal position (m) and velocity (m/s) of the stored state.
         eccentricityRatio: |position| / C.
-        stats: counters (steps, Newton iterations, factorisations).
+        stats: counters: steps (since Start), iterations (Newton), factorisations, adjointSolves (cumulative).
 
     Example:
         >>> from exurotor.reynolds.geometry import GasBearing
@@ -221,10 +221,7 @@ class TransientFilm:
         sol = SolveStatic(self.bearing, pos, speed, self.grid, scheme=self.scheme, tolerance=1e-12)
         pInt = sol.pressure.ravel()[self.fg.interior].copy()
         if len(g) and not np.array_equal(g, self._nominalGaps):  # other gaps: Newton from the nominal field
-            c = self.bearing.clearance
-            op = FilmOperator(self.bearing, self.fg, self.bearing.BearingNumber(speed), pos[0] / c, pos[1] / c, g,
-                              self.scheme)
-            pInt = _Newton(op, pInt, 1e-12, 60)[0]
+            pInt = self._StaticWithGaps(pInt, pos, speed, g)
         n = pInt.size
         self._state = {"P": pInt, "rate": np.zeros(n), "rateOld": np.zeros(n), "Pold": pInt.copy(), "dtOld": None,
                        "time": 0.0,
@@ -235,6 +232,24 @@ class TransientFilm:
         self.stats["steps"] = 0
         return self._state["force"].copy()
 
+    def _StaticWithGaps(self, pInt, pos, speed, gaps):
+        """Static field for other injector gaps: damped Newton on R(P) = 0 from a nearby field."""
+        op = self._op
+        c = self.bearing.clearance
+        op.Update(self.bearing.BearingNumber(speed), pos[0] / c, pos[1] / c, gaps)
+        r = op.Residual(pInt)
+        hist = [float(np.max(np.abs(r)))]
+        for _ in range(40):
+            dp = spla.splu(op.Matrix(op.JacobianData(pInt)), permc_spec=SUPERLU_ORDERING).solve(-r)
+            neg = dp < 0
+            scale = min(1.0, 0.8 * float(np.min(pInt[neg] / -dp[neg]))) if np.any(neg) else 1.0
+            pInt = pInt + scale * dp
+            r = op.Residual(pInt)
+            hist.append(float(np.max(np.abs(r))))
+            if scale == 1.0 and float(np.max(np.abs(dp))) < 1e-12 * float(np.max(pInt)):
+                return pInt
+        raise ConvergenceError("TransientFilm.Start: the static field for the given gaps did not converge", hist)
+
     def Advance(self, dt, position, velocity, speed, gaps=None, commit=True):
         """One implicit time step.
 
@@ -243,7 +258,9 @@ class TransientFilm:
             position: journal centre at the end of the step (m), shape (2,).
             velocity: journal velocity at the end of the step (m/s), shape (2,).
             speed: spin Omega during the step (rad/s).
-            gaps: injector gaps during the step (m), default nominal.
+            gaps: injector gaps during the step (m), default nominal. Like the position, spin and gaps
+                enter the residual at the end of the step (the trapezoidal rule averages it with the
+                start's): give their end-of-step values, for a value held during the step the same.
             commit: store the new state (False: evaluate only, e.g. inside the rotor's Newton iterations).
 
         Returns:
@@ -408,7 +425,7 @@ class TransientFilm:
         q = self._area * (pInt - 1.0)
         return -self._forceScale * np.array([q @ self._cos, q @ self._sin])
 
-    def Sensitivity(self, tolerance=1e-4):
+    def Sensitivity(self, tolerance=1e-3):
         """Derivatives of the force of the last :meth:`Advance` with respect to its end position and velocity.
 
         The derivatives of the discrete step (implicit function theorem on the step equation G(P) = 0):
@@ -417,8 +434,9 @@ class TransientFilm:
         fields (they change little from step to step: usually one or two back-substitutions).
 
         Args:
-            tolerance: on the adjoint residual, relative to dF/dP (max norm); about the relative
-                accuracy of the result.
+            tolerance: on the adjoint residual, relative to dF/dP (max norm). The default 1e-3 gives
+                about 1e-4 relative accuracy (measured on a whirl orbit), enough for a linear correction
+                of the force inside a rotor step; 1e-10 for finite-difference-grade derivatives.
 
         Returns:
             (dF/dposition (N/m), dF/dvelocity (N s/m)), each 2x2 (row = force, column = motion).
@@ -436,13 +454,13 @@ class TransientFilm:
             self._adjointRhs = np.asfortranarray(-self._forceScale * np.column_stack([self._area * self._cos,
                                                                                        self._area * self._sin]))
         rhs = self._adjointRhs                                    # dF/dP (F = -p_a R^2 sum A (P - 1) n)
-        jacT = op.Matrix(-op.JacobianData(p, -diag)).T            # the step Jacobian at the last step, transposed
+        jac = -op.JacobianData(p, -diag)                          # values of the step Jacobian at the last step
         lam = self._adjoint
         if lam is None:
             lam = self._lu.solve(rhs, trans="T")
         scale = float(np.max(np.abs(rhs)))
         for k in range(1, 31):
-            res = rhs - jacT @ lam
+            res = rhs - op.TransposedProduct(jac, lam)
             if float(np.max(np.abs(res))) <= tol * scale:
                 break
             if k == 8:                                            # slow: factor the current Jacobian
