@@ -19,8 +19,7 @@ import warnings
 import exudyn
 from exudyn.misc.extensionRegistry import extends, install
 
-__all__ = ["MainSystemCreateFlexibleRotor", "MainSystemCreateRigidRotor", "MainSystemCreateTransientGasBearing",
-           "Install"]
+__all__ = ["MainSystemCreateFlexibleRotor", "MainSystemCreateRigidRotor", "Install"]
 
 
 @extends(exudyn.MainSystem)
@@ -48,6 +47,21 @@ def MainSystemCreateFlexibleRotor(mbs, rotorModel, **kwargs):
 
 
 @extends(exudyn.MainSystem)
+def MainSystemCreateTransientGasBearing(mbs, station, bearing, speed, **kwargs):
+    """Create a gas bearing whose force is the transient Reynolds film:
+    ``exurotor.builders.transientfilm.CreateTransientGasBearing(mbs, ...)`` (same arguments, see there).
+
+    Returns:
+        :class:`~exurotor.builders.transientfilm.TransientBearingItems` (connector, markers, film).
+    """
+    from .transientfilm import CreateTransientGasBearing
+    return CreateTransientGasBearing(mbs, station, bearing, speed, **kwargs)
+
+
+__all__ += ["MainSystemCreateTransientGasBearing"]
+
+
+@extends(exudyn.MainSystem)
 def MainSystemCreateRigidRotor(mbs, rotorModel=None, **kwargs):
     """Create a rigid rotor (rigid body on an Rxyz node spinning about body z, bearings as
     connectors, drive, sensors, graphics): ``exurotor.builders.rigid.CreateRigidRotor(mbs, ...)``
@@ -71,25 +85,12 @@ def MainSystemCreateRigidRotor(mbs, rotorModel=None, **kwargs):
     return CreateRigidRotor(mbs, rotorModel, **kwargs)
 
 
-@extends(exudyn.MainSystem)
-def MainSystemCreateTransientGasBearing(mbs, station, bearing, speed, **kwargs):
-    """Create a gas bearing whose force is the transient Reynolds film:
-    ``exurotor.builders.transientfilm.CreateTransientGasBearing(mbs, ...)`` (same arguments, see there).
-
-    Returns:
-        :class:`~exurotor.builders.transientfilm.TransientBearingItems` (connector, markers, film).
-    """
-    from .transientfilm import CreateTransientGasBearing
-    return CreateTransientGasBearing(mbs, station, bearing, speed, **kwargs)
-
-
 def Install():
     """Bind the functions above to exudyn.MainSystem (again harmless; a clash warns and skips)."""
     try:
         install()
     except AttributeError as err:  # a MainSystem method of that name exists already (newer Exudyn)
-        warnings.warn(f"exurotor: mbs.CreateFlexibleRotor / mbs.CreateRigidRotor / mbs.CreateTransientGasBearing "
-                      f"not bound: {err}",
+        warnings.warn(f"exurotor: mbs.CreateFlexibleRotor / mbs.CreateRigidRotor not bound: {err}",
                       RuntimeWarning, stacklevel=2)
 
 
