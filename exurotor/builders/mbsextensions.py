@@ -48,6 +48,21 @@ def MainSystemCreateFlexibleRotor(mbs, rotorModel, **kwargs):
 
 
 @extends(exudyn.MainSystem)
+def MainSystemCreateTransientGasBearing(mbs, station, bearing, speed, **kwargs):
+    """Create a gas bearing whose force is the transient Reynolds film:
+    ``exurotor.builders.transientfilm.CreateTransientGasBearing(mbs, ...)`` (same arguments, see there).
+
+    Returns:
+        :class:`~exurotor.builders.transientfilm.TransientBearingItems` (connector, markers, film).
+    """
+    from .transientfilm import CreateTransientGasBearing
+    return CreateTransientGasBearing(mbs, station, bearing, speed, **kwargs)
+
+
+__all__ += ["MainSystemCreateTransientGasBearing"]
+
+
+@extends(exudyn.MainSystem)
 def MainSystemCreateRigidRotor(mbs, rotorModel=None, **kwargs):
     """Create a rigid rotor (rigid body on an Rxyz node spinning about body z, bearings as
     connectors, drive, sensors, graphics): ``exurotor.builders.rigid.CreateRigidRotor(mbs, ...)``
