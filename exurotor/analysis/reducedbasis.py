@@ -21,6 +21,15 @@ the basis is enriched with the correction vectors ``F rR`` (and ``F^H rL``) and 
 solved again; after ``maxEnrichments`` rounds the speed falls back to the full-model solver
 (dense state space for small models, sparse Arnoldi above, ``sparseeigen.FullDampedModes``). So
 the fast path is never silently inaccurate.
+
+The residuals are affine in the matrices: ``rL^H F rR`` is a quadratic form in the small
+coefficient vectors of each mode with the Gram matrix ``H = [A_i^T V]^T F [A_j V]`` (A = K, C,
+G, M). Where the matrices do not change with speed, ``H`` is computed once per basis (4N sparse
+solves, extended when correction vectors are appended) and a speed costs O(N^2) per mode
+instead of O(n N) products and a sparse solve (:class:`_ResidualGram`); a rigorous bound of
+the round-off of that cancelling quadratic form is added to the estimate, and a mode that fails
+the tolerance only through that bound is checked with explicit residuals. Models whose bearing
+matrices vary with speed form the residuals explicitly at every speed.
 """
 
 import math
@@ -84,6 +93,70 @@ def _Residuals(terms):
     return rR, rL
 
 
+class _ResidualGram:
+    """Small Gram matrices giving ``rL^H F rR`` of every reduced mode without forming residuals.
+
+    With the basis ``V`` and the constant matrices ``A_j`` (K, C, G, M; zero ones left out), the
+    residuals of a reduced mode are ``rR = sum_j A_j V yR_j`` and ``rL = sum_i A_i^T V yL_i``
+    (the coefficients carry lambda, the speed and conj(lambda), see ``_SolveWithBasis``), so
+    ``rL^H F rR = yL^H H yR`` with ``H = W_L^T F W_R`` (``W_R = [A_j V]``, ``W_L = [A_i^T V]``):
+    4N x 4N for a basis of N vectors, computed once per basis (4N sparse solves) and extended
+    when the basis grows by appended vectors, so a speed costs O(N^2 m) instead of O(n N m).
+
+    Round-off: the quadratic form cancels where the residual is small, so a rigorous bound of its
+    floating-point error is carried along (standard inner-product analysis, unit round-off u):
+    ``|d(yL^H H yR)| <= g_n (|yL|^T c_L)(c_R^T |yR|) + g_16N |yL|^T |H| |yR|``, with
+    ``g_k = k u / (1 - k u)`` (the second term's count doubled for complex arithmetic) and ``c_L``, ``c_R`` the column norms of ``W_L`` and ``F W_R``
+    (Cauchy-Schwarz bounds the entry-wise error of ``H``). Errors of the sparse LU solve itself
+    enter as in the explicit evaluation.
+    """
+
+    def __init__(self, solve):
+        self.solve = solve
+        self.V = None
+
+    def Update(self, V, blocks):
+        """Bring H up to the basis V; blocks = [(A V, A^T V)] of the non-zero matrices."""
+        N = V.shape[1]
+        old = 0 if self.V is None else self.V.shape[1]
+        if old and (old > N or len(blocks) != self.nb or not np.array_equal(V[:, :old], self.V)):
+            old = 0                      # basis rebuilt, not appended to
+        if old == N:
+            return
+        nb = len(blocks)
+        # columns ordered basis vector first, matrix second: appended vectors append columns
+        WR = np.stack([AV[:, old:] for AV, _ in blocks], axis=2).reshape(V.shape[0], -1)
+        WL = np.stack([AtV[:, old:] for _, AtV in blocks], axis=2).reshape(V.shape[0], -1)
+        FWR = self.solve(WR)
+        if old:
+            H = np.block([[self.H, self.WL.T @ FWR], [WL.T @ self.FWR, WL.T @ FWR]])
+            self.WR, self.WL, self.FWR = (np.hstack([self.WR, WR]), np.hstack([self.WL, WL]),
+                                          np.hstack([self.FWR, FWR]))
+        else:
+            H = WL.T @ FWR
+            self.WR, self.WL, self.FWR = WR, WL, FWR
+        self.H, self.Habs, self.V, self.nb = H, np.abs(H), V.copy(), nb
+        self.cL = np.linalg.norm(self.WL, axis=0)
+        self.cR = np.linalg.norm(self.FWR, axis=0)
+
+    def Coefficients(self, parts):
+        """Stack per-matrix coefficient blocks (N x m each) in the column order of W."""
+        return np.stack(parts, axis=1).reshape(-1, parts[0].shape[1])
+
+    def Form(self, yL, yR):
+        """(yL^H H yR per mode, its round-off bound), yL, yR (4N x m) from ``Coefficients``."""
+        a = np.einsum("ij,ij->j", yL.conj(), self.H @ yR)
+        u = np.finfo(float).eps / 2
+        n, k = self.WR.shape
+        g = lambda j: j * u / (1.0 - j * u)   # noqa: E731
+        aL, aR = np.abs(yL), np.abs(yR)
+        # H @ yR then the dot product: 2 * 4N terms; complex arithmetic and the rounding of the
+        # coefficients themselves are covered by doubling that count and adding a few
+        bound = (g(n) * (self.cL @ aL) * (self.cR @ aR)
+                 + g(4 * k + 8) * np.einsum("ij,ij->j", aL, self.Habs @ aR))
+        return a, bound
+
+
 class _UndampedModeSource:
     """Lowest undamped modes of the non-rotating system, computed as far as they are needed.
 
@@ -134,9 +207,14 @@ class ReducedSolver:
         self.separation = 1.25   # lowest left-out mode at least this factor above the highest kept
         self.maxResidual = nModes // 2 + 2
         self.stats = {"basisSize": 0, "enrichments": 0, "fullFallbacks": 0,
-                      "maxErrorEstimate": 0.0, "basisRebuilds": 0}
-        self._prev = {}
+                      "maxErrorEstimate": 0.0, "basisRebuilds": 0, "explicitResiduals": 0}
+        self._mats = {}        # the matrices seen at the previous speed (reuse test)
+        self._proj = {}        # their projections on the current basis
+        self._symmetry = {}    # 1 / -1 / 0 per matrix (see _Symmetry)
         self._fact = None
+        self._kVersion = 0     # counts changes of K (the flexibility F is refactored)
+        self._varying = False  # a matrix changed between speeds: residuals formed explicitly
+        self._gram = None
         self.zero = ZeroLevel(mats)
         nb = basisSize if basisSize is not None else nModes + 4
         self.nb = min(self.n, nb)
@@ -204,7 +282,7 @@ class ReducedSolver:
             self.modes.Need(nb + 1)
             self.V = self.modes.phi[:, :nb].copy()
             self.Vcorr = np.zeros((self.n, 0))
-            self._prev = {}
+            self._proj = {}
             self._fact = None
             self.nResidual = self._AddResidualVectors(self._mats0)
             self.stats["basisRebuilds"] += 1
@@ -223,15 +301,13 @@ class ReducedSolver:
                 new.append(v / nrm)
         if new:
             self.Vcorr = np.hstack([self.Vcorr, np.array(new).T])
-            self._prev = {}
+            self._proj = {}
         return len(new)
 
     # --- one speed --------------------------------------------------------------------------
-    def _Same(self, key, A):
-        """True if matrix A equals the one seen under key at the previous speed (reuse)."""
-        old = self._prev.get(key)
-        if old is None:
-            return False
+    @staticmethod
+    def _Same(old, A):
+        """True if matrix A equals old (exact comparison)."""
         if sps.issparse(A) != sps.issparse(old) or A.shape != old.shape:
             return False
         if sps.issparse(A):
@@ -263,34 +339,78 @@ class ReducedSolver:
         idx = SelectOscillatory(lam, self.zero)[:self.nModes]
         return lam[idx], Phi[:, idx]
 
+    def _Record(self, key, A):
+        """Keep matrix A under key; True if it is new or differs from the previous speed's."""
+        old = self._mats.get(key)
+        if old is not None and self._Same(old, A):
+            return False
+        if old is not None:
+            self._varying = True
+            self._gram = None
+            if key == "K":
+                self._kVersion += 1
+        self._mats[key] = A.copy()
+        self._symmetry.pop(key, None)
+        return True
+
+    def Estimates(self, speed, mats):
+        """Reduced eigenvalues at one speed and their error estimates, with the basis as it is.
+
+        No enrichment and no fall-back (the basis may still grow to reach above the modes, see
+        the module docstring): what :meth:`Solve` checks against the tolerance.
+
+        Returns:
+            (lam, est): the lowest oscillatory reduced eigenvalues (1/s) and the estimated
+            relative error of each.
+        """
+        while True:
+            out = self._SolveWithBasis(speed, mats.M, mats.K, mats.C, mats.G)
+            if out is not None:
+                return out[0], out[2]
+
     def _Project(self, key, A, B):
         """(B^T A B, A B, A^T B, symmetry, A == 0), reused when A did not change since the previous speed.
 
         symmetry is 1 if A is symmetric (A^T B is A B), -1 if skew (A^T B = -A B), 0 otherwise:
         the residuals then read A B once per speed instead of twice.
         """
-        if self._Same(key, A) and key + "r" in self._prev:
-            return self._prev[key + "r"]
+        if not self._Record(key, A) and key in self._proj:
+            return self._proj[key]
         AB = np.asarray(A @ B)
-        symmetry = _Symmetry(A)
+        symmetry = self._symmetry.get(key)
+        if symmetry is None:
+            symmetry = self._symmetry[key] = _Symmetry(A)
         ATB = symmetry * AB if symmetry else np.asarray(A.T @ B)
         isZero = (A.count_nonzero() == 0) if sps.issparse(A) else not np.any(A)
         out = (B.T @ AB, AB, ATB, symmetry, isZero)
-        self._prev[key] = A.copy()
-        self._prev[key + "r"] = out
+        self._proj[key] = out
         return out
 
     def _Factor(self, K, M, sigma):
         """LU of K + sigma M (the flexibility standing in for the left-out modes), reused."""
-        if self._fact is not None and self._Same("Kf", K) and self._fact[1] == sigma:
+        if self._fact is not None and self._fact[1:] == (sigma, self._kVersion):
             return self._fact[0]
         Ks = K + sigma * M
         f = FactorSparse(Ks if sps.issparse(Ks) and self.n > 400 else DenseArray(Ks),
                          "Campbell (error estimate)")
         solve = (f.Solve, f.SolveTransposed)
-        self._prev["Kf"] = K.copy()
-        self._fact = (solve, sigma)
+        self._fact = (solve, sigma, self._kVersion)
+        self._gram = None
         return solve
+
+    def _GramFor(self, solve, terms, V):
+        """The residual Gram matrices for this basis, or None while the matrices vary with speed.
+
+        Built at the first speed, they pay off over the speeds that follow; a model whose
+        matrices change between speeds forms the residuals explicitly instead (the Gram
+        matrices would have to be rebuilt at every speed).
+        """
+        if self._varying:
+            return None
+        if self._gram is None:
+            self._gram = _ResidualGram(solve)
+        self._gram.Update(V, [(t[0][1], t[0][2]) for t in terms if not t[0][4]])
+        return self._gram
 
     def _SolveWithBasis(self, speed, M, K, C, G):
         V = self._Basis()
@@ -335,25 +455,48 @@ class ReducedSolver:
         Yl, Ul = Y * lam, U * lam.conj()
         # rR = Q(lambda) phi and rL = Q(lambda)^H psi with psi = V u:
         # K^T V u + conj(lambda) D^T V u + conj(lambda)^2 M^T V u
-        rR, rL = _Residuals(((pK, Y, U), (pC, Yl, Ul), (pG, speed * Yl, speed * Ul),
-                             (pM, Y * lam2, U * lam2.conj())))
+        terms = ((pK, Y, U), (pC, Yl, Ul), (pG, speed * Yl, speed * Ul),
+                 (pM, Y * lam2, U * lam2.conj()))
         den = np.einsum("ij,ij->j", U.conj(), (2.0 * Mr) @ Y * lam + Dr @ Y)
         sigma = 0.1 * self._TopFrequency2() if self._TopFrequency2() > 0 else 1.0
         solve, solveT = self._Factor(K, M, sigma)
-        zR = solve(rR)
-        a = np.einsum("ij,ij->j", rL.conj(), zR)
-        with np.errstate(invalid="ignore", divide="ignore"):
-            est = np.abs(a) / (np.abs(den) * np.maximum(np.abs(lam), 1e-300))
+        scale = np.abs(den) * np.maximum(np.abs(lam), 1e-300)
         # F = (K + sigma M)^-1 underestimates Q(lambda)^-1 on a left-out mode of frequency wc by
         # (wc^2 + sigma) / (wc^2 - |lambda|^2); bound that factor with the lowest left-out mode
         wc2 = self._FirstLeftOut2()
         if np.isfinite(wc2):
-            est = est * (wc2 + sigma) / np.maximum(wc2 - np.abs(lam) ** 2, 1e-300 * wc2)
+            scale = scale * np.maximum(wc2 - np.abs(lam) ** 2, 1e-300 * wc2) / (wc2 + sigma)
+        gram = self._GramFor(solve, terms, V)
+        if gram is not None:
+            live = [t for t in terms if not t[0][4]]
+            yR = gram.Coefficients([t[1] for t in live])
+            yL = gram.Coefficients([t[2] for t in live])
+            a, bound = gram.Form(yL, yR)
+            with np.errstate(invalid="ignore", divide="ignore"):
+                est = (np.abs(a) + bound) / scale
+                # the round-off bound alone decides: form those residuals explicitly
+                doubt = (est > self.tolerance) & (np.abs(a) / scale <= self.tolerance)
+            need = (est > self.tolerance) | ~np.isfinite(est)
+            rR = _RealTimesComplex(gram.WR, yR[:, need])
+            rL = _RealTimesComplex(gram.WL, yL[:, need])
+            zR = solve(rR) if np.any(need) else rR
+            if np.any(doubt):
+                self.stats["explicitResiduals"] += int(np.sum(doubt))
+                d = doubt[need]
+                with np.errstate(invalid="ignore", divide="ignore"):
+                    est[doubt] = np.abs(np.einsum("ij,ij->j", rL[:, d].conj(), zR[:, d])) / scale[doubt]
+        else:
+            rR, rL = _Residuals(terms)
+            zR = solve(rR)
+            with np.errstate(invalid="ignore", divide="ignore"):
+                est = np.abs(np.einsum("ij,ij->j", rL.conj(), zR)) / scale
+            need = np.ones(m, dtype=bool)
         est = np.where(np.isfinite(est), est, np.inf)
         bad = est > self.tolerance
         # correction vectors (right and left) of the modes that failed the check; the left ones
         # (K + sigma M)^-H rL only for those modes (one solve fewer per speed on the fast path)
-        corrL = solveT(rL[:, bad]) if np.any(bad) else rL[:, :0]
-        corr = np.hstack([zR.real[:, bad], zR.imag[:, bad], corrL.real, corrL.imag])
+        sel = bad[need]
+        corrL = solveT(rL[:, sel]) if np.any(sel) else rL[:, :0]
+        corr = np.hstack([zR.real[:, sel], zR.imag[:, sel], corrL.real, corrL.imag])
         self.stats["basisSize"] = max(self.stats["basisSize"], N)
         return lam, Phi, est, corr
