@@ -99,62 +99,72 @@ class _ResidualGram:
     With the basis ``V`` and the constant matrices ``A_j`` (K, C, G, M; zero ones left out), the
     residuals of a reduced mode are ``rR = sum_j A_j V yR_j`` and ``rL = sum_i A_i^T V yL_i``
     (the coefficients carry lambda, the speed and conj(lambda), see ``_SolveWithBasis``), so
-    ``rL^H F rR = yL^H H yR`` with ``H = W_L^T F W_R`` (``W_R = [A_j V]``, ``W_L = [A_i^T V]``):
-    4N x 4N for a basis of N vectors, computed once per basis (4N sparse solves) and extended
-    when the basis grows by appended vectors, so a speed costs O(N^2 m) instead of O(n N m).
+    ``rL^H F rR = sum_ij yL_i^H H_ij yR_j`` with the N x N blocks ``H_ij = (A_i^T V)^T F (A_j V)``,
+    computed once per basis (4N sparse solves) and extended when the basis grows by appended
+    vectors, so a speed costs O(N^2 m) instead of O(n N m). ``A V`` and ``A^T V`` are the
+    projections' own arrays (not copied); ``F A_j V`` is kept for the extensions.
 
     Round-off: the quadratic form cancels where the residual is small, so a rigorous bound of its
     floating-point error is carried along (standard inner-product analysis, unit round-off u):
-    ``|d(yL^H H yR)| <= g_n (|yL|^T c_L)(c_R^T |yR|) + g_16N |yL|^T |H| |yR|``, with
-    ``g_k = k u / (1 - k u)`` (the second term's count doubled for complex arithmetic) and ``c_L``, ``c_R`` the column norms of ``W_L`` and ``F W_R``
-    (Cauchy-Schwarz bounds the entry-wise error of ``H``). Errors of the sparse LU solve itself
-    enter as in the explicit evaluation.
+    ``|d(yL^H H yR)| <= g_n (|yL|^T c_L)(c_R^T |yR|) + g_(16N+8) |yL|^T |H| |yR|`` with
+    ``g_k = k u / (1 - k u)``, ``c_L`` and ``c_R`` the column norms of ``A_i^T V`` and
+    ``F A_j V`` (Cauchy-Schwarz bounds the entry-wise error of ``H``; the second term's count is
+    doubled for complex arithmetic and the rounding of the coefficients). Errors of the sparse LU
+    solve itself enter as in the explicit evaluation.
     """
 
     def __init__(self, solve):
         self.solve = solve
-        self.V = None
+        self.stamp = None
+        self.N = 0
 
-    def Update(self, V, blocks):
-        """Bring H up to the basis V; blocks = [(A V, A^T V)] of the non-zero matrices."""
-        N = V.shape[1]
-        old = 0 if self.V is None else self.V.shape[1]
-        if old and (old > N or len(blocks) != self.nb or not np.array_equal(V[:, :old], self.V)):
-            old = 0                      # basis rebuilt, not appended to
+    def Update(self, stamp, blocks):
+        """Bring H up to the basis of blocks = [(A V, A^T V)] of the non-zero matrices.
+
+        stamp: changes when the basis is rebuilt; with the same stamp a larger basis has only
+        appended vectors (its leading columns are the old basis).
+        """
+        N, nb = blocks[0][0].shape[1], len(blocks)
+        old = self.N if (stamp == self.stamp and nb == self.H.shape[0] and self.N <= N) else 0
+        self.blocks, self.stamp = blocks, stamp
         if old == N:
             return
-        nb = len(blocks)
-        # columns ordered basis vector first, matrix second: appended vectors append columns
-        WR = np.stack([AV[:, old:] for AV, _ in blocks], axis=2).reshape(V.shape[0], -1)
-        WL = np.stack([AtV[:, old:] for _, AtV in blocks], axis=2).reshape(V.shape[0], -1)
-        FWR = self.solve(WR)
-        if old:
-            H = np.block([[self.H, self.WL.T @ FWR], [WL.T @ self.FWR, WL.T @ FWR]])
-            self.WR, self.WL, self.FWR = (np.hstack([self.WR, WR]), np.hstack([self.WL, WL]),
-                                          np.hstack([self.FWR, FWR]))
-        else:
-            H = WL.T @ FWR
-            self.WR, self.WL, self.FWR = WR, WL, FWR
-        self.H, self.Habs, self.V, self.nb = H, np.abs(H), V.copy(), nb
-        self.cL = np.linalg.norm(self.WL, axis=0)
-        self.cR = np.linalg.norm(self.FWR, axis=0)
-
-    def Coefficients(self, parts):
-        """Stack per-matrix coefficient blocks (N x m each) in the column order of W."""
-        return np.stack(parts, axis=1).reshape(-1, parts[0].shape[1])
+        X = self.solve(np.hstack([AV[:, old:] for AV, _ in blocks]))
+        k = N - old
+        new = [X[:, j * k:(j + 1) * k] for j in range(nb)]
+        H = np.zeros((nb, nb, N, N))
+        for i, (_, AtV) in enumerate(blocks):
+            for j in range(nb):
+                H[i, j, :, old:] = AtV.T @ new[j]
+                if old:
+                    H[i, j, :old, :old] = self.H[i, j]
+                    H[i, j, old:, :old] = AtV[:, old:].T @ self.FAV[j]
+        self.FAV = [np.hstack([self.FAV[j], new[j]]) for j in range(nb)] if old else new
+        self.H, self.N = H, N
+        # one (nb N x nb N) matrix, row i N + a, for BLAS products in Form
+        self.Hm = H.transpose(0, 2, 1, 3).reshape(nb * N, nb * N)
+        self.Habs = np.abs(self.Hm)
+        self.cL = np.array([np.linalg.norm(AtV, axis=0) for _, AtV in blocks])
+        self.cR = np.array([np.linalg.norm(F, axis=0) for F in self.FAV])
 
     def Form(self, yL, yR):
-        """(yL^H H yR per mode, its round-off bound), yL, yR (4N x m) from ``Coefficients``."""
-        a = np.einsum("ij,ij->j", yL.conj(), self.H @ yR)
+        """(sum_ij yL_i^H H_ij yR_j per mode, its round-off bound); yL, yR: (nb, N, m)."""
+        k = self.Hm.shape[0]
+        yL, yR = yL.reshape(k, -1), yR.reshape(k, -1)
+        a = np.einsum("ij,ij->j", yL.conj(), _RealTimesComplex(self.Hm, yR))
         u = np.finfo(float).eps / 2
-        n, k = self.WR.shape
+        n = self.blocks[0][0].shape[0]
         g = lambda j: j * u / (1.0 - j * u)   # noqa: E731
         aL, aR = np.abs(yL), np.abs(yR)
-        # H @ yR then the dot product: 2 * 4N terms; complex arithmetic and the rounding of the
-        # coefficients themselves are covered by doubling that count and adding a few
-        bound = (g(n) * (self.cL @ aL) * (self.cR @ aR)
+        bound = (g(n) * (self.cL.ravel() @ aL) * (self.cR.ravel() @ aR)
                  + g(4 * k + 8) * np.einsum("ij,ij->j", aL, self.Habs @ aR))
         return a, bound
+
+    def Residuals(self, yL, yR):
+        """Explicit rR = sum_j A_j V yR_j and rL = sum_i A_i^T V yL_i (n x m each)."""
+        rR = sum(_RealTimesComplex(AV, y) for (AV, _), y in zip(self.blocks, yR))
+        rL = sum(_RealTimesComplex(AtV, y) for (_, AtV), y in zip(self.blocks, yL))
+        return rR, rL
 
 
 class _UndampedModeSource:
@@ -262,7 +272,12 @@ class ReducedSolver:
 
     # --- basis ------------------------------------------------------------------------------
     def _Basis(self):
-        return np.hstack([self.V, self.Vcorr]) if self.Vcorr.shape[1] else self.V
+        """[V, Vcorr], assembled once per change of either (n x N copies are not free)."""
+        key = getattr(self, "_basisKey", (None, None))
+        if key[0] is not self.V or key[1] is not self.Vcorr:
+            self._basisKey = (self.V, self.Vcorr)
+            self._basisArray = np.hstack([self.V, self.Vcorr]) if self.Vcorr.shape[1] else self.V
+        return self._basisArray
 
     def _TopFrequency2(self):
         return self.modes.w2[self.nb - 1]
@@ -380,7 +395,7 @@ class ReducedSolver:
         symmetry = self._symmetry.get(key)
         if symmetry is None:
             symmetry = self._symmetry[key] = _Symmetry(A)
-        ATB = symmetry * AB if symmetry else np.asarray(A.T @ B)
+        ATB = AB if symmetry == 1 else -AB if symmetry == -1 else np.asarray(A.T @ B)
         isZero = (A.count_nonzero() == 0) if sps.issparse(A) else not np.any(A)
         out = (B.T @ AB, AB, ATB, symmetry, isZero)
         self._proj[key] = out
@@ -409,7 +424,7 @@ class ReducedSolver:
             return None
         if self._gram is None:
             self._gram = _ResidualGram(solve)
-        self._gram.Update(V, [(t[0][1], t[0][2]) for t in terms if not t[0][4]])
+        self._gram.Update(self.stats["basisRebuilds"], [(t[0][1], t[0][2]) for t in terms if not t[0][4]])
         return self._gram
 
     def _SolveWithBasis(self, speed, M, K, C, G):
@@ -469,17 +484,19 @@ class ReducedSolver:
         gram = self._GramFor(solve, terms, V)
         if gram is not None:
             live = [t for t in terms if not t[0][4]]
-            yR = gram.Coefficients([t[1] for t in live])
-            yL = gram.Coefficients([t[2] for t in live])
+            yR = np.array([t[1] for t in live])
+            yL = np.array([t[2] for t in live])
             a, bound = gram.Form(yL, yR)
             with np.errstate(invalid="ignore", divide="ignore"):
                 est = (np.abs(a) + bound) / scale
                 # the round-off bound alone decides: form those residuals explicitly
                 doubt = (est > self.tolerance) & (np.abs(a) / scale <= self.tolerance)
             need = (est > self.tolerance) | ~np.isfinite(est)
-            rR = _RealTimesComplex(gram.WR, yR[:, need])
-            rL = _RealTimesComplex(gram.WL, yL[:, need])
-            zR = solve(rR) if np.any(need) else rR
+            if np.any(need):
+                rR, rL = gram.Residuals(yL[:, :, need], yR[:, :, need])
+                zR = solve(rR)
+            else:
+                rR = rL = zR = np.zeros((self.n, 0), dtype=complex)
             if np.any(doubt):
                 self.stats["explicitResiduals"] += int(np.sum(doubt))
                 d = doubt[need]

@@ -47,6 +47,15 @@ DENSE_MODAL_MAX_DOF = 96
 _MAX_ITERATIONS = 2000
 
 
+def _StartVector(size):
+    """ARPACK's start vector: pseudo-random but fixed, so that a result is reproducible.
+
+    (ARPACK's own is random per call: two runs, or a serial and a parallel sweep, would differ
+    in the last digits.) Random rather than constant, so that it is not orthogonal to a mode.
+    """
+    return np.random.default_rng(20261216).standard_normal(size)
+
+
 def _Shift(K, M):
     """mu > 0: sigma = -mu is the shift of the quadratic problem (see module docstring)."""
     mu = ZeroLevel(SystemMatrices(M, K, None, None))        # reads K and M only
@@ -64,7 +73,8 @@ def _Lanczos(Ks, M, nModes, mu, where):
     fact = FactorSparse((Ks + mu * M).tocsc(), where)
     op = spla.LinearOperator((n, n), matvec=fact.Solve, dtype=float)
     try:
-        return spla.eigsh(Ks, k=nModes, M=M, sigma=-mu, which="LM", OPinv=op, maxiter=_MAX_ITERATIONS)
+        return spla.eigsh(Ks, k=nModes, M=M, sigma=-mu, which="LM", OPinv=op, maxiter=_MAX_ITERATIONS,
+                          v0=_StartVector(n))
     except spla.ArpackNoConvergence as e:
         raise NumericalError(f"{where}: sparse Lanczos did not converge for {nModes} undamped modes "
                              f"of the {n}-coordinate model ({len(e.eigenvalues)} converged)") from None
@@ -156,7 +166,7 @@ def _Arnoldi(M, K, D, nModes, zero, sigma, where):
     k = min(2 * nModes + 6, 2 * n - 2)
     while True:
         try:
-            theta, Z = spla.eigs(op, k=k, which="LM", maxiter=_MAX_ITERATIONS)
+            theta, Z = spla.eigs(op, k=k, which="LM", maxiter=_MAX_ITERATIONS, v0=_StartVector(2 * n))
         except spla.ArpackNoConvergence as e:
             # repeated eigenvalues (isotropic rotor at rest: double conjugate pairs) can leave one
             # Ritz value short of k; the converged ones are exact, the disc test below decides
