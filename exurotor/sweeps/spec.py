@@ -39,6 +39,7 @@ from pathlib import Path
 from typing import Any
 
 from .blasthreads import BlasThreadLimit
+from .daskworkers import LocalDaskCluster
 from .workers import IgnoringSigint, StopWorkers, WorkerStart
 from ..checks import CheckChoice, CheckInteger, OutputProblem
 from ..errors import ExurotorError, InputError, ModelFileError
@@ -376,7 +377,8 @@ def MakeExecutor(kind="serial", workers=2, address="local"):
             (local workers started with SIGINT ignored: Ctrl-C reaches only the sweep).
         workers: number of worker processes (processes; dask with address 'local').
         address: dask only: 'local' starts a ``distributed.LocalCluster(n_workers=workers,
-            processes=True, threads_per_worker=1)``; otherwise a scheduler address to connect to.
+            processes=True, threads_per_worker=1)`` without Dask's malloc-trim setting and worker
+            profiler (:mod:`exurotor.sweeps.daskworkers`); otherwise a scheduler address to connect to.
 
     Raises:
         InputError: bad kind or workers, dask not installed, or no scheduler at ``address``.
@@ -407,8 +409,7 @@ def MakeExecutor(kind="serial", workers=2, address="local"):
         cluster = None
         if address == "local":
             with IgnoringSigint():  # the workers inherit it: Ctrl-C reaches only this process
-                cluster = distributed.LocalCluster(n_workers=workers, processes=True, threads_per_worker=1,
-                                                   dashboard_address=None)
+                cluster = LocalDaskCluster(workers)
             client = distributed.Client(cluster)
         else:
             try:

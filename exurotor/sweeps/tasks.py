@@ -60,14 +60,47 @@ _MODEL_CACHE = {}
 
 
 def _LoadModelFile(path):
-    """Load a rotor model file; the parsed model is kept per (path, mtime, size) in this process."""
+    """Load a rotor model file; the parsed model is kept per (path, mtime, size) in this process.
+
+    Its constant (shaft, disc) matrices are assembled here once, so that every case's copy
+    (:func:`_CaseCopy`) shares them.
+    """
     from ..model.modelio import LoadRotorModel
     st = os.stat(path)
     key = (os.path.abspath(path), st.st_mtime_ns, st.st_size)
     if key not in _MODEL_CACHE:
         _MODEL_CACHE.clear()  # keep one model: sweeps use one file
-        _MODEL_CACHE[key] = LoadRotorModel(path)
+        model = LoadRotorModel(path)
+        if _PlainParts(model):
+            model.ConstantMatrices()
+        _MODEL_CACHE[key] = model
     return _MODEL_CACHE[key]
+
+
+def _PlainParts(model):
+    """True for a RotorModel of plain components only (no hook objects with their own state)."""
+    from ..model.components import Disc, LinearBearing, PointMass
+    from ..model.rotor import RotorModel
+    return (isinstance(model, RotorModel) and all(isinstance(b, LinearBearing) for b in model.bearings)
+            and all(isinstance(d, Disc) for d in model.discs)
+            and all(isinstance(p, PointMass) for p in model.pointMasses))
+
+
+def _CaseCopy(model):
+    """A copy of the loaded model that a case may change the bearings of.
+
+    The overrides replace bearing objects (never change one in place) and the constant matrices
+    hold no bearing coefficients, so a model of plain components is copied shallowly with its
+    own bearing list: shaft, discs and the assembled constant matrices are shared (a deep copy
+    of a 4352-element shaft and its re-assembly cost a quarter of a LogDecTask case). Anything
+    else is copied deeply.
+    """
+    import copy
+    if not _PlainParts(model):
+        return copy.deepcopy(model)
+    out = copy.copy(model)
+    out.bearings = list(model.bearings)
+    return out
 
 
 def ModelToken(params):
@@ -155,8 +188,7 @@ def BuildSystem(params):
         4000000.0
     """
     if "model" in params:
-        import copy
-        model = copy.deepcopy(_LoadModelFile(params["model"]))
+        model = _CaseCopy(_LoadModelFile(params["model"]))
     elif "rigid" in params:
         model = _Rigid(params["rigid"])
     else:

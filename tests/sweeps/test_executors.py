@@ -7,6 +7,7 @@ import numpy as np
 import pytest
 
 from exurotor.sweeps import BlasThreadLimit, GridCases, LimitBlasThreads, MonteCarloCases, RunSweep
+from exurotor.sweeps.daskworkers import LocalDaskCluster
 from exurotor.sweeps.spec import SweepMain
 from exurotor.sweeps.tasks import LogDecTask, UnbalanceTask
 
@@ -44,16 +45,26 @@ def test_process_pool_equals_serial(tmp_path):
     assert d[0] < d[1] < d[3]
 
 
+def _WorkerSettings():
+    import os
+
+    import dask
+    return (os.environ.get("OPENBLAS_NUM_THREADS"), os.environ.get("MALLOC_TRIM_THRESHOLD_"),
+            dask.config.get("distributed.worker.profile.enabled"))
+
+
 def test_dask_executor_equals_serial():
     distributed = pytest.importorskip("distributed")
     cases = MonteCarloCases({"model": FE17, "rpm": [0.0, 20000.0, 5], "node": 6},
                             {"bearing[1].kxyFactor": {"kind": "uniform", "low": 0.5, "high": 2.0}}, 4, seed=3)
     with BlasThreadLimit(1):  # Dask workers run with OPENBLAS_NUM_THREADS=1
         serial = RunSweep(UnbalanceTask, cases, progress=False)
-    with distributed.LocalCluster(n_workers=2, processes=True, threads_per_worker=1,
-                                  dashboard_address=None) as cluster, distributed.Client(cluster) as client:
+    with LocalDaskCluster(2) as cluster, distributed.Client(cluster) as client:
         dask = RunSweep(UnbalanceTask, cases, executor=client.get_executor(), progress=False)
+        env = client.run(_WorkerSettings)
     _Same(serial, dask)
+    # one BLAS thread per worker, and glibc's dynamic mmap threshold left on (no malloc trim)
+    assert len(env) == 2 and all(e == ("1", None, False) for e in env.values()), env
     assert not dask.failed and dask.outputs["amplitude_m"].shape == (4, 5)
 
 

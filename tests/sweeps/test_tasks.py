@@ -85,6 +85,23 @@ def test_bearing_overrides_on_the_fe_model():
     assert again.K[i1, i1] == base.K[i1, i1]
 
 
+def test_case_copies_equal_a_freshly_loaded_model():
+    # the cases' copies share the shaft and its assembled constant matrices; a case's overrides
+    # must not reach the next case, and every matrix must equal that of a model loaded afresh
+    from exurotor.model.modelio import LoadRotorModel
+    first = BuildSystem({"model": FE17, "bearing[1].kxxFactor": 3.0, "bearing.cyy": 500.0})
+    plain = BuildSystem({"model": FE17})
+    assert first.shaft is plain.shaft and first.bearings is not plain.bearings
+    for system, fresh in ((plain, LoadRotorModel(FE17)), (first, LoadRotorModel(FE17))):
+        if system is first:
+            fresh.bearings[1] = type(fresh.bearings[1])(**{**fresh.bearings[1].AsDict(), "kxx": 3e6})
+            for i, b in enumerate(fresh.bearings):
+                fresh.bearings[i] = type(b)(**{**b.AsDict(), "cyy": 500.0})
+        a, b = system.Matrices(1000.0), fresh.Matrices(1000.0)
+        for name in "MKCG":
+            assert abs(getattr(a, name) - getattr(b, name)).max() == 0.0, name
+
+
 def test_task_checks_name_the_parameter():
     good = {"rigid": _Rigid(), "speed": 0.0}
     with pytest.raises(InputError, match="speeds: give exactly one of"):
