@@ -15,7 +15,8 @@ unbalance and bearings at the same axial positions). Printed, per size:
 * the crossover sizes (dense vs sparse undamped and damped eigen-solutions on small models);
 * Exudyn: set-up and per-step time of the generalized-alpha integration with sparse constant
   matrices (68 ... 544 elements);
-* a Dask sweep (LocalCluster, 2 workers) of 40 cases on the 4352-element model against serial.
+* a Dask sweep (2 local workers of ``MakeExecutor("dask")``) of 40 cases on the 4352-element model
+  against serial, with the CPU time of every process.
 
 Timings are the best of a few runs on a shared, loaded 2-core machine, single BLAS thread: the
 absolute times are pessimistic, the ratios within one run are the steadier figures.
@@ -58,8 +59,9 @@ FACTORS = (1, 4, 16, 64, 256, 1024)
 QUICK_FACTORS = (1, 4)
 N_SPEEDS, N_MODES, MAX_SPEED = 20, 12, 3000.0
 N_UNBALANCE = 200
-#: error tolerance of the reduced Campbell here: its estimate is within ~3x of the true error, so
-#: 1e-7 meets the 1e-6 accuracy target (the default 1e-5 gives ~2e-6)
+#: error tolerance of the reduced Campbell here: its estimate is within a few per cent of the true
+#: error (tests/analysis/test_reducedbasis.py), so 1e-7 meets the 1e-6 accuracy target with margin
+#: (the default 1e-5 gives ~2e-6)
 TOLERANCE = 1e-7
 #: largest model (coordinates) on which each dense reference runs over the full grid here
 DENSE_CAMPBELL_MAX, DENSE_BASIS_MAX, DENSE_LU_MAX = 300, 4400, 1100
@@ -200,6 +202,7 @@ def Scaling(folder, quick, noDense=False):
               f"load average {os.getloadavg()[0]:.1f}")
         print(f"{'':15s}Campbell info: basis {cr.info.get('basisSize')}, enrichments "
               f"{cr.info.get('enrichments')}, full-model fallbacks {cr.info.get('fullFallbacks')}, "
+              f"modes checked with explicit residuals {cr.info.get('explicitResiduals')}, "
               f"max error estimate {cr.info.get('maxErrorEstimate', 0.0):.1e}", flush=True)
     n = np.array([r[0] for r in rows], float)
     big = n >= 1000
@@ -249,34 +252,78 @@ def ExudynSteps(folder):
           f"per step {FitExponent(n, np.array(step)):.2f}")
 
 
+def _ProcessCpu():
+    """CPU time (user + system, s) of the calling process, all its threads."""
+    import resource
+    r = resource.getrusage(resource.RUSAGE_SELF)
+    return r.ru_utime + r.ru_stime
+
+
+def _WarmUp(case):
+    """Imports and the model file, in a worker (as the serial run's warm-up does in this process)."""
+    from exurotor.sweeps.tasks import LogDecTask
+    LogDecTask(dict(case))
+
+
+def _SchedulerGroups():
+    """How the kernel shares the CPU: 'per session' with autogroup scheduling, else 'per process'."""
+    try:
+        with open("/proc/sys/kernel/sched_autogroup_enabled") as f:
+            return "per session (autogroup)" if f.read().strip() == "1" else "per process"
+    except OSError:
+        return "unknown"
+
+
 def DaskSweep(folder):
+    """40 LogDecTask cases on the 4352-element model: serial, then 2 local Dask workers.
+
+    The workers are those of ``MakeExecutor("dask")`` (:mod:`exurotor.sweeps.daskworkers`). Their
+    start-up and warm-up (imports, model file) are timed apart from the sweep, as the serial run's
+    warm-up is; CPU time is counted per process (workers from ``getrusage`` inside them, the
+    scheduler and client in this process).
+    """
     import distributed
 
     from exurotor.sweeps import BlasThreadLimit, MonteCarloCases, RunSweep
+    from exurotor.sweeps.daskworkers import LocalDaskCluster
     from exurotor.sweeps.tasks import LogDecTask
     model = str(Write(folder, 256))
     cases = MonteCarloCases({"model": model, "rpm": [0.0, 15000.0, 3], "nModes": 4},
                             {"bearing.cxxFactor": {"kind": "lognormal", "median": 2.5, "sigma": 0.4},
                              "bearing[1].kxyFactor": {"kind": "uniform", "low": 0.5, "high": 1.5}},
                             40, seed=1)
-    LogDecTask(dict(cases[0]))                                        # warm up
+    _WarmUp(cases[0])
     load0 = os.getloadavg()[0]
     with BlasThreadLimit(1):
-        t0, c0 = time.perf_counter(), time.process_time()
+        t0, c0 = time.perf_counter(), _ProcessCpu()
         serial = RunSweep(LogDecTask, cases, progress=False)
-        tSerial, cSerial = time.perf_counter() - t0, time.process_time() - c0
+        tSerial, cSerial = time.perf_counter() - t0, _ProcessCpu() - c0
+    load1 = os.getloadavg()[0]
     t0 = time.perf_counter()
-    with distributed.LocalCluster(n_workers=2, processes=True, threads_per_worker=1,
-                                  dashboard_address=None) as cluster, distributed.Client(cluster) as client:
+    with LocalDaskCluster(2) as cluster, distributed.Client(cluster) as client:
+        tStart = time.perf_counter() - t0
+        t1 = time.perf_counter()
+        client.run(_WarmUp, cases[0])
+        tWarm = time.perf_counter() - t1
+        w0, p0 = client.run(_ProcessCpu), _ProcessCpu()
+        t1 = time.perf_counter()
         pooled = RunSweep(LogDecTask, cases, executor=client.get_executor(), progress=False)
-    tDask = time.perf_counter() - t0
-    same = np.allclose(serial.outputs["minLogDec"], pooled.outputs["minLogDec"], rtol=1e-9, atol=0)
+        tDask = time.perf_counter() - t1
+        w1, p1 = client.run(_ProcessCpu), _ProcessCpu()
+    load2 = os.getloadavg()[0]
+    cWorkers = [w1[k] - w0[k] for k in w1]
+    same = np.array_equal(serial.outputs["minLogDec"], pooled.outputs["minLogDec"])
     print(f"\nDask sweep: 40 cases of LogDecTask (3 speeds, 4 modes) on the 4352-element model "
-          f"(n = {4 * 4353}):")
-    print(f"serial {tSerial:.1f} s ({tSerial / 40:.2f} s per case); Dask LocalCluster, 2 workers "
-          f"(start-up included) {tDask:.1f} s; speed-up {tSerial / tDask:.2f}x; results agree: {same}")
-    print(f"serial CPU time {cSerial:.1f} s: the process had {100 * cSerial / tSerial:.0f} % of a core; "
-          f"load average before / after: {load0:.2f} / {os.getloadavg()[0]:.2f} (2 cores)")
+          f"(n = {4 * 4353}), 2 local workers (MakeExecutor('dask')); CPU shared {_SchedulerGroups()}")
+    print(f"serial: wall {tSerial:.1f} s, CPU {cSerial:.1f} s ({cSerial / len(cases):.2f} s per case; the process "
+          f"had {100 * cSerial / tSerial:.0f} % of a core)")
+    print(f"Dask: cluster start-up {tStart:.1f} s, worker warm-up {tWarm:.1f} s, sweep wall {tDask:.1f} s; "
+          f"worker CPU {' + '.join(f'{c:.1f}' for c in cWorkers)} s ({sum(cWorkers) / len(cases):.2f} s per case), "
+          f"scheduler and client {p1 - p0:.1f} s; the workers had {100 * sum(cWorkers) / tDask:.0f} % of a core together")
+    print(f"wall speed-up: sweep {tSerial / tDask:.2f}x, with start-up and warm-up "
+          f"{tSerial / (tDask + tStart + tWarm):.2f}x; CPU-bound speed-up (serial CPU / busiest worker's CPU, "
+          f"what two free cores would give): {cSerial / max(cWorkers):.2f}x; results identical: {same}")
+    print(f"load average (1 min) before serial / before Dask / after: {load0:.1f} / {load1:.1f} / {load2:.1f} (2 cores)")
 
 
 def main(argv=None):
