@@ -50,7 +50,7 @@ from ..laws.base import LateralLaw, TorqueLaw
 from .drive import AddFlexibleSpinDrive, ResolveDrive, WarnSpinSampling
 from .graphics import AddRotorGraphics, CheckGraphicsArguments
 from .linearmodel import (AxialPositions, Container, Csr, Dense, ExtendedMatrices, IsIdealSource,
-                          NodeLayout, SpinInertia)
+                          NodeLayout, SpinInertia, ZeroJacobianUF)
 from .reduced import REDUCED_SLOPES, AutoReducedRotor, NodeLateralDofs, ReducedRotor, ReductionReport
 from .registry import RegisterRotor, UniqueRotorName
 from .rotorview import BEARING_FORMS, RotorWithoutConnectors
@@ -88,7 +88,8 @@ class FlexibleRotorItems:
         spinSensors: (angle sensor, speed sensor).
         speed: reference (prescribed) speed (rad/s).
         prescribedSpin: True for the ideal source.
-        unbalanceLoads: LoadCoordinates of the symbolic unbalance form (empty for 'python').
+        unbalanceLoads: loads of the symbolic unbalance form: a LoadForceVector per unbalanced station,
+            a LoadCoordinate per other unbalanced coordinate (empty for 'python').
         useSparse: the MatrixContainers are sparse.
         state: run-time values shared with the user functions (reference speed 'speedRef' in rad/s,
             'spinInertia' in kg m^2, the IdealSource 'source', caches); changed by SetRotorSpeed.
@@ -177,16 +178,19 @@ def CreateFlexibleRotor(mbs, rotorModel, speed=0.0, driveTorque=None, stationLaw
         name: item name prefix; default 'rotor', 'rotor1', ... (the first one free in ``mbs``).
         useSparse: sparse MatrixContainers (use the EigenSparse linear solver) or dense ones.
         unbalanceForm: 'python' (in the force user function, from the spin state) or 'symbolic'
-            (prescribed spin only: one ``LoadCoordinate`` per unbalanced coordinate with a recorded
-            symbolic load U*Omega^2*cos(Omega t + ...), evaluated in C++; identical forcing since
-            phi = phi0 + Omega t exactly). 'auto': 'symbolic' for a prescribed spin. Without station
-            laws the symbolic form leaves no Python user function in the loop (about 3x faster).
+            (prescribed spin only: recorded symbolic loads U*Omega^2*cos(Omega t + ...), one
+            ``LoadForceVector`` per unbalanced station and a ``LoadCoordinate`` per other unbalanced
+            coordinate, evaluated in C++; identical forcing since phi = phi0 + Omega t exactly).
+            'auto': 'symbolic' for a prescribed spin. Without station laws the symbolic form
+            leaves no Python user function in the loop (about 3x faster).
         stations: FE nodes that get station nodes and markers (``FlexibleRotorItems.stations``,
             see :mod:`exurotor.builders.stations`) besides those made anyway (nodes with a disc,
             point mass, bearing, unbalance, sensor or station law); 'all' for every node.
         bearingForm: where the model's bearings go. 'matrix': into the constant K, C of the rotor
             object (fastest; supports become extra coordinates of the object); 'connector': every
-            LinearBearing a CartesianSpringDamper on its station, every FrequencyDependentBearing
+            LinearBearing a connector on its station (all C++ for constant coefficients: a built-in
+            CartesianSpringDamper, or a constant-matrix ObjectGenericODE2 with cross-coupling; a
+            user-function CartesianSpringDamper if tabulated), every FrequencyDependentBearing
             a gas-bearing connector (its states in a node of its own), every support a mass point
             on its own connector to ground (:mod:`exurotor.builders.connectors`); 'auto' (default):
             connectors for the bearings on supports (and the supports), K for the others.
@@ -297,8 +301,14 @@ def CreateFlexibleRotor(mbs, rotorModel, speed=0.0, driveTorque=None, stationLaw
             raise InputError(f"{w}: the model has no polar inertia; give spinInertia (> 0) for a free spin")
 
     Mx, Kx, Dx, mats = ExtendedMatrices(rotorModel, speed, J)
-    Gd = Dense(mats.G)
+    if useSparse:
+        Mx, Kx, Dx = (_DropRoundOff(A) for A in (Mx, Kx, Dx))
     Gs = Csr(mats.G)
+    useCsrGyro = n > 400
+    # dense G only where the free-spin force function multiplies with it (small models): an n x n
+    # array of a large shaft is O(n^2) time and memory (2.4 GB at 17 412 coordinates)
+    Gd = Dense(mats.G) if varSpeed and not useCsrGyro else None
+    Gcoo = Gs.tocoo()
     iS = n
     nTot = n + 1
 
@@ -325,7 +335,6 @@ def CreateFlexibleRotor(mbs, rotorModel, speed=0.0, driveTorque=None, stationLaw
     tabulatedOnly = bearingCorrection is not None and not bearingCorrection.generic
     variables = mbs.variables
     cos, sin = math.cos, math.sin
-    useCsrGyro = n > 400
     lateralIdx = [(int(a), int(b)) for a, b in lateral]
 
     def SpinState(t, q, q_t):
@@ -430,13 +439,13 @@ def CreateFlexibleRotor(mbs, rotorModel, speed=0.0, driveTorque=None, stationLaw
             dw = wS - state["speedRef"]
             qt = np.asarray(q_t[:n])
             if spinCol:
-                gq = Gd @ qt
+                gq = Gs @ qt
                 for i in np.flatnonzero(gq):
                     Add(int(i), iS, 0.0, -float(gq[i]))
             if dw != 0.0:
-                gr, gc = np.nonzero(Gd)
-                for i, j in zip(gr, gc):
-                    Add(int(i), int(j), 0.0, -dw * float(Gd[i, j]))
+                for i, j, g in zip(Gcoo.row, Gcoo.col, Gcoo.data):
+                    if g != 0.0:
+                        Add(int(i), int(j), 0.0, -dw * float(g))
                 if bearingCorrection is not None:
                     dK, dC = bearingCorrection.Matrices(wS)
                     for (i, j) in zip(*np.nonzero(dK)):
@@ -465,12 +474,17 @@ def CreateFlexibleRotor(mbs, rotorModel, speed=0.0, driveTorque=None, stationLaw
 
     allNodes = list(nodes) + ([extraNode] if extraNode is not None else []) + [spinNode]
     needUF = bool(unb or laws or varSpeed)
+    # An analytic Jacobian also without force function: else Exudyn differentiates the object
+    # numerically (n residual evaluations, a dense n x n block), which made set-up and steps grow
+    # like n^2..n^3. Dense containers keep the numerical one: a dense Jacobian function fails in
+    # Exudyn's eigen-solver next to sparse objects (the connectors); dense is for small models.
+    jacobianUF = UFjacobian if needUF else (ZeroJacobianUF(nTot, True) if useSparse else 0)
     obj = mbs.AddObject(ObjectGenericODE2(
         name=name, nodeNumbers=allNodes,
         massMatrix=Container(Mx, useSparse), stiffnessMatrix=Container(Kx, useSparse),
         dampingMatrix=Container(Dx, useSparse), forceVector=[0.0] * nTot,
         forceUserFunction=UFforce if needUF else 0, massMatrixUserFunction=massUF,
-        jacobianUserFunction=UFjacobian if needUF else 0,
+        jacobianUserFunction=jacobianUF,
         visualization={"show": False, "color": [-1.0, -1.0, -1.0, -1.0], "triangleMesh": [],
                        "showNodes": False, "graphicsDataUserFunction": 0}))
 
@@ -620,6 +634,21 @@ def _AddNodes(mbs, rotorModel, name, q0, v0, phi0, speed, stationNodes):
     return nodes, extraNode, spinNode, stations, locations
 
 
+#: entries below this fraction of a matrix's largest one are round-off (a reduced model's
+#: projections leave ~1e-18..1e-13 where the exact value is zero; its real entries are > 1e-8)
+ROUND_OFF = 1e-12
+
+
+def _DropRoundOff(A):
+    """CSR ``A`` without its round-off entries (|a_ij| <= ROUND_OFF max|A|): every stored entry costs
+    a multiply-add in each of Exudyn's two residual evaluations per step."""
+    A = A.tocsr(copy=True)
+    if A.nnz:
+        A.data[np.abs(A.data) <= ROUND_OFF * np.max(np.abs(A.data))] = 0.0
+        A.eliminate_zeros()
+    return A
+
+
 def _SommerfeldMassUF(Mx, unb, iS, nTot, useSparse):
     """massMatrixUserFunction: M_e plus the unbalance coupling M[i, phi] = M[phi, i] = -Im(U_i e^{i phi})."""
     cos, sin = math.cos, math.sin
@@ -674,8 +703,13 @@ def _AddMarkersAndSensors(mbs, items, sensorNodes, name):
 
 
 def _AddSymbolicUnbalance(mbs, items, unb, speed, phi0, name):
-    """LoadCoordinate per unbalanced coordinate: f_i = W^2 (re cos(W t + phi0) - im sin(W t + phi0))."""
-    from exudyn.itemInterface import LoadCoordinate
+    """Recorded symbolic unbalance loads, f_i = W^2 (re cos(W t + phi0) - im sin(W t + phi0)).
+
+    The (x, y) pair of a station is one LoadForceVector on its position marker (one evaluation of
+    the phase per step instead of two; a load costs about as much as its evaluation); any other
+    unbalanced coordinate (tilts, a model without stations) a LoadCoordinate.
+    """
+    from exudyn.itemInterface import LoadCoordinate, LoadForceVector
     from .symbolic import RecordUserFunction, SymbolicVariable
     esym = exu.symbolic
     wVar = SymbolicVariable(mbs, f"{name}.unbalanceSpeed", speed)
@@ -687,7 +721,28 @@ def _AddSymbolicUnbalance(mbs, items, unb, speed, phi0, name):
             ph = wVar * t + phi0
             return wVar * wVar * (re * esym.cos(ph) - im * esym.sin(ph))
         return UFunbalance
-    for i, re, im in unb:
+
+    def MakeVector(ux, uy):
+        def UFunbalanceVector(mbs, t, loadVector):
+            ph = wVar * t + phi0
+            c = esym.cos(ph)
+            s = esym.sin(ph)
+            w2 = wVar * wVar
+            return [w2 * (ux[0] * c - ux[1] * s), w2 * (uy[0] * c - uy[1] * s), 0.0]
+        return UFunbalanceVector
+    byIndex = {i: (re, im) for i, re, im in unb}
+    lateral = NodeLateralDofs(items.rotorModel)
+    for node, st in sorted(items.stations.items()):
+        ix, iy = (int(v) for v in lateral[node])
+        if ix not in byIndex and iy not in byIndex:
+            continue
+        ux, uy = byIndex.pop(ix, (0.0, 0.0)), byIndex.pop(iy, (0.0, 0.0))
+        ld = mbs.AddLoad(LoadForceVector(name=f"{name}:unbalance{node}", markerNumber=st.markerPosition,
+                                         loadVector=[0.0, 0.0, 0.0]))
+        mbs.SetLoadParameter(ld, "loadVectorUserFunction",
+                             RecordUserFunction(mbs, MakeVector(ux, uy), "loadVectorUserFunction", ld))
+        items.unbalanceLoads.append(ld)
+    for i, (re, im) in sorted(byIndex.items()):
         nd, loc = items.coordinateLocations[i]
         mk = mbs.AddMarker(MarkerNodeCoordinate(nodeNumber=nd, coordinate=loc))
         ld = mbs.AddLoad(LoadCoordinate(name=f"{name}:unbalance{i}", markerNumber=mk, load=0.0))
