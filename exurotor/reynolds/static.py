@@ -287,7 +287,7 @@ class StaticSolution:
         """max_j |sum_i H^3 (P^2 - 1) dtheta| over axial stations (Elrod-Burgdorfer; 0 for a plain bearing)."""
         op = self.operator
         h = op.hNode.reshape(op.fg.nZ, op.fg.nT)
-        return float(np.max(np.abs(np.sum(h ** 3 * (self.pressure ** 2 - 1.0), axis=1) * op.fg.dTheta)))
+        return float(np.max(np.abs((h ** 3 * (self.pressure ** 2 - 1.0)) @ op.fg.cvTheta)))
 
 
 def OscillationCount(pressure, exclude=None):
@@ -430,7 +430,7 @@ def _Newton(op, pInt, tol, maxIt):
     hist = []
     r = op.Residual(pInt)
     rFirst = max(float(np.linalg.norm(r, np.inf)), 1e-300)
-    lu, chord, lastStep = None, False, np.inf
+    lu, chord, lastStep, stalled = None, False, np.inf, 0
     for it in range(1, maxIt + 1):
         rn = float(np.linalg.norm(r, np.inf))
         hist.append(rn)
@@ -469,6 +469,14 @@ def _Newton(op, pInt, tol, maxIt):
         rNew = float(np.linalg.norm(r, np.inf))
         # converged: a full step below tol, or the residual fell 1e-13 below the start with a small step
         if alpha == 1.0 and (step < tol * max(1.0, float(np.max(pInt))) or (rNew < 1e-13 * rFirst and step < 1e-6)):
+            hist.append(rNew)
+            return pInt, hist, it, op.Jacobian(pInt)
+        # stalled at the round-off floor of the fluxes (graded grids, warm starts: the floor can lie above
+        # 1e-13 of the first residual): three fresh Newton steps below 1e-6 that no longer reduce it
+        floor = 1e3 * np.finfo(float).eps * float(np.max(np.abs(op.A))) * max(1.0, float(np.max(pInt))) ** 2
+        stalled = stalled + 1 if (not chord and rNew >= 0.9 * rn and rn < floor
+                                  and float(np.max(np.abs(dp))) < 1e-6) else 0
+        if stalled >= 3:
             hist.append(rNew)
             return pInt, hist, it, op.Jacobian(pInt)
     hist.append(float(np.linalg.norm(r, np.inf)))

@@ -22,7 +22,7 @@ from .grid import Grid
 from .perturbation import DynamicCoefficients
 from .static import SCHEMES, DefaultGrid, EquilibriumPosition, SolveStatic
 
-__all__ = ["CoefficientTable", "CacheDirectory", "TABLE_VERSION"]
+__all__ = ["CoefficientTable", "CacheDirectory", "TABLE_VERSION", "RichardsonTable"]
 
 #: bump when the discretisation changes, so that old cache files are not reused
 TABLE_VERSION = "reynolds-2"   # 2: default scheme 'auto' is central (was hybrid)
@@ -180,3 +180,41 @@ class CoefficientTable:
             return cls(frequencies=f["frequencies"], speeds=f["speeds"], stiffness=f["stiffness"],
                        damping=f["damping"], activeForce=f["activeForce"], positions=f["positions"],
                        key=str(f["key"]), meta=json.loads(str(f["meta"])))
+
+
+def RichardsonTable(fine, coarse, order=2.0):
+    """Richardson extrapolation of two tables on grids h and 2h: Z = Z_h + (Z_h - Z_2h) / (2^p - 1).
+
+    For coefficients that converge at order p with the grid (a family with the same mapping and half the
+    node counts), this removes the leading error term: the rig's film (docs/gas_bearing_rig.md) is
+    converged to < 1 % by two affordable grids where a single grid would need four times the nodes.
+
+    Args:
+        fine, coarse: :class:`CoefficientTable` of the same bearing, frequencies, speeds and load on grids
+            h and 2h.
+        order: p (2 for the central finite-volume scheme on a smooth grid family).
+
+    Returns:
+        :class:`CoefficientTable` (key = hash of both keys and p; meta holds both tables' descriptions).
+
+    Example:
+        >>> t = CoefficientTable(np.zeros(1), np.zeros(1), np.ones((1, 1, 2, 2)), np.ones((1, 1, 2, 2)),
+        ...                      np.ones((1, 1, 2, 0)), np.zeros((1, 2)))
+        >>> float(RichardsonTable(t, t).stiffness[0, 0, 0, 0])
+        1.0
+    """
+    for name in ("frequencies", "speeds"):
+        a, b = getattr(fine, name), getattr(coarse, name)
+        if a.shape != b.shape or not np.allclose(a, b, rtol=1e-12, atol=0.0):
+            raise InputError(f"RichardsonTable: the two tables have different {name}")
+    if not (np.isfinite(order) and order > 0):
+        raise InputError(f"RichardsonTable: order = {order!r}: must be > 0")
+    f = 1.0 / (2.0 ** order - 1.0)
+    ext = lambda a, b: a + (a - b) * f          # noqa: E731
+    key = hashlib.sha256(f"{fine.key}|{coarse.key}|{order!r}".encode()).hexdigest()
+    return CoefficientTable(frequencies=fine.frequencies, speeds=fine.speeds,
+                            stiffness=ext(fine.stiffness, coarse.stiffness), damping=ext(fine.damping, coarse.damping),
+                            activeForce=ext(fine.activeForce, coarse.activeForce),
+                            positions=ext(fine.positions, coarse.positions), key=key,
+                            fromCache=fine.fromCache and coarse.fromCache,
+                            meta={"richardson": {"order": order, "fine": fine.meta, "coarse": coarse.meta}})
