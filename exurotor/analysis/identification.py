@@ -10,13 +10,16 @@ from ..errors import ConvergenceError, InputError
 __all__ = ["IdentifyDamping"]
 
 
-def IdentifyDamping(t, x, guesses, tStart=0.0):
+def IdentifyDamping(t, x, guesses, tStart=0.0, realDecays=()):
     """Damping ratio and frequency of the first mode of a free decay, by a damped-sinusoid fit.
 
-    Fits ``x(t) = sum_k exp(-sigma_k t) (a_k cos(w_k t) + b_k sin(w_k t))``, one term per guess, by
-    nonlinear least squares in (sigma_k, w_k) with the amplitudes solved linearly; this is the log
-    decrement delta = 2 pi zeta / sqrt(1 - zeta^2) of each term, using the whole record instead of two
-    peaks (robust against a second mode in the signal).
+    Fits ``x(t) = sum_k exp(-sigma_k t) (a_k cos(w_k t) + b_k sin(w_k t)) + sum_m c_m exp(-r_m t)``, one
+    oscillatory term per guess and one real exponential per ``realDecays`` entry, by nonlinear least
+    squares in (sigma_k, w_k, r_m) with the amplitudes solved linearly; this is the log decrement
+    delta = 2 pi zeta / sqrt(1 - zeta^2) of each term, using the whole record instead of two peaks
+    (robust against a second mode in the signal). A non-oscillatory part of the decay (e.g. a real pole
+    of a frequency-dependent film or of a controller) must be given a real term: fitted by sinusoids
+    only, it biases the damping of the mode it overlaps.
 
     Args:
         t: sample times (s), increasing.
@@ -24,6 +27,7 @@ def IdentifyDamping(t, x, guesses, tStart=0.0):
         guesses: list of (zeta, w) starting values, one per mode in the signal (w in rad/s, > 0); the
             first is the mode whose result is returned.
         tStart: samples before this time (s) are ignored (e.g. the impulse itself).
+        realDecays: starting decay rates r_m (1/s, > 0) of real exponential terms (default none).
 
     Returns:
         (zeta, w): damping ratio (-) and damped frequency (rad/s) of the first term.
@@ -49,6 +53,10 @@ def IdentifyDamping(t, x, guesses, tStart=0.0):
         CheckFinite(f"guesses[{i}].zeta", z, where=w_)
         if not w > 0:
             raise InputError(f"{w_}: guesses[{i}].w = {w!r}: must be > 0 (rad/s)")
+    realDecays = list(realDecays)
+    for i, r in enumerate(realDecays):
+        if not (isinstance(r, (int, float, np.floating)) and math.isfinite(r) and r > 0):
+            raise InputError(f"{w_}: realDecays[{i}] = {r!r}: must be a finite decay rate > 0 (1/s)")
     keep = t >= CheckFinite("tStart", tStart, where=w_)
     t, x = t[keep] - t[keep][0], x[keep]
     scale = np.max(np.abs(x)) if x.size else 0.0
@@ -58,13 +66,16 @@ def IdentifyDamping(t, x, guesses, tStart=0.0):
     p0 = []
     for z, w in guesses:
         p0 += [z * w, w]
+    p0 += realDecays
+    nOsc = len(guesses)
 
     def Basis(p):
         cols = []
-        for k in range(len(guesses)):
+        for k in range(nOsc):
             s, w = p[2 * k], p[2 * k + 1]
             e = np.exp(-s * t)
             cols += [e * np.cos(w * t), e * np.sin(w * t)]
+        cols += [np.exp(-r * t) for r in p[2 * nOsc:]]
         return np.column_stack(cols)
 
     def Residual(p):

@@ -242,3 +242,20 @@ def test_identify_damping_recovers_two_mode_decay():
     assert zeta == pytest.approx(z1, rel=1e-8) and wd == pytest.approx(w1 * np.sqrt(1 - z1 ** 2), rel=1e-10)
     with pytest.raises(InputError, match="guesses\\[0\\].w"):
         IdentifyDamping(t, x, [(0.05, -1.0)])
+
+
+def test_identify_damping_needs_a_real_term_for_a_real_pole():
+    """The rig's closed loop (case D, vertical): a mode of 107 Hz, zeta 0.078, and a real pole of 115 1/s of
+    equal amplitude (the film's extra coordinates). Fitted after 15 ms by the sinusoid alone, the real pole
+    biases the damping by about -10 %; with one real term the fit is exact."""
+    from exurotor.analysis.identification import IdentifyDamping
+    t = np.linspace(0.0, 0.08, 8001)
+    wn, z = 2 * np.pi * 107.0, 0.078
+    wd = wn * np.sqrt(1 - z ** 2)
+    x = np.exp(-z * wn * t) * np.sin(wd * t) + np.exp(-115.0 * t)
+    biased, _ = IdentifyDamping(t, x, [(0.05, wd)], tStart=0.015)
+    assert (biased - z) / z < -0.05
+    zeta, w = IdentifyDamping(t, x, [(0.05, wd)], tStart=0.015, realDecays=[50.0])
+    assert zeta == pytest.approx(z, rel=1e-8) and w == pytest.approx(wd, rel=1e-10)
+    with pytest.raises(InputError, match="realDecays\\[0\\]"):
+        IdentifyDamping(t, x, [(0.05, wd)], realDecays=[-1.0])
