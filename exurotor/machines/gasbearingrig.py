@@ -23,7 +23,7 @@ from ..io import ReadTomlFile
 from ..modelfiles import ModelFile
 from ..units import HzToRadPerS, RpmToRadPerS
 
-__all__ = ["GasBearingRig", "LoadGasBearingRig", "RIG_MODEL"]
+__all__ = ["GasBearingRig", "LoadGasBearingRig", "RIG_MODEL", "CoarserGrid"]
 
 #: the shipped rig file
 RIG_MODEL = ModelFile("gas_bearing_rig.toml")
@@ -132,9 +132,18 @@ def _Grid(path, raw, grid):
         return grid
     g = raw.get("grid", [72, 24])
     try:
-        return Grid(int(g[0]), int(g[1]), float(raw.get("gridClustering", 0.0)))
+        return Grid(int(g[0]), int(g[1]), float(raw.get("gridClustering", 0.0)),
+                    orificeRefinement=float(raw.get("gridOrificeRefinement", 0.0)),
+                    orificeSource=str(raw.get("orificeSource", "annulus")))
     except (InputError, TypeError, ValueError, IndexError) as exc:
         raise ModelFileError(path, "gasBearingRig.grid", f"= {g!r}: {exc}") from None
+
+
+def CoarserGrid(grid):
+    """The grid with half the node counts and the same mapping (the coarse grid of a Richardson pair)."""
+    if grid.nTheta % 2 or grid.nZ % 2:
+        raise InputError(f"CoarserGrid: grid {grid.nTheta} x {grid.nZ}: Richardson extrapolation needs even node counts")
+    return replace(grid, nTheta=grid.nTheta // 2, nZ=grid.nZ // 2)
 
 
 def _StaticLoad(raw, base, gasNode):
@@ -158,7 +167,9 @@ def LoadGasBearingRig(path=None, model="frequency", speedsRpm=None, cacheDir=Non
         speedsRpm: spin speeds (rpm) of the coefficient table (default [0]); more than one gives a
             speed-dependent component (interpolated between speeds).
         cacheDir: CoefficientTable cache folder (default $EXUROTOR_CACHE_DIR or ~/.cache/exurotor).
-        grid: Reynolds Grid (default the file's ``grid`` and ``gridClustering``).
+        grid: Reynolds Grid (default the file's ``grid``, ``gridClustering``, ``gridOrificeRefinement`` and
+            ``orificeSource``). With ``gridRichardson = true`` in the file the table is the Richardson
+            extrapolation (order 2) of this grid and the one with half the node counts.
         overrides: dict changing rig unknowns: ``kxx``, ``kyy`` (ball-bearing support, N/m),
             ``feedLength`` (m), ``amplifierGain`` (-) (used by the calibration and the sensitivity study).
         progress: progress bar over the table speeds.
@@ -229,6 +240,11 @@ def LoadGasBearingRig(path=None, model="frequency", speedsRpm=None, cacheDir=Non
     speeds = RpmToRadPerS(np.array(rpm))
     table = CoefficientTable.Compute(bearing, w, speeds=speeds, load=load, grid=gr, cacheDir=cacheDir,
                                      progress=progress)
+    if raw.get("gridRichardson", False):   # extrapolated with the grid of half the node counts (order 2)
+        from ..reynolds.tables import RichardsonTable
+        coarse = CoarserGrid(gr)
+        table = RichardsonTable(table, CoefficientTable.Compute(bearing, w, speeds=speeds, load=load, grid=coarse,
+                                                                cacheDir=cacheDir, progress=progress), 2.0)
     if model == "frequency":
         gb = FrequencyDependentBearing.FromTable(gasNode, table, nPoles=int(raw.get("nPoles", 3)))
     else:

@@ -59,6 +59,8 @@ PIEZO_LIMIT_V = 100.0
 IDENTIFY_START_S = 0.015
 #: bearing amplitude (fraction of the clearance) up to which the linear film model is taken as valid
 LINEAR_FILM_FRACTION = 0.2
+#: excitation frequencies (Hz) of the film's grid-convergence check (the table spans 0-1500 Hz)
+GRID_CHECK_HZ = (0.0, 500.0, 1500.0)
 
 
 # ---------------------------------------------------------------------------------------------------------
@@ -224,11 +226,32 @@ def _StepRig(ctx):
     ctx.summary["rig"] = {"ndof": r.rotor.ndof, "nShaftDofs": r.rotor.nShaftDofs, "mass_kg": r.rotor.mass,
                           "staticLoad_N": list(r.staticLoad), "gasNode": r.gasNode, "sensorNode": r.sensorNode,
                           "clearance_m": r.bearing.clearance, "grid": [r.grid.nTheta, r.grid.nZ, r.grid.clustering],
+                          "gridOptions": r.grid.Describe(), "gridRichardson": bool(r.raw.get("gridRichardson", False)),
                           "filmStiffness0Hz_N_m": [float(K[0, 0]), float(K[1, 1])],
                           "filmDamping0Hz_Ns_m": [float(D[0, 0]), float(D[1, 1])],
                           "fitErrors": [float(f.fitError) for f in r.gasBearing.fits],
                           "reynoldsB_N_V": r0.reynoldsB.tolist(), "measuredB_N_V": r0.measuredB.tolist(),
                           "amplifierGain": r0.amplifierGain, "filterN_rad_s": FILTER_N}
+
+
+def _StepGridConvergence(ctx):
+    """The rig film on the grid family n, 2n, 4n of the file's grid: order, Richardson estimate, table error."""
+    from ..machines.gasbearingrig import CoarserGrid
+    from .gas_bearing_rig_grid import GridConvergence, GridFamily, RichardsonPairError
+    r0 = ctx.rig0
+    base = CoarserGrid(r0.grid) if r0.raw.get("gridRichardson", False) else r0.grid
+    fam = GridFamily(base, 3)
+    res = GridConvergence(r0.bearing, r0.staticLoad, fam, speedsRpm=(0.0, 2000.0, 4000.0),
+                          frequenciesHz=GRID_CHECK_HZ)
+    pair = RichardsonPairError(res)
+    ctx.summary["gridConvergence"] = {
+        "grids": [[g.nTheta, g.nZ] for g in fam], "orificeRefinement": base.orificeRefinement,
+        "orificeSource": base.orificeSource, "frequencies_Hz": list(GRID_CHECK_HZ), "rows": res.Rows(),
+        "observedOrder": {str(int(rpm)): {n: np.atleast_1d(p).tolist() for n, p in o.items()}
+                          for rpm, o in res.order.items()},
+        "tableError": {str(int(rpm)): e for rpm, e in pair.items()},
+        "maxTableError": max(v["vsEstimate"] for e in pair.values() for v in e.values())}
+    return ctx.summary["gridConvergence"]["maxTableError"]
 
 
 def _StepCampbell(ctx):
@@ -431,8 +454,11 @@ def _StepImpulses(ctx, table):
         ident[case] = {}
         for d, sig, ax in (("vertical", r.y, axs[0]), ("horizontal", r.x, axs[1])):
             lam = pred.eigenvalues[d]
-            # one damped sinusoid after the heavily damped film modes (zeta 0.2-0.5) have decayed
-            zi, wi = IdentifyDamping(r.t, sig, [(getattr(pred, d), lam.imag)], tStart=IDENTIFY_START_S)
+            # one damped sinusoid after the heavily damped film modes (zeta 0.2-0.5) have decayed, plus one
+            # real exponential: the closed loop has a real pole (115 1/s vertical, 260 1/s horizontal in
+            # case D) of about the mode's amplitude that a sinusoid-only fit turns into a 10 % damping bias
+            zi, wi = IdentifyDamping(r.t, sig, [(getattr(pred, d), lam.imag)], tStart=IDENTIFY_START_S,
+                                     realDecays=[abs(lam.real)])
             ident[case][d] = {"identified": zi, "predicted": getattr(pred, d),
                               "relError": (zi - getattr(pred, d)) / getattr(pred, d), "frequency_Hz": RadPerSToHz(wi)}
             ax.plot(r.t * 1e3, sig * 1e6, col, lw=0.8, label=f"case {case}: zeta = {zi:.3f}")
@@ -514,13 +540,14 @@ def Run(outDir, quick=False):
                    plt=_Plt())
     t0 = time.perf_counter()
     _StepRig(ctx)
+    gridError = None if quick else _StepGridConvergence(ctx)
     _StepCampbell(ctx)
     _StepSensitivity(ctx, _StepCalibration(ctx))
     _StepDampingMaps(ctx)
     table = _StepTable1(ctx)
     ident = _StepImpulses(ctx, table)
     _StepLimitCycles(ctx, table)
-    validation = ValidationCases(quick=quick, rig=ctx.rig0, ident=ident)
+    validation = ValidationCases(quick=quick, rig=ctx.rig0, ident=ident, gridError=gridError)
     ctx.summary["validation"] = {"passed": int(sum(c.passed for c in validation)), "total": len(validation)}
     ctx.summary["time_s"] = time.perf_counter() - t0
     return StudyResult(name=NAME, title=TITLE, summary=ctx.summary, figures=ctx.figures, validation=validation,
@@ -547,8 +574,9 @@ def _Notes(ctx, table):
         f"{'inside' if lc['withinLinearFilm'] else 'outside'} the linear film model (limit {LINEAR_FILM_FRACTION:g} C).")
 
 
-def ValidationCases(quick=False, rig=None, ident=None):
-    """Validation rows of the rig study (without the Run data: the model's checks only)."""
+def ValidationCases(quick=False, rig=None, ident=None, gridError=None):
+    """Validation rows of the rig study (without the Run data: the model's checks only; ``ident``: the
+    identified damping of the impulse responses, ``gridError``: the film table's grid error, from Run)."""
     from ..analysis.modalanalysis import ModalAnalysis
     from ..builders.eigen import ExudynEigenvalues
     from ..builders.flexible import CreateFlexibleRotor
@@ -569,10 +597,15 @@ def ValidationCases(quick=False, rig=None, ident=None):
                  0.0, 1e-6, "second method", "-", "same augmented matrices; eigen-solver round-off"))
     out.append(V(f"film force at {LINEAR_FILM_FRACTION:g} C vs linear K x (departure)", FilmNonlinearity(rig), 0.0, 0.1,
                  "second method", "-", "nonlinear static Reynolds solves; defines the linear-film limit"))
+    if gridError is not None:
+        out.append(V("rig film table: Richardson pair vs three-grid estimate (max rel. over K, D, B; 0/2000/4000 rpm)",
+                     gridError, 0.0, 1e-2, "second method", "-",
+                     "grids n, 2n, 4n refined at the orifices; table = pair (n, 2n) extrapolated at order 2"))
     if ident:
         for case, dd in ident.items():
             for d, v in dd.items():
                 out.append(V(f"identified (Exudyn impulse) vs predicted damping, case {case}, {d}", v["identified"],
-                             v["predicted"], 5e-2, "second method", "-",
-                             "zero-order hold of the PD law at the 1e-5 s step; one damped sinusoid fitted after 15 ms"))
+                             v["predicted"], 1e-2, "second method", "-",
+                             "one damped sinusoid and one real exponential fitted after 15 ms; the zero-order hold "
+                             "of the PD law at the 1e-5 s step changes the damping by < 0.1 % (discrete-time model)"))
     return out

@@ -1,6 +1,7 @@
 """Gas-bearing rig (Pierart & Santos): FE rotor with the frequency-dependent film, reduction, PD control."""
 
 import math
+import re
 
 import numpy as np
 import pytest
@@ -10,7 +11,7 @@ from exurotor.control.modefilter import DirectionalModes
 from exurotor.control.pd import ClosedLoop, ClosedLoopModes, PDController, RotorStateSpace
 from exurotor.control.reduction import PseudoModalReduction
 from exurotor.errors import InputError, ModelFileError
-from exurotor.machines.gasbearingrig import RIG_MODEL, LoadGasBearingRig
+from exurotor.machines.gasbearingrig import RIG_MODEL, CoarserGrid, LoadGasBearingRig
 from exurotor.studies import gas_bearing_rig as rigstudy
 
 
@@ -58,9 +59,12 @@ def test_python_control_vs_exudyn_log_decrement(rig, plant):
     for d, sig in (("vertical", r.y), ("horizontal", r.x)):
         p = poles[np.argmin(np.abs(poles - ef[d]))]
         zPc = -p.real / abs(p)
-        zId, wId = IdentifyDamping(r.t, sig, [(zPc, p.imag)], tStart=rigstudy.IDENTIFY_START_S)
-        # zero-order hold (one 1e-5 s step of delay) adds ~1-2 % damping; 5 % is the required bound
-        assert abs(zId - zPc) / zPc < 0.05
+        zId, wId = IdentifyDamping(r.t, sig, [(zPc, p.imag)], tStart=rigstudy.IDENTIFY_START_S,
+                                   realDecays=[abs(p.real)])
+        # the closed loop has a real pole of about the mode's amplitude: fitted with a real term the
+        # identification is exact to the zero-order hold of the loop (< 0.1 %, discrete-time model) and
+        # the integrator (0.3 % in the signal): 1 %. Without it the damping is 3-10 % low.
+        assert abs(zId - zPc) / zPc < 0.01
         assert abs(wId - p.imag) / p.imag < 1e-2
 
 
@@ -76,13 +80,18 @@ def test_rational_fit_vs_reynolds_coefficients(rig):
         assert np.max(np.abs(K - t.stiffness[0, k])) / np.max(np.abs(t.stiffness[0, k])) < 5e-3
         assert np.max(np.abs(D - t.damping[0, k])) / np.max(np.abs(t.damping[0, k])) < 5e-3
     # off-table frequencies: independent Reynolds solves (the fit interpolates, 3 poles)
-    eq = EquilibriumPosition(rig.bearing, rig.staticLoad, speed=0.0, grid=rig.grid)
+    # (the rig's table is the Richardson extrapolation of its grid and the one of half the node counts)
     wOff = 2 * np.pi * np.array([77.0, 333.0, 1234.0])
-    r = DynamicCoefficients(eq.solution, wOff, includeInputs=False)
+    rs = []
+    for g in (rig.grid, CoarserGrid(rig.grid)):
+        eq = EquilibriumPosition(rig.bearing, rig.staticLoad, speed=0.0, grid=g)
+        rs.append(DynamicCoefficients(eq.solution, wOff, includeInputs=False))
+    Kr = rs[0].stiffness + (rs[0].stiffness - rs[1].stiffness) / 3.0
+    Dr = rs[0].damping + (rs[0].damping - rs[1].damping) / 3.0
     for k, w in enumerate(wOff):
         K, D = gb.Coefficients(w, 0.0)
-        assert np.max(np.abs(K - r.stiffness[k])) / np.max(np.abs(r.stiffness[k])) < 5e-3
-        assert np.max(np.abs(D - r.damping[k])) / np.max(np.abs(r.damping[k])) < 5e-3
+        assert np.max(np.abs(K - Kr[k])) / np.max(np.abs(Kr[k])) < 5e-3
+        assert np.max(np.abs(D - Dr[k])) / np.max(np.abs(Dr[k])) < 5e-3
 
 
 def test_exudyn_eigenvalues_of_augmented_model(rig):
@@ -111,9 +120,10 @@ def test_case_a_unstable_and_growing_at_the_predicted_rate(rig):
     lam = z["A"].eigenvalues["vertical"]
     assert lam.real > 0
     r = rigstudy.SimulateImpulse(rig, rigstudy.CASES["A"], endTime=0.06, stepSize=2.5e-6, impulse=(0.0, 1e-3))
-    zId, _ = IdentifyDamping(r.t, r.y, [(-lam.real / abs(lam), lam.imag)], tStart=rigstudy.IDENTIFY_START_S)
-    # one-step zero-order hold of the loop adds an O(h) error: 5 % at h = 2.5e-6 s
-    assert abs(-zId * abs(lam) - lam.real) / lam.real < 0.05
+    zId, _ = IdentifyDamping(r.t, r.y, [(-lam.real / abs(lam), lam.imag)], tStart=rigstudy.IDENTIFY_START_S,
+                             realDecays=[abs(lam.real)])
+    # growth rate of the unstable mode, identified with the closed loop's real pole as its own term: 2 %
+    assert abs(-zId * abs(lam) - lam.real) / lam.real < 0.02
 
 
 def test_actuator_limit_is_the_film_force_at_full_stroke(rig):
@@ -140,7 +150,7 @@ def test_bad_input(rig, tmp_path, plant):
     (tmp_path / "gas_bearing.toml").write_text((RIG_MODEL.parent / "gas_bearing.toml").read_text())
     with pytest.raises(ModelFileError, match="sensorNode"):
         LoadGasBearingRig(p, cacheDir=tmp_path)
-    p.write_text(RIG_MODEL.read_text().replace("feedLength = 1.2e-3", "feedLength = -1.0"))
+    p.write_text(re.sub(r"\nfeedLength = [^ ]+", "\nfeedLength = -1.0", RIG_MODEL.read_text()))
     with pytest.raises(ModelFileError, match="feedLength"):
         LoadGasBearingRig(p, cacheDir=tmp_path)
     with pytest.raises(InputError, match="overrides"):
