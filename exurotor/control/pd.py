@@ -24,8 +24,8 @@ from ..analysis.statespace import StateMatrix
 from ..checks import CheckFinite, CheckInteger
 from ..errors import InputError, NumericalError
 
-__all__ = ["PDController", "RotorStateSpace", "ClosedLoop", "ClosedLoopModes", "DampingMap", "DampingMapResult",
-           "ModeDamping", "StableRange"]
+__all__ = ["PDController", "RotorStateSpace", "ClosedLoop", "ClosedLoopModes", "SampledClosedLoopModes",
+           "DampingMap", "DampingMapResult", "ModeDamping", "StableRange"]
 
 
 def _CheckFilterCorner(N, where):
@@ -189,6 +189,55 @@ def ClosedLoopModes(A, B, C, Kp, Kd=0.0, N=1e4, axes=None):
     if not np.all(np.isfinite(lam)):
         raise NumericalError("ClosedLoopModes: non-finite closed-loop eigenvalues")
     return lam.reshape(sh + (n + na,)), vec.reshape(sh + (n + na, n + na))
+
+
+def SampledClosedLoopModes(A, B, C, controller, samplePeriod):
+    """Closed-loop eigenvalues of (A, B, C) under the sampled PD law with zero-order hold (one sample of delay
+    in the output the plant sees), as continuous-time equivalents s = ln(z) / h.
+
+    The law is that of :class:`~exurotor.control.digital.DigitalPD` on every axis: at each sample
+    ``u = Kp e + Kd N (e - w)``, ``w += (1 - exp(-N h)) (e - w)``, held for one period; the plant is
+    discretised exactly for the hold (``control.c2d``, 'zoh'). As h -> 0 the result tends to
+    :func:`ClosedLoopModes` (error O(h)).
+
+    Args:
+        A, B, C: plant (one measured output per input). controller: :class:`PDController`.
+        samplePeriod: h (s), > 0.
+
+    Returns:
+        (n + nu,) complex eigenvalues (1/s); a mode with Re > 0 is unstable.
+
+    Example:
+        >>> A = np.array([[0.0, 1.0], [-1e4, -2.0]]); B = np.array([[0.0], [1.0]]); C = np.array([[1.0, 0.0]])
+        >>> lam = SampledClosedLoopModes(A, B, C, PDController(0.0, 0.0, 1e4), 1e-4)   # open loop: exact
+        >>> bool(np.allclose(np.sort_complex(lam), np.sort_complex(np.append(np.linalg.eigvals(A), -1e4)), rtol=1e-9))
+        True
+    """
+    import control
+    w = "SampledClosedLoopModes"
+    if not isinstance(controller, PDController):
+        raise InputError(f"{w}: controller = {controller!r}: must be a PDController")
+    h = CheckFinite("samplePeriod", samplePeriod, where=w)
+    if not h > 0:
+        raise InputError(f"{w}: samplePeriod = {samplePeriod!r}: allowed range (0, inf) s")
+    A, B, C = (np.asarray(X, float) for X in (A, B, C))
+    n, nu = A.shape[0], B.shape[1]
+    if A.shape != (n, n) or B.shape[0] != n or C.shape != (nu, n):
+        raise InputError(f"{w}: shapes A {A.shape}, B {B.shape}, C {C.shape}: need A (n, n), B (n, nu), C (nu, n)")
+    d = control.c2d(control.ss(A, B, C, np.zeros((nu, nu))), h, method="zoh")
+    Ad, Bd = np.asarray(d.A), np.asarray(d.B)
+    kp, kdn = controller.Kp, controller.Kd * controller.N
+    alpha = 1.0 - math.exp(-controller.N * h)
+    # states [x; w], e = -C x:  u = -(Kp + Kd N) C x - Kd N w
+    big = np.zeros((n + nu, n + nu))
+    big[:n, :n] = Ad - (kp + kdn) * Bd @ C
+    big[:n, n:] = -kdn * Bd
+    big[n:, :n] = -alpha * C
+    big[n:, n:] = (1.0 - alpha) * np.eye(nu)
+    z = np.linalg.eigvals(big).astype(complex)
+    if np.any(z == 0):
+        raise NumericalError(f"{w}: a sampled closed-loop eigenvalue is 0 (a dead-beat mode has no s equivalent)")
+    return np.log(z) / h
 
 
 def ModeDamping(lam, vec, nPlant, modeStates):

@@ -59,6 +59,8 @@ PIEZO_LIMIT_V = 100.0
 IDENTIFY_START_S = 0.015
 #: bearing amplitude (fraction of the clearance) up to which the linear film model is taken as valid
 LINEAR_FILM_FRACTION = 0.2
+#: time step (s) of the impulse responses = sample period of the digital PD law
+IMPULSE_STEP_S = 1e-5
 #: excitation frequencies (Hz) of the film's grid-convergence check (the table spans 0-1500 Hz)
 GRID_CHECK_HZ = (0.0, 500.0, 1500.0)
 
@@ -447,19 +449,25 @@ def _StepImpulses(ctx, table):
     plt = ctx.plt
     ident = {}
     fig, axs = plt.subplots(2, 1, figsize=(10, 6), sharex=True)
+    from ..control.pd import PDController, RotorStateSpace, SampledClosedLoopModes
     from ..progress import Progress
+    plant = RotorStateSpace(ctx.rig0.rotor, 0.0, ctx.rig0.InputMatrix(), ctx.rig0.OutputMatrix())
     for case, col in Progress(list(zip(("B", "C", "D"), ("r", "b", "g"))), desc="impulse responses"):
-        r = SimulateImpulse(ctx.rig0, CASES[case], endTime=0.08)
+        r = SimulateImpulse(ctx.rig0, CASES[case], endTime=0.08, stepSize=IMPULSE_STEP_S)
         pred = table[0][case]
+        # the same loop sampled with the zero-order hold of the run (1e-5 s): the hold's share of any difference
+        sampled = SampledClosedLoopModes(*plant, PDController(CASES[case] or 0.0, 0.0, FILTER_N), IMPULSE_STEP_S)
         ident[case] = {}
         for d, sig, ax in (("vertical", r.y, axs[0]), ("horizontal", r.x, axs[1])):
             lam = pred.eigenvalues[d]
+            ls = sampled[np.argmin(np.abs(sampled - lam))]
             # one damped sinusoid after the heavily damped film modes (zeta 0.2-0.5) have decayed, plus one
             # real exponential: the closed loop has a real pole (115 1/s vertical, 260 1/s horizontal in
             # case D) of about the mode's amplitude that a sinusoid-only fit turns into a 10 % damping bias
             zi, wi = IdentifyDamping(r.t, sig, [(getattr(pred, d), lam.imag)], tStart=IDENTIFY_START_S,
                                      realDecays=[abs(lam.real)])
             ident[case][d] = {"identified": zi, "predicted": getattr(pred, d),
+                              "predictedWithHold": float(-ls.real / abs(ls)),
                               "relError": (zi - getattr(pred, d)) / getattr(pred, d), "frequency_Hz": RadPerSToHz(wi)}
             ax.plot(r.t * 1e3, sig * 1e6, col, lw=0.8, label=f"case {case}: zeta = {zi:.3f}")
     for ax, d in zip(axs, ("vertical (y)", "horizontal (x)")):

@@ -76,3 +76,25 @@ def test_directional_modes_needs_both_directions():
     from exurotor.errors import NumericalError
     with pytest.raises(NumericalError, match="vertical"):
         DirectionalModes(np.array([-1 + 100j]), np.array([[1.0], [0.0]], complex), np.eye(2))
+
+
+def test_sampled_loop_tends_to_the_continuous_loop_at_first_order():
+    # a 1-DOF oscillator (100 Hz, zeta 0.02) under the PD law: the zero-order hold delays the law by about
+    # h/2, so the sampled eigenvalue differs from the continuous one (ClosedLoopModes) by O(h): halving h
+    # halves the difference (ratio 2 +- 5 %), and at h = 1e-5 s it is below 0.1 % of |lambda|
+    from exurotor.control.pd import ClosedLoopModes, SampledClosedLoopModes
+    wn, z, m = 2 * math.pi * 100.0, 0.02, 2.0
+    A = np.array([[0.0, 1.0], [-wn ** 2, -2 * z * wn]])
+    B = np.array([[0.0], [1.0 / m]])
+    C = np.array([[1.0, 0.0]])
+    c = PDController(-2e5, 40.0, 1e3)
+    lam, _ = ClosedLoopModes(A, B, C, c.Kp, c.Kd, c.N)
+    ref = lam[np.argmax(lam.imag)]
+    err = []
+    for h in (4e-5, 2e-5, 1e-5):
+        ls = SampledClosedLoopModes(A, B, C, c, h)
+        err.append(abs(ls[np.argmin(np.abs(ls - ref))] - ref))
+    assert err[0] / err[1] == pytest.approx(2.0, rel=0.05) and err[1] / err[2] == pytest.approx(2.0, rel=0.05)
+    assert err[2] / abs(ref) < 1e-3
+    with pytest.raises(InputError, match="samplePeriod"):
+        SampledClosedLoopModes(A, B, C, c, 0.0)
