@@ -168,8 +168,9 @@ def LoadGasBearingRig(path=None, model="frequency", speedsRpm=None, cacheDir=Non
             speed-dependent component (interpolated between speeds).
         cacheDir: CoefficientTable cache folder (default $EXUROTOR_CACHE_DIR or ~/.cache/exurotor).
         grid: Reynolds Grid (default the file's ``grid``, ``gridClustering``, ``gridOrificeRefinement`` and
-            ``orificeSource``). With ``gridRichardson = true`` in the file the table is the Richardson
-            extrapolation (order 2) of this grid and the one with half the node counts.
+            ``orificeSource``; with ``gridRichardson = true`` in the file, the table is the Richardson
+            extrapolation (order 2) of the file's grid and the one with half its node counts). A grid given
+            here is used alone.
         overrides: dict changing rig unknowns: ``kxx``, ``kyy`` (ball-bearing support, N/m),
             ``feedLength`` (m), ``amplifierGain`` (-) (used by the calibration and the sensitivity study).
         progress: progress bar over the table speeds.
@@ -240,7 +241,7 @@ def LoadGasBearingRig(path=None, model="frequency", speedsRpm=None, cacheDir=Non
     speeds = RpmToRadPerS(np.array(rpm))
     table = CoefficientTable.Compute(bearing, w, speeds=speeds, load=load, grid=gr, cacheDir=cacheDir,
                                      progress=progress)
-    if raw.get("gridRichardson", False):   # extrapolated with the grid of half the node counts (order 2)
+    if grid is None and raw.get("gridRichardson", False):   # the file's grid, extrapolated with half its nodes
         from ..reynolds.tables import RichardsonTable
         coarse = CoarserGrid(gr)
         table = RichardsonTable(table, CoefficientTable.Compute(bearing, w, speeds=speeds, load=load, grid=coarse,
