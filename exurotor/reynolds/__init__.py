@@ -11,7 +11,7 @@ __getattr__, __dir__, __all__ = LazyExports(__name__, {
     ".modelfile": ["LoadGasBearing"],
     ".static": ["StaticSolution", "SolveStatic", "EquilibriumPosition", "EquilibriumResult", "StaticStiffness"],
     ".perturbation": ["DynamicCoefficients", "DynamicCoefficientsResult", "ActiveForceCoefficients"],
-    ".tables": ["CoefficientTable", "CacheDirectory"],
+    ".tables": ["CoefficientTable", "CacheDirectory", "RichardsonTable"],
     ".rationalfit": ["RationalFit"],
     ".closedform": ["SmallEccentricityForce", "SmallEccentricityLoad", "ConcentricImpedance", "OcvirkLoad",
                     "OcvirkCoefficients", "SommerfeldLoad", "HighBearingNumberLoad"],
