@@ -133,6 +133,8 @@ class FilmGrid:
             orifice refinement).
         thetaSpacing (nTheta,): theta_{i+1} - theta_i (periodic); cvTheta (nTheta,), cvZeta (nZ,):
             control-volume widths (end rows: half volumes). On uniform theta both equal dTheta.
+        uniformTheta: True unless the grid is refined around the orifices (a bearing without injectors
+            ignores ``orificeRefinement``).
         area (nZ, nTheta): control-volume areas cvZeta x cvTheta in (theta, zeta).
         faces: arrays a, b (full node indices), coef (CV face length), spacing (node distance across the
             face), kind (0 theta, 1 zeta), cosf, sinf (of the face angle).
