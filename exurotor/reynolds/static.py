@@ -473,7 +473,9 @@ def _Newton(op, pInt, tol, maxIt):
             return pInt, hist, it, op.Jacobian(pInt)
         # stalled at the round-off floor of the fluxes (graded grids, warm starts: the floor can lie above
         # 1e-13 of the first residual): three fresh Newton steps below 1e-6 that no longer reduce it
-        floor = 1e3 * np.finfo(float).eps * float(np.max(np.abs(op.A))) * max(1.0, float(np.max(pInt))) ** 2
+        faceA = getattr(op, "A", None)     # diffusive face coefficients (an operator without them: no stall test)
+        floor = -1.0 if faceA is None else \
+            1e3 * np.finfo(float).eps * float(np.max(np.abs(faceA))) * max(1.0, float(np.max(pInt))) ** 2
         stalled = stalled + 1 if (not chord and rNew >= 0.9 * rn and rn < floor
                                   and float(np.max(np.abs(dp))) < 1e-6) else 0
         if stalled >= 3:
