@@ -62,14 +62,20 @@ def test_film_states_are_listed_apart_from_the_modes(rig, capsys):
     assert np.all(z < 0.5) and z.shape == (3, 4)
     film = np.array([[np.nan if v is None else v for v in row] for row in d["filmStates"]["dampingRatios"]])
     assert np.nanmax(film) >= 0.5 and np.isfinite(film).sum() >= 4
-    # the nearly real film state that enters the lowest modes at 4000 rpm (25.8 Hz, damping ratio 0.96)
+    # every heavily damped pole (damping ratio >= 0.5) of the loader's dense solution at 4000 rpm that lies
+    # among the listed modes' frequencies is a film state of the table (a nearly real one enters there)
     fHz = np.array([[np.nan if v is None else v for v in row] for row in d["filmStates"]["dampedFrequencies_Hz"]])
-    assert np.nanmin(np.abs(fHz[2] - 25.76)) < 0.01
-    # independent check that what is left are the rotor's modes: the rig with the film's synchronous
-    # coefficients (no extra coordinates) has its two lowest modes within 1 % of them at 0 rpm
-    sync = LoadGasBearingRig(speedsRpm=RPM_GRID, grid=Grid(*GRID, 0.0), model="synchronous")
-    fs = Campbell(sync.rotor, np.array(RPM_GRID) * RPM, nModes=2, method="dense").dampedFrequencies[0] / (2 * np.pi)
-    np.testing.assert_allclose(sorted(d["dampedFrequencies_Hz"][0][:2]), sorted(fs), rtol=0.01)
+    lam = Campbell(ref.rotor, np.array(RPM_GRID) * RPM, nModes=14, method="dense", track=False).eigenvalues[2]
+    lam = lam[lam.imag > 0]
+    top = np.nanmax(d["dampedFrequencies_Hz"][2])
+    heavy = lam.imag[(-lam.real / np.abs(lam) >= 0.5) & (lam.imag / (2 * np.pi) < top)] / (2 * np.pi)
+    assert heavy.size >= 1
+    for f in heavy:
+        assert np.nanmin(np.abs(fHz[2] - f)) < 1e-4 * f
+    # and what is left are the rotor's modes: every lightly damped pole of the dense solution up to the
+    # highest listed mode is listed as a mode (the partition is complete in both directions)
+    light = lam.imag[(-lam.real / np.abs(lam) < 0.5) & (lam.imag / (2 * np.pi) <= top * (1 + 1e-9))] / (2 * np.pi)
+    np.testing.assert_allclose(np.sort(light), np.sort(d["dampedFrequencies_Hz"][2]), rtol=1e-4)
     assert main(["campbell", str(path), "--rpm", "0", "4000", "3", "--modes", "4"]) == 0
     table = capsys.readouterr().out
     assert "film states: poles of the gas bearings' rational-fit coordinates" in table and "state1_Hz" in table

@@ -23,7 +23,7 @@ from ..io import ReadTomlFile
 from ..modelfiles import ModelFile
 from ..units import HzToRadPerS, RpmToRadPerS
 
-__all__ = ["GasBearingRig", "LoadGasBearingRig", "RIG_MODEL", "CoarserGrid"]
+__all__ = ["GasBearingRig", "LoadGasBearingRig", "RIG_MODEL", "CoarserGrid", "RigFileGrid"]
 
 #: the shipped rig file
 RIG_MODEL = ModelFile("gas_bearing_rig.toml")
@@ -144,6 +144,20 @@ def CoarserGrid(grid):
     if grid.nTheta % 2 or grid.nZ % 2:
         raise InputError(f"CoarserGrid: grid {grid.nTheta} x {grid.nZ}: Richardson extrapolation needs even node counts")
     return replace(grid, nTheta=grid.nTheta // 2, nZ=grid.nZ // 2)
+
+
+def RigFileGrid(path=None):
+    """The Reynolds grid a rig model file asks for (``grid``, ``gridClustering``, ``gridOrificeRefinement``,
+    ``orificeSource``), without its Richardson partner.
+
+    Args:
+        path: rig model file; default the shipped rig (:data:`RIG_MODEL`).
+    """
+    p = Path(path) if path is not None else RIG_MODEL
+    raw = ReadTomlFile(p).get("gasBearingRig")
+    if not isinstance(raw, dict):
+        raise ModelFileError(p, "gasBearingRig", "missing section (gasBearingFile, gasBearingNode, sensorNode)")
+    return _Grid(p, raw, None)
 
 
 def _StaticLoad(raw, base, gasNode):

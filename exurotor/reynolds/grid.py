@@ -82,6 +82,10 @@ class Grid:
             d["orificeSource"] = self.orificeSource
         return d
 
+    def __repr__(self):
+        # only the options that differ from a plain grid, as in Describe (and in the cache keys)
+        return "Grid(" + ", ".join(f"{k}={v!r}" for k, v in self.Describe().items()) + ")"
+
 
 def RefinedCoordinates(n, length, centres, halfWidth, refinement, periodic, samples=20000):
     """Node coordinates with density 1 + refinement * sum_k exp(-((x - c_k)/halfWidth)^4) (smooth plateau).

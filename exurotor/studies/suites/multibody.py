@@ -110,10 +110,12 @@ def GasBearingCases():
     from ...builders.eigen import ExudynEigenvalues
     from ...builders.flexible import CreateFlexibleRotor
     from ...builders.system import NewSystem
-    from ...reynolds.grid import Grid
+    from ...machines.gasbearingrig import CoarserGrid, RigFileGrid
     from ...reynolds.tables import CoefficientTable
     from ..gas_bearing_rig import LoadGasBearingRig
-    rig = LoadGasBearingRig(model="frequency")
+    # the fit is checked on one grid (the file's mapping at half its node counts, no Richardson pair), so
+    # the direct solve below sees exactly the film the fit was made from, at a quarter of the file's cost
+    rig = LoadGasBearingRig(model="frequency", grid=CoarserGrid(RigFileGrid()))
     SC, mbs = NewSystem()
     CreateFlexibleRotor(mbs, rig.rotor, speed=0.0, bearingForm="connector")
     mbs.Assemble()
@@ -122,8 +124,7 @@ def GasBearingCases():
     fit = rig.gasBearing.FitAt(0.0)
     w = rig.table.frequencies
     wOff = 0.5 * (w[1:] + w[:-1])
-    grid = Grid(*[int(v) for v in rig.raw.get("grid", [72, 24])])
-    direct = CoefficientTable.Compute(rig.bearing, wOff, speeds=[0.0], load=rig.staticLoad, grid=grid)
+    direct = CoefficientTable.Compute(rig.bearing, wOff, speeds=[0.0], load=rig.staticLoad, grid=rig.grid)
     Zd = direct.impedance[0]
     Zf = fit.Evaluate(wOff)
     scale = np.max(np.abs(Zd), axis=(1, 2))
