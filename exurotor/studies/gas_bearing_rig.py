@@ -61,6 +61,10 @@ IDENTIFY_START_S = 0.015
 LINEAR_FILM_FRACTION = 0.2
 #: time step (s) of the impulse responses = sample period of the digital PD law
 IMPULSE_STEP_S = 1e-5
+#: the impulse runs reduce the shaft to its stations plus 8 fixed-interface modes (cut-off 12.6 kHz, 5x the
+#: highest film pole 2.5 kHz): 0.29 against 0.55 CPU s for case D, disc history within 0.2 % of the full
+#: shaft's peak; the limit-cycle run of case A keeps the full shaft (no gain measured there)
+IMPULSE_REDUCED_MODES = 8
 #: excitation frequencies (Hz) of the film's grid-convergence check (the table spans 0-1500 Hz)
 GRID_CHECK_HZ = (0.0, 500.0, 1500.0)
 
@@ -460,7 +464,8 @@ def _StepImpulses(ctx, table):
     from ..progress import Progress
     plant = RotorStateSpace(ctx.rig0.rotor, 0.0, ctx.rig0.InputMatrix(), ctx.rig0.OutputMatrix())
     for case, col in Progress(list(zip(("B", "C", "D"), ("r", "b", "g"))), desc="impulse responses"):
-        r = SimulateImpulse(ctx.rig0, CASES[case], endTime=0.08, stepSize=IMPULSE_STEP_S)
+        r = SimulateImpulse(ctx.rig0, CASES[case], endTime=0.08, stepSize=IMPULSE_STEP_S,
+                            reducedModes=IMPULSE_REDUCED_MODES)
         pred = table[0][case]
         # the same loop sampled with the zero-order hold of the run (1e-5 s): the hold's share of any difference
         sampled = SampledClosedLoopModes(*plant, PDController(CASES[case] or 0.0, 0.0, FILTER_N), IMPULSE_STEP_S)
