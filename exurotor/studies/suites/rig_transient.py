@@ -1,0 +1,68 @@
+"""The controlled gas-bearing rig with the transient (nonlinear) film against its linear prediction.
+
+The rig of the study gas_bearing_rig (Pierart & Santos), case D (Kp = -1.5e5 V/m), 0 rpm, in
+Exudyn with the transient film at the gas bearing (:mod:`exurotor.studies.rig_transient`):
+
+* small impulse (2e-3 N s at the disc, journal orbit about 2 % of the clearance): the damping ratio
+  and frequency identified from the nonlinear run against the closed-loop eigenvalue of the rig's
+  linear model on the same film grid;
+* large impulse (0.12 N s, journal swinging about one clearance from its equilibrium): the orbit
+  stays inside the clearance (no stop at 0.9 of it) and its peak is compared with the linear
+  Exudyn run of the same impulse.
+
+Quick: film grid 36 x 12 (refined at the orifices); full: 72 x 24.
+"""
+
+import math
+
+from ..base import ValidationCase
+
+__all__ = ["TITLE", "ValidationCases", "DAMPING_TOLERANCE", "FREQUENCY_TOLERANCE", "LARGE_ORBIT_TOLERANCE"]
+
+TITLE = "Controlled gas-bearing rig with the transient film: small impulse = linear prediction, large impulse bounded"
+
+#: small impulse, identified vs eigenvalue damping ratio: the rig study's budget of the damped-sinusoid
+#: fit (its identified-vs-predicted rows); the film's own errors (impedance 5e-4, trapezoidal frequency
+#: shift (w h)^2/12 = 4e-6, rational fit 1e-3 of the linear side) are well inside it
+DAMPING_TOLERANCE = 1e-2
+#: small impulse, identified vs eigenvalue damped frequency: twice the rational fit's error of the linear film
+FREQUENCY_TOLERANCE = 2e-3
+#: large impulse, peak journal orbit nonlinear vs linear Exudyn run: the rig study's linear-film criterion
+#: (film force departure 10 % at 0.2 C, its V&V row); beyond it the linear model would not be usable
+LARGE_ORBIT_TOLERANCE = 0.1
+
+
+def ValidationCases(quick=False):
+    """Rows: small-impulse damping and frequency (vertical, horizontal), large-impulse peak orbit."""
+    from ..rig_transient import CompareImpulses, LoadRigForFilm, RigFilmGrid
+    rig = LoadRigForFilm(grid=RigFilmGrid(quick))
+    c = CompareImpulses(rig)
+    g = c["grid"]
+    tag = f"{g.nTheta}x{g.nZ}"
+    rows = []
+    small = c["small"]
+    ident = small["identified"] or {}
+    for d in ("vertical", "horizontal"):
+        v = ident.get(d, {})
+        rows.append(ValidationCase(
+            f"rig case D, small impulse: damping ratio, transient film vs linear eigenvalue, {d}, {tag}",
+            v.get("dampingRatio", math.nan), v.get("linearDampingRatio", math.nan), DAMPING_TOLERANCE,
+            "second method", "-", "damped sinusoid + real exponential fitted after 15 ms to the Exudyn run with the "
+                                  "transient film vs the closed-loop eigenvalue of the linear frequency-dependent film "
+                                  "(same grid, Reynolds actuator gain); 1 %: the rig study's fit budget"))
+        rows.append(ValidationCase(
+            f"rig case D, small impulse: damped frequency, transient film vs linear eigenvalue, {d}, {tag}",
+            v.get("frequency_Hz", math.nan), v.get("linearFrequency_Hz", math.nan), FREQUENCY_TOLERANCE,
+            "second method", "Hz", "same fit; 0.2 %: twice the rational-fit error of the linear film"))
+    large = c["large"]
+    run = large["run"]
+    note = (f"peak eccentricity ratio {run.peakEccentricityRatio:.3f} (equilibrium {run.eps[0]:.3f}), largest "
+            f"piezo voltage {run.piezoPeak:.3g} V" + (", saturated" if run.saturated else "") +
+            f"; linear Exudyn run (linear film connector) as reference; 10 %: the rig study's linear-film criterion")
+    if run.stopped:
+        note = f"STOPPED: {run.message}; " + note
+    rows.append(ValidationCase(
+        f"rig case D, large impulse: peak journal orbit / C, transient film vs linear run, bounded, {tag}",
+        math.nan if run.stopped else run.peakOrbitRatio, large["linearPeakOrbitRatio"], LARGE_ORBIT_TOLERANCE,
+        "second method", "-", note))
+    return rows
