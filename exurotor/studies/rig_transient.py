@@ -35,7 +35,7 @@ from .gas_bearing_rig import CASES, FILTER_N, IDENTIFY_START_S, IMPULSE_STEP_S, 
 
 __all__ = ["RigTransientRun", "ControlledFilm", "RigFilmGrid", "LoadRigForFilm", "SimulateRigTransient",
            "LinearPrediction", "LinearImpulse", "IdentifyRun", "CompareImpulses",
-           "MeasuredBAmplifierGain", "SMALL_IMPULSE", "LARGE_IMPULSE", "CASE"]
+           "MeasuredBAmplifierGain", "SummaryKeys", "FigureImpulses", "SMALL_IMPULSE", "LARGE_IMPULSE", "CASE"]
 
 #: the controlled case of the study compared (Kp = -1.5e5 V/m)
 CASE = "D"
@@ -273,9 +273,13 @@ def LinearImpulse(rig, Kp=CASES[CASE], impulse=SMALL_IMPULSE, speedRpm=0.0, endT
                            stepSize=stepSize, forceLimit=tuple(b * uLim), source="reynolds")
 
 
-def IdentifyRun(run, prediction, tStart=IDENTIFY_START_S):
+def IdentifyRun(run, prediction, tStart=IDENTIFY_START_S, coupled=False):
     """Damping ratio and frequency of the first vertical and horizontal mode identified from a run, with
     the fit of the rig study (one damped sinusoid and one real exponential after ``tStart``).
+
+    ``coupled``: fit both modes in each signal (two damped sinusoids): with spin the gyroscopic and
+    film cross-coupling put the vertical and the horizontal mode (4 % apart) into both x and y, and
+    one sinusoid fitted to the two biases the damping (by 8-15 % at 4000 rpm, measured).
 
     Returns:
         {'vertical'/'horizontal': {'dampingRatio', 'frequency_Hz', 'linearDampingRatio',
@@ -285,7 +289,10 @@ def IdentifyRun(run, prediction, tStart=IDENTIFY_START_S):
     for dn, sig in (("vertical", run.y), ("horizontal", run.x)):
         lam = prediction.eigenvalues[dn]
         z0 = getattr(prediction, dn)
-        zi, wi = IdentifyDamping(run.t, sig, [(z0, lam.imag)], tStart=tStart, realDecays=[abs(lam.real)])
+        other = "horizontal" if dn == "vertical" else "vertical"
+        lo = prediction.eigenvalues[other]
+        guesses = [(z0, lam.imag)] + ([(getattr(prediction, other), lo.imag)] if coupled else [])
+        zi, wi = IdentifyDamping(run.t, sig, guesses, tStart=tStart, realDecays=[abs(lam.real)])
         fl = RadPerSToHz(abs(lam.imag))
         out[dn] = {"dampingRatio": float(zi), "frequency_Hz": float(RadPerSToHz(wi)), "linearDampingRatio": float(z0),
                    "linearFrequency_Hz": float(fl), "dampingRelError": float((zi - z0) / z0),
@@ -313,8 +320,52 @@ def CompareImpulses(rig=None, speedRpm=0.0, Kp=CASES[CASE], small=SMALL_IMPULSE,
     out = {"linear": pred, "clearance_m": C, "grid": rig.grid, "amplifierGain": rig.amplifierGain}
     for key, imp in (("small", small), ("large", large)):
         run = SimulateRigTransient(rig, Kp, imp, speedRpm, endTime, stepSize, stopFraction=stopFraction)
-        ident = None if run.stopped or run.t[-1] < 2.0 * IDENTIFY_START_S else IdentifyRun(run, pred)
+        ident = (None if run.stopped or run.t[-1] < 2.0 * IDENTIFY_START_S else
+                 IdentifyRun(run, pred, coupled=speedRpm != 0.0))
         lin = LinearImpulse(rig, Kp, imp, speedRpm, endTime, stepSize) if linearRuns else None
         out[key] = {"run": run, "identified": ident, "linearRun": lin,
                     "linearPeakOrbitRatio": None if lin is None else float(np.max(lin.bearingRadius)) / C}
     return out
+
+
+def SummaryKeys(comparison, prefix="rig."):
+    """Flat summary keys of a :func:`CompareImpulses` result (damping ratios, frequencies, peaks, saturation)."""
+    c = comparison
+    g = c["grid"]
+    out = {f"{prefix}grid": f"{g.nTheta}x{g.nZ}", f"{prefix}case": CASE, f"{prefix}amplifierGain": c["amplifierGain"]}
+    for key, name in (("small", "smallImpulse"), ("large", "largeImpulse")):
+        d = c[key]
+        run, p = d["run"], f"{prefix}{name}."
+        out.update({f"{p}impulse_Ns": run.impulse, f"{p}peakEccentricityRatio": run.peakEccentricityRatio,
+                    f"{p}peakOrbitRatio": run.peakOrbitRatio, f"{p}linearPeakOrbitRatio": d["linearPeakOrbitRatio"],
+                    f"{p}piezoPeak_V": run.piezoPeak, f"{p}saturated": run.saturated,
+                    f"{p}saturatedFraction": run.saturatedFraction, f"{p}stopped": run.stopped,
+                    f"{p}wallTime_s": run.wallTime})
+        for dn, v in (d["identified"] or {}).items():
+            out.update({f"{p}{dn}.dampingRatio": v["dampingRatio"], f"{p}{dn}.linearDampingRatio": v["linearDampingRatio"],
+                        f"{p}{dn}.frequency_Hz": v["frequency_Hz"], f"{p}{dn}.linearFrequency_Hz": v["linearFrequency_Hz"]})
+    return out
+
+
+def FigureImpulses(outDir, comparison, name="rig_transient_impulses.png"):
+    """Disc response per unit impulse (um per N s), vertical and horizontal, small and large impulse,
+    transient film vs linear film connector; returns the PNG path."""
+    from ..plots import Pyplot, SaveFigureInto
+    plt = Pyplot()
+    fig, axs = plt.subplots(2, 2, figsize=(12, 6), sharex=True)
+    for j, key in enumerate(("small", "large")):
+        d = comparison[key]
+        run, lin = d["run"], d["linearRun"]
+        for i, (dn, a) in enumerate((("vertical (y)", "y"), ("horizontal (x)", "x"))):
+            ax = axs[i, j]
+            if lin is not None:
+                ax.plot(lin.t * 1e3, getattr(lin, a) / run.impulse * 1e6, "k", lw=1.6, alpha=0.5, label="linear film")
+            ax.plot(run.t * 1e3, getattr(run, a) / run.impulse * 1e6, "r", lw=0.7, label="transient film")
+            ax.set_ylabel(f"disc {dn} / impulse (um/(N s))")
+            ax.grid(alpha=0.3)
+            ax.legend(fontsize=7)
+        sat = f", piezo saturated {100 * run.saturatedFraction:.0f} % of the samples" if run.saturated else ""
+        axs[0, j].set_title(f"impulse {run.impulse:g} N s: peak eccentricity ratio {run.peakEccentricityRatio:.2f}{sat}",
+                            fontsize=8)
+        axs[1, j].set_xlabel("time (ms)")
+    return SaveFigureInto(fig, outDir, name)
