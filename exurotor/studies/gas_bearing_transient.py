@@ -15,6 +15,10 @@ bearing of the gas-bearing studies fed at a low supply pressure. Two independent
 Both use the same Reynolds grid (the coarse 36 x 12 preset with ``quick``, else the solver's
 default 72 x 24). Above the onset a longer run shows the limit cycle or the clear stop at the
 stated fraction of the clearance; a run-up with a small unbalance gives the waterfall.
+
+The controlled rig of the gas-bearing study (:mod:`~exurotor.studies.rig_transient`: flexible rotor,
+PD-controlled injector gaps, case D at 0 rpm) with the transient film at a small and a large impulse
+against its linear prediction: summary keys ``rig.*`` and a figure (its V&V rows: suite ``rig_transient``).
 """
 
 import dataclasses
@@ -258,6 +262,15 @@ def ValidationCases(quick=False):
     return rows
 
 
+# --- the controlled rig of the gas-bearing study with the transient film (studies.rig_transient) ---
+
+def _RigImpulses(quick):
+    """Small and large impulse of the rig (case D, 0 rpm) with the transient film: (summary keys, comparison)."""
+    from .rig_transient import CompareImpulses, LoadRigForFilm, RigFilmGrid, SummaryKeys
+    comp = CompareImpulses(LoadRigForFilm(grid=RigFilmGrid(quick)))
+    return SummaryKeys(comp), comp
+
+
 # --- figures -------------------------------------------------------------------------------------
 
 def _FigureOrbits(outDir, below, above, limit, rpmBelow, rpmAbove, rpmLimit, clearance):
@@ -367,7 +380,7 @@ def Run(outDir, quick=False):
     t0 = time.perf_counter()
     m = LoadWhirlModel()
     sim = m.simulation
-    bar = Progress(total=4, desc="gas_bearing_transient")
+    bar = Progress(total=5, desc="gas_bearing_transient")
     try:
         comp = OnsetComparison(quick)
         bar.update(1)
@@ -384,6 +397,8 @@ def Run(outDir, quick=False):
         bar.update(1)
         ratios = (0.25, 0.5, 1.0, 1.5, 2.0) if not quick else (0.5, 1.0)
         impErr, staticErr = _FilmChecks(m, plainGrid, comp["plain"]["linear"].speed, ratios)
+        bar.update(1)
+        rig = _RigImpulses(quick)
         bar.update(1)
     finally:
         bar.close()
@@ -414,6 +429,7 @@ def Run(outDir, quick=False):
         "grid": f"{plainGrid.nTheta}x{plainGrid.nZ}",
         "cost.nonlinearOnset_s": nl["wallTime"] + comp["hybrid"]["nonlinear"]["wallTime"],
         "cost.msPerStep": 1e3 * nl["wallTime"] / max(1, nl["steps"]),
+        **rig[0],
         "wallTime_s": time.perf_counter() - t0,
     }
     notes = (f"Linear onset {lin.rpm:.0f} rpm (whirl frequency ratio {lin.whirlFrequencyRatio:.3f}), nonlinear "
@@ -424,5 +440,8 @@ def Run(outDir, quick=False):
                                                  f"bounded orbit, largest eccentricity ratio {eLim.max():.3f}.") +
              " The rotor is rigid and horizontal; the weight sets the eccentricity (a vertical rotor on centred plain "
              "gas bearings would be unstable at almost any speed).")
+    from .rig_transient import FigureImpulses
+    figs.append((FigureImpulses(outDir, rig[1]), "The controlled gas-bearing rig (case D, 0 rpm) with the transient "
+                 "film vs the linear film: disc response per unit impulse, small (left) and large (right) impulse"))
     return StudyResult(name=NAME, title=TITLE, summary=summary, figures=figs, validation=ValidationCases(quick),
                        provenance=m.provenance, notes=notes)

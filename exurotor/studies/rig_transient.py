@@ -349,7 +349,7 @@ def SummaryKeys(comparison, prefix="rig."):
 
 def FigureImpulses(outDir, comparison, name="rig_transient_impulses.png"):
     """Disc response per unit impulse (um per N s), vertical and horizontal, small and large impulse,
-    transient film vs linear film connector; returns the PNG path."""
+    transient film vs linear film connector; returns the file name (for the figure list)."""
     from ..plots import Pyplot, SaveFigureInto
     plt = Pyplot()
     fig, axs = plt.subplots(2, 2, figsize=(12, 6), sharex=True)

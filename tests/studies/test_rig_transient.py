@@ -94,3 +94,18 @@ def test_saturated_actuator_with_the_measured_b(rig):
     run = rt.SimulateRigTransient(r2, impulse=rt.LARGE_IMPULSE, endTime=0.01)
     assert run.saturated and run.piezoPeak == pytest.approx(PIEZO_LIMIT_V)
     assert np.max(np.abs(np.concatenate([run.ux, run.uy]))) <= PIEZO_LIMIT_V / r2.amplifierGain * (1 + 1e-12)
+
+
+@pytest.mark.slow
+def test_study_summary_keys_and_figure(tmp_path):
+    """The gas_bearing_transient study's rig step: keys and figure; small-impulse keys agree with the
+    linear eigenvalue (as the V&V rows), the large orbit stays inside the clearance."""
+    from exurotor.studies import gas_bearing_transient as study
+    keys, comp = study._RigImpulses(True)
+    assert (tmp_path / rt.FigureImpulses(tmp_path, comp)).is_file()
+    for d in ("vertical", "horizontal"):
+        assert keys[f"rig.smallImpulse.{d}.dampingRatio"] == pytest.approx(
+            keys[f"rig.smallImpulse.{d}.linearDampingRatio"], rel=1e-2)
+    assert not keys["rig.largeImpulse.stopped"]
+    assert keys["rig.smallImpulse.peakOrbitRatio"] < 0.05 < 0.5 < keys["rig.largeImpulse.peakOrbitRatio"]
+    assert keys["rig.largeImpulse.peakEccentricityRatio"] < 0.9
