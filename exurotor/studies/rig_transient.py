@@ -167,9 +167,9 @@ def SimulateRigTransient(rig, Kp=CASES[CASE], impulse=SMALL_IMPULSE, speedRpm=0.
     Returns:
         :class:`RigTransientRun`.
     """
-    from exudyn.itemInterface import LoadForceVector
     from ..builders.controls import PreStepTasks
     from ..builders.flexible import CreateFlexibleRotor
+    from ..builders.stationload import CreateStationForce
     from ..builders.system import NewSystem, NodeCoordinates
     from ..builders.transientfilm import CreateTransientGasBearing, FilmLimitError, SimulateTransient
     from ..control.digital import DigitalPD
@@ -201,8 +201,7 @@ def SimulateRigTransient(rig, Kp=CASES[CASE], impulse=SMALL_IMPULSE, speedRpm=0.
                                 sensorNodes=[rig.sensorNode, rig.gasNode], stations=[rig.gasNode],
                                 initialVelocity=v0, reducedModes=None)
     station = items.stations[rig.gasNode]
-    mbs.AddLoad(LoadForceVector(markerNumber=station.markerPosition,
-                                loadVector=[rig.staticLoad[0], rig.staticLoad[1], 0.0]))
+    CreateStationForce(mbs, station, rig.staticLoad, name="gasBearingStaticLoad")
     film = ControlledFilm(TransientFilm(rig.bearing, grid=rig.grid))
     pd = PDController(0.0 if Kp is None else Kp, 0.0, FILTER_N)
     laws = [DigitalPD(pd, stepSize, uLim), DigitalPD(pd, stepSize, uLim)]
