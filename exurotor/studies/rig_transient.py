@@ -237,7 +237,8 @@ def SimulateRigTransient(rig, Kp=CASES[CASE], impulse=SMALL_IMPULSE, speedRpm=0.
     ux, uy = np.array(log["ux"]), np.array(log["uy"])
     u = np.abs(np.concatenate([ux, uy])) if ux.size else np.zeros(1)
     return RigTransientRun(t=t[:n], x=x[:n], y=y[:n], tb=tb, eps=eps,
-                           orbit=np.column_stack([xj - x0[0], yj - x0[1]]), clearance=rig.bearing.clearance, tu=np.array(log["t"]), ux=ux, uy=uy,
+                           orbit=np.column_stack([xj - x0[0], yj - x0[1]]), clearance=rig.bearing.clearance,
+                           tu=np.array(log["t"]), ux=ux, uy=uy,
                            piezoPeak=float(gain * u.max()), uLimit=float(uLim),
                            saturated=bool(laws[0].saturated or laws[1].saturated),
                            saturatedFraction=float(np.mean(u >= uLim * (1.0 - 1e-12))),
@@ -355,12 +356,12 @@ def FigureImpulses(outDir, comparison, name="rig_transient_impulses.png"):
     for j, key in enumerate(("small", "large")):
         d = comparison[key]
         run, lin = d["run"], d["linearRun"]
-        for i, (dn, a) in enumerate((("vertical (y)", "y"), ("horizontal (x)", "x"))):
+        for i, a in enumerate(("y", "x")):
             ax = axs[i, j]
             if lin is not None:
                 ax.plot(lin.t * 1e3, getattr(lin, a) / run.impulse * 1e6, "k", lw=1.6, alpha=0.5, label="linear film")
             ax.plot(run.t * 1e3, getattr(run, a) / run.impulse * 1e6, "r", lw=0.7, label="transient film")
-            ax.set_ylabel(f"disc {dn} / impulse (um/(N s))")
+            ax.set_ylabel(f"disc {a} / impulse (um/(N s))")
             ax.grid(alpha=0.3)
             ax.legend(fontsize=7)
         sat = f", piezo saturated {100 * run.saturatedFraction:.0f} % of the samples" if run.saturated else ""

@@ -3,9 +3,9 @@
 The rig of the study gas_bearing_rig (Pierart & Santos), case D (Kp = -1.5e5 V/m), 0 rpm, in
 Exudyn with the transient film at the gas bearing (:mod:`exurotor.studies.rig_transient`):
 
-* small impulse (2e-3 N s at the disc, journal orbit about 2 % of the clearance): the damping ratio
-  and frequency identified from the nonlinear run against the closed-loop eigenvalue of the rig's
-  linear model on the same film grid;
+* small impulse (2e-3 N s at the disc, journal orbit about 2 % of the clearance), 0 and 4000 rpm:
+  the damping ratio and frequency identified from the nonlinear run against the closed-loop
+  eigenvalue of the rig's linear model on the same film grid;
 * large impulse (0.12 N s, journal swinging about one clearance from its equilibrium): the orbit
   stays inside the clearance (no stop at 0.9 of it) and its peak is compared with the linear
   Exudyn run of the same impulse.
@@ -17,7 +17,8 @@ import math
 
 from ..base import ValidationCase
 
-__all__ = ["TITLE", "ValidationCases", "DAMPING_TOLERANCE", "FREQUENCY_TOLERANCE", "LARGE_ORBIT_TOLERANCE"]
+__all__ = ["TITLE", "ValidationCases", "DAMPING_TOLERANCE", "FREQUENCY_TOLERANCE", "LARGE_ORBIT_TOLERANCE",
+           "SPIN_RPM"]
 
 TITLE = "Controlled gas-bearing rig with the transient film: small impulse = linear prediction, large impulse bounded"
 
@@ -30,39 +31,51 @@ FREQUENCY_TOLERANCE = 2e-3
 #: large impulse, peak journal orbit nonlinear vs linear Exudyn run: the rig study's linear-film criterion
 #: (film force departure 10 % at 0.2 C, its V&V row); beyond it the linear model would not be usable
 LARGE_ORBIT_TOLERANCE = 0.1
+#: spin speed (rpm) of the second small-impulse comparison (Table 1 of the paper: 0, 2000, 4000 rpm)
+SPIN_RPM = 4000.0
 
 
-def ValidationCases(quick=False):
-    """Rows: small-impulse damping and frequency (vertical, horizontal), large-impulse peak orbit."""
-    from ..rig_transient import CompareImpulses, LoadRigForFilm, RigFilmGrid
-    rig = LoadRigForFilm(grid=RigFilmGrid(quick))
-    c = CompareImpulses(rig)
-    g = c["grid"]
-    tag = f"{g.nTheta}x{g.nZ}"
+def _SmallImpulseRows(ident, tag, fit=""):
+    """Damping-ratio and frequency rows (vertical, horizontal) of an identified small-impulse run."""
     rows = []
-    small = c["small"]
-    ident = small["identified"] or {}
     for d in ("vertical", "horizontal"):
-        v = ident.get(d, {})
+        v = (ident or {}).get(d, {})
         rows.append(ValidationCase(
             f"rig case D, small impulse: damping ratio, transient film vs linear eigenvalue, {d}, {tag}",
             v.get("dampingRatio", math.nan), v.get("linearDampingRatio", math.nan), DAMPING_TOLERANCE,
             "second method", "-", "damped sinusoid + real exponential fitted after 15 ms to the Exudyn run with the "
                                   "transient film vs the closed-loop eigenvalue of the linear frequency-dependent film "
-                                  "(same grid, Reynolds actuator gain); 1 %: the rig study's fit budget"))
+                                  f"(same grid, Reynolds actuator gain){fit}; 1 %: the rig study's fit budget"))
         rows.append(ValidationCase(
             f"rig case D, small impulse: damped frequency, transient film vs linear eigenvalue, {d}, {tag}",
             v.get("frequency_Hz", math.nan), v.get("linearFrequency_Hz", math.nan), FREQUENCY_TOLERANCE,
             "second method", "Hz", "same fit; 0.2 %: twice the rational-fit error of the linear film"))
+    return rows
+
+
+def ValidationCases(quick=False):
+    """Rows: small-impulse damping and frequency (vertical, horizontal) at 0 and 4000 rpm, large-impulse
+    peak orbit (0 rpm)."""
+    from ..rig_transient import (CompareImpulses, IdentifyRun, LinearPrediction, LoadRigForFilm, RigFilmGrid,
+                                 SimulateRigTransient)
+    rig = LoadRigForFilm(grid=RigFilmGrid(quick))
+    c = CompareImpulses(rig)
+    g = c["grid"]
+    tag = f"{g.nTheta}x{g.nZ}"
+    rows = _SmallImpulseRows(c["small"]["identified"], f"0 rpm, {tag}")
+    rig4 = LoadRigForFilm(grid=RigFilmGrid(quick), speedsRpm=[SPIN_RPM])
+    run4 = SimulateRigTransient(rig4, speedRpm=SPIN_RPM)
+    ident4 = None if run4.stopped else IdentifyRun(run4, LinearPrediction(rig4, speedRpm=SPIN_RPM), coupled=True)
+    rows += _SmallImpulseRows(ident4, f"{SPIN_RPM:.0f} rpm, {tag}", "; two damped sinusoids (the modes couple with spin)")
     large = c["large"]
     run = large["run"]
     note = (f"peak eccentricity ratio {run.peakEccentricityRatio:.3f} (equilibrium {run.eps[0]:.3f}), largest "
             f"piezo voltage {run.piezoPeak:.3g} V" + (", saturated" if run.saturated else "") +
-            f"; linear Exudyn run (linear film connector) as reference; 10 %: the rig study's linear-film criterion")
+            "; linear Exudyn run (linear film connector) as reference; 10 %: the rig study's linear-film criterion")
     if run.stopped:
         note = f"STOPPED: {run.message}; " + note
     rows.append(ValidationCase(
-        f"rig case D, large impulse: peak journal orbit / C, transient film vs linear run, bounded, {tag}",
+        f"rig case D, large impulse: peak journal orbit / C, transient film vs linear run, bounded, 0 rpm, {tag}",
         math.nan if run.stopped else run.peakOrbitRatio, large["linearPeakOrbitRatio"], LARGE_ORBIT_TOLERANCE,
         "second method", "-", note))
     return rows
