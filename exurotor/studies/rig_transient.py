@@ -34,7 +34,7 @@ from ..units import RadPerSToHz, RpmToRadPerS
 from .gas_bearing_rig import CASES, FILTER_N, IDENTIFY_START_S, IMPULSE_STEP_S, PIEZO_LIMIT_V
 
 __all__ = ["RigTransientRun", "ControlledFilm", "RigFilmGrid", "LoadRigForFilm", "SimulateRigTransient",
-           "LinearPrediction", "LinearImpulse", "IdentifyRun", "CompareImpulses",
+           "LinearPrediction", "LinearPredictionWithActuatorLag", "LinearImpulse", "IdentifyRun", "CompareImpulses",
            "MeasuredBAmplifierGain", "SummaryKeys", "FigureImpulses", "SMALL_IMPULSE", "LARGE_IMPULSE", "CASE"]
 
 #: the controlled case of the study compared (Kp = -1.5e5 V/m)
@@ -253,6 +253,38 @@ def LinearPrediction(rig, Kp=CASES[CASE], speedRpm=0.0):
     from ..control.modefilter import ClosedLoopDamping
     return ClosedLoopDamping(rig.rotor, RpmToRadPerS(speedRpm), rig.InputMatrix("reynolds"), rig.OutputMatrix(),
                              Kp, 0.0, FILTER_N)
+
+
+def LinearPredictionWithActuatorLag(rig, Kp=CASES[CASE], speedRpm=0.0, iterations=4):
+    """:func:`LinearPrediction` with the film's actuator dynamics: the active force per volt B(w) of the
+    film table (complex: the pressure lags the gap) at each mode's own frequency instead of B(0).
+
+    Per axis a = x, y, ``B(w) u = B'(w) u + (B''(w)/w) du/dt``: the loop with the input matrix B'(w) and a
+    derivative gain ``Kd = Kp B''/(B' w)`` of that axis (the mode's own axis: exact for the decoupled
+    axes at 0 rpm, an approximation with spin), ``w`` iterated to the mode's damped frequency.
+
+    Returns:
+        :class:`~exurotor.control.modefilter.DirectionalModeSet`.
+    """
+    from ..control.modefilter import ClosedLoopDamping, DirectionalModeSet
+    speed = RpmToRadPerS(speedRpm)
+    first = LinearPrediction(rig, Kp, speedRpm)
+    d = rig.rotor.NodeDofs(rig.gasNode)
+    out, stable = {}, first.stable
+    for dn, ax in (("vertical", 1), ("horizontal", 0)):
+        lam = first.eigenvalues[dn]
+        for _ in range(iterations):
+            w = abs(lam.imag)
+            Bw = rig.table.ActiveForce(w, speed) * rig.amplifierGain
+            Bin = np.zeros((rig.rotor.ndof, 2))
+            Bin[d[0], 0], Bin[d[1], 1] = Bw[0, 0].real, Bw[1, 1].real
+            b = Bw[ax, ax]
+            modes = ClosedLoopDamping(rig.rotor, speed, Bin, rig.OutputMatrix(), Kp, Kp * b.imag / (b.real * w),
+                                      FILTER_N)
+            lam = modes.eigenvalues[dn]
+        out[dn] = lam
+        stable = stable and modes.stable
+    return DirectionalModeSet(eigenvalues=out, stable=stable)
 
 
 def MeasuredBAmplifierGain(rig):

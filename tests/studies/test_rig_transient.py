@@ -79,7 +79,7 @@ def test_small_impulse_matches_the_linear_prediction_and_large_one_is_bounded(ri
     frequency 0.2 %); a flipped actuator sign would move the damping by ~8 % (case D vs -D)."""
     from exurotor.studies.suites.rig_transient import ValidationCases
     rows = ValidationCases(quick=True)
-    assert len(rows) == 9
+    assert len(rows) == 13
     failed = [(r.name, r.computed, r.reference) for r in rows if not r.passed]
     assert not failed, failed
     flipped = rt.LinearPrediction(rig, -CASES["D"])
@@ -109,3 +109,19 @@ def test_study_summary_keys_and_figure(tmp_path):
     assert not keys["rig.largeImpulse.stopped"]
     assert keys["rig.smallImpulse.peakOrbitRatio"] < 0.05 < 0.5 < keys["rig.largeImpulse.peakOrbitRatio"]
     assert keys["rig.largeImpulse.peakEccentricityRatio"] < 0.9
+
+
+def test_actuator_lag_prediction_reduces_to_the_static_gain_without_lag(rig):
+    """With B(w) = B(0) at every frequency the lag prediction is the study's linear prediction; with the
+    film's B(w) (pressure lagging the gap) the modes move, more with the measured-B amplifier gain."""
+    from dataclasses import replace
+    flat = np.broadcast_to(rig.table.activeForce[:, :1], rig.table.activeForce.shape).copy()
+    noLag = replace(rig, table=replace(rig.table, activeForce=flat))
+    a, b = rt.LinearPredictionWithActuatorLag(noLag), rt.LinearPrediction(rig)
+    for d in ("vertical", "horizontal"):
+        assert a.eigenvalues[d] == pytest.approx(b.eigenvalues[d], rel=1e-8)   # eigen-solver round-off
+    strong = rt.LoadRigForFilm(amplifierGain=rt.MeasuredBAmplifierGain(rig))
+    lag, static = rt.LinearPredictionWithActuatorLag(strong), rt.LinearPrediction(strong)
+    # the lag raises the frequency of both modes (measured: +0.4 % vertical, +1.1 % horizontal on 36 x 12)
+    assert lag.eigenvalues["vertical"].imag > static.eigenvalues["vertical"].imag * 1.002
+    assert lag.eigenvalues["horizontal"].imag > static.eigenvalues["horizontal"].imag * 1.005

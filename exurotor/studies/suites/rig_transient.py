@@ -5,7 +5,9 @@ Exudyn with the transient film at the gas bearing (:mod:`exurotor.studies.rig_tr
 
 * small impulse (2e-3 N s at the disc, journal orbit about 2 % of the clearance), 0 and 4000 rpm:
   the damping ratio and frequency identified from the nonlinear run against the closed-loop
-  eigenvalue of the rig's linear model on the same film grid;
+  eigenvalue of the rig's linear model on the same film grid; and at 0 rpm with the amplifier gain
+  that gives the measured B of the paper (the actuator then matters: the linear side takes the
+  film's active force B(w) at the mode frequency);
 * large impulse (0.12 N s, journal swinging about one clearance from its equilibrium): the orbit
   stays inside the clearance (no stop at 0.9 of it) and its peak is compared with the linear
   Exudyn run of the same impulse.
@@ -54,10 +56,10 @@ def _SmallImpulseRows(ident, tag, fit=""):
 
 
 def ValidationCases(quick=False):
-    """Rows: small-impulse damping and frequency (vertical, horizontal) at 0 and 4000 rpm, large-impulse
-    peak orbit (0 rpm)."""
-    from ..rig_transient import (CompareImpulses, IdentifyRun, LinearPrediction, LoadRigForFilm, RigFilmGrid,
-                                 SimulateRigTransient)
+    """Rows: small-impulse damping and frequency (vertical, horizontal) at 0 and 4000 rpm and with the
+    measured actuator gain, large-impulse peak orbit (0 rpm)."""
+    from ..rig_transient import (CompareImpulses, IdentifyRun, LinearPrediction, LinearPredictionWithActuatorLag,
+                                 LoadRigForFilm, MeasuredBAmplifierGain, RigFilmGrid, SimulateRigTransient)
     rig = LoadRigForFilm(grid=RigFilmGrid(quick))
     c = CompareImpulses(rig)
     g = c["grid"]
@@ -67,6 +69,11 @@ def ValidationCases(quick=False):
     run4 = SimulateRigTransient(rig4, speedRpm=SPIN_RPM)
     ident4 = None if run4.stopped else IdentifyRun(run4, LinearPrediction(rig4, speedRpm=SPIN_RPM), coupled=True)
     rows += _SmallImpulseRows(ident4, f"{SPIN_RPM:.0f} rpm, {tag}", "; two damped sinusoids (the modes couple with spin)")
+    # the rig's actuator authority (Reynolds B_yy = the measured 11 N/V): the film's active-force lag matters
+    rigB = LoadRigForFilm(grid=RigFilmGrid(quick), amplifierGain=MeasuredBAmplifierGain(rig))
+    identB = IdentifyRun(SimulateRigTransient(rigB), LinearPredictionWithActuatorLag(rigB))
+    rows += _SmallImpulseRows(identB, f"0 rpm, amplifier gain of the measured B, {tag}",
+                              "; linear side with the film's active force B(w) at the mode frequency")
     large = c["large"]
     run = large["run"]
     note = (f"peak eccentricity ratio {run.peakEccentricityRatio:.3f} (equilibrium {run.eps[0]:.3f}), largest "
