@@ -440,6 +440,14 @@ def Run(outDir, quick=False):
                                                  f"bounded orbit, largest eccentricity ratio {eLim.max():.3f}.") +
              " The rotor is rigid and horizontal; the weight sets the eccentricity (a vertical rotor on centred plain "
              "gas bearings would be unstable at almost any speed).")
+    rk = rig[0]
+    notes += (f" Controlled rig (case D, 0 rpm, {rk['rig.grid']}) with the transient film: small impulse damping "
+              f"{rk.get('rig.smallImpulse.vertical.dampingRatio', float('nan')):.4f} / "
+              f"{rk.get('rig.smallImpulse.horizontal.dampingRatio', float('nan')):.4f} (linear "
+              f"{rk.get('rig.smallImpulse.vertical.linearDampingRatio', float('nan')):.4f} / "
+              f"{rk.get('rig.smallImpulse.horizontal.linearDampingRatio', float('nan')):.4f}); large impulse: peak "
+              f"eccentricity ratio {rk['rig.largeImpulse.peakEccentricityRatio']:.3f}"
+              + (", stopped at the clearance fraction." if rk["rig.largeImpulse.stopped"] else "."))
     from .rig_transient import FigureImpulses
     figs.append((FigureImpulses(outDir, rig[1]), "The controlled gas-bearing rig (case D, 0 rpm) with the transient "
                  "film vs the linear film: disc response per unit impulse, small (left) and large (right) impulse"))

@@ -34,7 +34,7 @@ from ..units import RadPerSToHz, RpmToRadPerS
 from .gas_bearing_rig import CASES, FILTER_N, IDENTIFY_START_S, IMPULSE_STEP_S, PIEZO_LIMIT_V
 
 __all__ = ["RigTransientRun", "ControlledFilm", "RigFilmGrid", "LoadRigForFilm", "SimulateRigTransient",
-           "LinearPrediction", "LinearPredictionWithActuatorLag", "LinearImpulse", "IdentifyRun", "CompareImpulses",
+           "LinearPrediction", "LinearPredictionWithActuatorLag", "LinearImpulse", "ResponseDeviation", "IdentifyRun", "CompareImpulses",
            "MeasuredBAmplifierGain", "SummaryKeys", "FigureImpulses", "SMALL_IMPULSE", "LARGE_IMPULSE", "CASE"]
 
 #: the controlled case of the study compared (Kp = -1.5e5 V/m)
@@ -305,6 +305,16 @@ def LinearImpulse(rig, Kp=CASES[CASE], impulse=SMALL_IMPULSE, speedRpm=0.0, endT
                            stepSize=stepSize, forceLimit=tuple(b * uLim), source="reynolds")
 
 
+def ResponseDeviation(run, linearRun):
+    """Largest difference of the disc response (x and y) between a transient-film run and the linear run
+    of the same impulse, over the largest linear response (-): a comparison without a fit."""
+    n = min(run.t.size, linearRun.t.size)
+    if not np.allclose(run.t[:n], linearRun.t[:n], rtol=0.0, atol=1e-9):
+        raise InputError("ResponseDeviation: the two runs have different sample times")
+    return float(max(np.max(np.abs(getattr(run, a)[:n] - getattr(linearRun, a)[:n])) /
+                     np.max(np.abs(getattr(linearRun, a)[:n])) for a in ("x", "y")))
+
+
 def IdentifyRun(run, prediction, tStart=IDENTIFY_START_S, coupled=False):
     """Damping ratio and frequency of the first vertical and horizontal mode identified from a run, with
     the fit of the rig study (one damped sinusoid and one real exponential after ``tStart``).
@@ -343,7 +353,8 @@ def CompareImpulses(rig=None, speedRpm=0.0, Kp=CASES[CASE], small=SMALL_IMPULSE,
     Returns:
         dict: 'linear' (eigenvalue modes, DirectionalModeSet), 'small' / 'large': {'run':
         RigTransientRun, 'identified': :func:`IdentifyRun` (None for a stopped run), 'linearRun':
-        ImpulseResponse or None, 'linearPeakOrbitRatio': its largest journal displacement / C},
+        ImpulseResponse or None, 'linearPeakOrbitRatio': its largest journal displacement / C,
+        'responseDeviation': :func:`ResponseDeviation` or None},
         'clearance_m', 'grid', 'amplifierGain'.
     """
     rig = rig or LoadRigForFilm(speedsRpm=[speedRpm])
@@ -356,7 +367,8 @@ def CompareImpulses(rig=None, speedRpm=0.0, Kp=CASES[CASE], small=SMALL_IMPULSE,
                  IdentifyRun(run, pred, coupled=speedRpm != 0.0))
         lin = LinearImpulse(rig, Kp, imp, speedRpm, endTime, stepSize) if linearRuns else None
         out[key] = {"run": run, "identified": ident, "linearRun": lin,
-                    "linearPeakOrbitRatio": None if lin is None else float(np.max(lin.bearingRadius)) / C}
+                    "linearPeakOrbitRatio": None if lin is None else float(np.max(lin.bearingRadius)) / C,
+                    "responseDeviation": None if lin is None else ResponseDeviation(run, lin)}
     return out
 
 
@@ -370,7 +382,7 @@ def SummaryKeys(comparison, prefix="rig."):
         run, p = d["run"], f"{prefix}{name}."
         out.update({f"{p}impulse_Ns": run.impulse, f"{p}peakEccentricityRatio": run.peakEccentricityRatio,
                     f"{p}peakOrbitRatio": run.peakOrbitRatio, f"{p}linearPeakOrbitRatio": d["linearPeakOrbitRatio"],
-                    f"{p}piezoPeak_V": run.piezoPeak, f"{p}saturated": run.saturated,
+                    f"{p}responseDeviation": d["responseDeviation"], f"{p}piezoPeak_V": run.piezoPeak, f"{p}saturated": run.saturated,
                     f"{p}saturatedFraction": run.saturatedFraction, f"{p}stopped": run.stopped,
                     f"{p}wallTime_s": run.wallTime})
         for dn, v in (d["identified"] or {}).items():

@@ -79,7 +79,7 @@ def test_small_impulse_matches_the_linear_prediction_and_large_one_is_bounded(ri
     frequency 0.2 %); a flipped actuator sign would move the damping by ~8 % (case D vs -D)."""
     from exurotor.studies.suites.rig_transient import ValidationCases
     rows = ValidationCases(quick=True)
-    assert len(rows) == 13
+    assert len(rows) == 15
     failed = [(r.name, r.computed, r.reference) for r in rows if not r.passed]
     assert not failed, failed
     flipped = rt.LinearPrediction(rig, -CASES["D"])

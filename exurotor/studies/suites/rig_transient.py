@@ -20,7 +20,7 @@ import math
 from ..base import ValidationCase
 
 __all__ = ["TITLE", "ValidationCases", "DAMPING_TOLERANCE", "FREQUENCY_TOLERANCE", "LARGE_ORBIT_TOLERANCE",
-           "SPIN_RPM"]
+           "SPIN_RPM", "SPIN_DAMPING_TOLERANCE", "RESPONSE_TOLERANCE"]
 
 TITLE = "Controlled gas-bearing rig with the transient film: small impulse = linear prediction, large impulse bounded"
 
@@ -35,19 +35,25 @@ FREQUENCY_TOLERANCE = 2e-3
 LARGE_ORBIT_TOLERANCE = 0.1
 #: spin speed (rpm) of the second small-impulse comparison (Table 1 of the paper: 0, 2000, 4000 rpm)
 SPIN_RPM = 4000.0
+#: with spin: the fit of two modes 4 % apart in the 45 ms record scatters by 1 % each way with its start
+#: (measured on the linear Exudyn run alone: 0.3-0.6 %, on the transient run 0.7-1.2 %, 72 x 24)
+SPIN_DAMPING_TOLERANCE = 2e-2
+#: disc response of the small impulse, transient vs linear run, relative to the peak (no fit)
+RESPONSE_TOLERANCE = 1e-2
 
 
-def _SmallImpulseRows(ident, tag, fit=""):
+def _SmallImpulseRows(ident, tag, fit="", dampingTolerance=DAMPING_TOLERANCE,
+                      budget="1 %: the rig study's fit budget"):
     """Damping-ratio and frequency rows (vertical, horizontal) of an identified small-impulse run."""
     rows = []
     for d in ("vertical", "horizontal"):
         v = (ident or {}).get(d, {})
         rows.append(ValidationCase(
             f"rig case D, small impulse: damping ratio, transient film vs linear eigenvalue, {d}, {tag}",
-            v.get("dampingRatio", math.nan), v.get("linearDampingRatio", math.nan), DAMPING_TOLERANCE,
+            v.get("dampingRatio", math.nan), v.get("linearDampingRatio", math.nan), dampingTolerance,
             "second method", "-", "damped sinusoid + real exponential fitted after 15 ms to the Exudyn run with the "
                                   "transient film vs the closed-loop eigenvalue of the linear frequency-dependent film "
-                                  f"(same grid, Reynolds actuator gain){fit}; 1 %: the rig study's fit budget"))
+                                  f"(same grid, Reynolds actuator gain){fit}; {budget}"))
         rows.append(ValidationCase(
             f"rig case D, small impulse: damped frequency, transient film vs linear eigenvalue, {d}, {tag}",
             v.get("frequency_Hz", math.nan), v.get("linearFrequency_Hz", math.nan), FREQUENCY_TOLERANCE,
@@ -58,17 +64,30 @@ def _SmallImpulseRows(ident, tag, fit=""):
 def ValidationCases(quick=False):
     """Rows: small-impulse damping and frequency (vertical, horizontal) at 0 and 4000 rpm and with the
     measured actuator gain, large-impulse peak orbit (0 rpm)."""
-    from ..rig_transient import (CompareImpulses, IdentifyRun, LinearPrediction, LinearPredictionWithActuatorLag,
-                                 LoadRigForFilm, MeasuredBAmplifierGain, RigFilmGrid, SimulateRigTransient)
+    from ..rig_transient import (CompareImpulses, IdentifyRun, LinearImpulse, LinearPrediction,
+                                 LinearPredictionWithActuatorLag, LoadRigForFilm, MeasuredBAmplifierGain,
+                                 ResponseDeviation, RigFilmGrid, SimulateRigTransient)
     rig = LoadRigForFilm(grid=RigFilmGrid(quick))
     c = CompareImpulses(rig)
     g = c["grid"]
     tag = f"{g.nTheta}x{g.nZ}"
     rows = _SmallImpulseRows(c["small"]["identified"], f"0 rpm, {tag}")
+    rows.append(ValidationCase(
+        f"rig case D, small impulse: disc response, transient film vs linear run, 0 rpm, {tag}",
+        c["small"]["responseDeviation"], 0.0, RESPONSE_TOLERANCE, "second method", "-",
+        "largest difference of x(t), y(t) over 60 ms / largest linear response (no fit); 1 %"))
     rig4 = LoadRigForFilm(grid=RigFilmGrid(quick), speedsRpm=[SPIN_RPM])
     run4 = SimulateRigTransient(rig4, speedRpm=SPIN_RPM)
     ident4 = None if run4.stopped else IdentifyRun(run4, LinearPrediction(rig4, speedRpm=SPIN_RPM), coupled=True)
-    rows += _SmallImpulseRows(ident4, f"{SPIN_RPM:.0f} rpm, {tag}", "; two damped sinusoids (the modes couple with spin)")
+    rows += _SmallImpulseRows(ident4, f"{SPIN_RPM:.0f} rpm, {tag}", "; two damped sinusoids (the modes couple with spin)",
+                              SPIN_DAMPING_TOLERANCE, "2 %: two modes 4 % apart in a 45 ms record, the fit's start "
+                                                      "(10/15/20 ms) moves the identified damping by up to 1 % each way")
+    dev4 = ResponseDeviation(run4, LinearImpulse(rig4, speedRpm=SPIN_RPM))
+    rows.append(ValidationCase(
+        f"rig case D, small impulse: disc response, transient film vs linear run, {SPIN_RPM:.0f} rpm, {tag}", dev4, 0.0,
+        RESPONSE_TOLERANCE, "second method", "-",
+        "largest difference of x(t), y(t) over 60 ms / largest linear response (no fit); linear Exudyn run with the "
+        "linear film connector; 1 %: a 1 % damping error gives about 0.3 %"))
     # the rig's actuator authority (Reynolds B_yy = the measured 11 N/V): the film's active-force lag matters
     rigB = LoadRigForFilm(grid=RigFilmGrid(quick), amplifierGain=MeasuredBAmplifierGain(rig))
     identB = IdentifyRun(SimulateRigTransient(rigB), LinearPredictionWithActuatorLag(rigB))
