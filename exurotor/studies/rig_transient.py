@@ -18,7 +18,12 @@ and the controller moves the injector gaps, as the rig's linear model assumes:
 
 The linear prediction is the closed-loop eigenvalue of the rig's linear model (frequency-dependent
 film of the same grid, Reynolds actuator gain at 0 Hz, continuous PD law with the derivative filter):
-:func:`LinearPrediction`. :func:`CompareImpulses` runs a small and a large impulse.
+:func:`LinearPrediction`; with the film's active force at the mode frequency (the pressure lags the
+gap): :func:`LinearPredictionWithActuatorLag`; the same impulse with the linear film connector in
+Exudyn: :func:`LinearImpulse`. :func:`CompareImpulses` runs a small and a large impulse. With the
+file's amplifier gain (1) the Reynolds actuator gain is 40-50x below the paper's measured B;
+:func:`MeasuredBAmplifierGain` gives the gain of the real rig's authority. Measured numbers:
+docs/transient_film.md, "The controlled rig with the nonlinear film".
 """
 
 import math
