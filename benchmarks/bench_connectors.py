@@ -32,11 +32,9 @@ import sys
 import time
 from pathlib import Path
 
-os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")   # the numpy reference and any BLAS: one thread
-os.environ.setdefault("OMP_NUM_THREADS", "1")
-os.environ.setdefault("EXUDYN_SUPPRESS_UI_WINDOW_OPEN", "1")
-os.environ.setdefault("EXUDYN_NO_USER_SETTINGS", "1")
-os.environ.setdefault("EXUROTOR_NO_PROGRESS", "1")
+from timing import QuietEnvironment  # noqa: E402  (standard library only: numpy is not loaded yet)
+
+QuietEnvironment()
 
 import numpy as np  # noqa: E402
 import scipy.sparse.linalg as spl  # noqa: E402

@@ -14,13 +14,12 @@ shared machine), with the same spin speed to 2e-15.
 Run: .venv/bin/python benchmarks/bench_drive.py [simulatedSeconds]
 """
 
-import os
 import sys
 from pathlib import Path
 
-os.environ.setdefault("EXUDYN_SUPPRESS_UI_WINDOW_OPEN", "1")
-os.environ.setdefault("EXUDYN_NO_USER_SETTINGS", "1")
-os.environ.setdefault("EXUROTOR_NO_PROGRESS", "1")
+from timing import QuietEnvironment  # noqa: E402  (standard library only: numpy is not loaded yet)
+
+QuietEnvironment(oneBlasThread=False)
 
 import numpy as np  # noqa: E402
 

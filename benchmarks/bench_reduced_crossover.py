@@ -17,13 +17,12 @@ run are the robust numbers.
 Run: .venv/bin/python benchmarks/bench_reduced_crossover.py [n1 n2 ...]
 """
 
-import os
 import sys
 import time
 
-os.environ.setdefault("EXUDYN_SUPPRESS_UI_WINDOW_OPEN", "1")
-os.environ.setdefault("EXUDYN_NO_USER_SETTINGS", "1")
-os.environ.setdefault("EXUROTOR_NO_PROGRESS", "1")
+from timing import QuietEnvironment  # noqa: E402  (standard library only: numpy is not loaded yet)
+
+QuietEnvironment(oneBlasThread=False)
 
 import numpy as np  # noqa: E402
 import scipy.sparse.linalg as spl  # noqa: E402

@@ -26,11 +26,9 @@ absolute times are pessimistic, the ratios within one run are the steadier figur
 
 import os
 
-os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
-os.environ.setdefault("OMP_NUM_THREADS", "1")
-os.environ.setdefault("EXUROTOR_NO_PROGRESS", "1")
-os.environ.setdefault("EXUDYN_SUPPRESS_UI_WINDOW_OPEN", "1")
-os.environ.setdefault("EXUDYN_NO_USER_SETTINGS", "1")
+from timing import QuietEnvironment  # noqa: E402  (standard library only: numpy is not loaded yet)
+
+QuietEnvironment()
 
 import argparse  # noqa: E402
 import re  # noqa: E402

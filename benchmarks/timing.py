@@ -10,9 +10,21 @@ Example:
     (499500, True)
 """
 
+import os
 import time
 
-__all__ = ["Timings", "BestOf", "NumpyReference"]
+__all__ = ["QuietEnvironment", "Timings", "BestOf", "NumpyReference"]
+
+
+def QuietEnvironment(oneBlasThread=True):
+    """Set (unless already set) the environment of a benchmark run: no Exudyn window or user settings,
+    no progress bars and, by default, one BLAS/OpenMP thread. Call it before numpy or exudyn is imported.
+    """
+    names = ["EXUDYN_SUPPRESS_UI_WINDOW_OPEN", "EXUDYN_NO_USER_SETTINGS", "EXUROTOR_NO_PROGRESS"]
+    if oneBlasThread:
+        names += ["OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS"]
+    for name in names:
+        os.environ.setdefault(name, "1")
 
 
 def Timings(function, repeat):

@@ -49,7 +49,7 @@ from .connectors import SupportMarker
 from .controls import PreStepTasks
 from .stations import StationItems
 
-__all__ = ["TransientBearingItems", "CreateTransientGasBearing", "FilmLimitError", "SimulateTransient",
+__all__ = ["TransientBearingItems", "CreateTransientGasBearing", "FilmLimitError", "SimulateTransient", "SimulateToFilmLimit",
            "RotorPointMarker", "COUPLINGS"]
 
 #: couplings of the film to the rotor step (module docstring)
@@ -316,3 +316,20 @@ def SimulateTransient(mbs, endTime, stepSize, solver="GeneralizedAlpha", **kwarg
                 raise FilmLimitError(f"{items.name}: eccentricity ratio {eps[-1]:.4f} >= stopFraction "
                                      f"{items.stopFraction:g} at t = {t[-1]:.6g} s (run stopped)", (t, eps)) from err
         raise
+
+
+def SimulateToFilmLimit(mbs, endTime, stepSize, **kwargs):
+    """:func:`SimulateTransient` that reports a run stopped at a bearing's ``stopFraction`` instead of raising.
+
+    Returns:
+        (stopped, message, wallTime): True and the :class:`FilmLimitError` text when a journal reached its
+        stop fraction (the eccentricity history stays in the bearing items), the run's wall time (s).
+    """
+    import time
+    t0 = time.perf_counter()
+    stopped, message = False, ""
+    try:
+        SimulateTransient(mbs, endTime, stepSize, **kwargs)
+    except FilmLimitError as err:
+        stopped, message = True, str(err)
+    return stopped, message, time.perf_counter() - t0

@@ -149,8 +149,7 @@ def SimulateWhirl(model, bearing, speed, endTime, grid, perturbation=None, unbal
     """
     from ..builders import NewSystem
     from ..builders.rigid import CreateRigidRotor
-    from ..builders.transientfilm import (CreateTransientGasBearing, FilmLimitError, RotorPointMarker,
-                                          SimulateTransient)
+    from ..builders.transientfilm import CreateTransientGasBearing, RotorPointMarker, SimulateToFilmLimit
     from ..laws.linear import LinearBearingLaw
     sim, r = model.simulation, model.rotor
     ramp = hasattr(speed, "Speed")
@@ -171,13 +170,7 @@ def SimulateWhirl(model, bearing, speed, endTime, grid, perturbation=None, unbal
                                        localPosition=(0.0, 0.0, z), grid=grid, coupling=coupling,
                                        stopFraction=sim["stopFraction"], startPosition=eq) for z in zs]
     mbs.Assemble()
-    t0 = time.perf_counter()
-    stopped, message = False, ""
-    try:
-        SimulateTransient(mbs, endTime, h, progress=False)
-    except FilmLimitError as err:
-        stopped, message = True, str(err)
-    wall = time.perf_counter() - t0
+    stopped, message, wall = SimulateToFilmLimit(mbs, endTime, h, progress=False)
     t, x, y = rotor.Displacement(zs[-1])
     center = np.zeros(2) if ramp else eq
     spd = np.array([float(speed.Speed(v)) for v in t]) if ramp else np.full(t.size, s0)

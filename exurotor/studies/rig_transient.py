@@ -27,7 +27,6 @@ docs/transient_film.md, "The controlled rig with the nonlinear film".
 """
 
 import math
-import time
 from dataclasses import dataclass
 
 import numpy as np
@@ -176,7 +175,7 @@ def SimulateRigTransient(rig, Kp=CASES[CASE], impulse=SMALL_IMPULSE, speedRpm=0.
     from ..builders.flexible import CreateFlexibleRotor
     from ..builders.stationload import CreateStationForce
     from ..builders.system import NewSystem, NodeCoordinates
-    from ..builders.transientfilm import CreateTransientGasBearing, FilmLimitError, SimulateTransient
+    from ..builders.transientfilm import CreateTransientGasBearing, SimulateToFilmLimit
     from ..control.digital import DigitalPD
     from ..control.pd import PDController
     from ..model.rotor import RotorModel
@@ -228,13 +227,7 @@ def SimulateRigTransient(rig, Kp=CASES[CASE], impulse=SMALL_IMPULSE, speedRpm=0.
                                      grid=rig.grid, coupling=coupling, stopFraction=stopFraction,
                                      startPosition=x0, film=film)
     mbs.Assemble()
-    t0 = time.perf_counter()
-    stopped, message = False, ""
-    try:
-        SimulateTransient(mbs, endTime, stepSize, progress=False)
-    except FilmLimitError as err:
-        stopped, message = True, str(err)
-    wall = time.perf_counter() - t0
+    stopped, message, wall = SimulateToFilmLimit(mbs, endTime, stepSize, progress=False)
     t, x, y = items.Displacement(rig.sensorNode)
     tb, eps = bear.EccentricityHistory()
     _, xj, yj = bear.Orbit()
