@@ -4,7 +4,7 @@ The validation rotor of models/gas_bearing_transient.toml on two plain transient
 36 x 12 grid), generalized-alpha without numerical damping, 8900 rpm (below the onset near
 9340 rpm), started at the static equilibrium with 0.2 mm/s vertical velocity. For each coupling of
 :mod:`exurotor.builders.transientfilm` it prints CPU time per rotor step (this process: robust on a
-shared machine), film steps per rotor step, the ratio to the explicit coupling measured in the same
+shared machine), the ratio to the implicit coupling measured in the same
 run and the growth rate of the whirl mode from the orbit envelope (against the implicit coupling,
 which solves the film at every Newton iterate). Then the cost a film held as Exudyn ODE1
 coordinates would have: Exudyn's numerical Jacobian takes one residual evaluation per coordinate
@@ -36,7 +36,7 @@ def Main(endTime):
     speed = RpmToRadPerS(8900.0)
     h = 1e-4                                            # 64 steps per revolution at 9340 rpm
     rows = {}
-    for coupling in ("explicit", "linearised", "implicit"):
+    for coupling in ("linearised", "implicit"):
         c0 = time.process_time()
         run = SimulateWhirl(m, m.plain, speed, endTime, grid, coupling=coupling, stepSize=h)
         cpu = time.process_time() - c0
@@ -44,9 +44,9 @@ def Main(endTime):
         rows[coupling] = (cpu / run.steps, g, w / speed)
         print(f"{coupling:>10}: {1e3 * cpu / run.steps:7.2f} ms CPU per rotor step, growth rate {g:8.3f} 1/s, "
               f"whirl frequency ratio {w / speed:.4f}", flush=True)
-    base, ref = rows["explicit"][0], rows["implicit"][1]
+    base, ref = rows["implicit"][0], rows["implicit"][1]
     for k, (c, g, _) in rows.items():
-        print(f"{k:>10}: cost ratio to explicit {c / base:5.2f}, growth-rate error vs implicit {g - ref:+.4f} 1/s")
+        print(f"{k:>10}: cost ratio to implicit {c / base:5.2f}, growth-rate error vs implicit {g - ref:+.4f} 1/s")
     # ODE1 alternative: n film unknowns per bearing as Exudyn coordinates
     sol = SolveStatic(m.plain, (10e-6, -3e-6), speed, grid)
     op = FilmOperator(m.plain, FilmGridFor(m.plain, grid), sol.bearingNumber, 0.4, -0.12, sol.gaps)

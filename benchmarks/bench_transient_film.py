@@ -25,6 +25,7 @@ import time
 import numpy as np
 import scipy.sparse.linalg as spla
 
+from exurotor.builders.transientfilm import PredictedJournalState
 from exurotor.reynolds.static import SUPERLU_ORDERING
 from exurotor.reynolds.transient import TransientFilm
 from exurotor.reynolds.validation import PlainBearing
@@ -56,11 +57,14 @@ def RunSteps(films, bearing, speed, dt, nSteps, amplitude, linearised):
     def Step(k):
         for f, ph in zip(films, phases):
             pos, vel = Orbit(bearing, k, dt, speed, amplitude, ph)
-            f.Advance(dt, pos, vel, speed)
-            if linearised:
-                pn, vn = Orbit(bearing, k + 1, dt, speed, amplitude, ph)
-                f.Advance(dt, pos + dt * vel, vel, speed, commit=False)
-                f.Sensitivity()
+            if not linearised:
+                f.Advance(dt, pos, vel, speed)
+                continue
+            if k > 1:                                    # the step to k, predicted at k - 1: commit it at k
+                f.CommitLinearised(pos, vel)
+            acc = (vel - Orbit(bearing, k - 1, dt, speed, amplitude, ph)[1]) / dt if k > 1 else np.zeros(2)
+            f.Advance(dt, *PredictedJournalState(pos, vel, acc, dt), speed, commit=False)
+            f.Sensitivity()
     for k in range(1, STEPS_PER_REV + 1):
         Step(k)
     stats0 = [dict(f.stats) for f in films]

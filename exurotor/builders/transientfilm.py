@@ -10,20 +10,22 @@ object, stepped once per rotor step from exurotor's chained pre-step function
 (:func:`~exurotor.builders.controls.PreStepTasks`). Couplings (measured in docs/transient_film.md,
 section "The film in the Exudyn rotor"):
 
-* ``"linearised"`` (the default): the pre-step commits the last step with the converged journal
-  state, then advances the film once more (``commit=False``) to the predicted journal state at the
-  end of the coming step (x + h v, v) and takes its force sensitivities (``Sensitivity``); the
-  force user function returns that force corrected linearly to the solver's iterate. The rotor
-  sees the film force at its end-of-step state to second order in the prediction error (O(h^4)):
-  two film steps per rotor step, meant for implicit rotor solvers (generalized-alpha).
+* ``"linearised"`` (the default): the pre-step takes the journal state at the start of the step,
+  predicts it at the end (:func:`PredictedJournalState`: second order in position, with the
+  acceleration from the last two committed velocities), advances the film there
+  (``Advance(..., commit=False)``: one Newton solve) and takes the force sensitivities
+  (``Sensitivity``, extrapolated between refinements); the force user function returns that force
+  corrected linearly to the solver's iterate. The next pre-step stores the step at the converged
+  journal state by the same linear correction (``CommitLinearised``; a Newton solve there only
+  when its estimated error exceeds the film's tolerance), so the film state is the one whose force
+  the rotor was given. One film solve per rotor step; meant for implicit rotor solvers
+  (generalized-alpha). A film object without ``CommitLinearised`` is committed by ``Advance``.
 * ``"implicit"``: the force user function advances the film from its last committed
   state to the solver's time at the solver's iterate (``Advance(..., commit=False)``), so the film
   force is consistent with the rotor state at the end of the step (Newton iterates of an implicit
   solver, stages of an explicit one); the pre-step of the next step commits the step with the
-  converged state. Cost: one film step per force evaluation (+ one for the commit).
-* ``"explicit"``: the pre-step advances the film once per step to the predicted journal state at
-  the end of the step (x + h v, v) and the force is held during the step: one film step per rotor
-  step, a lag error O(h).
+  converged state. Cost: one film step per force evaluation (+ one for the commit): the reference
+  for the linearised coupling, and the coupling for explicit rotor solvers.
 
 Film states as Exudyn ODE1 coordinates (one per film node) would hand Exudyn a dense numerical
 Jacobian of the size of the film grid: not offered (cost in the doc).
@@ -50,10 +52,10 @@ from .controls import PreStepTasks
 from .stations import StationItems
 
 __all__ = ["TransientBearingItems", "CreateTransientGasBearing", "FilmLimitError", "SimulateTransient", "SimulateToFilmLimit",
-           "RotorPointMarker", "COUPLINGS"]
+           "RotorPointMarker", "PredictedJournalState", "COUPLINGS"]
 
 #: couplings of the film to the rotor step (module docstring)
-COUPLINGS = ("linearised", "implicit", "explicit")
+COUPLINGS = ("linearised", "implicit")
 _FILMS_KEY = "exurotor.transientFilms"
 
 
@@ -73,7 +75,7 @@ class TransientBearingItems:
         connector: the CartesianSpringDamper (support -> journal).
         markers: (support marker, journal marker).
         film: the TransientFilm (pressure field, force, time).
-        coupling: 'implicit' or 'explicit'.
+        coupling: one of :data:`COUPLINGS`.
         stopFraction: eccentricity ratio at which the run stops (-).
         name: item name.
         history: committed steps as lists t (s), x, y (m), eps (-).
@@ -190,10 +192,13 @@ def CreateTransientGasBearing(mbs, station, bearing, speed, support=None, localP
         v = mbs.GetObjectOutput(con, velocity)
         return np.array([d[0], d[1]]), np.array([v[0], v[1]])
 
-    def Advance(dt, x, v, s, commit):
+    def Inside(x):
         if np.hypot(*x) >= clearance:
             raise FilmLimitError(f"{name}: journal position ({x[0]:.4g}, {x[1]:.4g}) m is at or beyond the "
                                  f"clearance {clearance:g} m", items.EccentricityHistory())
+
+    def Advance(dt, x, v, s, commit):
+        Inside(x)
         items.filmSteps += 1
         return np.asarray(film.Advance(dt, x, v, s, gaps=gaps, commit=commit), dtype=float)
 
@@ -205,34 +210,39 @@ def CreateTransientGasBearing(mbs, station, bearing, speed, support=None, localP
         st["memo"] = None
         _Record(items, t, x, clearance)
 
-    if coupling == "explicit":
-        def TaskExplicit(mbs, t):
-            # state at the start of the step; t is its end: predict the journal there, hold the force
-            dt = t - film.time
-            if dt <= 0.0:
+    if coupling == "linearised":
+        commitLinearised = getattr(film, "CommitLinearised", None)
+
+        def CommitStep(mbs, t):
+            # the converged state of the step just done: stored by the linear correction the rotor saw
+            if commitLinearised is None or st["lin"] is None or t <= film.time:
+                Commit(mbs, t)
                 return
             x, v = JournalState(mbs)
-            xp = x + dt * v
-            st["held"] = Advance(dt, xp, v, speedOf(mbs, t), True)
-            _Record(items, t, xp, clearance)
-        PreStepTasks(mbs).append(TaskExplicit)
+            Inside(x)
+            st["held"] = np.asarray(commitLinearised(x, v), dtype=float)
+            st["memo"] = None
+            _Record(items, t, x, clearance)
 
-        def UFfilm(mbs, t, itemNumber, displacement, velocity, stiffness, damping, offset):
-            f = st["held"]
-            return [-f[0], -f[1], stiffness[2] * displacement[2] + damping[2] * velocity[2]]
-    elif coupling == "linearised":
         def TaskLinearised(mbs, t):
-            Commit(mbs, st["tPrev"])
+            CommitStep(mbs, st["tPrev"])
             st["tPrev"] = t
             dt = t - film.time
             if dt <= 0.0:
                 return
             x, v = JournalState(mbs)
-            xp = x + dt * v
-            f = Advance(dt, xp, v, speedOf(mbs, t), False)
+            a = JournalAcceleration(v, film.time)
+            xp, vp = PredictedJournalState(x, v, a, dt)
+            f = Advance(dt, xp, vp, speedOf(mbs, t), False)
             sx, sv = film.Sensitivity()
-            st["lin"] = (f, xp, v, np.asarray(sx, float), np.asarray(sv, float))
-        st["lin"] = None
+            st["lin"] = (f, xp, vp, np.asarray(sx, float), np.asarray(sv, float))
+
+        def JournalAcceleration(v, t):
+            # backward difference of the committed journal velocities (0 at the first step)
+            vLast, tLast = st["vLast"]
+            st["vLast"] = (v, t)
+            return (v - vLast) / (t - tLast) if t > tLast else np.zeros(2)
+        st["lin"], st["vLast"] = None, (np.zeros(2), 0.0)
         PreStepTasks(mbs).append(TaskLinearised)
 
         def UFfilm(mbs, t, itemNumber, displacement, velocity, stiffness, damping, offset):
@@ -270,6 +280,17 @@ def CreateTransientGasBearing(mbs, station, bearing, speed, support=None, localP
     mbs.SetObjectParameter(con, "springForceUserFunction", UFfilm)
     mbs.variables.setdefault(_FILMS_KEY, []).append(items)
     return items
+
+
+def PredictedJournalState(position, velocity, acceleration, dt):
+    """Journal state at the end of a step of dt (s) predicted from the state at its start: position (m),
+    velocity (m/s) and acceleration (m/s^2) (Taylor to second order in position, first in velocity).
+
+    Example:
+        >>> PredictedJournalState(np.zeros(2), np.array([1.0, 0.0]), np.array([0.0, 2.0]), 0.5)
+        (array([0.5 , 0.25]), array([1., 1.]))
+    """
+    return position + dt * velocity + (0.5 * dt * dt) * acceleration, velocity + dt * acceleration
 
 
 def _Record(items, t, x, clearance):

@@ -41,6 +41,7 @@ from .geometry import GasBearing
 from .grid import Grid
 from .static import SCHEMES, SUPERLU_ORDERING, DefaultGrid, FilmGridFor, SolveStatic
 from .transientoperator import FastFilmOperator
+from .transientsensitivity import KeptSensitivities
 
 __all__ = ["TransientFilm", "TIME_SCHEMES", "CoarseGrid"]
 
@@ -77,7 +78,9 @@ class TransientFilm:
         time: time of the stored state (s), 0 at :meth:`Start`.
         position, velocity: journal position (m) and velocity (m/s) of the stored state.
         eccentricityRatio: |position| / C.
-        stats: counters: steps (since Start), iterations (Newton), factorisations, adjointSolves (cumulative).
+        stats: counters: steps (since Start); evaluations (calls of Advance), iterations (Newton),
+            factorisations, sensitivityRefinements, sensitivitySolves (back-substitutions of the
+            refinements), linearCommits (:meth:`CommitLinearised` without Newton), cumulative.
 
     Example:
         >>> from exurotor.reynolds.geometry import GasBearing
@@ -119,12 +122,13 @@ class TransientFilm:
         self._sigma1 = bearing.SqueezeNumber(1.0)                       # s
         self._forceScale = bearing.gas.ambientPressure * bearing.radius ** 2
         self._op = FastFilmOperator(bearing, self.fg, scheme)
-        self._adjoint, self._adjointRhs = None, None
+        self._kept, self._forceRows = KeptSensitivities(), None
         self._nominalGaps = bearing.InjectorGaps()
         self._lu, self._active, self._cache = None, None, []
         self._last = None
         self._state = None
-        self.stats = {"steps": 0, "iterations": 0, "factorisations": 0, "adjointSolves": 0}
+        self.stats = {"steps": 0, "evaluations": 0, "iterations": 0, "factorisations": 0, "sensitivitySolves": 0,
+                      "sensitivityRefinements": 0, "linearCommits": 0}
 
     # --- state ------------------------------------------------------------------------------------
     @property
@@ -228,7 +232,7 @@ class TransientFilm:
                        "position": pos, "velocity": np.zeros(2), "speed": speed, "gaps": g,
                        "force": self._Force(pInt), "pMax": max(1.0, float(pInt.max())), "pMin": float(pInt.min())}
         self._lu, self._active, self._cache = None, None, []
-        self._last = None
+        self._last, self._kept = None, KeptSensitivities()
         self.stats["steps"] = 0
         return self._state["force"].copy()
 
@@ -281,6 +285,7 @@ class TransientFilm:
         c = self.bearing.clearance
         op = self._op
         op.Update(self.bearing.BearingNumber(speed), pos[0] / c, pos[1] / c, g)
+        self.stats["evaluations"] += 1
         alpha, beta = self._History(dt)
         h = op.hNode
         hDot = -(vel[0] * self._cos + vel[1] * self._sin) / c
@@ -304,18 +309,24 @@ class TransientFilm:
         self._Select(op.x, op.y, alpha, guess, diag)
         pInt = self._Newton(Residual, diag, guess, dt)
         force = self._Force(pInt)
-        self._last = {"base": self.stats["steps"], "dt": dt, "P": pInt, "diag": diag, "sa": sa,
-                      "rate": alpha * pInt - beta,
-                      "x": op.x, "y": op.y, "lam": op.lam, "gaps": g}
+        self._last = {"base": self.stats["steps"], "dt": dt, "P": pInt, "diag": diag, "sa": sa, "alpha": alpha,
+                      "rate": alpha * pInt - beta, "force": force, "position": pos, "velocity": vel, "speed": speed,
+                      "x": op.x, "y": op.y, "lam": op.lam, "gaps": g, "sensitivity": None,
+                      "evaluation": self.stats["evaluations"]}
         if commit:
-            st["Pold"], st["dtOld"], st["rateOld"] = st["P"], dt, st["rate"]
-            st.update(P=pInt, rate=self._last["rate"], time=st["time"] + dt, position=pos, velocity=vel,
-                      pMax=max(1.0, float(pInt.max())), pMin=float(pInt.min()),
-                      speed=speed, gaps=g, force=force)
-            self.stats["steps"] += 1
-            self._last["base"] = self.stats["steps"]
-            self._last["dt"] = None                              # the next step starts from the history
+            self._Commit(self._last)
         return force.copy()
+
+    def _Commit(self, step):
+        """Store an evaluated step (a dict as ``_last``) as the new state."""
+        st = self._state
+        p = step["P"]
+        st["Pold"], st["dtOld"], st["rateOld"] = st["P"], step["dt"], st["rate"]
+        st.update(P=p, rate=step["rate"], time=st["time"] + step["dt"], position=step["position"],
+                  velocity=step["velocity"], pMax=max(1.0, float(p.max())), pMin=float(p.min()),
+                  speed=step["speed"], gaps=step["gaps"], force=step["force"])
+        self.stats["steps"] += 1
+        self._last = dict(step, base=self.stats["steps"], dt=None)    # the next step starts from the history
 
     def _History(self, dt):
         """(alpha, beta) of dP/dt = alpha P - beta at the end of the step."""
@@ -425,18 +436,23 @@ class TransientFilm:
         q = self._area * (pInt - 1.0)
         return -self._forceScale * np.array([q @ self._cos, q @ self._sin])
 
-    def Sensitivity(self, tolerance=1e-3):
+    def Sensitivity(self, tolerance=1e-2):
         """Derivatives of the force of the last :meth:`Advance` with respect to its end position and velocity.
 
         The derivatives of the discrete step (implicit function theorem on the step equation G(P) = 0):
-        dF = lambda^T dG/d(X, V) with the two adjoint fields J^T lambda = dF/dP (J = dG/dP), solved with
-        the stored LU and refined against the current Jacobian, starting from the previous call's
-        fields (they change little from step to step: usually one or two back-substitutions).
+        the four field sensitivities S = dP/d(X, Y, V_X, V_Y) solve J S = -dG/d(X, V) (J = dG/dP),
+        and dF = (dF/dP) S. S is refined against the current Jacobian with the stored LU to a tenth
+        of ``tolerance``, starting from its extrapolation; between refinements it is extrapolated
+        linearly in time while the estimated error of the extrapolation (measured by the refinements,
+        :class:`~exurotor.reynolds.transientsensitivity.KeptSensitivities`) stays below ``tolerance``
+        (docs/transient_film.md, "Sensitivities and the linear commit"). The same S gives
+        :meth:`CommitLinearised` its correction.
 
         Args:
-            tolerance: on the adjoint residual, relative to dF/dP (max norm). The default 1e-3 gives
-                about 1e-4 relative accuracy (measured on a whirl orbit), enough for a linear correction
-                of the force inside a rotor step; 1e-10 for finite-difference-grade derivatives.
+            tolerance: estimated relative error of the field sensitivities (each field, max norm). The
+                default 1e-2 is what the linear force correction inside a rotor step needs (its error
+                is this times the correction, itself ~1e-3 of the film force on a whirl orbit); 1e-10
+                for finite-difference-grade derivatives (refined at every call).
 
         Returns:
             (dF/dposition (N/m), dF/dvelocity (N s/m)), each 2x2 (row = force, column = motion).
@@ -445,34 +461,91 @@ class TransientFilm:
             raise InputError("TransientFilm.Sensitivity: call Advance first")
         tol = CheckPositive("tolerance", tolerance, "TransientFilm.Sensitivity")
         L = self._last
+        if self._kept.Error(L["base"], L["evaluation"], self._SensitivityKey(L)) > tol:
+            self._RefineSensitivity(L, tol)
+        L["sensitivity"] = self._kept.At(L["base"])
+        dF = self._ForceRows() @ L["sensitivity"].T              # (2, 4)
+        return dF[:, :2], dF[:, 2:]
+
+    @staticmethod
+    def _SensitivityKey(step):
+        return step["alpha"], step["lam"], step["gaps"]
+
+    def _ForceRows(self):
+        """dF/dP, shape (2, n) (F = -p_a R^2 sum A (P - 1) n)."""
+        if self._forceRows is None:
+            self._forceRows = -self._forceScale * np.vstack([self._area * self._cos, self._area * self._sin])
+        return self._forceRows
+
+    def _RefineSensitivity(self, L, tol):
+        """Refine the field sensitivities at the evaluated step L (rows: d/dX, d/dY, d/dV_X, d/dV_Y)."""
         op = self._op
         c = self.bearing.clearance
         if (op.x, op.y, op.lam) != (L["x"], L["y"], L["lam"]):
             op.Update(L["lam"], L["x"], L["y"], L["gaps"])
         p, sa, diag = L["P"], L["sa"], L["diag"]
-        if self._adjointRhs is None:
-            self._adjointRhs = np.asfortranarray(-self._forceScale * np.column_stack([self._area * self._cos,
-                                                                                       self._area * self._sin]))
-        rhs = self._adjointRhs                                    # dF/dP (F = -p_a R^2 sum A (P - 1) n)
-        jac = -op.JacobianData(p, -diag)                          # values of the step Jacobian at the last step
-        lam = self._adjoint
-        if lam is None:
-            lam = self._lu.solve(rhs, trans="T")
-        scale = float(np.max(np.abs(rhs)))
+        # -dG/dX_j (1/m) and -dG/dV_j (s/m) at fixed P (dH/dx_j = -n_j)
+        dR = op.PositionDerivatives(p)
+        sr, sp = (sa * L["rate"]) / c, (sa * p) / c
+        rhs = np.vstack([dR[:, 0] / c + sr * self._cos, dR[:, 1] / c + sr * self._sin,
+                         sp * self._cos, sp * self._sin])
+        scale = np.max(np.abs(rhs), axis=1)
+        jac = -op.JacobianData(p, -diag)                          # values of the step Jacobian
+        kept = self._kept
+        rows = kept.At(L["base"]).copy() if kept.rows is not None else self._lu.solve(rhs.T).T
+        limit = 0.1 * tol
         for k in range(1, 31):
-            res = rhs - op.TransposedProduct(jac, lam)
-            if float(np.max(np.abs(res))) <= tol * scale:
+            res = rhs - op.MatrixProduct(jac, rows.T).T
+            if float(np.max(np.max(np.abs(res), axis=1) / scale)) <= limit:
                 break
             if k == 8:                                            # slow: factor the current Jacobian
                 self._Refactor(p, diag)
-            lam = lam + self._lu.solve(np.asfortranarray(res), trans="T")
-            self.stats["adjointSolves"] += 1
+            rows += self._lu.solve(np.asfortranarray(res.T)).T
+            self.stats["sensitivitySolves"] += 1
         else:
-            raise ConvergenceError("TransientFilm.Sensitivity: the adjoint refinement did not converge")
-        self._adjoint = lam
-        nxy = np.column_stack([-self._cos, -self._sin])           # dH/dx_j
-        # d(step residual)/dX_j (1/m) and /dV_j (s/m) at fixed P
-        dX = (-op.PositionDerivatives(p) + (sa * L["rate"])[:, None] * nxy) / c
-        dV = (sa * p)[:, None] * nxy / c
-        dF = -lam.T @ np.column_stack([dX, dV])
-        return dF[:, :2], dF[:, 2:]
+            raise ConvergenceError("TransientFilm.Sensitivity: the refinement of the field sensitivities did not "
+                                   "converge")
+        kept.Refined(np.ascontiguousarray(rows), L["base"], L["evaluation"], self._SensitivityKey(L), limit)
+        self.stats["sensitivityRefinements"] += 1
+
+    def CommitLinearised(self, position, velocity):
+        """Commit the last uncommitted :meth:`Advance` at a nearby end state by its linear correction.
+
+        The step evaluated with ``Advance(..., commit=False)`` at a predicted journal state q_p is
+        stored at the actual end state q (position, velocity) as P = P(q_p) + S (q - q_p), with the
+        field sensitivities S of :meth:`Sensitivity` (call it first): the force of the stored state is
+        then exactly the linearised force the rotor was given. Used when the estimated error of P,
+        the second-order remainder 4 |S dq|^2 / max P plus the kept sensitivities' estimated error
+        times |S| |dq|, is below the film's tolerance; otherwise the step is solved by Newton at
+        (position, velocity) from that corrected field (docs/transient_film.md).
+
+        Args:
+            position: journal centre at the end of the step (m), shape (2,).
+            velocity: journal velocity at the end of the step (m/s), shape (2,).
+
+        Returns:
+            The film force on the journal at the end of the step (N), shape (2,).
+        """
+        self._Started("CommitLinearised")
+        L = self._last
+        if L is None or L["dt"] is None or L["base"] != self.stats["steps"] or L["sensitivity"] is None:
+            raise InputError("TransientFilm.CommitLinearised: call Advance(..., commit=False) and then Sensitivity() "
+                             "for the step first")
+        pos = self._Vector("position", position, "CommitLinearised")
+        vel = self._Vector("velocity", velocity, "CommitLinearised")
+        self._Eccentricity(pos, "CommitLinearised")
+        rows = L["sensitivity"]
+        dq = np.concatenate([pos - L["position"], vel - L["velocity"]])
+        s = dq @ rows
+        pMax = self._state["pMax"]
+        ds = float(np.max(np.abs(s)))
+        error = self._kept.Error(L["base"], L["evaluation"], self._SensitivityKey(L))
+        estimate = 4.0 * ds * ds / pMax + error * float(np.max(np.abs(rows), axis=1) @ np.abs(dq))
+        p = L["P"] + s
+        if estimate > self.tolerance * pMax or float(p.min()) <= 0.2 * self._state["pMin"]:
+            L["P"] = p                                            # Newton from the corrected field
+            return self.Advance(L["dt"], pos, vel, L["speed"], gaps=L["gaps"], commit=True)
+        step = dict(L, P=p, rate=L["rate"] + L["alpha"] * s, force=self._Force(p), position=pos, velocity=vel)
+        self._Commit(step)
+        self.stats["linearCommits"] += 1
+        return step["force"].copy()

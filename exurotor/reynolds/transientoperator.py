@@ -67,7 +67,7 @@ class FastFilmOperator:
         self._gapsKey = None
         self.gamma = np.zeros(n)
         self._injected = len(bearing.injectors) > 0
-        self._transposed = None
+        self._kept = None
         # the FilmGrid numbering (theta faces of the interior rows, then axial faces) lets the central
         # residual work on (nZ, nTheta) views instead of gathering and scattering face values
         node = np.arange(nZ * nT).reshape(nZ, nT)
@@ -177,14 +177,14 @@ class FastFilmOperator:
         """CSC matrix of Jacobian values from :meth:`JacobianData`."""
         return sp.csc_matrix((data, self._indices, self._indptr), shape=(self.n, self.n))
 
-    def TransposedProduct(self, data, v):
-        """M^T v for the matrix M of Jacobian values ``data`` (a CSC pattern read as CSR is the transpose;
-        one matrix object is kept and only its values are replaced)."""
-        if self._transposed is None:
-            self._transposed = sp.csr_matrix((data.copy(), self._indices, self._indptr), shape=(self.n, self.n))
+    def MatrixProduct(self, data, v):
+        """M v for the matrix M of Jacobian values ``data`` (v: (n,) or (n, k)); one matrix object is kept
+        and only its values are replaced (no new sparse matrix per product)."""
+        if self._kept is None:
+            self._kept = sp.csc_matrix((data.copy(), self._indices, self._indptr), shape=(self.n, self.n))
         else:
-            self._transposed.data[:] = data
-        return self._transposed @ v
+            self._kept.data[:] = data
+        return self._kept @ v
 
     def JacobianProduct(self, pInt, v):
         """(dR/dP) v without assembling the matrix (v: (n,) or (n, k))."""

@@ -97,6 +97,9 @@ class ControlledFilm:
     def Sensitivity(self, *args, **kwargs):
         return self.film.Sensitivity(*args, **kwargs)
 
+    def CommitLinearised(self, position, velocity):
+        return self.film.CommitLinearised(position, velocity)      # the gaps of its trial step
+
     @property
     def time(self):
         return self.film.time

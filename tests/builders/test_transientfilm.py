@@ -26,7 +26,8 @@ BEARING = GasBearing(radius=0.02, length=0.04, clearance=25e-6)
 
 
 class LinearFilm:
-    """TransientFilm interface with F = -K x - D v (no film dynamics)."""
+    """TransientFilm interface with F = -K x - D v (no film dynamics); no CommitLinearised: the linearised
+    coupling commits it by Advance."""
 
     def __init__(self):
         self.K = np.array([[KXX, KXY], [-KXY, KYY]])
@@ -88,17 +89,6 @@ def test_implicit_couplings_reproduce_the_linear_bearing(coupling, solver):
     assert tc[-1] == pytest.approx(T - h, rel=1e-9) and eps.size == round(T / h)
 
 
-def test_explicit_coupling_has_a_first_order_lag_error():
-    T = 0.01
-    e = []
-    for h in (4e-5, 2e-5):
-        t, x, y = Reference(h, T)
-        (t2, x2, _), _ = WithFilms(h, T, "explicit")
-        e.append(np.max(np.abs(x2 - x)) / np.max(np.abs(x)))
-    assert 1e-5 < e[1] < e[0]
-    assert e[0] / e[1] == pytest.approx(2.0, rel=0.35)          # O(h): halving h halves the error
-
-
 def test_stop_at_the_stated_fraction_of_the_clearance():
     mbs = exu.SystemContainer().AddSystem()
     r = CreateRigidRotor(mbs, mass=4.0, polarInertia=2e-3, diametralInertia=1.5e-2,
@@ -150,3 +140,38 @@ def test_real_film_holds_the_rotor_at_its_static_equilibrium():
     t, x, y = r.Displacement(Z[1])
     assert np.max(np.hypot(x - eq[0], y - eq[1])) < 1e-4 * BEARING.clearance
     assert films[0].film.time == pytest.approx(0.01 - 2e-4, rel=1e-9)
+
+
+def RealFilmOrbit(coupling, endTime=0.03, h=1e-4):
+    """A perturbed rigid rotor on two real coarse films at 8900 rpm: journal orbit at the second bearing
+    relative to the static equilibrium, and the films' counters."""
+    from exurotor.reynolds.static import EquilibriumPosition
+    from exurotor.reynolds.transient import CoarseGrid
+    grid, speed, m = CoarseGrid(BEARING), 932.0, 4.0
+    eq = EquilibriumPosition(BEARING, (0.0, -m * 9.81 / 2), speed, grid=grid).position
+    mbs = exu.SystemContainer().AddSystem()
+    r = CreateRigidRotor(mbs, mass=m, polarInertia=2e-3, diametralInertia=1.5e-2, bearings=[(Z[0], LinearBearingLaw())],
+                         axialStiffness=1e6, speed=speed, gravity=[0.0, -9.81, 0.0], sensorPositions=[Z[1]],
+                         initialDisplacement=[eq[0], eq[1], 0.0, 0.0], initialVelocity=[0.0, 2e-4, 0.0, 0.0],
+                         show=False)
+    films = [CreateTransientGasBearing(mbs, RotorPointMarker(mbs, r, z), BEARING, speed, localPosition=(0.0, 0.0, z),
+                                       grid=grid, coupling=coupling, startPosition=eq) for z in Z]
+    mbs.Assemble()
+    SimulateTransient(mbs, endTime, h, progress=False)
+    t, x, y = r.Displacement(Z[1])
+    return x - eq[0], y - eq[1], films[1].film.stats
+
+
+def test_linearised_coupling_follows_the_implicit_one_on_the_real_film():
+    """Reference: the implicit coupling (the film solved at every Newton iterate of the rotor). The linearised
+    coupling (one film solve per rotor step, the step stored by the linear correction) gives the same orbit
+    to 5.2e-5 of its amplitude over 300 steps (5.4e-5 when each step is stored by a Newton solve instead:
+    the difference is the film's Newton tolerance, not the correction): bound 2e-4. Stored at the
+    predicted journal state without the correction the orbit is 1.6e-2 off, with the correction's sign
+    flipped 3.3e-2."""
+    xi, yi, _ = RealFilmOrbit("implicit")
+    xl, yl, stats = RealFilmOrbit("linearised")
+    amplitude = np.max(np.hypot(xi, yi))
+    assert amplitude > 1e-8                                            # the perturbation moved the rotor
+    assert np.max(np.hypot(xl - xi, yl - yi)) < 2e-4 * amplitude
+    assert stats["linearCommits"] >= 0.9 * stats["steps"]              # the linear correction did the commits

@@ -7,6 +7,7 @@ time integration, not the spatial discretisation.
 import numpy as np
 import pytest
 
+from exurotor.builders.transientfilm import PredictedJournalState
 from exurotor.errors import InputError, NumericalError
 from exurotor.reynolds.geometry import GasBearing
 from exurotor.reynolds.modelfile import LoadGasBearing
@@ -103,6 +104,82 @@ def test_sensitivity_matches_finite_differences():
         assert np.allclose(dFdX[:, j], fdX, rtol=1e-5, atol=1e-6 * np.abs(dFdX).max())
         assert np.allclose(dFdV[:, j], fdV, rtol=1e-5, atol=1e-6 * np.abs(dFdV).max())
     assert dFdV[0, 0] < 0 and dFdV[1, 1] < 0             # squeeze film damps: F = -D v
+
+
+def WhirlOrbit(bearing, k, dt, amplitude):
+    """Journal position (m) and velocity (m/s) at step k of a forward whirl at half the spin speed, radius
+    amplitude x C, around (0, -0.3 C)."""
+    w, a, t = 0.5 * SPEED, amplitude * bearing.clearance, k * dt
+    pos = np.array([0.0, -0.3 * bearing.clearance]) + a * np.array([np.cos(w * t) - 1.0, np.sin(w * t)])
+    return pos, a * w * np.array([-np.sin(w * t), np.cos(w * t)])
+
+
+@pytest.mark.parametrize("amplitude", [0.05, 0.3])
+def test_linear_commit_is_the_newton_step_along_a_whirl_orbit(amplitude):
+    """The linearised coupling's film (trial step at the predicted journal state, Sensitivity, CommitLinearised
+    at the actual state) against Newton steps at the actual states (tolerance 1e-12), over two whirl periods
+    at 64 steps per revolution. Newton at the default tolerance 1e-6 is 3.8e-5 / 1.4e-5 of the dynamic force
+    off the reference on these orbits; the linear commit adds the error of the extrapolated sensitivities:
+    bound 2e-4. A commit without the correction (the film left at the predicted state) is 5e-3 / 3e-3 off,
+    a correction of the wrong sign twice that."""
+    b = PlainBearing()
+    dt = 2.0 * np.pi / SPEED / 64
+    ref = TransientFilm(b, grid="coarse", tolerance=1e-12)
+    lin = TransientFilm(b, grid="coarse")
+    f0 = ref.Start(WhirlOrbit(b, 0, dt, amplitude)[0], SPEED)
+    lin.Start(WhirlOrbit(b, 0, dt, amplitude)[0], SPEED)
+    err, dyn = 0.0, 0.0
+    vOld = None
+    for k in range(1, 129):
+        pos, vel = WhirlOrbit(b, k - 1, dt, amplitude)
+        acc = (vel - vOld) / dt if vOld is not None else np.zeros(2)
+        vOld = vel
+        lin.Advance(dt, *PredictedJournalState(pos, vel, acc, dt), SPEED, commit=False)
+        lin.Sensitivity()
+        fLin = lin.CommitLinearised(*WhirlOrbit(b, k, dt, amplitude))
+        fRef = ref.Advance(dt, *WhirlOrbit(b, k, dt, amplitude), SPEED)
+        err, dyn = max(err, np.abs(fLin - fRef).max()), max(dyn, np.abs(fRef - f0).max())
+    assert err < 2e-4 * dyn
+    assert lin.stats["linearCommits"] == 128                      # every step took the linear path ...
+    assert lin.stats["sensitivityRefinements"] < 0.6 * 128        # ... and the sensitivities were reused
+
+
+def test_linear_commit_far_from_the_prediction_is_a_newton_step():
+    b = PlainBearing()
+    lin, ref = TransientFilm(b, grid="coarse"), TransientFilm(b, grid="coarse")
+    for f in (lin, ref):
+        f.Start((0.0, -5e-6), SPEED)
+    lin.Advance(1e-5, (0.0, -5e-6), (0.0, 0.0), SPEED, commit=False)
+    lin.Sensitivity()
+    far = (2e-6, -5e-6), (0.2, 0.0)                              # 0.08 C and 0.2 m/s from the prediction
+    f = lin.CommitLinearised(*far)
+    assert lin.stats["linearCommits"] == 0
+    assert np.allclose(f, ref.Advance(1e-5, *far, SPEED), rtol=1e-5)   # two Newton solves at tolerance 1e-6
+    assert lin.time == ref.time == 1e-5
+    with pytest.raises(InputError, match="CommitLinearised"):      # nothing uncommitted left to commit
+        lin.CommitLinearised(*far)
+
+
+def test_reused_sensitivities_stay_within_their_tolerance():
+    """Sensitivity(tolerance=1e-2) extrapolates between refinements; along a 30 % C whirl orbit its derivatives
+    stay within 1e-2 of refined ones (tolerance 1e-10) of a second film on the same steps."""
+    b = PlainBearing()
+    dt = 2.0 * np.pi / SPEED / 64
+    kept, fresh = TransientFilm(b, grid="coarse"), TransientFilm(b, grid="coarse")
+    for f in (kept, fresh):
+        f.Start(WhirlOrbit(b, 0, dt, 0.3)[0], SPEED)
+    worst = 0.0
+    for k in range(1, 97):
+        state = WhirlOrbit(b, k, dt, 0.3)
+        derivatives = []
+        for f, tol in ((kept, 1e-2), (fresh, 1e-10)):
+            f.Advance(dt, *state, SPEED, commit=False)
+            derivatives.append(np.hstack(f.Sensitivity(tolerance=tol)))
+            f.Advance(dt, *state, SPEED)
+        d, r = derivatives
+        worst = max(worst, max(np.abs(d[:, j] - r[:, j]).max() / np.abs(r[:, j]).max() for j in range(4)))
+    assert worst < 1e-2
+    assert kept.stats["sensitivityRefinements"] < 0.7 * 96
 
 
 def test_commit_false_keeps_the_state():

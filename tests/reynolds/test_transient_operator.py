@@ -37,7 +37,7 @@ def test_fast_operator_equals_film_operator(scheme):
     assert np.allclose(fast.hNode, ref.hNode[fg.interior])
 
 
-def test_transposed_product():
+def test_matrix_product():
     b = LoadGasBearing(MODELS / "gas_bearing.toml")
     fg = FilmGridFor(b, Grid(16, 7))
     fast = FastFilmOperator(b, fg)
@@ -47,5 +47,5 @@ def test_transposed_product():
     M = fast.Matrix(data).toarray()
     v = np.random.default_rng(3).standard_normal((p.size, 2))
     for _ in range(2):                                          # the kept matrix object takes new values
-        assert np.allclose(fast.TransposedProduct(data, v), M.T @ v, rtol=0, atol=1e-12 * np.abs(M.T @ v).max())
+        assert np.allclose(fast.MatrixProduct(data, v), M @ v, rtol=0, atol=1e-12 * np.abs(M @ v).max())
         data, M = 2.0 * data, 2.0 * M
