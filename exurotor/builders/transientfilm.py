@@ -51,8 +51,8 @@ from .connectors import SupportMarker
 from .controls import PreStepTasks
 from .stations import StationItems
 
-__all__ = ["TransientBearingItems", "CreateTransientGasBearing", "FilmLimitError", "SimulateTransient", "SimulateToFilmLimit",
-           "RotorPointMarker", "PredictedJournalState", "COUPLINGS"]
+__all__ = ["TransientBearingItems", "CreateTransientGasBearing", "FilmLimitError", "SimulateTransient",
+           "SimulateToFilmLimit", "RotorPointMarker", "PredictedJournalState", "COUPLINGS"]
 
 #: couplings of the film to the rotor step (module docstring)
 COUPLINGS = ("linearised", "implicit")
@@ -315,8 +315,9 @@ def SimulateTransient(mbs, endTime, stepSize, solver="GeneralizedAlpha", **kwarg
     """:func:`~exurotor.builders.simulate.SimulateTime` of a model with transient gas bearings.
 
     Raises the :class:`FilmLimitError` of a bearing that stopped the run (Exudyn reports it only as a
-    failed pre-step user function); refuses an explicit solver with the 'linearised' coupling. Other arguments as in SimulateTime (``spectralRadius`` 1 by
-    default here: generalized-alpha without numerical damping, which would shift a stability threshold).
+    failed pre-step user function); refuses an explicit solver with the 'linearised' coupling. Other
+    arguments as in SimulateTime (``spectralRadius`` 1 by default here: generalized-alpha without
+    numerical damping, which would shift a stability threshold).
 
     Returns:
         TimeResult of SimulateTime.

@@ -445,8 +445,8 @@ class TransientFilm:
         of ``tolerance``, starting from its extrapolation; between refinements it is extrapolated
         linearly in time while the estimated error of the extrapolation (measured by the refinements,
         :class:`~exurotor.reynolds.transientsensitivity.KeptSensitivities`) stays below ``tolerance``
-        (docs/transient_film.md, "Sensitivities and the linear commit"). The same S gives
-        :meth:`CommitLinearised` its correction.
+        and the time step is the same (docs/transient_film.md, "Sensitivities and the linear commit").
+        The same S gives :meth:`CommitLinearised` its correction.
 
         Args:
             tolerance: estimated relative error of the field sensitivities (each field, max norm). The

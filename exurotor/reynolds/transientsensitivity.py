@@ -11,8 +11,9 @@ Error model (per row, relative to the row's largest entry, max over rows): with 
 kept, S is held constant and its error grows as r a (a = steps since the refinement, r measured
 as the change per step between two refinements); once a slope is known, S is extrapolated
 linearly, S(k + a) = S_k + a (S_k - S_{k-m}) / m, whose error grows as K a (a + m) / 2 with K the
-second derivative per step^2 measured from the last extrapolation's error. A change of the time
-step, the injector gaps or (by more than 0.1 %) the bearing number starts the history again.
+second derivative per step^2 measured from the last extrapolation's error (smooth changes of the
+spin and of the injector gaps are part of that history). A change of the time step, or of the
+bearing number or the injector gaps by more than 0.1 %, starts the history again.
 """
 
 import math
@@ -39,8 +40,8 @@ class KeptSensitivities:
         evaluation: the Advance call it was refined at.
     """
 
-    #: relative change of the bearing number that starts the history again
-    BEARING_NUMBER_CHANGE = 1e-3
+    #: relative change of the bearing number or of the injector gaps that starts the history again
+    OPERATING_POINT_CHANGE = 1e-3
 
     def __init__(self, maxAge=16):
         self.maxAge = int(maxAge)
@@ -53,7 +54,9 @@ class KeptSensitivities:
     def _SameFamily(self, key):
         alpha, lam, gaps = key
         a0, l0, g0 = self.key
-        return alpha == a0 and abs(lam - l0) <= self.BEARING_NUMBER_CHANGE * abs(l0) and np.array_equal(gaps, g0)
+        change = self.OPERATING_POINT_CHANGE
+        return (alpha == a0 and abs(lam - l0) <= change * abs(l0)
+                and (len(g0) == 0 or float(np.max(np.abs(gaps - g0))) <= change * float(np.max(np.abs(g0)))))
 
     def Error(self, step, evaluation, key):
         """Estimated relative error of :meth:`At` for the step evaluated at (step, evaluation, key);

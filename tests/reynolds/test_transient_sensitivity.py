@@ -40,14 +40,15 @@ def test_constant_extrapolation_before_a_slope_is_known():
     assert kept.Error(4, 2, KEY) == pytest.approx(1e-4 + 2 * rate)
 
 
-def test_a_new_time_step_gaps_or_speed_start_the_history_again():
+def test_a_new_time_step_or_a_jump_of_gaps_or_speed_starts_the_history_again():
     kept = KeptSensitivities()
     for evaluation, k in enumerate((0, 1, 2)):
         kept.Refined(QuadraticHistory(k), k, evaluation, KEY, accuracy=0.0)
     alpha, lam, gaps = KEY
     assert math.isfinite(kept.Error(3, 9, KEY))
-    assert math.isfinite(kept.Error(3, 9, (alpha, lam * (1 + 5e-4), gaps)))   # within 0.1 % of the bearing number
-    for other in ((2 * alpha, lam, gaps), (alpha, lam * 1.01, gaps), (alpha, lam, gaps * 1.1)):
+    assert math.isfinite(kept.Error(3, 9, (alpha, lam * (1 + 5e-4), gaps)))   # within 0.1 %: part of the history
+    assert math.isfinite(kept.Error(3, 9, (alpha, lam, gaps * (1 + 5e-4))))
+    for other in ((2 * alpha, lam, gaps), (alpha, lam * 1.01, gaps), (alpha, lam, gaps * 1.01)):
         assert kept.Error(3, 9, other) == math.inf
     assert kept.Error(2 + kept.maxAge + 1, 9, KEY) == math.inf    # too far from the last refinement
     kept.Refined(QuadraticHistory(3), 3, 3, (2 * alpha, lam, gaps), accuracy=0.0)
