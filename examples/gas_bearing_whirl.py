@@ -18,7 +18,6 @@ import numpy as np
 import exurotor.builders  # noqa: F401  (binds mbs.CreateRigidRotor, mbs.CreateTransientGasBearing)
 from exurotor.analysis.gaswhirl import OrbitGrowth
 from exurotor.builders.transientfilm import RotorPointMarker, SimulateTransient
-from exurotor.laws.linear import LinearBearingLaw
 from exurotor.plots import Pyplot
 from exurotor.reynolds.geometry import GasBearing
 from exurotor.reynolds.static import EquilibriumPosition
@@ -40,8 +39,8 @@ load = (0.0, -mass * 9.81 / 2)
 eq = EquilibriumPosition(bearing, load, speed, grid=grid).position
 
 mbs = exu.SystemContainer().AddSystem()
-# the rotor's axial spring sits at the first bearing; its lateral law is zero (the films carry the rotor)
-rotor = mbs.CreateRigidRotor(mass=mass, polarInertia=Jp, diametralInertia=Jd, bearings=[(zBearings[0], LinearBearingLaw())],
+# no bearing law: the films carry the rotor; an axial spring holds it along the axis
+rotor = mbs.CreateRigidRotor(mass=mass, polarInertia=Jp, diametralInertia=Jd, bearings=[],
                              axialStiffness=1e6, speed=speed, gravity=[0.0, -9.81, 0.0],
                              initialDisplacement=[eq[0], eq[1], 0.0, 0.0], initialVelocity=[0.0, 2e-4, 0.0, 0.0],
                              sensorPositions=[zBearings[1]], show=False)

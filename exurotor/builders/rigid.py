@@ -218,7 +218,8 @@ class RigidRotorItems:
         symbolicFunctions: recorded symbolic user functions (kept alive here and in mbs.variables).
         supports: dict support name -> :class:`~exurotor.builders.connectors.SupportItems` (the
             pedestals of the model, mass points on their connectors to ground).
-        axialSpring: the axial spring to ground when the first bearing sits on a support, else None.
+        axialSpring: the axial spring to ground when the first bearing sits on a support or there is no
+            bearing, else None.
         spinCoordinate: (node, local index) of the spin angle (the third Rxyz angle).
     """
     mbs: Any = field(repr=False)
@@ -304,7 +305,9 @@ def CreateRigidRotor(mbs, rotorModel=None, mass=None, polarInertia=None, diametr
         unbalancePosition: axial station z_u (m) of the static unbalance; default the centre of
             mass (see the module docstring: centre-of-mass offset plus products of inertia).
         axialStiffness, axialDamping: axial spring of the first bearing (N/m, N s/m); default the
-            largest lateral stiffness of that bearing and 5 % damping.
+            largest lateral stiffness of that bearing and 5 % damping. With ``bearings=[]`` (the rotor
+            carried by connectors of the user's own, e.g. transient gas bearings) axialStiffness is
+            required and the spring sits at the centre of mass.
         sphericalJoint: axial position (m) of a spherical joint to ground, or None.
         jointStiffness: None for an ideal joint (implicit solvers only) or a penalty
             stiffness (N/m, with 1 % damping) that explicit solvers can integrate.
@@ -376,8 +379,9 @@ def CreateRigidRotor(mbs, rotorModel=None, mass=None, polarInertia=None, diametr
         raise InputError(f"{w}: prescribedSpin = 'constraint' needs a constant speed; use 'pd' for an IdealSource")
 
     entries = _BearingEntries(bearings, rotorModel, (not prescribed) or source is not None, symbolic, omega0, w)
-    if not entries and sphericalJoint is None:
-        raise InputError(f"{w}: bearings is empty and no sphericalJoint: the rotor would be free")
+    if not entries and sphericalJoint is None and axialStiffness is None:
+        raise InputError(f"{w}: bearings is empty, no sphericalJoint and no axialStiffness: the rotor would be free "
+                         "(with bearings=[] give axialStiffness and carry the rotor by connectors of your own)")
 
     x0 = [0.0] * 4 if initialDisplacement is None else [CheckFinite("initialDisplacement", v, where=w)
                                                         for v in initialDisplacement]
@@ -501,6 +505,14 @@ def CreateRigidRotor(mbs, rotorModel=None, mass=None, polarInertia=None, diametr
                     items.symbolicFunctions.append(sf2)
                     mbs.SetObjectParameter(con, "springForceUserFunction", sf2)
             st["speedUpdates"].append(Update)
+
+    if not entries and zj is None:
+        # no bearing: the lateral forces come from the user's own connectors, the axial spring sits at the
+        # centre of mass (a force along the axis: no moment wherever it acts)
+        dz = (2 * 0.05 * math.sqrt(kzGiven * m)) if dzGiven is None else dzGiven      # 5 % of critical
+        items.axialSpring = mbs.CreateCartesianSpringDamper(
+            name=f"{name}:axial", itemNumbers=[ground, body], localPosition0=[0.0, 0.0, zc],
+            localPosition1=[0.0, 0.0, 0.0], stiffness=[0.0, 0.0, kzGiven], damping=[0.0, 0.0, dz], show=False)
 
     # spherical joint at one end
     if zj is not None:

@@ -12,8 +12,9 @@ kept, S is held constant and its error grows as r a (a = steps since the refinem
 as the change per step between two refinements); once a slope is known, S is extrapolated
 linearly, S(k + a) = S_k + a (S_k - S_{k-m}) / m, whose error grows as K a (a + m) / 2 with K the
 second derivative per step^2 measured from the last extrapolation's error (smooth changes of the
-spin and of the injector gaps are part of that history). A change of the time step, or of the
-bearing number or the injector gaps by more than 0.1 %, starts the history again.
+spin and of the injector gaps are part of that history). A change of the time step, or a change of
+the bearing number or the injector gaps by more than 0.1 % per step (a jump), starts the history
+again.
 """
 
 import math
@@ -40,7 +41,8 @@ class KeptSensitivities:
         evaluation: the Advance call it was refined at.
     """
 
-    #: relative change of the bearing number or of the injector gaps that starts the history again
+    #: relative change per step of the bearing number or of the injector gaps that starts the history
+    #: again (a jump; a run-up or a controller's gap signal changes far less per step)
     OPERATING_POINT_CHANGE = 1e-3
 
     def __init__(self, maxAge=16):
@@ -51,10 +53,11 @@ class KeptSensitivities:
         self._slope, self._spacing = None, None
         self._rate, self._curvature = None, None
 
-    def _SameFamily(self, key):
+    def _SameFamily(self, key, steps):
+        """Same time step, and bearing number and gaps within OPERATING_POINT_CHANGE per step of ``steps``."""
         alpha, lam, gaps = key
         a0, l0, g0 = self.key
-        change = self.OPERATING_POINT_CHANGE
+        change = self.OPERATING_POINT_CHANGE * max(1, steps)
         return (alpha == a0 and abs(lam - l0) <= change * abs(l0)
                 and (len(g0) == 0 or float(np.max(np.abs(gaps - g0))) <= change * float(np.max(np.abs(g0)))))
 
@@ -71,9 +74,9 @@ class KeptSensitivities:
             return math.inf
         if evaluation == self.evaluation:
             return self.accuracy
-        if not self._SameFamily(key):
-            return math.inf
         a = max(1, step - self.step)
+        if not self._SameFamily(key, a):
+            return math.inf
         if a > self.maxAge:
             return math.inf
         if self._curvature is not None:
@@ -97,14 +100,15 @@ class KeptSensitivities:
             accuracy: relative accuracy of the refinement.
         """
         m = step - self.step if self.rows is not None else 0
-        if self.rows is not None and m > 0 and self._SameFamily(key):
+        same = self.rows is not None and self._SameFamily(key, m)
+        if same and m > 0:
             error = RelativeRowError(rows - self.At(step), rows)
             if self._slope is None:
                 self._rate = error / m                           # constant S: error grows linearly
             else:                                                # linear extrapolation: error K a (a + m_old) / 2
                 self._curvature = 2.0 * error / (m * (m + self._spacing))
             self._slope, self._spacing = (rows - self.rows) / m, m
-        elif self.rows is None or not self._SameFamily(key):
+        elif not same:
             self._slope, self._spacing, self._rate, self._curvature = None, None, None, None
         self.rows, self.step, self.evaluation, self.key = rows, step, evaluation, key
         self.accuracy = accuracy

@@ -150,7 +150,6 @@ def SimulateWhirl(model, bearing, speed, endTime, grid, perturbation=None, unbal
     from ..builders import NewSystem
     from ..builders.rigid import CreateRigidRotor
     from ..builders.transientfilm import CreateTransientGasBearing, RotorPointMarker, SimulateToFilmLimit
-    from ..laws.linear import LinearBearingLaw
     sim, r = model.simulation, model.rotor
     ramp = hasattr(speed, "Speed")
     s0 = float(speed.Speed(0.0)) if ramp else float(speed)
@@ -160,9 +159,9 @@ def SimulateWhirl(model, bearing, speed, endTime, grid, perturbation=None, unbal
     zs, zc = r["bearingPositions"], r["centerOfMass"]
     v0 = sim["perturbationVelocity"] if perturbation is None else float(perturbation)
     SC, mbs = NewSystem()          # SC owns the system: kept alive while mbs is used here
-    # the axial spring of the rotor sits at the first bearing (its lateral law is zero: the films carry the rotor)
+    # no bearing law: the films carry the rotor; an axial spring holds it along the axis
     rotor = CreateRigidRotor(mbs, mass=r["mass"], polarInertia=r["polarInertia"], diametralInertia=r["diametralInertia"],
-                             centerOfMass=zc, bearings=[(zs[0], LinearBearingLaw())], axialStiffness=1e6,
+                             centerOfMass=zc, bearings=[], axialStiffness=1e6,
                              speed=speed, gravity=[0.0, -r["gravity"], 0.0], unbalanceMagnitude=unbalance,
                              initialDisplacement=[eq[0], eq[1], 0.0, 0.0], initialVelocity=[0.0, v0, 0.0, 0.0],
                              sensorPositions=[zs[-1]], show=False)

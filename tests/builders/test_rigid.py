@@ -263,3 +263,29 @@ def test_unbalance_station_input_errors():
     with pytest.raises(InputError, match="indefinite"):
         CreateRigidRotor(mbs, mass=10.0, polarInertia=0.05, diametralInertia=0.025, bearings=[(0.0, law)],
                          unbalanceMagnitude=0.1, unbalancePosition=1.0)
+
+
+def test_rotor_without_bearing_laws_carried_by_own_connectors():
+    """bearings=[] with axialStiffness: the lateral support comes from the user's own connectors (here linear
+    CartesianSpringDampers at z = -+0.2 m); Exudyn's eigenvalues must then be the closed-form ones of the
+    isotropic rigid rotor (as test_rigid_eigenvalues_vs_closed_form_isotropic), backward and forward tilt
+    split by the gyroscopic term."""
+    from exurotor.errors import InputError
+    k, W = 1e6, 500.0
+    mbs = exu.SystemContainer().AddSystem()
+    with pytest.raises(InputError, match="axialStiffness"):
+        CreateRigidRotor(mbs, mass=MASS, polarInertia=0.05, diametralInertia=0.025, bearings=[], speed=W)
+    items = CreateRigidRotor(mbs, mass=MASS, polarInertia=0.05, diametralInertia=0.025, bearings=[],
+                             axialStiffness=2e6, speed=W)
+    assert items.bearings == [] and items.axialSpring is not None
+    for z in (-0.2, 0.2):
+        mbs.CreateCartesianSpringDamper(itemNumbers=[items.ground, items.body], localPosition0=[0.0, 0.0, z],
+                                        localPosition1=[0.0, 0.0, z], stiffness=[k, k, 0.0], damping=[0.0] * 3,
+                                        show=False)
+    mbs.Assemble()
+    lam = ExudynEigenvalues(mbs)
+    kt = 2 * k * 0.2 ** 2
+    disc = math.sqrt((0.05 * W) ** 2 + 4 * 0.025 * kt)
+    wt = math.sqrt(2 * k / MASS)
+    ref = np.sort([wt, wt, (disc - 0.05 * W) / (2 * 0.025), (disc + 0.05 * W) / (2 * 0.025)])
+    assert np.max(np.abs(np.sort(lam.imag) - ref) / ref) < 1e-8

@@ -65,7 +65,7 @@ def Reference(h, endTime, solver="GeneralizedAlpha"):
 
 def WithFilms(h, endTime, coupling, solver="GeneralizedAlpha"):
     mbs = exu.SystemContainer().AddSystem()
-    r = Rotor(mbs, [(Z[0], LinearBearingLaw())])          # the axial spring; no lateral force
+    r = Rotor(mbs, [])                                    # no bearing law: the films carry the rotor
     films = [CreateTransientGasBearing(mbs, RotorPointMarker(mbs, r, z), BEARING, 1000.0,
                                        localPosition=(0.0, 0.0, z), coupling=coupling, startPosition=(X0, 0.0),
                                        film=LinearFilm())
@@ -92,7 +92,7 @@ def test_implicit_couplings_reproduce_the_linear_bearing(coupling, solver):
 def test_stop_at_the_stated_fraction_of_the_clearance():
     mbs = exu.SystemContainer().AddSystem()
     r = CreateRigidRotor(mbs, mass=4.0, polarInertia=2e-3, diametralInertia=1.5e-2,
-                         bearings=[(Z[0], LinearBearingLaw())], axialStiffness=1e6, speed=1000.0,
+                         bearings=[], axialStiffness=1e6, speed=1000.0,
                          initialVelocity=[0.05, 0.0, 0.0, 0.0], show=False)    # 50 mm/s: leaves the film fast
     for z in Z:
         CreateTransientGasBearing(mbs, RotorPointMarker(mbs, r, z), BEARING, 1000.0, localPosition=(0.0, 0.0, z),
@@ -106,7 +106,7 @@ def test_stop_at_the_stated_fraction_of_the_clearance():
 
 def test_bad_input_is_refused():
     mbs = exu.SystemContainer().AddSystem()
-    r = Rotor(mbs, [(Z[0], LinearBearingLaw())])
+    r = Rotor(mbs, [])
     m = RotorPointMarker(mbs, r, Z[0])
     with pytest.raises(InputError, match="coupling"):
         CreateTransientGasBearing(mbs, m, BEARING, 1000.0, coupling="ode1", film=LinearFilm())
@@ -130,7 +130,7 @@ def test_real_film_holds_the_rotor_at_its_static_equilibrium():
     grid, speed, m = CoarseGrid(BEARING), 1000.0, 4.0
     eq = EquilibriumPosition(BEARING, (0.0, -m * 9.81 / 2), speed, grid=grid).position
     mbs = exu.SystemContainer().AddSystem()
-    r = CreateRigidRotor(mbs, mass=m, polarInertia=2e-3, diametralInertia=1.5e-2, bearings=[(Z[0], LinearBearingLaw())],
+    r = CreateRigidRotor(mbs, mass=m, polarInertia=2e-3, diametralInertia=1.5e-2, bearings=[],
                          axialStiffness=1e6, speed=speed, gravity=[0.0, -9.81, 0.0], sensorPositions=[Z[1]],
                          initialDisplacement=[eq[0], eq[1], 0.0, 0.0], show=False)
     films = [CreateTransientGasBearing(mbs, RotorPointMarker(mbs, r, z), BEARING, speed, localPosition=(0.0, 0.0, z),
@@ -150,7 +150,7 @@ def RealFilmOrbit(coupling, endTime=0.03, h=1e-4):
     grid, speed, m = CoarseGrid(BEARING), 932.0, 4.0
     eq = EquilibriumPosition(BEARING, (0.0, -m * 9.81 / 2), speed, grid=grid).position
     mbs = exu.SystemContainer().AddSystem()
-    r = CreateRigidRotor(mbs, mass=m, polarInertia=2e-3, diametralInertia=1.5e-2, bearings=[(Z[0], LinearBearingLaw())],
+    r = CreateRigidRotor(mbs, mass=m, polarInertia=2e-3, diametralInertia=1.5e-2, bearings=[],
                          axialStiffness=1e6, speed=speed, gravity=[0.0, -9.81, 0.0], sensorPositions=[Z[1]],
                          initialDisplacement=[eq[0], eq[1], 0.0, 0.0], initialVelocity=[0.0, 2e-4, 0.0, 0.0],
                          show=False)

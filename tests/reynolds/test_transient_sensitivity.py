@@ -46,10 +46,11 @@ def test_a_new_time_step_or_a_jump_of_gaps_or_speed_starts_the_history_again():
         kept.Refined(QuadraticHistory(k), k, evaluation, KEY, accuracy=0.0)
     alpha, lam, gaps = KEY
     assert math.isfinite(kept.Error(3, 9, KEY))
-    assert math.isfinite(kept.Error(3, 9, (alpha, lam * (1 + 5e-4), gaps)))   # within 0.1 %: part of the history
+    assert math.isfinite(kept.Error(3, 9, (alpha, lam * (1 + 5e-4), gaps)))   # within 0.1 % per step: history
     assert math.isfinite(kept.Error(3, 9, (alpha, lam, gaps * (1 + 5e-4))))
     for other in ((2 * alpha, lam, gaps), (alpha, lam * 1.01, gaps), (alpha, lam, gaps * 1.01)):
         assert kept.Error(3, 9, other) == math.inf
+    assert math.isfinite(kept.Error(12, 9, (alpha, lam * (1 + 5e-3), gaps)))  # 0.05 % per step: a run-up
     assert kept.Error(2 + kept.maxAge + 1, 9, KEY) == math.inf    # too far from the last refinement
     kept.Refined(QuadraticHistory(3), 3, 3, (2 * alpha, lam, gaps), accuracy=0.0)
     assert np.array_equal(kept.At(7), QuadraticHistory(3))        # no slope across the change
