@@ -451,8 +451,9 @@ class TransientFilm:
         Args:
             tolerance: estimated relative error of the field sensitivities (each field, max norm). The
                 default 1e-2 is what the linear force correction inside a rotor step needs (its error
-                is this times the correction, itself ~1e-3 of the film force on a whirl orbit); 1e-10
-                for finite-difference-grade derivatives (refined at every call).
+                is this times the correction, itself at most 1.5e-4 of the dynamic film force on
+                whirl orbits with the coupling's journal prediction); 1e-10 for finite-difference-grade
+                derivatives (refined at every call).
 
         Returns:
             (dF/dposition (N/m), dF/dvelocity (N s/m)), each 2x2 (row = force, column = motion).
