@@ -27,6 +27,9 @@ section "The film in the Exudyn rotor"):
   converged state. Cost: one film step per force evaluation (+ one for the commit): the reference
   for the linearised coupling, and the coupling for explicit rotor solvers.
 
+Each pre-step commits the film at the time of the state it sees (the start of the step, Exudyn's
+StartOfStep time), so a step the solver retries from the same start commits nothing twice.
+
 Film states as Exudyn ODE1 coordinates (one per film node) would hand Exudyn a dense numerical
 Jacobian of the size of the film grid: not offered (cost in the doc).
 
@@ -180,7 +183,7 @@ def CreateTransientGasBearing(mbs, station, bearing, speed, support=None, localP
         visualization={"show": False, "drawSize": -1.0, "color": [-1.0] * 4}))
     items = TransientBearingItems(connector=con, markers=(m0, m1), film=film, coupling=coupling,
                                   stopFraction=stop, name=name)
-    items.state.update(held=np.array(film.force, dtype=float), tPrev=0.0, memo=None, gaps=gaps)
+    items.state.update(held=np.array(film.force, dtype=float), memo=None, gaps=gaps)
     clearance = bearing.clearance
     _Record(items, 0.0, pos0, clearance)
     displacement = exu.OutputVariableType.Displacement
@@ -202,8 +205,16 @@ def CreateTransientGasBearing(mbs, station, bearing, speed, support=None, localP
         items.filmSteps += 1
         return np.asarray(film.Advance(dt, x, v, s, gaps=gaps, commit=commit), dtype=float)
 
+    def StepStart(mbs):
+        # the time of the state the pre-step sees: the converged end of the last step (the same again
+        # when the solver retries a step, so nothing is committed twice)
+        return mbs.systemData.GetTime(exu.ConfigurationType.StartOfStep)
+
+    def Committed(t):
+        return t <= film.time + 1e-12 * max(1.0, abs(t))
+
     def Commit(mbs, t):
-        if t <= film.time:
+        if Committed(t):
             return
         x, v = JournalState(mbs)
         st["held"] = Advance(t - film.time, x, v, speedOf(mbs, t), True)
@@ -215,8 +226,9 @@ def CreateTransientGasBearing(mbs, station, bearing, speed, support=None, localP
 
         def CommitStep(mbs, t):
             # the converged state of the step just done: stored by the linear correction the rotor saw
-            if commitLinearised is None or st["lin"] is None or t <= film.time:
-                Commit(mbs, t)
+            lin = st["lin"]
+            if commitLinearised is None or lin is None or Committed(t) or abs(lin[5] - t) > 1e-12 * max(1.0, abs(t)):
+                Commit(mbs, t)                           # (nothing to do, or a trial for another step end)
                 return
             x, v = JournalState(mbs)
             Inside(x)
@@ -225,8 +237,7 @@ def CreateTransientGasBearing(mbs, station, bearing, speed, support=None, localP
             _Record(items, t, x, clearance)
 
         def TaskLinearised(mbs, t):
-            CommitStep(mbs, st["tPrev"])
-            st["tPrev"] = t
+            CommitStep(mbs, StepStart(mbs))
             dt = t - film.time
             if dt <= 0.0:
                 return
@@ -235,14 +246,21 @@ def CreateTransientGasBearing(mbs, station, bearing, speed, support=None, localP
             xp, vp = PredictedJournalState(x, v, a, dt)
             f = Advance(dt, xp, vp, speedOf(mbs, t), False)
             sx, sv = film.Sensitivity()
-            st["lin"] = (f, xp, vp, np.asarray(sx, float), np.asarray(sv, float))
+            st["lin"] = (f, xp, vp, np.asarray(sx, float), np.asarray(sv, float), t)
 
         def JournalAcceleration(v, t):
-            # backward difference of the committed journal velocities (0 at the first step)
-            vLast, tLast = st["vLast"]
-            st["vLast"] = (v, t)
-            return (v - vLast) / (t - tLast) if t > tLast else np.zeros(2)
-        st["lin"], st["vLast"] = None, (np.zeros(2), 0.0)
+            # backward difference of the committed journal velocities (0 at the first step); the same
+            # start again (a step the solver retries) keeps its estimate
+            last = st["vLast"]
+            if last is None:
+                a = np.zeros(2)
+            elif t > last[1]:
+                a = (v - last[0]) / (t - last[1])
+            else:
+                a = last[2]
+            st["vLast"] = (v, t, a)
+            return a
+        st["lin"], st["vLast"] = None, None
         PreStepTasks(mbs).append(TaskLinearised)
 
         def UFfilm(mbs, t, itemNumber, displacement, velocity, stiffness, damping, offset):
@@ -250,7 +268,7 @@ def CreateTransientGasBearing(mbs, station, bearing, speed, support=None, localP
             if lin is None:
                 f = st["held"]
             else:
-                f0, xp, vp, sx, sv = lin
+                f0, xp, vp, sx, sv, _ = lin
                 dx0, dx1 = displacement[0] - xp[0], displacement[1] - xp[1]
                 dv0, dv1 = velocity[0] - vp[0], velocity[1] - vp[1]
                 f = (f0[0] + sx[0, 0] * dx0 + sx[0, 1] * dx1 + sv[0, 0] * dv0 + sv[0, 1] * dv1,
@@ -258,9 +276,7 @@ def CreateTransientGasBearing(mbs, station, bearing, speed, support=None, localP
             return [-f[0], -f[1], stiffness[2] * displacement[2] + damping[2] * velocity[2]]
     else:
         def TaskCommit(mbs, t):
-            # the state is the converged one at the end of the previous step (its time: tPrev)
-            Commit(mbs, st["tPrev"])
-            st["tPrev"] = t
+            Commit(mbs, StepStart(mbs))                  # the converged state at the end of the last step
         PreStepTasks(mbs).append(TaskCommit)
 
         def UFfilm(mbs, t, itemNumber, displacement, velocity, stiffness, damping, offset):

@@ -175,3 +175,22 @@ def test_linearised_coupling_follows_the_implicit_one_on_the_real_film():
     assert amplitude > 1e-8                                            # the perturbation moved the rotor
     assert np.max(np.hypot(xl - xi, yl - yi)) < 2e-4 * amplitude
     assert stats["linearCommits"] >= 0.9 * stats["steps"]              # the linear correction did the commits
+
+
+@pytest.mark.parametrize("coupling", ["linearised", "implicit"])
+def test_a_retried_step_commits_nothing(coupling):
+    """The solver may retry a step with a smaller size: its pre-step is called again from the same start. The
+    film must not be committed by the retry (the old step end was never reached), and the new trial must use
+    the new step size."""
+    from exurotor.builders.controls import PRE_STEP_FUNCTION_KEY
+    mbs = exu.SystemContainer().AddSystem()
+    r = Rotor(mbs, [])
+    films = [CreateTransientGasBearing(mbs, RotorPointMarker(mbs, r, z), BEARING, 1000.0, localPosition=(0.0, 0.0, z),
+                                       coupling=coupling, startPosition=(X0, 0.0), film=LinearFilm()) for z in Z]
+    mbs.Assemble()
+    preStep = mbs.variables[PRE_STEP_FUNCTION_KEY]
+    h = 1e-4
+    preStep(mbs, h)                                     # the first attempt of [0, h]
+    preStep(mbs, h / 2)                                 # retried as [0, h/2]: nothing was converged yet
+    assert all(f.film.time == 0.0 for f in films)
+    assert all(f.EccentricityHistory()[0].size == 1 for f in films)   # only the start is recorded
