@@ -99,6 +99,19 @@ def UnbalancedInertia(mass, polarInertia, diametralInertia, unbalanceMagnitude=0
     return RigidBodyInertia(mass=m, inertiaTensor=J, com=[e * c, e * s, 0.0], inertiaTensorAtCOM=True)
 
 
+def _AxialDamping(stiffness, mass):
+    """Axial damping (N s/m): 5 % of critical for the rotor mass (kg) on the axial stiffness (N/m)."""
+    return 2 * 0.05 * math.sqrt(stiffness * mass)
+
+
+def _AxialSpring(mbs, name, ground, body, z, centerOfMass, stiffness, damping):
+    """Axial spring-damper (N/m, N s/m) from ground to the rotor axis point at z (m)."""
+    return mbs.CreateCartesianSpringDamper(
+        name=f"{name}:axial", itemNumbers=[ground, body], localPosition0=[0.0, 0.0, z],
+        localPosition1=[0.0, 0.0, z - centerOfMass], stiffness=[0.0, 0.0, stiffness], damping=[0.0, 0.0, damping],
+        show=False)
+
+
 def _BearingEntries(bearings, rotorModel, varSpeed, symbolic, omega0, where):
     """Checked [(z, law, controlName, bearing or None)] of the ``bearings`` argument; for None the
     model's LinearBearings: a law at ``omega0`` (re-evaluated by SetSpeed), or, if the speed varies
@@ -446,7 +459,7 @@ def CreateRigidRotor(mbs, rotorModel=None, mass=None, polarInertia=None, diametr
             except Exception:  # a law without a usable linearisation: fall back to 1e6 N/m
                 Kl = np.zeros((2, 2))
             kz = (float(np.max(np.abs(Kl))) or 1e6) if kzGiven is None else kzGiven
-            dz = (2 * 0.05 * math.sqrt(kz * m)) if dzGiven is None else dzGiven  # 5 % of critical
+            dz = _AxialDamping(kz, m) if dzGiven is None else dzGiven
         else:
             kz = dz = 0.0
         usesSpeed = bool(getattr(law, "isSpeedDependent", False))
@@ -475,9 +488,7 @@ def CreateRigidRotor(mbs, rotorModel=None, mass=None, polarInertia=None, diametr
         else:
             if kz or dz:
                 # the axial spring stays on ground (the support side has no axial coordinate)
-                items.axialSpring = mbs.CreateCartesianSpringDamper(
-                    name=f"{name}:axial", itemNumbers=[ground, body], localPosition0=[0.0, 0.0, z],
-                    localPosition1=[0.0, 0.0, z - zc], stiffness=[0.0, 0.0, kz], damping=[0.0, 0.0, dz], show=False)
+                items.axialSpring = _AxialSpring(mbs, name, ground, body, z, zc, kz, dz)
             m0 = SupportMarker(mbs, supportSide, None, w)
             m1 = mbs.AddMarker(MarkerBodyPosition(bodyNumber=body, localPosition=[0.0, 0.0, z - zc]))
             con = mbs.AddObject(ObjectConnectorCartesianSpringDamper(
@@ -509,10 +520,8 @@ def CreateRigidRotor(mbs, rotorModel=None, mass=None, polarInertia=None, diametr
     if not entries and zj is None:
         # no bearing: the lateral forces come from the user's own connectors, the axial spring sits at the
         # centre of mass (a force along the axis: no moment wherever it acts)
-        dz = (2 * 0.05 * math.sqrt(kzGiven * m)) if dzGiven is None else dzGiven      # 5 % of critical
-        items.axialSpring = mbs.CreateCartesianSpringDamper(
-            name=f"{name}:axial", itemNumbers=[ground, body], localPosition0=[0.0, 0.0, zc],
-            localPosition1=[0.0, 0.0, 0.0], stiffness=[0.0, 0.0, kzGiven], damping=[0.0, 0.0, dz], show=False)
+        dz = _AxialDamping(kzGiven, m) if dzGiven is None else dzGiven
+        items.axialSpring = _AxialSpring(mbs, name, ground, body, zc, zc, kzGiven, dz)
 
     # spherical joint at one end
     if zj is not None:

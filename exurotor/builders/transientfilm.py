@@ -210,34 +210,32 @@ def CreateTransientGasBearing(mbs, station, bearing, speed, support=None, localP
         # when the solver retries a step, so nothing is committed twice)
         return mbs.systemData.GetTime(exu.ConfigurationType.StartOfStep)
 
+    def SameTime(a, b):
+        return abs(a - b) <= 1e-12 * max(1.0, abs(b))
+
     def Committed(t):
-        return t <= film.time + 1e-12 * max(1.0, abs(t))
+        return t <= film.time or SameTime(film.time, t)
+
+    commitLinearised = getattr(film, "CommitLinearised", None) if coupling == "linearised" else None
 
     def Commit(mbs, t):
+        # the converged state at the end of the last step (time t): the linearised coupling's trial step
+        # for that end is stored by the linear correction the rotor saw, anything else by a film step
         if Committed(t):
             return
         x, v = JournalState(mbs)
-        st["held"] = Advance(t - film.time, x, v, speedOf(mbs, t), True)
+        lin = st.get("lin")
+        if commitLinearised is not None and lin is not None and SameTime(lin[5], t):
+            Inside(x)
+            st["held"] = np.asarray(commitLinearised(x, v), dtype=float)
+        else:
+            st["held"] = Advance(t - film.time, x, v, speedOf(mbs, t), True)
         st["memo"] = None
         _Record(items, t, x, clearance)
 
     if coupling == "linearised":
-        commitLinearised = getattr(film, "CommitLinearised", None)
-
-        def CommitStep(mbs, t):
-            # the converged state of the step just done: stored by the linear correction the rotor saw
-            lin = st["lin"]
-            if commitLinearised is None or lin is None or Committed(t) or abs(lin[5] - t) > 1e-12 * max(1.0, abs(t)):
-                Commit(mbs, t)                           # (nothing to do, or a trial for another step end)
-                return
-            x, v = JournalState(mbs)
-            Inside(x)
-            st["held"] = np.asarray(commitLinearised(x, v), dtype=float)
-            st["memo"] = None
-            _Record(items, t, x, clearance)
-
         def TaskLinearised(mbs, t):
-            CommitStep(mbs, StepStart(mbs))
+            Commit(mbs, StepStart(mbs))
             dt = t - film.time
             if dt <= 0.0:
                 return
@@ -280,10 +278,10 @@ def CreateTransientGasBearing(mbs, station, bearing, speed, support=None, localP
         PreStepTasks(mbs).append(TaskCommit)
 
         def UFfilm(mbs, t, itemNumber, displacement, velocity, stiffness, damping, offset):
-            dt = t - film.time
-            if dt <= 1e-12 * max(1.0, abs(t)):
+            if Committed(t):
                 f = st["held"]
             else:
+                dt = t - film.time
                 key = (t, displacement[0], displacement[1], velocity[0], velocity[1])
                 memo = st["memo"]
                 if memo is not None and memo[0] == key:

@@ -311,7 +311,7 @@ class TransientFilm:
         force = self._Force(pInt)
         self._last = {"base": self.stats["steps"], "dt": dt, "P": pInt, "diag": diag, "sa": sa, "alpha": alpha,
                       "rate": alpha * pInt - beta, "force": force, "position": pos, "velocity": vel, "speed": speed,
-                      "x": op.x, "y": op.y, "lam": op.lam, "gaps": g, "sensitivity": None,
+                      "lam": op.lam, "gaps": g, "sensitivity": None,
                       "evaluation": self.stats["evaluations"]}
         if commit:
             self._Commit(self._last)
@@ -482,8 +482,9 @@ class TransientFilm:
         """Refine the field sensitivities at the evaluated step L (rows: d/dX, d/dY, d/dV_X, d/dV_Y)."""
         op = self._op
         c = self.bearing.clearance
-        if (op.x, op.y, op.lam) != (L["x"], L["y"], L["lam"]):
-            op.Update(L["lam"], L["x"], L["y"], L["gaps"])
+        x, y = L["position"][0] / c, L["position"][1] / c
+        if (op.x, op.y, op.lam) != (x, y, L["lam"]):
+            op.Update(L["lam"], x, y, L["gaps"])
         p, sa, diag = L["P"], L["sa"], L["diag"]
         # -dG/dX_j (1/m) and -dG/dV_j (s/m) at fixed P (dH/dx_j = -n_j)
         dR = op.PositionDerivatives(p)
